@@ -1,0 +1,1 @@
+//! Exact algebra. Knows nothing about sensors.
