@@ -1,1 +1,35 @@
 //! Exact algebra. Knows nothing about sensors.
+//!
+//! * [`field`]: the traits [`Ring`], [`Field`], [`OrderedField`], [`ToF64`];
+//! * [`rational`]: [`Q`] (and f64 as an inexact ring);
+//! * [`tower`]: real quadratic towers [`Tower`] and their elements [`Surd`];
+//! * [`poly`], [`roots`]: polynomials, gcd, square-free parts, Sturm isolation;
+//! * [`ratfunc`]: rational functions in lowest terms;
+//! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
+//! * [`matrix`]: small dense matrices;
+//! * [`algebraic`]: real algebraic numbers;
+//! * [`expr`]: the exact expression syntax, parsed and evaluated.
+
+pub mod algebraic;
+pub mod alpha;
+pub mod error;
+pub mod expr;
+pub mod field;
+pub mod matrix;
+pub mod poly;
+pub mod ratfunc;
+pub mod rational;
+pub mod roots;
+pub mod tower;
+
+pub use algebraic::RealAlg;
+pub use alpha::{Alpha, AlphaOver, AlphaPoly, UVar};
+pub use error::{AlgebraError, Result};
+pub use expr::{parse, parse_alpha, parse_real_alg, parse_surd, Env, Expr, SurdAlgebra};
+pub use field::{Field, OrderedField, Ring, ToF64};
+pub use matrix::Matrix;
+pub use poly::Poly;
+pub use ratfunc::RatFunc;
+pub use rational::Q;
+pub use roots::RootInterval;
+pub use tower::{Surd, Tower};

@@ -1,0 +1,478 @@
+//! Real algebraic numbers: a real root of a polynomial over Q, held as a
+//! square-free integer polynomial (its minimal polynomial whenever that can
+//! be certified) and an isolating interval with rational ends.
+//!
+//! Reduction to the minimal polynomial, all exact:
+//! 1. θ is rational iff the simplest fraction in an isolating interval of
+//!    width < 1/lc² is a root (two fractions with denominators ≤ |lc| differ
+//!    by at least 1/lc², and a rational root's denominator divides lc);
+//! 2. a quadratic factor through θ has a real second root z (complex roots
+//!    pair up), so it is lc·x² − round(lc(θ+z))·x + round(lc·θz), tested by
+//!    exact division for every other real root z;
+//! 3. otherwise every rational root and every such quadratic is divided out;
+//!    what remains is certified irreducible when its degree is at most 4
+//!    (a factor through θ of degree 1 or 2 was excluded, and the cofactor of
+//!    one of degree 3 in a quartic would be a rational root).
+
+use super::error::{AlgebraError, Result};
+use super::field::Ring;
+use super::poly::Poly;
+use super::rational::{fmt_rational, Q};
+use super::roots::RootInterval;
+use super::tower::{Surd, Tower};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use std::cmp::Ordering;
+use std::fmt;
+
+/// A real algebraic number.
+///
+/// # Examples
+/// ```
+/// use redimu::algebra::{Poly, Q, RealAlg};
+/// // 5u² − 5u + 1 = 0: u = (5 ± √5)/10
+/// let p: Poly<Q> = Poly::from_ints(&[1, -5, 5]);
+/// let r = RealAlg::roots_of(&p).unwrap();
+/// assert_eq!(r[0].to_string(), "(5 - sqrt(5))/10");
+/// assert!((r[0].to_f64() - 0.276393202250021).abs() < 1e-15);
+/// ```
+#[derive(Clone, Debug)]
+pub struct RealAlg {
+    poly: Poly<Q>,
+    iv: RootInterval,
+    minimal: bool,
+}
+
+fn rat(n: BigInt) -> BigRational {
+    BigRational::from_integer(n)
+}
+
+/// The integer primitive associate of a nonzero polynomial over Q, with a
+/// positive leading coefficient.
+pub fn primitive_integer(p: &Poly<Q>) -> Vec<BigInt> {
+    let mut l = BigInt::one();
+    for c in p.coeffs() {
+        l = l.lcm(c.denom());
+    }
+    let ints: Vec<BigInt> = p
+        .coeffs()
+        .iter()
+        .map(|c| (c.0.clone() * rat(l.clone())).to_integer())
+        .collect();
+    let mut g = BigInt::zero();
+    for c in &ints {
+        g = g.gcd(c);
+    }
+    let sign = if ints.last().is_some_and(|c| c.is_negative()) {
+        -BigInt::one()
+    } else {
+        BigInt::one()
+    };
+    ints.into_iter().map(|c| c / &g * &sign).collect()
+}
+
+fn int_poly(c: &[BigInt]) -> Poly<Q> {
+    Poly::new(c.iter().map(|x| Q(rat(x.clone()))).collect())
+}
+
+/// The fraction with the smallest denominator in [lo, hi] (lo ≤ hi).
+pub fn simplest_between(lo: &BigRational, hi: &BigRational) -> BigRational {
+    if lo.is_positive() {
+        let n = lo.ceil();
+        if &n <= hi {
+            return n;
+        }
+        let f = lo.floor();
+        let inner = simplest_between(&(hi - &f).recip(), &(lo - &f).recip());
+        f + inner.recip()
+    } else if hi.is_negative() {
+        -simplest_between(&-hi.clone(), &-lo.clone())
+    } else {
+        BigRational::zero()
+    }
+}
+
+impl RealAlg {
+    /// A rational, as an algebraic number of degree 1.
+    pub fn from_rational(q: &BigRational) -> RealAlg {
+        RealAlg {
+            poly: Poly::new(vec![Q(-q.clone()), Q::one()]),
+            iv: RootInterval {
+                lo: q.clone(),
+                hi: q.clone(),
+            },
+            minimal: true,
+        }
+    }
+
+    /// Every distinct real root of `p`, in increasing order.
+    pub fn roots_of(p: &Poly<Q>) -> Result<Vec<RealAlg>> {
+        if p.is_constant() {
+            return Err(AlgebraError::ConstantPolynomial);
+        }
+        let sf = p.squarefree_part();
+        let ivs = sf.isolate_real_roots()?;
+        Ok((0..ivs.len())
+            .map(|i| RealAlg::reduce(&sf, &ivs, i))
+            .collect())
+    }
+
+    /// The only root of `p` in the open interval (lo, hi) (or lo itself when
+    /// lo = hi): an error when there is not exactly one.
+    pub fn from_interval(p: &Poly<Q>, lo: &BigRational, hi: &BigRational) -> Result<RealAlg> {
+        if p.is_constant() {
+            return Err(AlgebraError::ConstantPolynomial);
+        }
+        let sf = p.squarefree_part();
+        let ivs = sf.isolate_real_roots()?;
+        let inside: Vec<usize> = (0..ivs.len())
+            .filter(|&i| {
+                let x = RealAlg::reduce_no(&sf, &ivs[i]);
+                x.strictly_between(lo, hi) || (lo == hi && ivs[i].is_exact() && &ivs[i].lo == lo)
+            })
+            .collect();
+        if inside.len() != 1 {
+            return Err(AlgebraError::Domain {
+                message: format!(
+                    "root({}, {}, {}) names {} roots, not exactly one",
+                    sf.fmt_var("x"),
+                    lo,
+                    hi,
+                    inside.len()
+                ),
+            });
+        }
+        Ok(RealAlg::reduce(&sf, &ivs, inside[0]))
+    }
+
+    fn reduce_no(sf: &Poly<Q>, iv: &RootInterval) -> RealAlg {
+        RealAlg {
+            poly: sf.clone(),
+            iv: iv.clone(),
+            minimal: false,
+        }
+    }
+
+    fn strictly_between(&self, lo: &BigRational, hi: &BigRational) -> bool {
+        let l = RealAlg::from_rational(lo);
+        let h = RealAlg::from_rational(hi);
+        self.cmp(&l) == Ordering::Greater && self.cmp(&h) == Ordering::Less
+    }
+
+    /// Reduces root `i` of the square-free `sf` (isolated by `ivs`) to its
+    /// minimal polynomial where that can be certified (module doc).
+    fn reduce(sf: &Poly<Q>, ivs: &[RootInterval], i: usize) -> RealAlg {
+        let iv = &ivs[i];
+        if iv.is_exact() {
+            return RealAlg::from_rational(&iv.lo);
+        }
+        let ints = primitive_integer(sf);
+        let lc = ints.last().expect("nonconstant").abs();
+        let fine = BigRational::new(BigInt::one(), &lc * &lc * BigInt::from(2));
+        let rational_root = |iv: &RootInterval| -> Option<BigRational> {
+            let r = sf.refine(iv, &fine);
+            if r.is_exact() {
+                return Some(r.lo);
+            }
+            let cand = simplest_between(&r.lo, &r.hi);
+            sf.eval(&Q(cand.clone())).is_zero().then_some(cand)
+        };
+        if let Some(r) = rational_root(iv) {
+            return RealAlg::from_rational(&r);
+        }
+        let degree = sf.degree().expect("nonconstant");
+        if degree == 2 {
+            return RealAlg {
+                poly: int_poly(&ints),
+                iv: iv.clone(),
+                minimal: true,
+            };
+        }
+        // Approximations to 2^-100 of every real root.
+        let eps = BigRational::new(BigInt::one(), BigInt::one() << 100usize);
+        let approx = |iv: &RootInterval| {
+            let r = sf.refine(iv, &eps);
+            (&r.lo + &r.hi) / rat(BigInt::from(2))
+        };
+        let theta = approx(iv);
+        let lcq = rat(lc.clone());
+        let mut rest = sf.clone();
+        for (j, other) in ivs.iter().enumerate() {
+            if j == i {
+                continue;
+            }
+            if let Some(r) = rational_root(other) {
+                let lin = Poly::new(vec![Q(-r), Q::one()]);
+                if let Ok(q) = rest.exact_div(&lin) {
+                    rest = q;
+                }
+                continue;
+            }
+            let z = approx(other);
+            let b = ((&theta + &z) * &lcq).round().to_integer();
+            let c = (&theta * &z * &lcq).round().to_integer();
+            let cand = int_poly(&[c, -b, lc.clone()]);
+            if sf.divrem(&cand).map(|(_, r)| r.is_zero()).unwrap_or(false) {
+                let quad = cand.monic();
+                if quad.sign_at(&iv.lo) * quad.sign_at(&iv.hi) < 0 {
+                    return RealAlg {
+                        poly: int_poly(&primitive_integer(&quad)),
+                        iv: iv.clone(),
+                        minimal: true,
+                    };
+                }
+                if let Ok(q) = rest.exact_div(&quad) {
+                    rest = q;
+                }
+            }
+        }
+        let d = rest.degree().unwrap_or(0);
+        RealAlg {
+            poly: int_poly(&primitive_integer(&rest)),
+            iv: iv.clone(),
+            minimal: d <= 4,
+        }
+    }
+
+    /// The defining polynomial (integer, primitive, positive leading coefficient).
+    pub fn poly(&self) -> &Poly<Q> {
+        &self.poly
+    }
+    /// Whether [`Self::poly`] is certified to be the minimal polynomial.
+    pub fn is_minimal(&self) -> bool {
+        self.minimal
+    }
+    /// The degree of the defining polynomial.
+    pub fn degree(&self) -> usize {
+        self.poly.degree().unwrap_or(0)
+    }
+    /// The current isolating interval.
+    pub fn interval(&self) -> &RootInterval {
+        &self.iv
+    }
+    /// The value when it is rational.
+    pub fn as_rational(&self) -> Option<BigRational> {
+        if self.iv.is_exact() {
+            Some(self.iv.lo.clone())
+        } else if self.degree() == 1 {
+            let c = self.poly.coeffs();
+            Some(-(c[0].0.clone() / &c[1].0))
+        } else {
+            None
+        }
+    }
+    /// Narrows the isolating interval to width ≤ `w`.
+    pub fn refine(&mut self, w: &BigRational) {
+        self.iv = self.poly.refine(&self.iv, w);
+    }
+    /// The value as an f64 (refined to a relative 2⁻⁶⁰ first).
+    pub fn to_f64(&self) -> f64 {
+        if let Some(q) = self.as_rational() {
+            return super::rational::rational_to_f64(&q);
+        }
+        self.poly.root_to_f64(&self.iv)
+    }
+
+    /// The exact sign of q(θ) for a polynomial q over Q.
+    pub fn sign_of(&self, q: &Poly<Q>) -> i32 {
+        if q.is_zero() {
+            return 0;
+        }
+        if let Some(r) = self.as_rational() {
+            return q.sign_at(&r);
+        }
+        let g = q.gcd(&self.poly);
+        if !g.is_constant() && g.sign_at(&self.iv.lo) * g.sign_at(&self.iv.hi) < 0 {
+            return 0;
+        }
+        // θ is not a root of q: narrow until q has no root in the interval.
+        let mut iv = self.iv.clone();
+        loop {
+            if q.is_constant() || q.count_roots(&iv.lo, &iv.hi).unwrap_or(1) == 0 {
+                if q.sign_at(&iv.hi) != 0 {
+                    return q.sign_at(&iv.hi);
+                }
+            }
+            let w = iv.width() / rat(BigInt::from(4));
+            iv = self.poly.refine(&iv, &w);
+            if iv.is_exact() {
+                return q.sign_at(&iv.lo);
+            }
+        }
+    }
+
+    /// The value as an element of `tower` when the degree is at most 2
+    /// (adjoining the square root of the discriminant if needed).
+    pub fn to_surd(&self, tower: &mut Tower) -> Result<Surd> {
+        if let Some(q) = self.as_rational() {
+            return Ok(Surd::Rat(q));
+        }
+        let (p0, p1, sgn, disc, den) = self.radical_parts().ok_or(AlgebraError::Domain {
+            message: format!("{self} has degree {}: no square-root form", self.degree()),
+        })?;
+        let r = tower.sqrt(&Surd::Rat(rat(disc)))?;
+        let s = Surd::Rat(BigRational::new(p0, den.clone()))
+            + &(Surd::Rat(BigRational::new(p1 * sgn, den)) * &r);
+        Ok(s)
+    }
+
+    /// For degree 2: (A, B, ±1, m, D) with θ = (A ± B√m)/D, m square-free
+    /// after trial division, D > 0, gcd(A, B, D) = 1.
+    fn radical_parts(&self) -> Option<(BigInt, BigInt, BigInt, BigInt, BigInt)> {
+        if self.degree() != 2 {
+            return None;
+        }
+        let c = primitive_integer(&self.poly);
+        let (c0, b, a) = (&c[0], &c[1], &c[2]);
+        let disc = b * b - BigInt::from(4) * a * c0;
+        let (k, m) = split_square(&disc);
+        // θ = (−b ± k√m)/(2a); the + root is the larger one (a > 0).
+        let plus = {
+            let t = RealAlg::from_rational(&BigRational::new(-b.clone(), BigInt::from(2) * a));
+            self.cmp(&t) == Ordering::Greater
+        };
+        let (mut p0, mut p1, mut den) = (-b.clone(), k, BigInt::from(2) * a);
+        let g = p0.gcd(&p1).gcd(&den);
+        p0 /= &g;
+        p1 /= &g;
+        den /= &g;
+        let sgn = if plus { BigInt::one() } else { -BigInt::one() };
+        Some((p0, p1, sgn, m, den))
+    }
+
+    /// Exact comparison.
+    pub fn cmp(&self, other: &RealAlg) -> Ordering {
+        match (self.as_rational(), other.as_rational()) {
+            (Some(a), Some(b)) => return a.cmp(&b),
+            (Some(a), None) => return other.cmp_rational(&a).reverse(),
+            (None, Some(b)) => return self.cmp_rational(&b),
+            _ => {}
+        }
+        let (mut a, mut b) = (self.iv.clone(), other.iv.clone());
+        loop {
+            if a.hi < b.lo {
+                return Ordering::Less;
+            }
+            if b.hi < a.lo {
+                return Ordering::Greater;
+            }
+            let lo = a.lo.clone().max(b.lo.clone());
+            let hi = a.hi.clone().min(b.hi.clone());
+            let g = self.poly.gcd(&other.poly);
+            if !g.is_constant()
+                && lo < hi
+                && g.count_roots(&lo, &hi).unwrap_or(0) > 0
+                && g.sign_at(&hi) != 0
+            {
+                return Ordering::Equal;
+            }
+            a = self.poly.refine(&a, &(a.width() / rat(BigInt::from(4))));
+            b = other.poly.refine(&b, &(b.width() / rat(BigInt::from(4))));
+            if a.is_exact() || b.is_exact() {
+                let (x, y) = (
+                    RealAlg::from_exactish(self, a.clone()),
+                    RealAlg::from_exactish(other, b.clone()),
+                );
+                return x.cmp(&y);
+            }
+        }
+    }
+
+    fn from_exactish(orig: &RealAlg, iv: RootInterval) -> RealAlg {
+        if iv.is_exact() {
+            RealAlg::from_rational(&iv.lo)
+        } else {
+            RealAlg {
+                poly: orig.poly.clone(),
+                iv,
+                minimal: orig.minimal,
+            }
+        }
+    }
+
+    fn cmp_rational(&self, q: &BigRational) -> Ordering {
+        if q <= &self.iv.lo {
+            return Ordering::Greater;
+        }
+        if q >= &self.iv.hi {
+            return Ordering::Less;
+        }
+        if self.poly.sign_at(q) == 0 {
+            return Ordering::Equal;
+        }
+        let s = self.poly.sign_at(q);
+        if s == self.poly.sign_at(&self.iv.lo) {
+            Ordering::Less
+        } else {
+            Ordering::Greater
+        }
+    }
+}
+
+/// (k, m) with n = k²·m, m free of square factors below 10⁴ (trial division).
+fn split_square(n: &BigInt) -> (BigInt, BigInt) {
+    let mut m = n.clone();
+    let mut k = BigInt::one();
+    let mut p = BigInt::from(2);
+    let limit = BigInt::from(10_000);
+    while p <= limit && &p * &p <= m {
+        let pp = &p * &p;
+        while (&m % &pp).is_zero() {
+            m /= &pp;
+            k *= &p;
+        }
+        p += 1;
+    }
+    let r = m.sqrt();
+    if &r * &r == m {
+        k *= &r;
+        m = BigInt::one();
+    }
+    (k, m)
+}
+
+impl PartialEq for RealAlg {
+    fn eq(&self, other: &RealAlg) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl fmt::Display for RealAlg {
+    /// A rational, `(A ± B*sqrt(m))/D` for degree 2, else `root(POLY, LO, HI)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(q) = self.as_rational() {
+            return fmt_rational(&q, f);
+        }
+        if let Some((p0, p1, sgn, m, den)) = self.radical_parts() {
+            let root = if p1.is_one() {
+                format!("sqrt({m})")
+            } else {
+                format!("{p1}*sqrt({m})")
+            };
+            let op = if sgn.is_positive() { "+" } else { "-" };
+            let body = if p0.is_zero() {
+                if sgn.is_positive() {
+                    root
+                } else {
+                    format!("-{root}")
+                }
+            } else {
+                format!("{p0} {op} {root}")
+            };
+            return if den.is_one() {
+                write!(f, "{body}")
+            } else if p0.is_zero() {
+                write!(f, "{body}/{den}")
+            } else {
+                write!(f, "({body})/{den}")
+            };
+        }
+        write!(f, "root({}, ", self.poly.fmt_var("x"))?;
+        fmt_rational(&self.iv.lo, f)?;
+        write!(f, ", ")?;
+        fmt_rational(&self.iv.hi, f)?;
+        write!(f, ")")
+    }
+}

@@ -1,0 +1,268 @@
+//! The α-ring: expressions in s = sin α and c = cos α over a ring C of
+//! functions of u = sin²α, with s² = u and c² = 1 − u.
+//!
+//! An element is a₀ + a₁·s + a₂·c + a₃·s·c with aᵢ ∈ C. With C = K[u]
+//! ([`AlphaPoly`]) it is a ring, enough for H, HᵀH and its adjugate; with
+//! C = K(u) ([`Alpha`]) it is a field, K(u)(√u, √(1−u)), since neither u nor
+//! 1 − u nor u(1 − u) is a square in K(u). The product table, written once:
+//!
+//! s·s = u, c·c = 1 − u, s·c = sc, s·sc = u·c, c·sc = (1 − u)·s, sc·sc = u(1 − u).
+//!
+//! # Examples
+//! ```
+//! use redimu::algebra::{Alpha, Q, Ring, Field};
+//! let (s, c) = (Alpha::<Q>::s(), Alpha::<Q>::c());
+//! // sin²α + cos²α = 1
+//! assert!((s.square() + &c.square()).is_one());
+//! // 1/(s + c) = (s − c)/(2u − 1) · … is exact:
+//! let x = s.clone() + &c;
+//! assert!((x.clone() * &x.inv().unwrap()).is_one());
+//! ```
+
+use super::error::{AlgebraError, Result};
+use super::field::{Field, Ring};
+use super::poly::Poly;
+use super::ratfunc::RatFunc;
+use num_rational::BigRational;
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A ring of functions of u that knows its variable u.
+pub trait UVar: Ring {
+    /// The variable u = sin²α.
+    fn u() -> Self;
+    /// 1 − u = cos²α.
+    fn one_minus_u() -> Self {
+        Self::one() - &Self::u()
+    }
+}
+
+impl<F: Ring> UVar for Poly<F> {
+    fn u() -> Self {
+        Poly::x()
+    }
+}
+
+impl<F: Field> UVar for RatFunc<F> {
+    fn u() -> Self {
+        RatFunc::x()
+    }
+}
+
+/// a₀ + a₁ s + a₂ c + a₃ sc over C.
+#[derive(Clone, PartialEq, Eq, Debug, Hash)]
+pub struct AlphaOver<C> {
+    a: [C; 4],
+}
+
+/// The α-ring with polynomial coefficients K[u].
+pub type AlphaPoly<F> = AlphaOver<Poly<F>>;
+/// The α-field with rational-function coefficients K(u).
+pub type Alpha<F> = AlphaOver<RatFunc<F>>;
+
+impl<C: UVar> AlphaOver<C> {
+    /// From the four coefficients of 1, s, c, sc.
+    pub fn new(a0: C, a1: C, a2: C, a3: C) -> Self {
+        AlphaOver {
+            a: [a0, a1, a2, a3],
+        }
+    }
+    /// An element of C.
+    pub fn scalar(a: C) -> Self {
+        AlphaOver::new(a, C::zero(), C::zero(), C::zero())
+    }
+    /// s = sin α.
+    pub fn s() -> Self {
+        AlphaOver::new(C::zero(), C::one(), C::zero(), C::zero())
+    }
+    /// c = cos α.
+    pub fn c() -> Self {
+        AlphaOver::new(C::zero(), C::zero(), C::one(), C::zero())
+    }
+    /// u = sin²α.
+    pub fn u() -> Self {
+        AlphaOver::scalar(C::u())
+    }
+    /// The coefficients of 1, s, c, sc.
+    pub fn parts(&self) -> &[C; 4] {
+        &self.a
+    }
+    /// Whether the element is free of odd powers of s and of c, that is,
+    /// a function of u alone.
+    pub fn is_even(&self) -> bool {
+        self.a[1..].iter().all(|x| x.is_zero())
+    }
+    /// The element as a function of u, when it is one.
+    pub fn to_even(&self) -> Option<C> {
+        self.is_even().then(|| self.a[0].clone())
+    }
+    /// α → −α: s → −s.
+    pub fn flip_s(&self) -> Self {
+        let [a0, a1, a2, a3] = self.a.clone();
+        AlphaOver::new(a0, -a1, a2, -a3)
+    }
+    /// α → π − α: c → −c.
+    pub fn flip_c(&self) -> Self {
+        let [a0, a1, a2, a3] = self.a.clone();
+        AlphaOver::new(a0, a1, -a2, -a3)
+    }
+    /// Every coefficient mapped (for instance K[u] → K(u)).
+    pub fn map<D: UVar>(&self, f: impl Fn(&C) -> D) -> AlphaOver<D> {
+        AlphaOver {
+            a: [f(&self.a[0]), f(&self.a[1]), f(&self.a[2]), f(&self.a[3])],
+        }
+    }
+    /// The norm ∏ over s → ±s, c → ±c: an element of C that vanishes
+    /// wherever `self` does.
+    pub fn norm(&self) -> C {
+        let y = self.clone() * &self.flip_c();
+        (y.clone() * &y.flip_s()).a[0].clone()
+    }
+}
+
+impl<F: Field> AlphaPoly<F> {
+    /// The value at an angle given by s and c in K (u = s²).
+    pub fn eval_at(&self, s: &F, c: &F) -> F {
+        let u = s.clone() * s;
+        let v = |p: &Poly<F>| p.eval(&u);
+        v(&self.a[0]) + &(v(&self.a[1]) * s) + &(v(&self.a[2]) * c) + &(v(&self.a[3]) * s * c)
+    }
+}
+
+impl<F: Field> Alpha<F> {
+    /// The value at an angle given by s and c in K (u = s²); an error at a pole.
+    pub fn eval_at(&self, s: &F, c: &F) -> Result<F> {
+        let u = s.clone() * s;
+        let v = |p: &RatFunc<F>| p.eval(&u);
+        Ok(v(&self.a[0])?
+            + &(v(&self.a[1])? * s)
+            + &(v(&self.a[2])? * c)
+            + &(v(&self.a[3])? * s * c))
+    }
+}
+
+impl<'a, C: UVar> Add<&'a AlphaOver<C>> for AlphaOver<C> {
+    type Output = AlphaOver<C>;
+    fn add(self, o: &'a AlphaOver<C>) -> AlphaOver<C> {
+        let [a0, a1, a2, a3] = self.a;
+        AlphaOver::new(a0 + &o.a[0], a1 + &o.a[1], a2 + &o.a[2], a3 + &o.a[3])
+    }
+}
+impl<'a, C: UVar> Sub<&'a AlphaOver<C>> for AlphaOver<C> {
+    type Output = AlphaOver<C>;
+    fn sub(self, o: &'a AlphaOver<C>) -> AlphaOver<C> {
+        let [a0, a1, a2, a3] = self.a;
+        AlphaOver::new(a0 - &o.a[0], a1 - &o.a[1], a2 - &o.a[2], a3 - &o.a[3])
+    }
+}
+impl<'a, C: UVar> Mul<&'a AlphaOver<C>> for AlphaOver<C> {
+    type Output = AlphaOver<C>;
+    fn mul(self, o: &'a AlphaOver<C>) -> AlphaOver<C> {
+        let [a0, a1, a2, a3] = &self.a;
+        let [b0, b1, b2, b3] = &o.a;
+        let nz = |x: &C, y: &C| -> Option<C> {
+            if x.is_zero() || y.is_zero() {
+                None
+            } else {
+                Some(x.clone() * y)
+            }
+        };
+        let sum = |terms: [Option<C>; 2]| -> C {
+            let mut acc = C::zero();
+            for t in terms.into_iter().flatten() {
+                acc = acc + &t;
+            }
+            acc
+        };
+        let (u, w) = (C::u(), C::one_minus_u());
+        let scaled = |x: C, k: &C| if x.is_zero() { x } else { x * k };
+        let e0 = sum([nz(a0, b0), None])
+            + &scaled(sum([nz(a1, b1), None]), &u)
+            + &scaled(sum([nz(a2, b2), None]), &w)
+            + &scaled(scaled(sum([nz(a3, b3), None]), &u), &w);
+        let e1 = sum([nz(a0, b1), nz(a1, b0)]) + &scaled(sum([nz(a2, b3), nz(a3, b2)]), &w);
+        let e2 = sum([nz(a0, b2), nz(a2, b0)]) + &scaled(sum([nz(a1, b3), nz(a3, b1)]), &u);
+        let e3 = sum([nz(a0, b3), nz(a3, b0)]) + &sum([nz(a1, b2), nz(a2, b1)]);
+        AlphaOver::new(e0, e1, e2, e3)
+    }
+}
+impl<C: UVar> Neg for AlphaOver<C> {
+    type Output = AlphaOver<C>;
+    fn neg(self) -> AlphaOver<C> {
+        let [a0, a1, a2, a3] = self.a;
+        AlphaOver::new(-a0, -a1, -a2, -a3)
+    }
+}
+
+impl<C: UVar> fmt::Display for AlphaOver<C> {
+    /// `a0 + (a1)*s + (a2)*c + (a3)*s*c`, zero parts left out.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names = ["", "s", "c", "s*c"];
+        let mut first = true;
+        for (x, name) in self.a.iter().zip(names) {
+            if x.is_zero() {
+                continue;
+            }
+            let t = x.to_string();
+            let simple = !t[1..].contains(' ') && !t.contains('/');
+            let term = if name.is_empty() {
+                t
+            } else if t == "1" {
+                name.to_string()
+            } else if t == "-1" {
+                format!("-{name}")
+            } else if simple {
+                format!("{t}*{name}")
+            } else {
+                format!("({t})*{name}")
+            };
+            if first {
+                write!(f, "{term}")?;
+            } else if let Some(rest) = term.strip_prefix('-') {
+                write!(f, " - {rest}")?;
+            } else {
+                write!(f, " + {term}")?;
+            }
+            first = false;
+        }
+        if first {
+            write!(f, "0")?;
+        }
+        Ok(())
+    }
+}
+
+impl<C: UVar> Ring for AlphaOver<C> {
+    fn zero() -> Self {
+        AlphaOver::scalar(C::zero())
+    }
+    fn one() -> Self {
+        AlphaOver::scalar(C::one())
+    }
+    fn is_zero(&self) -> bool {
+        self.a.iter().all(|x| x.is_zero())
+    }
+    fn from_int(n: i64) -> Self {
+        AlphaOver::scalar(C::from_int(n))
+    }
+    fn from_rational(q: &BigRational) -> Self {
+        AlphaOver::scalar(C::from_rational(q))
+    }
+}
+
+impl<F: Field> Field for Alpha<F> {
+    /// x⁻¹ = x̄ᶜ · ȳˢ / N with x̄ᶜ = x(c → −c), y = x·x̄ᶜ ∈ K(u)(s),
+    /// N = y·ȳˢ ∈ K(u), nonzero for nonzero x.
+    fn inv(&self) -> Result<Self> {
+        if self.is_zero() {
+            return Err(AlgebraError::DivisionByZero {
+                what: "the α-ring"
+            });
+        }
+        let xc = self.flip_c();
+        let y = self.clone() * &xc;
+        let ys = y.flip_s();
+        let n = (y * &ys).a[0].inv()?;
+        Ok((xc * &ys) * &AlphaOver::scalar(n))
+    }
+}

@@ -1,0 +1,492 @@
+//! The exact expression syntax of the command-line contract: integers and
+//! decimals, `+ - * / ^`, parentheses, `sqrt(...)`, `root(POLY, LO, HI)` and
+//! named variables. Parsed once into an [`Expr`], then evaluated into any
+//! field that holds the quadratic-tower constants ([`SurdAlgebra`]); every
+//! `sqrt` of a constant is found in, or adjoined to, the [`Env`]'s tower.
+//!
+//! # Examples
+//! ```
+//! use redimu::algebra::{parse_surd, Tower, Surd, Ring};
+//! let mut t = Tower::new();
+//! let x = parse_surd("sqrt(2)/2", &mut t).unwrap();
+//! assert_eq!((x.clone() * &x).to_string(), "1/2");
+//! assert!(parse_surd("sqrt(2", &mut t).unwrap_err().to_string().contains("column"));
+//! ```
+
+use super::algebraic::RealAlg;
+use super::alpha::Alpha;
+use super::error::{AlgebraError, Result};
+use super::field::{Field, Ring};
+use super::poly::Poly;
+use super::ratfunc::RatFunc;
+use super::rational::Q;
+use super::tower::{Surd, Tower};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::Zero;
+
+/// A parsed expression. `col` fields are 1-based columns for messages.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    /// A rational literal.
+    Num(BigRational),
+    /// A variable or named constant.
+    Var { name: String, col: usize },
+    /// −x.
+    Neg(Box<Expr>),
+    /// x + y.
+    Add(Box<Expr>, Box<Expr>),
+    /// x − y.
+    Sub(Box<Expr>, Box<Expr>),
+    /// x·y.
+    Mul(Box<Expr>, Box<Expr>),
+    /// x/y.
+    Div(Box<Expr>, Box<Expr>, usize),
+    /// x^k for an integer k.
+    Pow(Box<Expr>, i64),
+    /// √x.
+    Sqrt(Box<Expr>, usize),
+    /// The only root of a polynomial in x between two rationals.
+    Root(Box<Expr>, Box<Expr>, Box<Expr>, usize),
+}
+
+struct Parser<'a> {
+    s: &'a [u8],
+    i: usize,
+}
+
+fn err<T>(col: usize, message: impl Into<String>) -> Result<T> {
+    Err(AlgebraError::Parse {
+        column: col,
+        message: message.into(),
+    })
+}
+
+impl<'a> Parser<'a> {
+    fn ws(&mut self) {
+        while self.i < self.s.len() && self.s[self.i].is_ascii_whitespace() {
+            self.i += 1;
+        }
+    }
+    fn peek(&mut self) -> Option<u8> {
+        self.ws();
+        self.s.get(self.i).copied()
+    }
+    fn col(&self) -> usize {
+        self.i + 1
+    }
+    fn eat(&mut self, c: u8) -> bool {
+        if self.peek() == Some(c) {
+            self.i += 1;
+            true
+        } else {
+            false
+        }
+    }
+    fn expect(&mut self, c: u8) -> Result<()> {
+        if self.eat(c) {
+            Ok(())
+        } else {
+            match self.peek() {
+                Some(x) => err(
+                    self.col(),
+                    format!("expected '{}', found '{}'", c as char, x as char),
+                ),
+                None => err(self.col(), format!("expected '{}' at the end", c as char)),
+            }
+        }
+    }
+    fn expr(&mut self) -> Result<Expr> {
+        let mut e = self.term()?;
+        loop {
+            if self.eat(b'+') {
+                e = Expr::Add(Box::new(e), Box::new(self.term()?));
+            } else if self.eat(b'-') {
+                e = Expr::Sub(Box::new(e), Box::new(self.term()?));
+            } else {
+                return Ok(e);
+            }
+        }
+    }
+    fn term(&mut self) -> Result<Expr> {
+        let mut e = self.unary()?;
+        loop {
+            if self.eat(b'*') {
+                e = Expr::Mul(Box::new(e), Box::new(self.unary()?));
+            } else if self.peek() == Some(b'/') {
+                let col = self.col();
+                self.i += 1;
+                e = Expr::Div(Box::new(e), Box::new(self.unary()?), col);
+            } else {
+                return Ok(e);
+            }
+        }
+    }
+    fn unary(&mut self) -> Result<Expr> {
+        if self.eat(b'-') {
+            return Ok(Expr::Neg(Box::new(self.unary()?)));
+        }
+        if self.eat(b'+') {
+            return self.unary();
+        }
+        self.power()
+    }
+    fn power(&mut self) -> Result<Expr> {
+        let base = self.atom()?;
+        if self.eat(b'^') {
+            let neg = self.eat(b'-');
+            self.ws();
+            let col = self.col();
+            let start = self.i;
+            while self.i < self.s.len() && self.s[self.i].is_ascii_digit() {
+                self.i += 1;
+            }
+            let digits = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("");
+            let k: i64 = match digits.parse() {
+                Ok(k) if k <= 1_000 => k,
+                Ok(_) => return err(col, "exponent larger than 1000"),
+                Err(_) => return err(col, "expected an integer exponent after '^'"),
+            };
+            return Ok(Expr::Pow(Box::new(base), if neg { -k } else { k }));
+        }
+        Ok(base)
+    }
+    fn atom(&mut self) -> Result<Expr> {
+        let col = self.col();
+        match self.peek() {
+            None => err(col, "unexpected end of expression"),
+            Some(b'(') => {
+                self.i += 1;
+                let e = self.expr()?;
+                self.expect(b')')?;
+                Ok(e)
+            }
+            Some(c) if c.is_ascii_digit() || c == b'.' => self.number(),
+            Some(c) if c.is_ascii_alphabetic() || c == b'_' => {
+                let start = self.i;
+                while self.i < self.s.len()
+                    && (self.s[self.i].is_ascii_alphanumeric() || self.s[self.i] == b'_')
+                {
+                    self.i += 1;
+                }
+                let name = String::from_utf8_lossy(&self.s[start..self.i]).to_string();
+                match name.as_str() {
+                    "sqrt" => {
+                        self.expect(b'(')?;
+                        let e = self.expr()?;
+                        self.expect(b')')?;
+                        Ok(Expr::Sqrt(Box::new(e), col))
+                    }
+                    "root" => {
+                        self.expect(b'(')?;
+                        let p = self.expr()?;
+                        self.expect(b',')?;
+                        let lo = self.expr()?;
+                        self.expect(b',')?;
+                        let hi = self.expr()?;
+                        self.expect(b')')?;
+                        Ok(Expr::Root(Box::new(p), Box::new(lo), Box::new(hi), col))
+                    }
+                    _ => Ok(Expr::Var { name, col }),
+                }
+            }
+            Some(c) => err(col, format!("unexpected character '{}'", c as char)),
+        }
+    }
+    fn number(&mut self) -> Result<Expr> {
+        let start = self.i;
+        while self.i < self.s.len() && self.s[self.i].is_ascii_digit() {
+            self.i += 1;
+        }
+        let int = std::str::from_utf8(&self.s[start..self.i])
+            .unwrap_or("")
+            .to_string();
+        let mut frac = String::new();
+        if self.i < self.s.len() && self.s[self.i] == b'.' {
+            self.i += 1;
+            let fs = self.i;
+            while self.i < self.s.len() && self.s[self.i].is_ascii_digit() {
+                self.i += 1;
+            }
+            frac = std::str::from_utf8(&self.s[fs..self.i])
+                .unwrap_or("")
+                .to_string();
+        }
+        if int.is_empty() && frac.is_empty() {
+            return err(start + 1, "a number needs digits");
+        }
+        let digits: BigInt = format!("{int}{frac}")
+            .parse()
+            .unwrap_or_else(|_| BigInt::zero());
+        let den = num_traits::pow(BigInt::from(10), frac.len());
+        Ok(Expr::Num(BigRational::new(digits, den)))
+    }
+}
+
+/// Parses an expression string.
+pub fn parse(text: &str) -> Result<Expr> {
+    let mut p = Parser {
+        s: text.as_bytes(),
+        i: 0,
+    };
+    if p.peek().is_none() {
+        return err(1, "empty expression");
+    }
+    let e = p.expr()?;
+    if let Some(c) = p.peek() {
+        return err(
+            p.col(),
+            format!("unexpected '{}' after the expression", c as char),
+        );
+    }
+    Ok(e)
+}
+
+/// A field that contains the tower constants, so that `sqrt` of a constant
+/// can be evaluated into it.
+pub trait SurdAlgebra: Field {
+    /// A constant of the tower.
+    fn from_surd(x: Surd) -> Self;
+    /// The value as a tower constant, when it is one.
+    fn as_constant(&self) -> Option<Surd>;
+}
+
+impl SurdAlgebra for Surd {
+    fn from_surd(x: Surd) -> Self {
+        x
+    }
+    fn as_constant(&self) -> Option<Surd> {
+        Some(self.clone())
+    }
+}
+
+impl SurdAlgebra for RatFunc<Surd> {
+    fn from_surd(x: Surd) -> Self {
+        RatFunc::constant(x)
+    }
+    fn as_constant(&self) -> Option<Surd> {
+        (self.numer().is_constant() && self.denom().is_constant()).then(|| self.numer().coeff(0))
+    }
+}
+
+impl SurdAlgebra for Alpha<Surd> {
+    fn from_surd(x: Surd) -> Self {
+        Alpha::scalar(RatFunc::constant(x))
+    }
+    fn as_constant(&self) -> Option<Surd> {
+        self.to_even().and_then(|f| f.as_constant())
+    }
+}
+
+/// Where an expression is evaluated: the tower that `sqrt` extends and the
+/// values of the names it may use.
+#[derive(Clone, Debug)]
+pub struct Env<V> {
+    /// The tower of constants.
+    pub tower: Tower,
+    vars: Vec<(String, V)>,
+}
+
+impl<V: SurdAlgebra> Env<V> {
+    /// An environment with no names, over `tower`.
+    pub fn new(tower: Tower) -> Self {
+        Env {
+            tower,
+            vars: Vec::new(),
+        }
+    }
+    /// Binds a name (a later binding of the same name wins).
+    pub fn bind(&mut self, name: &str, value: V) {
+        self.vars.push((name.to_string(), value));
+    }
+    /// Evaluates a parsed expression.
+    pub fn eval(&mut self, e: &Expr) -> Result<V> {
+        match e {
+            Expr::Num(q) => Ok(V::from_rational(q)),
+            Expr::Var { name, col } => self
+                .vars
+                .iter()
+                .rev()
+                .find(|(n, _)| n == name)
+                .map(|(_, v)| v.clone())
+                .ok_or_else(|| AlgebraError::Parse {
+                    column: *col,
+                    message: format!("unknown name '{name}'"),
+                }),
+            Expr::Neg(x) => Ok(-self.eval(x)?),
+            Expr::Add(x, y) => Ok(self.eval(x)? + &self.eval(y)?),
+            Expr::Sub(x, y) => Ok(self.eval(x)? - &self.eval(y)?),
+            Expr::Mul(x, y) => Ok(self.eval(x)? * &self.eval(y)?),
+            Expr::Div(x, y, col) => {
+                let d = self.eval(y)?;
+                self.eval(x)?.div(&d).map_err(|_| AlgebraError::Parse {
+                    column: *col,
+                    message: "division by zero".into(),
+                })
+            }
+            Expr::Pow(x, k) => {
+                let b = self.eval(x)?;
+                if *k >= 0 {
+                    Ok(b.pow(*k as u32))
+                } else {
+                    b.pow((-*k) as u32).inv()
+                }
+            }
+            Expr::Sqrt(x, col) => {
+                let v = self.eval(x)?;
+                let k = v.as_constant().ok_or_else(|| AlgebraError::Parse {
+                    column: *col,
+                    message: "sqrt of an expression that is not a constant".into(),
+                })?;
+                let at = |e: AlgebraError| AlgebraError::Parse {
+                    column: *col,
+                    message: e.to_string(),
+                };
+                Ok(V::from_surd(self.tower.sqrt(&k).map_err(at)?))
+            }
+            Expr::Root(p, lo, hi, col) => {
+                let at = |e: AlgebraError| AlgebraError::Parse {
+                    column: *col,
+                    message: e.to_string(),
+                };
+                let r = eval_root(p, lo, hi).map_err(at)?;
+                Ok(V::from_surd(r.to_surd(&mut self.tower).map_err(at)?))
+            }
+        }
+    }
+    /// Parses and evaluates.
+    pub fn eval_str(&mut self, text: &str) -> Result<V> {
+        self.eval(&parse(text)?)
+    }
+}
+
+/// The rational value of a constant expression.
+fn eval_rational(e: &Expr) -> Result<BigRational> {
+    let mut env: Env<Surd> = Env::new(Tower::new());
+    match env.eval(e)? {
+        Surd::Rat(q) => Ok(q),
+        x => Err(AlgebraError::Domain {
+            message: format!("{x} is not rational"),
+        }),
+    }
+}
+
+/// A polynomial over Q in the variable `var`, from an expression.
+pub fn eval_poly_q(e: &Expr, var: &str) -> Result<Poly<Q>> {
+    let mut env: Env<RatFunc<Surd>> = Env::new(Tower::new());
+    env.bind(var, RatFunc::x());
+    let f = env.eval(e)?;
+    if !f.is_poly() {
+        return Err(AlgebraError::Domain {
+            message: format!("{} is not a polynomial in {var}", f.fmt_var(var)),
+        });
+    }
+    let scale = f.denom().coeff(0).inv()?;
+    let mut out = Vec::new();
+    for c in f.numer().coeffs() {
+        match c.clone() * &scale {
+            Surd::Rat(q) => out.push(Q(q)),
+            x => {
+                return Err(AlgebraError::Domain {
+                    message: format!("the coefficient {x} is not rational"),
+                })
+            }
+        }
+    }
+    Ok(Poly::new(out))
+}
+
+/// A rational function over Q in `var`, from an expression.
+pub fn eval_ratfunc_q(e: &Expr, var: &str) -> Result<RatFunc<Q>> {
+    let mut env: Env<RatFunc<Surd>> = Env::new(Tower::new());
+    env.bind(var, RatFunc::x());
+    ratfunc_to_q(&env.eval(e)?)
+}
+
+/// A rational function with tower coefficients that are all rational, over Q.
+pub fn ratfunc_to_q(f: &RatFunc<Surd>) -> Result<RatFunc<Q>> {
+    let conv = |p: &Poly<Surd>| -> Result<Poly<Q>> {
+        p.coeffs()
+            .iter()
+            .map(|c| match c {
+                Surd::Rat(q) => Ok(Q(q.clone())),
+                x => Err(AlgebraError::Domain {
+                    message: format!("the coefficient {x} is not rational"),
+                }),
+            })
+            .collect::<Result<Vec<_>>>()
+            .map(Poly::new)
+    };
+    RatFunc::new(conv(f.numer())?, conv(f.denom())?)
+}
+
+fn eval_root(p: &Expr, lo: &Expr, hi: &Expr) -> Result<RealAlg> {
+    let poly = eval_poly_q(p, "x")?;
+    let (lo, hi) = (eval_rational(lo)?, eval_rational(hi)?);
+    if lo > hi {
+        return Err(AlgebraError::Domain {
+            message: "root(...) needs LO ≤ HI".into(),
+        });
+    }
+    RealAlg::from_interval(&poly, &lo, &hi)
+}
+
+/// A real algebraic number from `root(...)`, a rational or a square-root form.
+pub fn parse_real_alg(text: &str) -> Result<RealAlg> {
+    let e = parse(text)?;
+    if let Expr::Root(p, lo, hi, _) = &e {
+        return eval_root(p, lo, hi);
+    }
+    let mut t = Tower::new();
+    let mut env: Env<Surd> = Env::new(t.clone());
+    let v = env.eval(&e)?;
+    t = env.tower;
+    surd_to_real_alg(&v, &t)
+}
+
+/// A tower element of depth ≤ 1 as a real algebraic number.
+pub fn surd_to_real_alg(v: &Surd, _t: &Tower) -> Result<RealAlg> {
+    match v {
+        Surd::Rat(q) => Ok(RealAlg::from_rational(q)),
+        _ if v.depth() == 1 => {
+            // v = a + b√d: (x − a)² − b²d = 0, root chosen by the sign-exact value.
+            let conj = v.conjugate();
+            let s = v.clone() + &conj;
+            let pr = v.clone() * &conj;
+            let (Some(s), Some(pr)) = (s.as_rational(), pr.as_rational()) else {
+                unreachable!("a depth-1 element has rational trace and norm")
+            };
+            let p = Poly::new(vec![Q(pr.clone()), Q(-s.clone()), Q::one()]);
+            let roots = RealAlg::roots_of(&p)?;
+            let bigger = v.clone() - &conj;
+            use super::field::OrderedField;
+            Ok(if bigger.signum() > 0 {
+                roots[roots.len() - 1].clone()
+            } else {
+                roots[0].clone()
+            })
+        }
+        _ => Err(AlgebraError::Domain {
+            message: format!("{v} is nested deeper than one square root"),
+        }),
+    }
+}
+
+/// Parses a constant into `tower`.
+pub fn parse_surd(text: &str, tower: &mut Tower) -> Result<Surd> {
+    let mut env: Env<Surd> = Env::new(tower.clone());
+    let v = env.eval_str(text)?;
+    *tower = env.tower;
+    Ok(v)
+}
+
+/// Parses an expression in s = sin α, c = cos α and u = sin²α into the α-field over `tower`.
+pub fn parse_alpha(text: &str, tower: &mut Tower) -> Result<Alpha<Surd>> {
+    let mut env: Env<Alpha<Surd>> = Env::new(tower.clone());
+    env.bind("s", Alpha::s());
+    env.bind("c", Alpha::c());
+    env.bind("u", Alpha::u());
+    let v = env.eval_str(text)?;
+    *tower = env.tower;
+    Ok(v)
+}

@@ -1,0 +1,187 @@
+//! Rational functions of one variable over a field K, always in lowest
+//! terms with a monic denominator, so equality is structural and printing
+//! is deterministic.
+
+use super::error::{AlgebraError, Result};
+use super::field::{Field, Ring};
+use super::poly::Poly;
+use num_rational::BigRational;
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// `num/den` with gcd(num, den) = 1 and den monic (den = 1 for zero).
+///
+/// # Examples
+/// ```
+/// use redimu::algebra::{Poly, Q, RatFunc, Ring};
+/// let u = RatFunc::<Q>::x();
+/// let f = (u.clone() * &u - &RatFunc::one()).div_exact(&(u.clone() - &RatFunc::one())).unwrap();
+/// assert_eq!(f.to_string(), "u + 1");
+/// ```
+#[derive(Clone, PartialEq, Eq, Debug, Hash)]
+pub struct RatFunc<F> {
+    num: Poly<F>,
+    den: Poly<F>,
+}
+
+impl<F: Field> RatFunc<F> {
+    /// `num/den` reduced; an error when `den` is zero.
+    pub fn new(num: Poly<F>, den: Poly<F>) -> Result<Self> {
+        if den.is_zero() {
+            return Err(AlgebraError::DivisionByZero {
+                what: "a rational function",
+            });
+        }
+        if num.is_zero() {
+            return Ok(RatFunc {
+                num,
+                den: Poly::constant(F::one()),
+            });
+        }
+        let g = num.gcd(&den);
+        let (mut n, mut d) = if g.is_constant() {
+            (num, den)
+        } else {
+            (
+                num.exact_div(&g).expect("gcd divides"),
+                den.exact_div(&g).expect("gcd divides"),
+            )
+        };
+        let l = d.lead().expect("nonzero").inv()?;
+        if !l.is_one() {
+            n = n.scale(&l);
+            d = d.scale(&l);
+        }
+        Ok(RatFunc { num: n, den: d })
+    }
+    /// A polynomial as a rational function.
+    pub fn poly(p: Poly<F>) -> Self {
+        RatFunc {
+            num: p,
+            den: Poly::constant(F::one()),
+        }
+    }
+    /// A constant.
+    pub fn constant(a: F) -> Self {
+        RatFunc::poly(Poly::constant(a))
+    }
+    /// The variable.
+    pub fn x() -> Self {
+        RatFunc::poly(Poly::x())
+    }
+    /// The numerator.
+    pub fn numer(&self) -> &Poly<F> {
+        &self.num
+    }
+    /// The monic denominator.
+    pub fn denom(&self) -> &Poly<F> {
+        &self.den
+    }
+    /// Whether the denominator is 1.
+    pub fn is_poly(&self) -> bool {
+        self.den.is_constant()
+    }
+    /// The value at x, or an error at a pole.
+    pub fn eval(&self, x: &F) -> Result<F> {
+        self.num.eval(x).div(&self.den.eval(x))
+    }
+    /// d/dx (num/den) = (num′·den − num·den′)/den².
+    pub fn derivative(&self) -> Self {
+        let n = self.num.derivative() * &self.den - &(self.num.clone() * &self.den.derivative());
+        RatFunc::new(n, self.den.clone() * &self.den).expect("den is nonzero")
+    }
+    /// `self/other`, an error when `other` is zero.
+    pub fn div_exact(&self, other: &Self) -> Result<Self> {
+        self.div(other)
+    }
+    /// The function with every coefficient mapped into another field.
+    pub fn map<G: Field>(&self, f: impl Fn(&F) -> G) -> Result<RatFunc<G>> {
+        RatFunc::new(self.num.map(&f), self.den.map(&f))
+    }
+    /// Prints with the given variable name: `p`, or `(p)/(q)`.
+    pub fn fmt_var(&self, var: &str) -> String {
+        let n = self.num.fmt_var(var);
+        if self.den.is_constant() {
+            return n;
+        }
+        let d = self.den.fmt_var(var);
+        let wrap = |s: String, always: bool| {
+            if always || s.contains(' ') || s.contains('/') {
+                format!("({s})")
+            } else {
+                s
+            }
+        };
+        format!("{}/{}", wrap(n, false), wrap(d, true))
+    }
+}
+
+impl<'a, F: Field> Add<&'a RatFunc<F>> for RatFunc<F> {
+    type Output = RatFunc<F>;
+    fn add(self, o: &'a RatFunc<F>) -> RatFunc<F> {
+        if self.den == o.den {
+            return RatFunc::new(self.num + &o.num, self.den).expect("nonzero");
+        }
+        let n = self.num * &o.den + &(o.num.clone() * &self.den);
+        RatFunc::new(n, self.den * &o.den).expect("nonzero")
+    }
+}
+impl<'a, F: Field> Sub<&'a RatFunc<F>> for RatFunc<F> {
+    type Output = RatFunc<F>;
+    fn sub(self, o: &'a RatFunc<F>) -> RatFunc<F> {
+        self + &(-o.clone())
+    }
+}
+impl<'a, F: Field> Mul<&'a RatFunc<F>> for RatFunc<F> {
+    type Output = RatFunc<F>;
+    fn mul(self, o: &'a RatFunc<F>) -> RatFunc<F> {
+        if self.num.is_zero() || o.num.is_zero() {
+            return RatFunc::zero();
+        }
+        RatFunc::new(self.num * &o.num, self.den * &o.den).expect("nonzero")
+    }
+}
+impl<F: Field> Neg for RatFunc<F> {
+    type Output = RatFunc<F>;
+    fn neg(self) -> RatFunc<F> {
+        RatFunc {
+            num: -self.num,
+            den: self.den,
+        }
+    }
+}
+
+impl<F: Field> fmt::Display for RatFunc<F> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.fmt_var("u"))
+    }
+}
+
+impl<F: Field> Ring for RatFunc<F> {
+    fn zero() -> Self {
+        RatFunc::poly(Poly::zero())
+    }
+    fn one() -> Self {
+        RatFunc::constant(F::one())
+    }
+    fn is_zero(&self) -> bool {
+        self.num.is_zero()
+    }
+    fn from_int(n: i64) -> Self {
+        RatFunc::constant(F::from_int(n))
+    }
+    fn from_rational(q: &BigRational) -> Self {
+        RatFunc::constant(F::from_rational(q))
+    }
+}
+
+impl<F: Field> Field for RatFunc<F> {
+    fn inv(&self) -> Result<Self> {
+        if self.num.is_zero() {
+            return Err(AlgebraError::DivisionByZero {
+                what: "a rational function",
+            });
+        }
+        RatFunc::new(self.den.clone(), self.num.clone())
+    }
+}

@@ -1,0 +1,208 @@
+//! Q: arbitrary-precision rationals, and f64 as an inexact ring.
+//!
+//! [`Q`] wraps `num_rational::BigRational`, whose constructor always reduces,
+//! so equality is structural. Unlike `BigRational::recip`, [`Field::inv`]
+//! reports a zero instead of panicking.
+
+use super::error::{AlgebraError, Result};
+use super::field::{Field, OrderedField, Ring, ToF64};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// An exact rational number.
+///
+/// # Examples
+/// ```
+/// use redimu::algebra::{Q, Field};
+/// let x = Q::frac(2, 3);
+/// assert_eq!((x.clone() * &x.inv().unwrap()).to_string(), "1");
+/// assert_eq!(Q::frac(6, -4).to_string(), "-3/2");
+/// ```
+#[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
+pub struct Q(pub BigRational);
+
+impl Q {
+    /// `n/d` in lowest terms; panics only if `d == 0` (a literal in code).
+    pub fn frac(n: i64, d: i64) -> Q {
+        assert!(d != 0, "Q::frac with a zero denominator");
+        Q(BigRational::new(BigInt::from(n), BigInt::from(d)))
+    }
+    /// The integer `n`.
+    pub fn int(n: i64) -> Q {
+        Q(BigRational::from_integer(BigInt::from(n)))
+    }
+    /// The numerator (sign carried here).
+    pub fn numer(&self) -> &BigInt {
+        self.0.numer()
+    }
+    /// The positive denominator.
+    pub fn denom(&self) -> &BigInt {
+        self.0.denom()
+    }
+    /// The exact square root when `self` is the square of a rational ≥ 0.
+    pub fn sqrt_exact(&self) -> Option<Q> {
+        rational_sqrt(&self.0).map(Q)
+    }
+}
+
+/// The nonnegative rational square root of `q`, if it has one.
+pub fn rational_sqrt(q: &BigRational) -> Option<BigRational> {
+    if q.is_negative() {
+        return None;
+    }
+    let n = q.numer().sqrt();
+    let d = q.denom().sqrt();
+    if &(&n * &n) == q.numer() && &(&d * &d) == q.denom() {
+        Some(BigRational::new(n, d))
+    } else {
+        None
+    }
+}
+
+/// Prints a rational in the expression syntax: `p` or `p/q`.
+pub fn fmt_rational(q: &BigRational, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    if q.denom().is_one() {
+        write!(f, "{}", q.numer())
+    } else {
+        write!(f, "{}/{}", q.numer(), q.denom())
+    }
+}
+
+/// A rational `≥ |q|`: `|q|` itself.
+pub fn rational_abs(q: &BigRational) -> BigRational {
+    q.abs()
+}
+
+/// f64 of a rational (num-rational rounds the quotient of the two big integers).
+pub fn rational_to_f64(q: &BigRational) -> f64 {
+    q.to_f64().unwrap_or(if q.is_negative() {
+        f64::NEG_INFINITY
+    } else {
+        f64::INFINITY
+    })
+}
+
+impl fmt::Display for Q {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt_rational(&self.0, f)
+    }
+}
+
+impl<'a> Add<&'a Q> for Q {
+    type Output = Q;
+    fn add(self, o: &'a Q) -> Q {
+        Q(self.0 + &o.0)
+    }
+}
+impl<'a> Sub<&'a Q> for Q {
+    type Output = Q;
+    fn sub(self, o: &'a Q) -> Q {
+        Q(self.0 - &o.0)
+    }
+}
+impl<'a> Mul<&'a Q> for Q {
+    type Output = Q;
+    fn mul(self, o: &'a Q) -> Q {
+        Q(self.0 * &o.0)
+    }
+}
+impl Neg for Q {
+    type Output = Q;
+    fn neg(self) -> Q {
+        Q(-self.0)
+    }
+}
+
+impl Ring for Q {
+    fn zero() -> Q {
+        Q(BigRational::zero())
+    }
+    fn one() -> Q {
+        Q(BigRational::one())
+    }
+    fn is_zero(&self) -> bool {
+        self.0.is_zero()
+    }
+    fn from_int(n: i64) -> Q {
+        Q::int(n)
+    }
+    fn from_rational(q: &BigRational) -> Q {
+        Q(q.clone())
+    }
+}
+
+impl Field for Q {
+    fn inv(&self) -> Result<Q> {
+        if self.0.is_zero() {
+            Err(AlgebraError::DivisionByZero { what: "Q" })
+        } else {
+            Ok(Q(self.0.recip()))
+        }
+    }
+}
+
+impl ToF64 for Q {
+    fn to_f64(&self) -> f64 {
+        rational_to_f64(&self.0)
+    }
+    fn f64_rel_error_bound(&self) -> f64 {
+        f64::EPSILON
+    }
+}
+
+impl OrderedField for Q {
+    fn signum(&self) -> i32 {
+        if self.0.is_zero() {
+            0
+        } else if self.0.is_negative() {
+            -1
+        } else {
+            1
+        }
+    }
+    fn abs_upper_bound(&self) -> BigRational {
+        self.0.abs()
+    }
+}
+
+/// f64 is an inexact ring: it serves the float analysis of arrays given in
+/// plain numbers, through the same generic code as the exact fields.
+impl Ring for f64 {
+    fn zero() -> f64 {
+        0.0
+    }
+    fn one() -> f64 {
+        1.0
+    }
+    fn is_zero(&self) -> bool {
+        *self == 0.0
+    }
+    fn from_int(n: i64) -> f64 {
+        n as f64
+    }
+    fn from_rational(q: &BigRational) -> f64 {
+        rational_to_f64(q)
+    }
+}
+
+impl Field for f64 {
+    fn inv(&self) -> Result<f64> {
+        if *self == 0.0 {
+            Err(AlgebraError::DivisionByZero { what: "f64" })
+        } else {
+            Ok(1.0 / self)
+        }
+    }
+}
+
+impl ToF64 for f64 {
+    fn to_f64(&self) -> f64 {
+        *self
+    }
+    fn f64_rel_error_bound(&self) -> f64 {
+        0.0
+    }
+}

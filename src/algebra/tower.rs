@@ -1,0 +1,504 @@
+//! Real quadratic towers Q ⊂ Q(√d₁) ⊂ Q(√d₁)(√d₂) ⊂ …, with exact sign.
+//!
+//! A [`Tower`] is a chain of levels; level k adjoins r_k = √d_k where d_k > 0
+//! lies in level k−1 and is not a square there. An element [`Surd`] of level k
+//! is `a + b·r_k` with `a, b` of lower levels and `b ≠ 0` (enforced by every
+//! constructor), so each element has one representation and equality is
+//! structural. The real embedding takes every r_k > 0; the sign is exact:
+//!
+//! sign(a + b√d) = sign(a) when sign(a) = sign(b) or b = 0, else
+//! sign(a)·sign(a² − b²d).
+//!
+//! Elements of one tower, at any of its levels, mix freely; mixing two
+//! towers that do not share their chain is a programming error and panics.
+//!
+//! # Examples
+//! ```
+//! use redimu::algebra::{Tower, Surd, Ring, OrderedField};
+//! let mut t = Tower::new();
+//! let r5 = t.sqrt(&Surd::int(5)).unwrap();
+//! // sin 72° = √((5+√5)/8)
+//! let s72 = t.sqrt(&((Surd::int(5) + &r5) * &Surd::frac(1, 8))).unwrap();
+//! assert_eq!(s72.square(), (Surd::int(5) + &r5) * &Surd::frac(1, 8));
+//! assert_eq!(s72.signum(), 1);
+//! assert_eq!(s72.to_string(), "sqrt(5/8 + 1/8*sqrt(5))");
+//! ```
+
+use super::error::{AlgebraError, Result};
+use super::field::{Field, OrderedField, Ring, ToF64};
+use super::rational::{fmt_rational, rational_sqrt, rational_to_f64};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+use std::rc::Rc;
+
+/// One level of a tower: the adjoined root √radicand over its parent.
+#[derive(Debug)]
+pub struct Level {
+    depth: usize,
+    radicand: Surd,
+    parent: Option<Rc<Level>>,
+}
+
+impl Level {
+    /// 1 for the first adjoined root.
+    pub fn depth(&self) -> usize {
+        self.depth
+    }
+    /// d with r = √d.
+    pub fn radicand(&self) -> &Surd {
+        &self.radicand
+    }
+}
+
+/// The node of a non-rational element: a + b·√d over the level's parent.
+#[derive(Debug)]
+pub struct ExtNode {
+    level: Rc<Level>,
+    a: Surd,
+    b: Surd,
+}
+
+/// An element of a real quadratic tower over Q.
+#[derive(Clone, Debug)]
+pub enum Surd {
+    /// A rational, valid in every tower.
+    Rat(BigRational),
+    /// `a + b·√d` at a level, `b ≠ 0`.
+    Ext(Rc<ExtNode>),
+}
+
+/// A tower under construction: where `sqrt` adjoins what it must.
+#[derive(Clone, Debug, Default)]
+pub struct Tower {
+    top: Option<Rc<Level>>,
+}
+
+fn same_level(a: &Rc<Level>, b: &Rc<Level>) -> bool {
+    if Rc::ptr_eq(a, b) {
+        return true;
+    }
+    assert!(
+        a.depth != b.depth,
+        "elements of two different quadratic towers were mixed"
+    );
+    false
+}
+
+impl Surd {
+    /// The integer `n`.
+    pub fn int(n: i64) -> Surd {
+        Surd::Rat(BigRational::from_integer(BigInt::from(n)))
+    }
+    /// The rational `n/d`; panics only if `d == 0` (a literal in code).
+    pub fn frac(n: i64, d: i64) -> Surd {
+        assert!(d != 0, "Surd::frac with a zero denominator");
+        Surd::Rat(BigRational::new(BigInt::from(n), BigInt::from(d)))
+    }
+    /// The level this element needs: 0 for a rational.
+    pub fn depth(&self) -> usize {
+        match self {
+            Surd::Rat(_) => 0,
+            Surd::Ext(n) => n.level.depth,
+        }
+    }
+    /// The rational value, when the element is rational.
+    pub fn as_rational(&self) -> Option<&BigRational> {
+        match self {
+            Surd::Rat(q) => Some(q),
+            Surd::Ext(_) => None,
+        }
+    }
+
+    fn mk(level: &Rc<Level>, a: Surd, b: Surd) -> Surd {
+        if b.is_zero() {
+            a
+        } else {
+            Surd::Ext(Rc::new(ExtNode {
+                level: level.clone(),
+                a,
+                b,
+            }))
+        }
+    }
+
+    /// `(a, b)` with `self = a + b·√d` at `level` (b = 0 when self is lower).
+    fn split_at(&self, level: &Rc<Level>) -> (Surd, Surd) {
+        match self {
+            Surd::Ext(n) if n.level.depth == level.depth => {
+                assert!(
+                    Rc::ptr_eq(&n.level, level),
+                    "elements of two different quadratic towers were mixed"
+                );
+                (n.a.clone(), n.b.clone())
+            }
+            _ => (self.clone(), Surd::zero()),
+        }
+    }
+
+    /// The conjugate a − b√d at the top level of this element.
+    pub fn conjugate(&self) -> Surd {
+        match self {
+            Surd::Rat(_) => self.clone(),
+            Surd::Ext(n) => Surd::mk(&n.level, n.a.clone(), -n.b.clone()),
+        }
+    }
+
+    /// The nonnegative square root of `self` inside the tower ending at `top`,
+    /// when there is one.
+    fn sqrt_in(&self, top: Option<&Rc<Level>>) -> Option<Surd> {
+        if self.signum() < 0 {
+            return None;
+        }
+        let Some(level) = top else {
+            return rational_sqrt(self.as_rational()?).map(Surd::Rat);
+        };
+        if self.depth() > level.depth {
+            return None;
+        }
+        let parent = level.parent.as_ref();
+        let (a, b) = self.split_at(level);
+        let r = Surd::mk(level, Surd::zero(), Surd::one());
+        if b.is_zero() {
+            if let Some(p) = a.sqrt_in(parent) {
+                return Some(p);
+            }
+            let q = a.div(&level.radicand).ok()?.sqrt_in(parent)?;
+            return Some(q * &r);
+        }
+        // (p + q r)² = a + b r  ⇔  p² + q² d = a, 2pq = b, so p² = (a ± √(a² − b²d))/2.
+        let n = a.square() - &(b.square() * &level.radicand);
+        let rn = n.sqrt_in(parent)?;
+        let half = Surd::frac(1, 2);
+        for t in [(a.clone() + &rn) * &half, (a.clone() - &rn) * &half] {
+            if let Some(p) = t.sqrt_in(parent) {
+                if p.is_zero() {
+                    continue;
+                }
+                let q = b.div(&(p.clone() * &Surd::int(2))).ok()?;
+                let root = p + &(q * &r);
+                return Some(if root.signum() < 0 { -root } else { root });
+            }
+        }
+        None
+    }
+
+    /// Writes the element as a sum of monomials `coef*sqrt(d1)*sqrt(d2)…`.
+    fn monomials(&self, factor: &str, out: &mut Vec<(BigRational, String)>) {
+        match self {
+            Surd::Rat(q) => {
+                if !q.is_zero() {
+                    out.push((q.clone(), factor.to_string()));
+                }
+            }
+            Surd::Ext(n) => {
+                n.a.monomials(factor, out);
+                let root = format!("sqrt({})", n.level.radicand);
+                let f = if factor.is_empty() {
+                    root
+                } else {
+                    format!("{root}*{factor}")
+                };
+                n.b.monomials(&f, out);
+            }
+        }
+    }
+}
+
+impl PartialEq for Surd {
+    fn eq(&self, other: &Surd) -> bool {
+        match (self, other) {
+            (Surd::Rat(p), Surd::Rat(q)) => p == q,
+            (Surd::Ext(x), Surd::Ext(y)) => {
+                same_level(&x.level, &y.level) && x.a == y.a && x.b == y.b
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Eq for Surd {}
+
+impl<'a> Add<&'a Surd> for Surd {
+    type Output = Surd;
+    fn add(self, o: &'a Surd) -> Surd {
+        match (&self, o) {
+            (Surd::Rat(p), Surd::Rat(q)) => Surd::Rat(p + q),
+            _ => {
+                let (x, y) = if self.depth() >= o.depth() {
+                    (&self, o)
+                } else {
+                    (o, &self)
+                };
+                let Surd::Ext(n) = x else { unreachable!() };
+                let (ya, yb) = y.split_at(&n.level);
+                Surd::mk(&n.level, n.a.clone() + &ya, n.b.clone() + &yb)
+            }
+        }
+    }
+}
+
+impl<'a> Sub<&'a Surd> for Surd {
+    type Output = Surd;
+    fn sub(self, o: &'a Surd) -> Surd {
+        self + &(-o.clone())
+    }
+}
+
+impl<'a> Mul<&'a Surd> for Surd {
+    type Output = Surd;
+    fn mul(self, o: &'a Surd) -> Surd {
+        match (&self, o) {
+            (Surd::Rat(p), Surd::Rat(q)) => Surd::Rat(p * q),
+            _ => {
+                let (x, y) = if self.depth() >= o.depth() {
+                    (&self, o)
+                } else {
+                    (o, &self)
+                };
+                let Surd::Ext(n) = x else { unreachable!() };
+                let (ya, yb) = y.split_at(&n.level);
+                if yb.is_zero() {
+                    return Surd::mk(&n.level, n.a.clone() * &ya, n.b.clone() * &ya);
+                }
+                // (a + b r)(c + e r) = (ac + be·d) + (ae + bc) r
+                let a = n.a.clone() * &ya + &(n.b.clone() * &yb * &n.level.radicand);
+                let b = n.a.clone() * &yb + &(n.b.clone() * &ya);
+                Surd::mk(&n.level, a, b)
+            }
+        }
+    }
+}
+
+impl Neg for Surd {
+    type Output = Surd;
+    fn neg(self) -> Surd {
+        match self {
+            Surd::Rat(q) => Surd::Rat(-q),
+            Surd::Ext(n) => Surd::mk(&n.level, -n.a.clone(), -n.b.clone()),
+        }
+    }
+}
+
+impl Ring for Surd {
+    fn zero() -> Surd {
+        Surd::Rat(BigRational::zero())
+    }
+    fn one() -> Surd {
+        Surd::Rat(BigRational::one())
+    }
+    fn is_zero(&self) -> bool {
+        matches!(self, Surd::Rat(q) if q.is_zero())
+    }
+    fn from_int(n: i64) -> Surd {
+        Surd::int(n)
+    }
+    fn from_rational(q: &BigRational) -> Surd {
+        Surd::Rat(q.clone())
+    }
+}
+
+impl Field for Surd {
+    /// (a + b r)⁻¹ = (a − b r)/(a² − b² d); the denominator is nonzero
+    /// because d is not a square one level down.
+    fn inv(&self) -> Result<Surd> {
+        match self {
+            Surd::Rat(q) if q.is_zero() => Err(AlgebraError::DivisionByZero {
+                what: "a quadratic tower",
+            }),
+            Surd::Rat(q) => Ok(Surd::Rat(q.recip())),
+            Surd::Ext(n) => {
+                let norm = n.a.square() - &(n.b.square() * &n.level.radicand);
+                let k = norm.inv()?;
+                Ok(Surd::mk(&n.level, n.a.clone() * &k, -(n.b.clone() * &k)))
+            }
+        }
+    }
+}
+
+impl ToF64 for Surd {
+    /// Without cancellation: when a and b differ in sign,
+    /// a + b√d = (a² − b²d)/(a − b√d), whose denominator adds like signs.
+    fn to_f64(&self) -> f64 {
+        match self {
+            Surd::Rat(q) => rational_to_f64(q),
+            Surd::Ext(n) => {
+                let (fa, fb) = (n.a.to_f64(), n.b.to_f64());
+                let root = n.level.radicand.to_f64().sqrt();
+                if n.a.signum() * n.b.signum() >= 0 {
+                    fa + fb * root
+                } else {
+                    let norm = n.a.square() - &(n.b.square() * &n.level.radicand);
+                    norm.to_f64() / (fa - fb * root)
+                }
+            }
+        }
+    }
+    /// e₀ = ε for a rational; e_k = 3·e_{k−1} + 4ε one level up (a bound
+    /// that covers both branches of [`Self::to_f64`]).
+    fn f64_rel_error_bound(&self) -> f64 {
+        let mut e = f64::EPSILON;
+        for _ in 0..self.depth() {
+            e = 3.0 * e + 4.0 * f64::EPSILON;
+        }
+        e
+    }
+}
+
+impl OrderedField for Surd {
+    fn signum(&self) -> i32 {
+        match self {
+            Surd::Rat(q) => {
+                if q.is_zero() {
+                    0
+                } else if q.is_negative() {
+                    -1
+                } else {
+                    1
+                }
+            }
+            Surd::Ext(n) => {
+                let (sa, sb) = (n.a.signum(), n.b.signum());
+                if sa == 0 || sa == sb {
+                    if sa == 0 {
+                        sb
+                    } else {
+                        sa
+                    }
+                } else {
+                    let norm = n.a.square() - &(n.b.square() * &n.level.radicand);
+                    sa * norm.signum()
+                }
+            }
+        }
+    }
+    /// |a| + |b|·⌈√⌈|d|⌉⌉, recursively.
+    fn abs_upper_bound(&self) -> BigRational {
+        match self {
+            Surd::Rat(q) => q.abs(),
+            Surd::Ext(n) => {
+                let d = n.level.radicand.abs_upper_bound().ceil().to_integer();
+                let mut r = d.sqrt();
+                if &r * &r < d {
+                    r += 1;
+                }
+                n.a.abs_upper_bound() + n.b.abs_upper_bound() * BigRational::from_integer(r)
+            }
+        }
+    }
+}
+
+impl fmt::Display for Surd {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut terms = Vec::new();
+        self.monomials("", &mut terms);
+        if terms.is_empty() {
+            return write!(f, "0");
+        }
+        for (i, (coef, factor)) in terms.iter().enumerate() {
+            let mag = coef.abs();
+            if i == 0 {
+                if coef.is_negative() {
+                    write!(f, "-")?;
+                }
+            } else if coef.is_negative() {
+                write!(f, " - ")?;
+            } else {
+                write!(f, " + ")?;
+            }
+            if factor.is_empty() {
+                fmt_rational(&mag, f)?;
+            } else if mag.is_one() {
+                write!(f, "{factor}")?;
+            } else {
+                fmt_rational(&mag, f)?;
+                write!(f, "*{factor}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Tower {
+    /// Q itself.
+    pub fn new() -> Tower {
+        Tower { top: None }
+    }
+    /// How many roots have been adjoined.
+    pub fn depth(&self) -> usize {
+        self.top.as_ref().map_or(0, |l| l.depth)
+    }
+    /// The radicands d₁, d₂, … from the bottom up.
+    pub fn radicands(&self) -> Vec<Surd> {
+        let mut out = Vec::new();
+        let mut l = self.top.clone();
+        while let Some(level) = l {
+            out.push(level.radicand.clone());
+            l = level.parent.clone();
+        }
+        out.reverse();
+        out
+    }
+
+    /// Adjoins √d as a new level. Refused, with an error that says why, when
+    /// d ≤ 0 or when d is already a square in the tower.
+    ///
+    /// ```
+    /// use redimu::algebra::{Tower, Surd};
+    /// let mut t = Tower::new();
+    /// let r2 = t.adjoin(&Surd::int(2)).unwrap();
+    /// // 3 + 2√2 = (1 + √2)²
+    /// let err = t.adjoin(&(Surd::int(3) + &(Surd::int(2) * &r2))).unwrap_err();
+    /// assert!(err.to_string().contains("1 + sqrt(2)"));
+    /// ```
+    pub fn adjoin(&mut self, d: &Surd) -> Result<Surd> {
+        if d.depth() > self.depth() {
+            return Err(AlgebraError::Domain {
+                message: format!("the radicand {d} is not in this tower"),
+            });
+        }
+        if d.signum() <= 0 {
+            return Err(AlgebraError::NonPositiveRadicand {
+                radicand: d.to_string(),
+            });
+        }
+        if let Some(root) = d.sqrt_in(self.top.as_ref()) {
+            return Err(AlgebraError::AlreadySquare {
+                radicand: d.to_string(),
+                root: root.to_string(),
+            });
+        }
+        let level = Rc::new(Level {
+            depth: self.depth() + 1,
+            radicand: d.clone(),
+            parent: self.top.clone(),
+        });
+        let r = Surd::mk(&level, Surd::zero(), Surd::one());
+        self.top = Some(level);
+        Ok(r)
+    }
+
+    /// √d ≥ 0: found in the tower when d is a square there, else adjoined.
+    /// An error when d < 0.
+    pub fn sqrt(&mut self, d: &Surd) -> Result<Surd> {
+        if d.signum() < 0 {
+            return Err(AlgebraError::NonPositiveRadicand {
+                radicand: d.to_string(),
+            });
+        }
+        match self.sqrt_exact(d) {
+            Some(r) => Ok(r),
+            None => self.adjoin(d),
+        }
+    }
+
+    /// √d ≥ 0 when d is a square in the tower as it stands.
+    pub fn sqrt_exact(&self, d: &Surd) -> Option<Surd> {
+        if d.depth() > self.depth() {
+            return None;
+        }
+        d.sqrt_in(self.top.as_ref())
+    }
+}
