@@ -7,18 +7,24 @@
 //! * [`ratfunc`]: rational functions in lowest terms;
 //! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
 //! * [`matrix`]: small dense matrices;
-//! * [`algebraic`]: real algebraic numbers;
+//! * [`algebraic`], [`algebraic_eval`]: real algebraic numbers, values of
+//!   rational functions at them, their square roots;
+//! * [`interval`], [`resultant`]: rational interval arithmetic, resultants,
+//!   interpolation;
 //! * [`expr`]: the exact expression syntax, parsed and evaluated.
 
 pub mod algebraic;
+pub mod algebraic_eval;
 pub mod alpha;
 pub mod error;
 pub mod expr;
 pub mod field;
+pub mod interval;
 pub mod matrix;
 pub mod poly;
 pub mod ratfunc;
 pub mod rational;
+pub mod resultant;
 pub mod roots;
 pub mod tower;
 

@@ -1,0 +1,170 @@
+//! Values of rational functions at real algebraic numbers, and square
+//! roots of real algebraic numbers, exactly.
+//!
+//! For θ a root of p and f = N/D with D(θ) ≠ 0, y = f(θ) is a root of
+//! R(y) = res_u(N(u) − y·D(u), p(u)) = lc(p)^… ∏_{p(θ')=0} (N(θ') − y·D(θ')).
+//! R is recovered from its values at deg p + 1 integers; which real root of
+//! R is f(θ) is decided by rigorous interval enclosures of f on ever finer
+//! isolating intervals of θ, until the enclosure meets exactly one of R's
+//! (disjoint) isolating intervals.
+
+use super::algebraic::RealAlg;
+use super::error::{AlgebraError, Result};
+use super::field::Ring;
+use super::interval::Interval;
+use super::poly::Poly;
+use super::ratfunc::RatFunc;
+use super::rational::Q;
+use super::resultant::{interpolate, resultant};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+
+/// A rigorous enclosure of p over `x`, by Horner's rule in interval arithmetic.
+pub fn enclose_poly(p: &Poly<Q>, x: &Interval) -> Interval {
+    let mut acc = Interval::point(BigRational::zero());
+    for c in p.coeffs().iter().rev() {
+        acc = acc.mul(x).add(&Interval::point(c.0.clone()));
+    }
+    acc
+}
+
+fn rat(n: i64) -> BigRational {
+    BigRational::from_integer(BigInt::from(n))
+}
+
+impl RealAlg {
+    /// f(θ) exactly; an error when θ is a pole of f.
+    ///
+    /// ```
+    /// use redimu::algebra::{parse_real_alg, expr::eval_ratfunc_q, RealAlg};
+    /// let theta = parse_real_alg("sqrt(2)").unwrap();
+    /// let f = eval_ratfunc_q(&redimu::algebra::parse("(u^2 + 1)/u").unwrap(), "u").unwrap();
+    /// // (2 + 1)/√2 = 3√2/2
+    /// assert_eq!(theta.eval_ratfunc(&f).unwrap().to_string(), "3*sqrt(2)/2");
+    /// ```
+    pub fn eval_ratfunc(&self, f: &RatFunc<Q>) -> Result<RealAlg> {
+        let (n, d) = (f.numer(), f.denom());
+        if self.sign_of(d) == 0 {
+            return Err(AlgebraError::DivisionByZero {
+                what: "a rational function at one of its poles",
+            });
+        }
+        if let Some(q) = self.as_rational() {
+            let x = Q(q);
+            let v = n.eval(&x).0 / d.eval(&x).0;
+            return Ok(RealAlg::from_rational(&v));
+        }
+        let p = self.poly();
+        let k = p.degree().expect("nonconstant");
+        let mut ys = Vec::with_capacity(k + 1);
+        let mut vs = Vec::with_capacity(k + 1);
+        for j in 0..=k as i64 {
+            let y = Q::int(j);
+            let g = n.clone() - &d.scale(&y);
+            ys.push(y);
+            vs.push(resultant(&g, p));
+        }
+        let r = interpolate(&ys, &vs)?;
+        let candidates = RealAlg::roots_of(&r)?;
+        self.identify(&candidates, |x| enclose_poly(n, x).div(&enclose_poly(d, x)))
+    }
+
+    /// Which of `candidates` (distinct, from one polynomial) is g(θ), given a
+    /// rigorous enclosure of g over an interval (`None` where it cannot enclose).
+    fn identify(
+        &self,
+        candidates: &[RealAlg],
+        enclose: impl Fn(&Interval) -> Option<Interval>,
+    ) -> Result<RealAlg> {
+        let mut theta = self.clone();
+        let mut cands: Vec<RealAlg> = candidates.to_vec();
+        for _ in 0..400 {
+            let iv = theta.interval();
+            if let Some(e) = enclose(&Interval::new(iv.lo.clone(), iv.hi.clone())) {
+                let hits: Vec<usize> = (0..cands.len())
+                    .filter(|&i| {
+                        let c = cands[i].interval();
+                        !(c.hi < e.lo || e.hi < c.lo)
+                    })
+                    .collect();
+                if hits.len() == 1 {
+                    return Ok(candidates[hits[0]].clone());
+                }
+                if hits.is_empty() {
+                    return Err(AlgebraError::Domain {
+                        message: "internal: no candidate value matched its enclosure".into(),
+                    });
+                }
+            }
+            let w = theta.interval().width() / rat(16);
+            theta.refine(&w);
+            for c in cands.iter_mut() {
+                let w = c.interval().width() / rat(16);
+                c.refine(&w);
+            }
+        }
+        Err(AlgebraError::Domain {
+            message: "internal: value identification did not converge".into(),
+        })
+    }
+
+    /// √θ for θ ≥ 0; an error for θ < 0.
+    ///
+    /// ```
+    /// use redimu::algebra::{parse_real_alg};
+    /// let x = parse_real_alg("5/2").unwrap().sqrt().unwrap();
+    /// assert_eq!(x.to_string(), "sqrt(10)/2");
+    /// ```
+    pub fn sqrt(&self) -> Result<RealAlg> {
+        let zero = RealAlg::from_rational(&BigRational::zero());
+        match self.cmp(&zero) {
+            std::cmp::Ordering::Less => {
+                return Err(AlgebraError::NonPositiveRadicand {
+                    radicand: self.to_string(),
+                })
+            }
+            std::cmp::Ordering::Equal => return Ok(zero),
+            _ => {}
+        }
+        if let Some(q) = self.as_rational() {
+            if let Some(r) = super::rational::rational_sqrt(&q) {
+                return Ok(RealAlg::from_rational(&r));
+            }
+        }
+        // p(x²) has the roots ±√θ' for the roots θ' of p; √θ is its only root
+        // in (√lo, √hi) once the interval of θ is positive.
+        let p = self.poly();
+        let x2 = Poly::new(vec![Q::zero(), Q::zero(), Q::one()]);
+        let q = p.compose(&x2);
+        let roots = RealAlg::roots_of(&q)?;
+        let positive: Vec<RealAlg> = roots
+            .into_iter()
+            .filter(|r| r.cmp(&zero) == std::cmp::Ordering::Greater)
+            .collect();
+        self.identify(&positive, |x| {
+            if !x.lo.is_positive() {
+                return None;
+            }
+            Some(Interval::new(sqrt_lower(&x.lo), sqrt_upper(&x.hi)))
+        })
+    }
+}
+
+const SQRT_BITS: usize = 200;
+
+/// A rational ≤ √q for q > 0, within 2⁻²⁰⁰ relative.
+fn sqrt_lower(q: &BigRational) -> BigRational {
+    let scale = BigInt::one() << (2 * SQRT_BITS);
+    let n = (q * BigRational::from_integer(scale)).floor().to_integer();
+    BigRational::new(n.sqrt(), BigInt::one() << SQRT_BITS)
+}
+
+/// A rational ≥ √q for q > 0.
+fn sqrt_upper(q: &BigRational) -> BigRational {
+    let scale = BigInt::one() << (2 * SQRT_BITS);
+    let n = (q * BigRational::from_integer(scale)).ceil().to_integer();
+    let r = n.sqrt();
+    let r = if &r * &r < n { r + 1 } else { r };
+    BigRational::new(r, BigInt::one() << SQRT_BITS)
+}
