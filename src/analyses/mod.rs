@@ -1,0 +1,5 @@
+//! What is computed about an array: accuracy, minimisers and singular
+//! angles, reliability, parity and failure detection. Each written once,
+//! generic over the field where the mathematics is the same.
+
+pub mod accuracy;

@@ -1,0 +1,66 @@
+//! Failure sets: the C(n, m) ways to lose m of n sensors (eq 37), in
+//! lexicographic order of the failed indices.
+
+/// The m-subsets of {0, …, n−1} in lexicographic order.
+///
+/// # Examples
+/// ```
+/// use redimu::array::failure_sets::combinations;
+/// let sets: Vec<Vec<usize>> = combinations(4, 2).collect();
+/// assert_eq!(sets.len(), 6);
+/// assert_eq!(sets[0], vec![0, 1]);
+/// assert_eq!(sets[5], vec![2, 3]);
+/// ```
+pub fn combinations(n: usize, m: usize) -> Combinations {
+    Combinations {
+        n,
+        next: (m <= n).then(|| (0..m).collect()),
+    }
+}
+
+/// Iterator of [`combinations`].
+#[derive(Clone, Debug)]
+pub struct Combinations {
+    n: usize,
+    next: Option<Vec<usize>>,
+}
+
+impl Iterator for Combinations {
+    type Item = Vec<usize>;
+    fn next(&mut self) -> Option<Vec<usize>> {
+        let cur = self.next.take()?;
+        let m = cur.len();
+        let mut succ = cur.clone();
+        let mut i = m;
+        while i > 0 {
+            i -= 1;
+            if succ[i] < self.n - m + i {
+                succ[i] += 1;
+                for j in i + 1..m {
+                    succ[j] = succ[j - 1] + 1;
+                }
+                self.next = Some(succ);
+                return Some(cur);
+            }
+        }
+        Some(cur)
+    }
+}
+
+/// C(n, m), the number of failure sets of size m (eq 37).
+pub fn binomial(n: usize, m: usize) -> u128 {
+    if m > n {
+        return 0;
+    }
+    let m = m.min(n - m);
+    let mut acc: u128 = 1;
+    for i in 0..m {
+        acc = acc * (n - i) as u128 / (i + 1) as u128;
+    }
+    acc
+}
+
+/// The indices kept when `failed` (sorted) are removed from 0..n.
+pub fn survivors(n: usize, failed: &[usize]) -> Vec<usize> {
+    (0..n).filter(|i| !failed.contains(i)).collect()
+}
