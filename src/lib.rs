@@ -7,3 +7,5 @@
 //! (the float cross-check, the only user of faer) → `claims` → `outputs`.
 
 pub mod algebra;
+pub mod claims;
+pub mod paper;

@@ -1,0 +1,3 @@
+//! The claims of TM-296 and, later, their checkers.
+
+pub mod ledger;
