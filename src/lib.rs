@@ -9,3 +9,5 @@
 pub mod algebra;
 pub mod analyses;
 pub mod array;
+pub mod claims;
+pub mod paper;
