@@ -1,32 +1,30 @@
-use redimu::algebra::*;
 use redimu::analyses::accuracy::*;
-fn rows(t: &mut Tower, r: &[[&str; 3]]) -> Matrix<AlphaPoly<Surd>> {
-    Matrix::from_rows(r.iter().map(|row| row.iter().map(|e| {
-        let a = parse_alpha(e, t).unwrap();
-        a.map(|f| f.numer().clone())
-    }).collect()).collect())
-}
+use redimu::array::systems::*;
 fn main() {
-    let mut t = Tower::new();
-    let h = rows(&mut t, &[["1","0","0"],["0","1","0"],["0","0","1"],["sqrt(2)/2*s","sqrt(2)/2*s","c"]]);
-    for m in 0..2 {
-        let start = std::time::Instant::now();
-        let e = er2(&h, m).unwrap();
-        println!("4S-1 m={m}: {}  {:?}", as_rational_function(&e, "E_R²").unwrap(), start.elapsed());
-    }
-    let mut t = Tower::new();
-    let h = rows(&mut t, &[["s","0","c"],["s*(sqrt(5)-1)/4","s*sqrt((5+sqrt(5))/8)","c"],["-s*(1+sqrt(5))/4","s*sqrt((5-sqrt(5))/8)","c"],["-s*(1+sqrt(5))/4","-s*sqrt((5-sqrt(5))/8)","c"],["s*(sqrt(5)-1)/4","-s*sqrt((5+sqrt(5))/8)","c"]]);
-    println!("tower depth {}", t.depth());
-    for m in 0..3 {
-        let start = std::time::Instant::now();
-        let e = er2(&h, m).unwrap();
-        println!("5S m={m}: {}  {:?}", as_rational_function(&e, "E_R²").unwrap(), start.elapsed());
-    }
-    let mut t = Tower::new();
-    let h = rows(&mut t, &[["s","0","c"],["-s","0","c"],["c","s","0"],["c","-s","0"],["0","c","s"],["0","c","-s"]]);
-    for m in 0..4 {
-        let start = std::time::Instant::now();
-        let e = er2(&h, m).unwrap();
-        println!("6S m={m}: {}  {:?}", as_rational_function(&e, "E_R²").unwrap(), start.elapsed());
+    for name in SYSTEM_NAMES {
+        let a = system(name).unwrap();
+        println!(
+            "{name}: n={} param={} tower depth {} H={}",
+            a.n(),
+            a.is_parametric(),
+            a.tower.depth(),
+            a.h
+        );
+        if SKEWED_NAMES.contains(name) {
+            println!("  table2 diffs: {:?}", table2_differences(name).unwrap());
+        }
+        for m in 0..=a.n() - 3 {
+            let t = std::time::Instant::now();
+            match er2(&a.h, m) {
+                Ok(e) => println!(
+                    "  m={m}: {}  ({:?})",
+                    as_rational_function(&e, "E_R²")
+                        .map(|f| f.to_string())
+                        .unwrap_or_else(|e| e.to_string()),
+                    t.elapsed()
+                ),
+                Err(e) => println!("  m={m}: {e}"),
+            }
+        }
     }
 }

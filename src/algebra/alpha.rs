@@ -205,13 +205,15 @@ impl<C: UVar> fmt::Display for AlphaOver<C> {
             }
             let t = x.to_string();
             let simple = !t[1..].contains(' ') && !t.contains('/');
+            let wrapped =
+                t.starts_with('(') && t.ends_with(')') && !t[1..t.len() - 1].contains(')');
             let term = if name.is_empty() {
                 t
             } else if t == "1" {
                 name.to_string()
             } else if t == "-1" {
                 format!("-{name}")
-            } else if simple {
+            } else if simple || wrapped {
                 format!("{t}*{name}")
             } else {
                 format!("({t})*{name}")

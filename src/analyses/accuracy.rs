@@ -12,8 +12,8 @@
 //! per-sensor error variances σⱼ², G = Σ hⱼhⱼᵀ/σⱼ² (weighted least squares).
 
 use crate::algebra::{
-    expr::ratfunc_to_q, AlgebraError, Alpha, AlphaPoly, Field, Matrix, RatFunc, Result, Ring,
-    Surd, Q,
+    expr::ratfunc_to_q, AlgebraError, Alpha, AlphaPoly, Field, Matrix, RatFunc, Result, Ring, Surd,
+    Q,
 };
 use crate::array::failure_sets::{binomial, combinations, survivors};
 

@@ -2,3 +2,8 @@
 //! functions of the angle α; the paper's ten systems; arrays from files.
 
 pub mod failure_sets;
+pub mod sensor_array;
+pub mod systems;
+
+pub use sensor_array::SensorArray;
+pub use systems::system;

@@ -1,0 +1,85 @@
+//! A sensor array: named sensors and the matrix H whose rows are their
+//! input axes (eq 28), over the α-ring so that one type serves the fixed
+//! arrays and the one-parameter families alike.
+
+use crate::algebra::{
+    parse_alpha, AlgebraError, Alpha, AlphaPoly, Matrix, Poly, RatFunc, Result, Ring, Surd, Tower,
+};
+
+/// An exact array: row j of `h` is the unit input axis of sensor j in body
+/// axes x1, x2, x3, as a polynomial in s = sin α, c = cos α.
+#[derive(Clone, Debug)]
+pub struct SensorArray {
+    /// A name for reports (`4S-2`, or the file's).
+    pub name: String,
+    /// Sensor names in order.
+    pub sensors: Vec<String>,
+    /// H, n × 3.
+    pub h: Matrix<AlphaPoly<Surd>>,
+    /// The tower that holds every constant of `h`.
+    pub tower: Tower,
+}
+
+impl SensorArray {
+    /// The number of sensors n.
+    pub fn n(&self) -> usize {
+        self.h.rows()
+    }
+    /// Whether some entry depends on α.
+    pub fn is_parametric(&self) -> bool {
+        (0..self.n()).any(|i| (0..3).any(|j| !is_constant(self.h.get(i, j))))
+    }
+    /// The index of a sensor by name.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.sensors.iter().position(|s| s == name)
+    }
+    /// The squared length of each axis, hᵢ·hᵢ.
+    pub fn squared_lengths(&self) -> Vec<AlphaPoly<Surd>> {
+        (0..self.n())
+            .map(|i| {
+                let r = self.h.row(i);
+                r.iter()
+                    .fold(AlphaPoly::zero(), |acc, x| acc + &(x.clone() * x))
+            })
+            .collect()
+    }
+    /// The dot product of two axes.
+    pub fn dot(&self, i: usize, j: usize) -> AlphaPoly<Surd> {
+        let (a, b) = (self.h.row(i), self.h.row(j));
+        a.iter()
+            .zip(b)
+            .fold(AlphaPoly::zero(), |acc, (x, y)| acc + &(x.clone() * y))
+    }
+}
+
+/// Whether an α-ring element is a constant of the tower.
+pub fn is_constant(x: &AlphaPoly<Surd>) -> bool {
+    x.is_even() && x.parts()[0].is_constant()
+}
+
+/// An α-field value whose parts are polynomials in u, as an [`AlphaPoly`].
+pub fn to_alpha_poly(x: &Alpha<Surd>) -> Option<AlphaPoly<Surd>> {
+    let conv = |f: &RatFunc<Surd>| -> Option<Poly<Surd>> {
+        if !f.is_poly() {
+            return None;
+        }
+        use crate::algebra::Field;
+        let k = f.denom().coeff(0).inv().ok()?;
+        Some(f.numer().scale(&k))
+    };
+    let p = x.parts();
+    Some(AlphaPoly::new(
+        conv(&p[0])?,
+        conv(&p[1])?,
+        conv(&p[2])?,
+        conv(&p[3])?,
+    ))
+}
+
+/// Parses an axis entry in s, c, u into the α-ring over `tower`.
+pub fn parse_entry(text: &str, tower: &mut Tower) -> Result<AlphaPoly<Surd>> {
+    let x = parse_alpha(text, tower)?;
+    to_alpha_poly(&x).ok_or_else(|| AlgebraError::Domain {
+        message: format!("'{text}' is not a polynomial in sin α and cos α"),
+    })
+}
