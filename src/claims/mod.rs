@@ -1,3 +1,5 @@
-//! The claims of TM-296 and, later, their checkers.
+//! The ledger: one small checker per claim id, each returning a verdict
+//! with evidence, computed when it runs. No verdict is stored.
 
 pub mod ledger;
+pub mod verdict;
