@@ -7,3 +7,4 @@
 //! (the float cross-check, the only user of faer) → `claims` → `outputs`.
 
 pub mod algebra;
+pub mod numeric;
