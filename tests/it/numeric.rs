@@ -119,9 +119,9 @@ fn mh(r: &Lstsq, ax: &[[f64; 3]]) -> [[f64; 3]; 3] {
         })
         .collect();
     let mut out = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for c in 0..3 {
-            out[i][c] = (0..ax.len()).map(|j| r.m[i][j] * unit[j][c]).sum();
+    for (row, mi) in out.iter_mut().zip(&r.m) {
+        for (c, x) in row.iter_mut().enumerate() {
+            *x = mi.iter().zip(&unit).map(|(m, u)| m * u[c]).sum();
         }
     }
     out
@@ -633,4 +633,88 @@ fn prop_failures_match_lstsq(seed: u64) -> TestResult {
 fn property_failures_agree_with_lstsq_on_reduced_arrays() {
     qc().tests(50)
         .quickcheck(prop_failures_match_lstsq as fn(u64) -> TestResult);
+}
+
+/// Appendix 2's fifteen 6S relations, as (cos α terms, sin α terms) of (sensor, sign).
+fn paper_six_s_relations() -> Vec<Vec<f64>> {
+    let u = (5.0 - 5f64.sqrt()) / 10.0;
+    let (s, c) = (u.sqrt(), (1.0 - u).sqrt());
+    #[rustfmt::skip]
+    let table: [([(usize, f64); 2], [(usize, f64); 2]); 15] = [
+        ([(0, 1.), (1, -1.)], [(2, -1.), (3, -1.)]), // v1
+        ([(1, 1.), (2, 1.)], [(0, -1.), (4, -1.)]),  // v2
+        ([(2, 1.), (0, -1.)], [(1, 1.), (5, -1.)]),  // v3
+        ([(3, 1.), (0, -1.)], [(1, 1.), (4, 1.)]),   // v4
+        ([(1, 1.), (3, 1.)], [(0, -1.), (5, 1.)]),   // v5
+        ([(4, 1.), (5, -1.)], [(0, -1.), (1, -1.)]), // v6
+        ([(3, 1.), (4, 1.)], [(0, -1.), (2, -1.)]),  // v7
+        ([(5, 1.), (2, -1.)], [(0, 1.), (3, 1.)]),   // v8
+        ([(0, 1.), (5, 1.)], [(2, -1.), (4, -1.)]),  // v9
+        ([(4, 1.), (0, -1.)], [(3, 1.), (5, -1.)]),  // v10
+        ([(4, 1.), (2, -1.)], [(3, 1.), (1, -1.)]),  // v11
+        ([(5, 1.), (3, 1.)], [(1, 1.), (2, -1.)]),   // v12
+        ([(1, 1.), (4, -1.)], [(2, 1.), (5, 1.)]),   // v13
+        ([(1, 1.), (5, 1.)], [(3, 1.), (4, -1.)]),   // v14
+        ([(3, 1.), (2, -1.)], [(4, 1.), (5, 1.)]),   // v15
+    ];
+    table
+        .iter()
+        .map(|(cos, sin)| {
+            let mut r = vec![0.0; 6];
+            for &(j, sg) in cos {
+                r[j] += sg * c;
+            }
+            for &(j, sg) in sin {
+                r[j] += sg * s;
+            }
+            r
+        })
+        .collect()
+}
+
+#[test]
+fn paper_six_s_relations_hold_in_float_and_isolate() {
+    let ax = six_s_opt();
+    let rel = paper_six_s_relations();
+    for (i, r) in rel.iter().enumerate() {
+        let res = relation_residual(&ax, r).unwrap();
+        assert!(res < 1e-15, "v{}: residual {res:e}", i + 1);
+    }
+    let v = parity_basis(&ax, DEFAULT_RANK_RTOL).unwrap().v;
+    for t in principal_angles(&rel, &v).unwrap() {
+        assert_abs_diff_eq!(t, 0.0, epsilon = 1e-13);
+    }
+    let mut cfg = SimConfig::new(&ax, 31);
+    cfg.trials = 20_000;
+    cfg.biases = vec![12.0];
+    cfg.relations = Some(rel);
+    let r = simulate(&cfg).unwrap();
+    assert!(r.rows[0].pattern_isolation.unwrap().correct > 0.95, "{r}");
+}
+
+/// The 6S study table of docs/numeric.md:
+/// `cargo test --release --test it numeric::print_six_s_study -- --ignored --nocapture`
+#[test]
+#[ignore = "prints the study table of docs/numeric.md"]
+fn print_six_s_study() {
+    let ax = six_s_opt();
+    let mut cfg = SimConfig::new(&ax, 296);
+    cfg.trials = 1_000_000;
+    cfg.biases = vec![0.0, 2.0, 4.0, 6.0, 8.0];
+    cfg.relations = Some(paper_six_s_relations());
+    let r = simulate(&cfg).unwrap();
+    print!("{r}");
+    let (lo, hi) = r.rows[0].false_alarm_ci.unwrap();
+    println!(
+        "false-alarm rate {} in [{lo:.6}, {hi:.6}]",
+        r.rows[0].detection_rate
+    );
+    for f in failures_all(&ax, &LstsqOptions::default()).unwrap() {
+        let (w, e) = f.worst.unwrap();
+        println!(
+            "E_R(6,{}) = {:.15}  worst E_T = {e:.6} at {w:?}",
+            f.m,
+            f.e_r.unwrap()
+        );
+    }
 }
