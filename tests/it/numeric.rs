@@ -635,12 +635,15 @@ fn property_failures_agree_with_lstsq_on_reduced_arrays() {
         .quickcheck(prop_failures_match_lstsq as fn(u64) -> TestResult);
 }
 
+/// Two (sensor, sign) terms of a relation.
+type Terms = [(usize, f64); 2];
+
 /// Appendix 2's fifteen 6S relations, as (cos α terms, sin α terms) of (sensor, sign).
 fn paper_six_s_relations() -> Vec<Vec<f64>> {
     let u = (5.0 - 5f64.sqrt()) / 10.0;
     let (s, c) = (u.sqrt(), (1.0 - u).sqrt());
     #[rustfmt::skip]
-    let table: [([(usize, f64); 2], [(usize, f64); 2]); 15] = [
+    let table: [(Terms, Terms); 15] = [
         ([(0, 1.), (1, -1.)], [(2, -1.), (3, -1.)]), // v1
         ([(1, 1.), (2, 1.)], [(0, -1.), (4, -1.)]),  // v2
         ([(2, 1.), (0, -1.)], [(1, 1.), (5, -1.)]),  // v3
