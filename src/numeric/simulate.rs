@@ -206,10 +206,10 @@ pub fn simulate(cfg: &SimConfig) -> Result<SimReport, NumericError> {
         ));
     }
     if !(cfg.sigma.is_finite() && cfg.sigma > 0.0) {
-        return Err(NumericError::BadSigma {
-            sensor: 0,
-            sigma: cfg.sigma,
-        });
+        return Err(NumericError::InvalidArgument(format!(
+            "simulate: sigma must be finite and > 0, got {}",
+            cfg.sigma
+        )));
     }
     if cfg.trials == 0 {
         return Err(NumericError::InvalidArgument(
