@@ -10,4 +10,5 @@ pub mod algebra;
 pub mod analyses;
 pub mod array;
 pub mod claims;
+pub mod numeric;
 pub mod paper;
