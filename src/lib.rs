@@ -10,5 +10,6 @@ pub mod algebra;
 pub mod analyses;
 pub mod array;
 pub mod claims;
+pub mod error;
 pub mod numeric;
 pub mod paper;

@@ -402,11 +402,12 @@ impl RealAlg {
         if self.poly.sign_at(q) == 0 {
             return Ordering::Equal;
         }
+        // Same sign as at lo: no sign change in (lo, q], so the root is above q.
         let s = self.poly.sign_at(q);
         if s == self.poly.sign_at(&self.iv.lo) {
-            Ordering::Less
-        } else {
             Ordering::Greater
+        } else {
+            Ordering::Less
         }
     }
 }

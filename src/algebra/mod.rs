@@ -19,6 +19,7 @@ pub mod alpha;
 pub mod error;
 pub mod expr;
 pub mod field;
+pub mod float_eval;
 pub mod interval;
 pub mod matrix;
 pub mod poly;
@@ -27,6 +28,7 @@ pub mod rational;
 pub mod resultant;
 pub mod roots;
 pub mod tower;
+pub mod tower_roots;
 
 pub use algebraic::RealAlg;
 pub use alpha::{Alpha, AlphaOver, AlphaPoly, UVar};

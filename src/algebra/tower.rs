@@ -146,6 +146,15 @@ impl Surd {
         }
     }
 
+    /// The conjugate under r_depth → −r_depth: the identity on lower levels.
+    pub fn conjugate_at(&self, depth: usize) -> Surd {
+        if self.depth() == depth {
+            self.conjugate()
+        } else {
+            self.clone()
+        }
+    }
+
     /// The nonnegative square root of `self` inside the tower ending at `top`,
     /// when there is one.
     fn sqrt_in(&self, top: Option<&Rc<Level>>) -> Option<Surd> {

@@ -33,6 +33,12 @@ impl SensorArray {
     pub fn index(&self, name: &str) -> Option<usize> {
         self.sensors.iter().position(|s| s == name)
     }
+    /// H in f64 at α (radians), one row a sensor.
+    pub fn h_f64(&self, alpha: f64) -> Vec<[f64; 3]> {
+        (0..self.n())
+            .map(|i| [0, 1, 2].map(|j| self.h.get(i, j).eval_alpha_f64(alpha)))
+            .collect()
+    }
     /// The squared length of each axis, hᵢ·hᵢ.
     pub fn squared_lengths(&self) -> Vec<AlphaPoly<Surd>> {
         (0..self.n())

@@ -1,0 +1,227 @@
+//! The accuracy of one array for every number of failures m = 0 … n−3:
+//! E_R(n,m)² as a reduced rational function of u, its global minimisers,
+//! the angles at which a failure set loses rank, and the float cross-check.
+
+use super::accuracy::{as_rational_function, gram_parts, GramRing};
+use super::minimize::{alpha_deg, minimize_unit, Minimum};
+use crate::algebra::{
+    tower_roots::real_roots_between, AlgebraError, Alpha, Field, Q, RatFunc, RealAlg, Ring, Surd,
+};
+use crate::array::failure_sets::{binomial, combinations, survivors};
+use crate::array::SensorArray;
+use crate::error::{Error, Result};
+use crate::numeric;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::cmp::Ordering;
+
+/// An angle in (0°, 90°) where some failure sets lose rank.
+#[derive(Clone, Debug)]
+pub struct SingularAngle {
+    /// u = sin²α, exactly.
+    pub u: RealAlg,
+    /// α in degrees.
+    pub alpha_deg: f64,
+    /// The failure sets (indices of failed sensors) that lose rank there.
+    pub sets: Vec<Vec<usize>>,
+}
+
+/// The float cross-check of E_R(n,m) against faer's SVD route.
+#[derive(Clone, Debug)]
+pub struct FloatCheck {
+    /// How many angles were compared.
+    pub points: usize,
+    /// The largest relative difference seen.
+    pub max_rel_diff: f64,
+    /// The tolerance it had to meet.
+    pub tolerance: f64,
+}
+
+/// The accuracy for one m.
+#[derive(Clone, Debug)]
+pub struct ByFailures {
+    /// The number of failed sensors.
+    pub m: usize,
+    /// C(n, m).
+    pub sets: u128,
+    /// E_R(n,m)², or `None` when some failure set never spans three axes.
+    pub er2: Option<RatFunc<Q>>,
+    /// Failure sets that lose rank at every α.
+    pub never_spanning: Vec<Vec<usize>>,
+    /// Minimisers over α ∈ (0°, 90°) (for a parametric array).
+    pub minimum: Option<Minimum>,
+    /// min E_R = √(min E_R²), or the constant E_R.
+    pub min_er: Option<RealAlg>,
+    /// Angles where some failure set of this size loses rank.
+    pub singular: Vec<SingularAngle>,
+    /// The float cross-check.
+    pub float: Option<FloatCheck>,
+}
+
+/// The accuracy report of an array.
+#[derive(Clone, Debug)]
+pub struct AccuracyReport {
+    /// The array's name.
+    pub system: String,
+    /// Its sensors.
+    pub sensors: Vec<String>,
+    /// Whether it depends on α.
+    pub parametric: bool,
+    /// One entry per m = 0 … n−3.
+    pub by_failures: Vec<ByFailures>,
+}
+
+/// Relative tolerance of the float cross-check.
+pub const FLOAT_TOLERANCE: f64 = 1e-12;
+/// Number of angles of the float cross-check.
+pub const FLOAT_POINTS: usize = 60;
+
+fn unit_bounds() -> (BigRational, BigRational) {
+    (BigRational::zero(), BigRational::one())
+}
+
+/// The accuracy of `arr` for m = 0 … n−3.
+pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
+    let n = arr.n();
+    let parametric = arr.is_parametric();
+    let mut by_failures = Vec::new();
+    for m in 0..=n.saturating_sub(3) {
+        by_failures.push(by_failures_of(arr, m, parametric)?);
+    }
+    Ok(AccuracyReport {
+        system: arr.name.clone(),
+        sensors: arr.sensors.clone(),
+        parametric,
+        by_failures,
+    })
+}
+
+fn by_failures_of(arr: &SensorArray, m: usize, parametric: bool) -> Result<ByFailures> {
+    let n = arr.n();
+    let mut sum: Alpha<Surd> = Alpha::zero();
+    let mut never = Vec::new();
+    let mut singular: Vec<SingularAngle> = Vec::new();
+    for failed in combinations(n, m) {
+        let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
+        if det.is_zero() {
+            never.push(failed);
+            continue;
+        }
+        if parametric {
+            add_singular(&mut singular, &det, &failed)?;
+        }
+        sum = sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
+    }
+    singular.sort_by(|a, b| a.u.cmp(&b.u));
+    let k = binomial(n, m);
+    let er2 = if never.is_empty() {
+        let mean = sum.div(&Alpha::from_int(k as i64))?;
+        Some(as_rational_function(&mean, &format!("E_R({n},{m})²"))?)
+    } else {
+        None
+    };
+    let (minimum, min_er) = match &er2 {
+        None => (None, None),
+        Some(f) => {
+            let mm = minimize_unit(f)?;
+            let v = mm.constant.clone().or_else(|| mm.min_value.clone());
+            let min_er = v.map(|v| v.sqrt()).transpose()?;
+            (Some(mm), min_er)
+        }
+    };
+    let float = match &er2 {
+        Some(f) => Some(float_check(arr, m, f, &singular)?),
+        None => None,
+    };
+    Ok(ByFailures {
+        m,
+        sets: k,
+        er2,
+        never_spanning: never,
+        minimum: if parametric { minimum } else { None },
+        min_er,
+        singular,
+        float,
+    })
+}
+
+fn add_singular(
+    out: &mut Vec<SingularAngle>,
+    det: &crate::algebra::AlphaPoly<Surd>,
+    failed: &[usize],
+) -> Result<()> {
+    let p = det.to_even().ok_or_else(|| {
+        Error::Algebra(AlgebraError::Domain {
+            message: format!(
+                "the Gram determinant after losing {failed:?} depends on the signs of sin α and cos α; \
+                 its singular angles are not decided exactly"
+            ),
+        })
+    })?;
+    if p.is_constant() {
+        return Ok(());
+    }
+    let (lo, hi) = unit_bounds();
+    for u in real_roots_between(&p, &lo, &hi)? {
+        match out.iter_mut().find(|a| a.u.cmp(&u) == Ordering::Equal) {
+            Some(a) => a.sets.push(failed.to_vec()),
+            None => out.push(SingularAngle {
+                alpha_deg: alpha_deg(&u),
+                u,
+                sets: vec![failed.to_vec()],
+            }),
+        }
+    }
+    Ok(())
+}
+
+/// Compares E_R(n,m)² with faer's least squares at [`FLOAT_POINTS`] angles
+/// kept 0.5° away from the singular ones; a disagreement is an error.
+fn float_check(
+    arr: &SensorArray,
+    m: usize,
+    f: &RatFunc<Q>,
+    singular: &[SingularAngle],
+) -> Result<FloatCheck> {
+    let mut points = 0;
+    let mut worst = 0.0f64;
+    let count = if arr.is_parametric() { FLOAT_POINTS } else { 1 };
+    for k in 0..count {
+        let deg = 90.0 * (k as f64 + 0.5) / count as f64;
+        if singular.iter().any(|s| (s.alpha_deg - deg).abs() < 0.5) {
+            continue;
+        }
+        let alpha = deg.to_radians();
+        let fl = numeric::failures(&arr.h_f64(alpha), m, &numeric::LstsqOptions::default())
+            .map_err(|e| Error::Inconsistency(format!("float path failed at α = {deg}°: {e}")))?;
+        if !fl.singular.is_empty() {
+            continue;
+        }
+        let Some(er) = fl.e_r else { continue };
+        let exact = f.eval_f64(alpha.sin().powi(2));
+        let rel = (exact - er * er).abs() / (er * er).abs().max(f64::MIN_POSITIVE);
+        worst = worst.max(rel);
+        points += 1;
+        if rel > FLOAT_TOLERANCE {
+            return Err(Error::Inconsistency(format!(
+                "{}: E_R({},{})² exact {exact} and float {} differ by {rel:e} (relative) at α = {deg}°",
+                arr.name,
+                arr.n(),
+                m,
+                er * er
+            )));
+        }
+    }
+    Ok(FloatCheck {
+        points,
+        max_rel_diff: worst,
+        tolerance: FLOAT_TOLERANCE,
+    })
+}
+
+/// The exact value used by tests: E_R² of a fixed array as a rational.
+pub fn constant_value(f: &RatFunc<Q>) -> Option<Q> {
+    (f.numer().is_constant() && f.denom().is_constant())
+        .then(|| f.numer().coeff(0).div(&f.denom().coeff(0)).ok())
+        .flatten()
+}
