@@ -2,7 +2,7 @@
 //! roots of real algebraic numbers, exactly.
 //!
 //! For θ a root of p and f = N/D with D(θ) ≠ 0, y = f(θ) is a root of
-//! R(y) = res_u(N(u) − y·D(u), p(u)) = lc(p)^… ∏_{p(θ')=0} (N(θ') − y·D(θ')).
+//! R(y) = ∏_{p(θ')=0} (N(θ') − y·D(θ')) = res_u(p, N − y·D)/lc(p)^deg(N − yD).
 //! R is recovered from its values at deg p + 1 integers; which real root of
 //! R is f(θ) is decided by rigorous interval enclosures of f on ever finer
 //! isolating intervals of θ, until the enclosure meets exactly one of R's
@@ -10,7 +10,7 @@
 
 use super::algebraic::RealAlg;
 use super::error::{AlgebraError, Result};
-use super::field::Ring;
+use super::field::{Field, Ring};
 use super::interval::Interval;
 use super::poly::Poly;
 use super::ratfunc::RatFunc;
@@ -61,9 +61,14 @@ impl RealAlg {
         let mut vs = Vec::with_capacity(k + 1);
         for j in 0..=k as i64 {
             let y = Q::int(j);
+            // ∏ g(θ') = res(p, g)/lc(p)^deg g, whatever the degree of g.
             let g = n.clone() - &d.scale(&y);
+            let lc = p
+                .lead()
+                .expect("nonconstant")
+                .pow(g.degree().unwrap_or(0) as u32);
             ys.push(y);
-            vs.push(resultant(&g, p));
+            vs.push(resultant(p, &g).div(&lc)?);
         }
         let r = interpolate(&ys, &vs)?;
         let candidates = RealAlg::roots_of(&r)?;
@@ -154,14 +159,14 @@ impl RealAlg {
 const SQRT_BITS: usize = 200;
 
 /// A rational ≤ √q for q > 0, within 2⁻²⁰⁰ relative.
-fn sqrt_lower(q: &BigRational) -> BigRational {
+pub(crate) fn sqrt_lower(q: &BigRational) -> BigRational {
     let scale = BigInt::one() << (2 * SQRT_BITS);
     let n = (q * BigRational::from_integer(scale)).floor().to_integer();
     BigRational::new(n.sqrt(), BigInt::one() << SQRT_BITS)
 }
 
 /// A rational ≥ √q for q > 0.
-fn sqrt_upper(q: &BigRational) -> BigRational {
+pub(crate) fn sqrt_upper(q: &BigRational) -> BigRational {
     let scale = BigInt::one() << (2 * SQRT_BITS);
     let n = (q * BigRational::from_integer(scale)).ceil().to_integer();
     let r = n.sqrt();

@@ -9,7 +9,10 @@ use super::ratfunc::RatFunc;
 impl<F: ToF64 + super::field::Ring> Poly<F> {
     /// p(x) in f64 (Horner on the f64 coefficients).
     pub fn eval_f64(&self, x: f64) -> f64 {
-        self.coeffs().iter().rev().fold(0.0, |acc, c| acc * x + c.to_f64())
+        self.coeffs()
+            .iter()
+            .rev()
+            .fold(0.0, |acc, c| acc * x + c.to_f64())
     }
 }
 

@@ -16,6 +16,7 @@
 pub mod algebraic;
 pub mod algebraic_eval;
 pub mod alpha;
+pub mod alpha_zeros;
 pub mod error;
 pub mod expr;
 pub mod field;

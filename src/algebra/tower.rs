@@ -146,6 +146,14 @@ impl Surd {
         }
     }
 
+    /// `(a, b, d)` with `self = a + b·√d` at its top level; `None` for a rational.
+    pub fn top_parts(&self) -> Option<(Surd, Surd, Surd)> {
+        match self {
+            Surd::Rat(_) => None,
+            Surd::Ext(n) => Some((n.a.clone(), n.b.clone(), n.level.radicand.clone())),
+        }
+    }
+
     /// The conjugate under r_depth → −r_depth: the identity on lower levels.
     pub fn conjugate_at(&self, depth: usize) -> Surd {
         if self.depth() == depth {

@@ -31,7 +31,11 @@ pub fn norm_to_q(p: &Poly<Surd>) -> Poly<Q> {
 }
 
 /// Every distinct real root of p in the open interval (lo, hi), increasing.
-pub fn real_roots_between(p: &Poly<Surd>, lo: &BigRational, hi: &BigRational) -> Result<Vec<RealAlg>> {
+pub fn real_roots_between(
+    p: &Poly<Surd>,
+    lo: &BigRational,
+    hi: &BigRational,
+) -> Result<Vec<RealAlg>> {
     let sf = p.squarefree_part();
     let q = norm_to_q(&sf);
     let candidates = RealAlg::roots_of(&q)?;
@@ -64,4 +68,3 @@ pub fn real_roots_between(p: &Poly<Surd>, lo: &BigRational, hi: &BigRational) ->
     }
     Ok(out)
 }
-

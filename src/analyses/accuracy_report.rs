@@ -5,14 +5,12 @@
 use super::accuracy::{as_rational_function, gram_parts, GramRing};
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
 use crate::algebra::{
-    tower_roots::real_roots_between, AlgebraError, Alpha, Field, Q, RatFunc, RealAlg, Ring, Surd,
+    alpha_zeros::quadrant_zeros, Alpha, Field, RatFunc, RealAlg, Ring, Surd, ToF64, Q,
 };
 use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::array::SensorArray;
 use crate::error::{Error, Result};
 use crate::numeric;
-use num_rational::BigRational;
-use num_traits::{One, Zero};
 use std::cmp::Ordering;
 
 /// An angle in (0°, 90°) where some failure sets lose rank.
@@ -75,10 +73,6 @@ pub struct AccuracyReport {
 pub const FLOAT_TOLERANCE: f64 = 1e-12;
 /// Number of angles of the float cross-check.
 pub const FLOAT_POINTS: usize = 60;
-
-fn unit_bounds() -> (BigRational, BigRational) {
-    (BigRational::zero(), BigRational::one())
-}
 
 /// The accuracy of `arr` for m = 0 … n−3.
 pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
@@ -150,19 +144,7 @@ fn add_singular(
     det: &crate::algebra::AlphaPoly<Surd>,
     failed: &[usize],
 ) -> Result<()> {
-    let p = det.to_even().ok_or_else(|| {
-        Error::Algebra(AlgebraError::Domain {
-            message: format!(
-                "the Gram determinant after losing {failed:?} depends on the signs of sin α and cos α; \
-                 its singular angles are not decided exactly"
-            ),
-        })
-    })?;
-    if p.is_constant() {
-        return Ok(());
-    }
-    let (lo, hi) = unit_bounds();
-    for u in real_roots_between(&p, &lo, &hi)? {
+    for u in quadrant_zeros(det)? {
         match out.iter_mut().find(|a| a.u.cmp(&u) == Ordering::Equal) {
             Some(a) => a.sets.push(failed.to_vec()),
             None => out.push(SingularAngle {
@@ -198,7 +180,13 @@ fn float_check(
             continue;
         }
         let Some(er) = fl.e_r else { continue };
-        let exact = f.eval_f64(alpha.sin().powi(2));
+        // The exact function at the float point, evaluated exactly and rounded
+        // once (its expanded form is ill-conditioned near its poles in f64).
+        let u = alpha.sin().powi(2);
+        let exact = match num_rational::BigRational::from_float(u) {
+            Some(q) => f.eval(&Q(q)).map(|v| v.to_f64()).unwrap_or(f64::INFINITY),
+            None => f64::NAN,
+        };
         let rel = (exact - er * er).abs() / (er * er).abs().max(f64::MIN_POSITIVE);
         worst = worst.max(rel);
         points += 1;

@@ -10,7 +10,7 @@
 //! minimisers are the critical points of least value, unless a boundary
 //! limit is smaller still, when the infimum is not attained.
 
-use crate::algebra::{Field, Poly, Q, RatFunc, RealAlg, Result, Ring};
+use crate::algebra::{Field, Poly, RatFunc, RealAlg, Result, Ring, Q};
 
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -158,4 +158,3 @@ pub fn minimize_unit(f: &RatFunc<Q>) -> Result<Minimum> {
 pub fn alpha_deg(u: &RealAlg) -> f64 {
     u.to_f64().clamp(0.0, 1.0).sqrt().asin().to_degrees()
 }
-

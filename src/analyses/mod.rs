@@ -3,5 +3,5 @@
 //! generic over the field where the mathematics is the same.
 
 pub mod accuracy;
-pub mod minimize;
 pub mod accuracy_report;
+pub mod minimize;
