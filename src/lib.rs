@@ -12,4 +12,5 @@ pub mod array;
 pub mod claims;
 pub mod error;
 pub mod numeric;
+pub mod outputs;
 pub mod paper;

@@ -1,0 +1,125 @@
+//! The command line of the contract (`../docs/guide.md` shows every command).
+
+use crate::error::{Error, Result};
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Exact verification of the redundant inertial-sensor arrays of NAL TM-296.
+#[derive(Parser, Debug)]
+#[command(name = "redimu", version, about)]
+pub struct Cli {
+    /// What to do; without a command, `verify`.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The commands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Decide every claim of the paper (or those whose id starts with PREFIX).
+    Verify {
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+        /// Only the claims whose id starts with this.
+        #[arg(long, value_name = "PREFIX")]
+        only: Option<String>,
+    },
+    /// E_R(n,m)² exactly for every m, its minimisers and singular angles.
+    Accuracy {
+        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2
+        system: String,
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The reliability polynomial, how it was derived, and the MTTF.
+    Reliability {
+        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2
+        system: String,
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The parity space, the paper's relations and failure detection/isolation.
+    Parity {
+        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2
+        system: String,
+        /// At one angle in degrees (checked in f64).
+        #[arg(long, value_name = "DEG", conflicts_with = "u")]
+        alpha: Option<f64>,
+        /// At one angle given exactly by u = sin²α.
+        #[arg(long, value_name = "EXPR")]
+        u: Option<String>,
+        /// Also run the Monte Carlo study of detection and isolation.
+        #[arg(long)]
+        simulate: bool,
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// All of the above for an array described in a TOML file.
+    Analyze {
+        /// The array file.
+        file: PathBuf,
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write the derivation documents.
+    Derive {
+        /// Where (default `proofs/`).
+        #[arg(long, value_name = "DIR", default_value = "proofs")]
+        out: PathBuf,
+    },
+    /// Write the figures.
+    Plot {
+        /// Where (default `docs/figures/`).
+        #[arg(long, value_name = "DIR", default_value = "docs/figures")]
+        out: PathBuf,
+    },
+}
+
+fn print_json(v: &serde_json::Value) -> Result<String> {
+    serde_json::to_string_pretty(v)
+        .map(|s| s + "\n")
+        .map_err(|e| Error::Inconsistency(e.to_string()))
+}
+
+fn system(name: &str) -> Result<crate::array::SensorArray> {
+    crate::array::system(name).map_err(|e| Error::Usage(e.to_string()))
+}
+
+/// Runs a parsed command and returns what it prints on standard output.
+pub fn run(cli: Cli) -> Result<String> {
+    let cmd = cli.command.unwrap_or(Command::Verify {
+        json: false,
+        only: None,
+    });
+    match cmd {
+        Command::Verify { json, only } => {
+            let results = crate::claims::registry::verify(only.as_deref())?;
+            if json {
+                print_json(&serde_json::Value::Array(
+                    results.iter().map(|r| r.to_json()).collect(),
+                ))
+            } else {
+                Ok(super::verify::human(&results))
+            }
+        }
+        Command::Accuracy { system: s, json } => {
+            let r = crate::analyses::accuracy_report::accuracy(&system(&s)?)?;
+            if json {
+                print_json(&super::accuracy::json(&r))
+            } else {
+                Ok(super::accuracy::human(&r))
+            }
+        }
+        Command::Reliability { .. } | Command::Parity { .. } | Command::Analyze { .. } => {
+            Err(Error::Usage("this command is not built yet".into()))
+        }
+        Command::Derive { .. } | Command::Plot { .. } => {
+            Err(Error::Usage("this command is not built yet".into()))
+        }
+    }
+}

@@ -1,0 +1,6 @@
+//! What users see: the command line, text reports, JSON, documents, figures.
+
+pub mod accuracy;
+pub mod cli;
+pub mod exact_text;
+pub mod verify;
