@@ -107,6 +107,49 @@ impl RealAlg {
         }
     }
 
+    /// Every distinct real root of `p` strictly between `lo` and `hi`, in
+    /// increasing order (only those are reduced to minimal polynomials).
+    pub fn roots_between(p: &Poly<Q>, lo: &BigRational, hi: &BigRational) -> Result<Vec<RealAlg>> {
+        if p.is_constant() {
+            return Err(AlgebraError::ConstantPolynomial);
+        }
+        let sf = p.squarefree_part();
+        let mut ivs = sf.isolate_real_roots()?;
+        let mut keep = Vec::new();
+        let (root_at_lo, root_at_hi) = (sf.sign_at(lo) == 0, sf.sign_at(hi) == 0);
+        for (i, iv) in ivs.iter_mut().enumerate() {
+            loop {
+                // An interval holding an end that is itself a root holds that root only.
+                let holds = |x: &BigRational| !iv.is_exact() && &iv.lo < x && x < &iv.hi;
+                if (root_at_lo && holds(lo)) || (root_at_hi && holds(hi)) {
+                    break;
+                }
+                if iv.hi <= *lo || iv.lo >= *hi {
+                    if !(iv.is_exact() && &iv.lo > lo && &iv.lo < hi) {
+                        break;
+                    }
+                }
+                if iv.lo >= *lo && iv.hi <= *hi {
+                    let inside = if iv.is_exact() {
+                        &iv.lo > lo && &iv.lo < hi
+                    } else {
+                        true
+                    };
+                    if inside {
+                        keep.push(i);
+                    }
+                    break;
+                }
+                let w = iv.width() / rat(BigInt::from(4));
+                *iv = sf.refine(iv, &w);
+            }
+        }
+        Ok(keep
+            .into_iter()
+            .map(|i| RealAlg::reduce(&sf, &ivs, i))
+            .collect())
+    }
+
     /// Every distinct real root of `p`, in increasing order.
     pub fn roots_of(p: &Poly<Q>) -> Result<Vec<RealAlg>> {
         if p.is_constant() {
@@ -169,6 +212,8 @@ impl RealAlg {
             return RealAlg::from_rational(&iv.lo);
         }
         let ints = primitive_integer(sf);
+        // The same roots with integer coefficients: exact signs without gcds.
+        let sf = &int_poly(&ints);
         let lc = ints.last().expect("nonconstant").abs();
         let fine = BigRational::new(BigInt::one(), &lc * &lc * BigInt::from(2));
         let rational_root = |iv: &RootInterval| -> Option<BigRational> {
@@ -190,8 +235,14 @@ impl RealAlg {
                 minimal: true,
             };
         }
-        // Approximations to 2^-100 of every real root.
-        let eps = BigRational::new(BigInt::one(), BigInt::one() << 100usize);
+        // Approximations of every real root close enough that lc(θ + z) and
+        // lc·θz round to the right integers: |error| ≤ ε/2 with
+        // ε = 1/(8·lc·(B + 1)), B a bound on the roots.
+        let bound = sf.root_bound();
+        let eps = (BigRational::from_integer(BigInt::from(8))
+            * rat(lc.clone())
+            * (bound + BigRational::one()))
+        .recip();
         let approx = |iv: &RootInterval| {
             let r = sf.refine(iv, &eps);
             (&r.lo + &r.hi) / rat(BigInt::from(2))

@@ -91,6 +91,17 @@ pub trait OrderedField: Field + ToF64 {
     /// A rational `B ≥ |self|`, cheap and not necessarily tight.
     fn abs_upper_bound(&self) -> BigRational;
 
+    /// The exact sign of Σ cᵢ xⁱ at a rational x (overridden where a faster
+    /// exact route exists).
+    fn poly_sign_at(coeffs: &[Self], x: &BigRational) -> i32 {
+        let xf = Self::from_rational(x);
+        let mut acc = Self::zero();
+        for c in coeffs.iter().rev() {
+            acc = acc * &xf + c;
+        }
+        acc.signum()
+    }
+
     /// Exact comparison.
     fn cmp_exact(&self, other: &Self) -> std::cmp::Ordering {
         (self.clone() - other).signum().cmp(&0)

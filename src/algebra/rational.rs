@@ -166,6 +166,35 @@ impl OrderedField for Q {
     fn abs_upper_bound(&self) -> BigRational {
         self.0.abs()
     }
+    /// With integer coefficients and x = p/q, the sign of the homogeneous
+    /// integer value Σ cᵢ pⁱ q^(d−i) = q^d·P(x) (q > 0), free of gcds.
+    fn poly_sign_at(coeffs: &[Q], x: &BigRational) -> i32 {
+        if coeffs.iter().any(|c| !c.0.is_integer()) {
+            let mut acc = BigRational::zero();
+            for c in coeffs.iter().rev() {
+                acc = acc * x + &c.0;
+            }
+            return sign_of(&acc.numer().clone());
+        }
+        let (p, q) = (x.numer(), x.denom());
+        let mut acc = BigInt::zero();
+        let mut qpow = BigInt::one();
+        for c in coeffs.iter().rev() {
+            acc = acc * p + c.0.numer() * &qpow;
+            qpow *= q;
+        }
+        sign_of(&acc)
+    }
+}
+
+fn sign_of(n: &BigInt) -> i32 {
+    if n.is_zero() {
+        0
+    } else if n.is_negative() {
+        -1
+    } else {
+        1
+    }
 }
 
 /// f64 is an inexact ring: it serves the float analysis of arrays given in

@@ -59,7 +59,7 @@ fn half() -> BigRational {
 impl<F: OrderedField> Poly<F> {
     /// The exact sign of p(x) at a rational x.
     pub fn sign_at(&self, x: &BigRational) -> i32 {
-        self.eval(&F::from_rational(x)).signum()
+        F::poly_sign_at(self.coeffs(), x)
     }
 
     /// The Sturm chain p, p′, −rem(p, p′), … of `self`.

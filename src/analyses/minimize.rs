@@ -73,14 +73,7 @@ fn roots_in_unit(p: &Poly<Q>) -> Result<Vec<RealAlg>> {
     if p.is_constant() {
         return Ok(Vec::new());
     }
-    let (zero, one) = (
-        RealAlg::from_rational(&BigRational::zero()),
-        RealAlg::from_rational(&BigRational::one()),
-    );
-    Ok(RealAlg::roots_of(p)?
-        .into_iter()
-        .filter(|r| r.cmp(&zero) == Ordering::Greater && r.cmp(&one) == Ordering::Less)
-        .collect())
+    RealAlg::roots_between(p, &BigRational::zero(), &BigRational::one())
 }
 
 /// The global minimisers of f ≥ 0 on u ∈ (0, 1).
