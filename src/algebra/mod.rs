@@ -6,9 +6,11 @@
 //! * [`poly`], [`roots`]: polynomials, gcd, square-free parts, Sturm isolation;
 //! * [`ratfunc`]: rational functions in lowest terms;
 //! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
+//! * [`alpha_sign`]: the exact sign of an α-ring element at an algebraic angle;
 //! * [`matrix`]: small dense matrices;
 //! * [`algebraic`], [`algebraic_eval`]: real algebraic numbers, values of
 //!   rational functions at them, their square roots;
+//! * [`interval_sign`]: roots and sign of a polynomial on a closed interval;
 //! * [`interval`], [`resultant`]: rational interval arithmetic, resultants,
 //!   interpolation;
 //! * [`expr`]: the exact expression syntax, parsed and evaluated.
@@ -16,10 +18,12 @@
 pub mod algebraic;
 pub mod algebraic_eval;
 pub mod alpha;
+pub mod alpha_sign;
 pub mod error;
 pub mod expr;
 pub mod field;
 pub mod interval;
+pub mod interval_sign;
 pub mod matrix;
 pub mod poly;
 pub mod ratfunc;
