@@ -3,3 +3,6 @@
 //! generic over the field where the mathematics is the same.
 
 pub mod accuracy;
+pub mod blocks;
+pub mod reliability;
+pub mod reliability_poly;
