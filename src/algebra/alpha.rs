@@ -194,43 +194,71 @@ impl<C: UVar> Neg for AlphaOver<C> {
     }
 }
 
+/// `a0 + (a1)*s + (a2)*c + (a3)*s*c` from the printed parts, zero parts
+/// (printed `0`) left out.
+fn render(parts: [String; 4]) -> String {
+    let names = ["", "s", "c", "s*c"];
+    let mut out = String::new();
+    for (t, name) in parts.into_iter().zip(names) {
+        if t == "0" {
+            continue;
+        }
+        let simple = !t[1..].contains(' ') && !t.contains('/');
+        let wrapped = t.starts_with('(') && t.ends_with(')') && !t[1..t.len() - 1].contains(')');
+        let term = if name.is_empty() {
+            t
+        } else if t == "1" {
+            name.to_string()
+        } else if t == "-1" {
+            format!("-{name}")
+        } else if simple || wrapped {
+            format!("{t}*{name}")
+        } else {
+            format!("({t})*{name}")
+        };
+        if out.is_empty() {
+            out.push_str(&term);
+        } else if let Some(rest) = term.strip_prefix('-') {
+            out.push_str(" - ");
+            out.push_str(rest);
+        } else {
+            out.push_str(" + ");
+            out.push_str(&term);
+        }
+    }
+    if out.is_empty() {
+        out.push('0');
+    }
+    out
+}
+
 impl<C: UVar> fmt::Display for AlphaOver<C> {
     /// `a0 + (a1)*s + (a2)*c + (a3)*s*c`, zero parts left out.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let names = ["", "s", "c", "s*c"];
-        let mut first = true;
-        for (x, name) in self.a.iter().zip(names) {
+        let [a0, a1, a2, a3] = &self.a;
+        let p = |x: &C| {
             if x.is_zero() {
-                continue;
-            }
-            let t = x.to_string();
-            let simple = !t[1..].contains(' ') && !t.contains('/');
-            let wrapped =
-                t.starts_with('(') && t.ends_with(')') && !t[1..t.len() - 1].contains(')');
-            let term = if name.is_empty() {
-                t
-            } else if t == "1" {
-                name.to_string()
-            } else if t == "-1" {
-                format!("-{name}")
-            } else if simple || wrapped {
-                format!("{t}*{name}")
+                "0".to_string()
             } else {
-                format!("({t})*{name}")
-            };
-            if first {
-                write!(f, "{term}")?;
-            } else if let Some(rest) = term.strip_prefix('-') {
-                write!(f, " - {rest}")?;
-            } else {
-                write!(f, " + {term}")?;
+                x.to_string()
             }
-            first = false;
-        }
-        if first {
-            write!(f, "0")?;
-        }
-        Ok(())
+        };
+        f.write_str(&render([p(a0), p(a1), p(a2), p(a3)]))
+    }
+}
+
+impl<F: Ring> AlphaPoly<F> {
+    /// Like `Display`, with the coefficients' variable printed as `u`
+    /// (`Display` of a [`Poly`] says `x`): the expression syntax in s, c, u.
+    ///
+    /// ```
+    /// use redimu::algebra::{AlphaPoly, Q, Ring};
+    /// let (s, c) = (AlphaPoly::<Q>::s(), AlphaPoly::<Q>::c());
+    /// assert_eq!((s.clone() * &s + &(s * &c)).fmt_u(), "u + s*c");
+    /// ```
+    pub fn fmt_u(&self) -> String {
+        let [a0, a1, a2, a3] = &self.a;
+        render([a0, a1, a2, a3].map(|x| x.fmt_var("u")))
     }
 }
 
