@@ -77,9 +77,10 @@ impl Geometric {
     }
 }
 
-/// u as α in degrees, α = asin √u.
+/// u as α in degrees, α = atan2(√u, √(1 − u)).
 pub fn alpha_deg(u: &RealAlg) -> f64 {
-    u.to_f64().sqrt().asin().to_degrees()
+    let x = u.to_f64();
+    x.sqrt().atan2((1.0 - x).sqrt()).to_degrees()
 }
 
 fn in_open_unit(u: &RealAlg) -> bool {
@@ -93,7 +94,8 @@ fn in_open_unit(u: &RealAlg) -> bool {
 fn singular_angles(det: &AlphaPoly<Surd>) -> std::result::Result<Vec<RealAlg>, String> {
     let Some((_, dq)) = rational_multiple(det) else {
         return Err(format!(
-            "its determinant {det} is not a tower constant times a polynomial over Q"
+            "its determinant {} is not a tower constant times a polynomial over Q",
+            det.fmt_u()
         ));
     };
     let norm = dq.norm();

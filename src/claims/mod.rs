@@ -2,4 +2,5 @@
 //! with evidence, computed when it runs. No verdict is stored.
 
 pub mod ledger;
+pub mod rel;
 pub mod verdict;

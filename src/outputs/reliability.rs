@@ -1,0 +1,222 @@
+//! `redimu reliability SYSTEM [--json]`: the reliability report for people
+//! and as JSON, and the data of Fig. 13 (P against t/t0 with R = e^(−t/t0)).
+
+use crate::algebra::ToF64;
+use crate::analyses::reliability::{report, Derivation, ReliabilityReport};
+use crate::analyses::reliability_poly::at_time;
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+fn sets(r: &ReliabilityReport, working: bool) -> Vec<Value> {
+    r.geometric
+        .sets
+        .iter()
+        .filter(|s| s.spans == working)
+        .map(|s| json!({ "kept": r.names(&s.kept), "failed": r.names(&s.failed) }))
+        .collect()
+}
+
+fn derivation_text(r: &ReliabilityReport) -> String {
+    let geo = "the sum of R^|S|(1 - R)^(n - |S|) over the sets S of sensors whose axes \
+               span three dimensions (exact rank of the Gram matrix)";
+    match (&r.block, r.derivation) {
+        (None, _) => format!("from the geometry: {geo}"),
+        (Some(b), Derivation::Geometry) => format!(
+            "from the geometry: {geo}; the block model {} (eqs 25-27) gives the same polynomial",
+            b.model
+        ),
+        (Some(b), Derivation::BlockModel) => format!(
+            "from the block model {} (eqs 25-27), as the paper designs the system: it does not \
+             combine every sensor's output; the geometry ({geo}) gives {} instead",
+            b.model, r.geometric_factored
+        ),
+    }
+}
+
+/// The readable report.
+pub fn human(r: &ReliabilityReport) -> String {
+    let mut o = String::new();
+    let n = r.sensors.len();
+    let _ = writeln!(
+        o,
+        "Reliability of {} ({n} sensors {})",
+        r.system,
+        r.sensors.join(", ")
+    );
+    let _ = writeln!(o, "  P(R) = {}", r.factored);
+    let _ = writeln!(o, "       = {}", r.polynomial.fmt_var("R"));
+    let _ = writeln!(o, "  derived {}", derivation_text(r));
+    if let Some(b) = &r.block {
+        let verdict = if r.routes_agree { "agree" } else { "differ" };
+        let _ = writeln!(o, "  geometry and block model {verdict}:");
+        let _ = writeln!(o, "    geometry:    {}", r.geometric_factored);
+        let _ = writeln!(o, "    block model: {}", factored(&b.polynomial));
+        for d in &r.differences {
+            let _ = writeln!(
+                o,
+                "    losing {}: geometry {}, block model {}",
+                r.names(&d.failed),
+                if d.geometry_works {
+                    "still spans"
+                } else {
+                    "fails"
+                },
+                if d.model_works { "works" } else { "fails" }
+            );
+        }
+    }
+    if let Some(p) = &r.paper {
+        let same = p.polynomial == r.polynomial;
+        let _ = writeln!(
+            o,
+            "  Table 1: {} = {} ({})",
+            p.name,
+            p.printed,
+            if same { "equal" } else { "different" }
+        );
+    }
+    let _ = writeln!(o, "  MTTF = {} t0 ≈ {:.6} t0", r.mttf, r.mttf.to_f64());
+    if r.derivation == Derivation::BlockModel {
+        let _ = writeln!(
+            o,
+            "  MTTF with every output combined (geometry) = {} t0 ≈ {:.6} t0",
+            r.geometric_mttf,
+            r.geometric_mttf.to_f64()
+        );
+    }
+    let list = |working: bool| -> String {
+        r.geometric
+            .sets
+            .iter()
+            .filter(|s| s.spans == working)
+            .map(|s| r.names(&s.kept))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let _ = writeln!(o, "  sensor sets that span (generic α): {}", list(true));
+    let failing = list(false);
+    let _ = writeln!(
+        o,
+        "  sets of 3 or more that do not span: {}",
+        if failing.is_empty() {
+            "none".into()
+        } else {
+            failing
+        }
+    );
+    for e in &r.geometric.exceptions {
+        let lost: Vec<String> = e.singular.iter().map(|k| r.names(k)).collect();
+        let _ = writeln!(
+            o,
+            "  at sin²α = {} (α = {:.4}°) also {} lose rank: P = {}",
+            e.u,
+            e.alpha_deg,
+            lost.join(" "),
+            factored(&e.polynomial)
+        );
+    }
+    for u in &r.geometric.unsupported {
+        let _ = writeln!(o, "  not decided (unsupported): {u}");
+    }
+    o
+}
+
+/// The factored form as a string (the polynomial itself if it is zero).
+pub fn factored(p: &crate::algebra::Poly<crate::algebra::Q>) -> String {
+    crate::analyses::reliability_poly::factor(p)
+        .map(|f| f.to_string())
+        .unwrap_or_else(|_| p.fmt_var("R"))
+}
+
+/// The JSON document of `reliability --json`.
+pub fn json(r: &ReliabilityReport) -> Value {
+    let exceptions: Vec<Value> = r
+        .geometric
+        .exceptions
+        .iter()
+        .map(|e| {
+            json!({
+                "u": e.u.to_string(),
+                "u_f64": e.u.to_f64(),
+                "alpha_deg": e.alpha_deg,
+                "singular_sets": e.singular.iter().map(|k| r.names(k)).collect::<Vec<_>>(),
+                "polynomial": e.polynomial.fmt_var("R"),
+                "factored": factored(&e.polynomial),
+            })
+        })
+        .collect();
+    let differences: Vec<Value> = r
+        .differences
+        .iter()
+        .map(|d| {
+            json!({
+                "failed": r.names(&d.failed),
+                "geometry_works": d.geometry_works,
+                "model_works": d.model_works,
+            })
+        })
+        .collect();
+    json!({
+        "system": r.system,
+        "n": r.sensors.len(),
+        "sensors": r.sensors,
+        "polynomial": r.polynomial.fmt_var("R"),
+        "factored": r.factored.to_string(),
+        "derivation": derivation_text(r),
+        "derived_by": match r.derivation {
+            Derivation::Geometry => "geometry",
+            Derivation::BlockModel => "block_model",
+        },
+        "mttf": r.mttf.to_string(),
+        "mttf_f64": r.mttf.to_f64(),
+        "geometric_polynomial": r.geometric.polynomial.fmt_var("R"),
+        "geometric_factored": r.geometric_factored.to_string(),
+        "geometric_mttf": r.geometric_mttf.to_string(),
+        "block_model": r.block.as_ref().map(|b| b.model.to_string()),
+        "block_polynomial": r.block.as_ref().map(|b| b.polynomial.fmt_var("R")),
+        "routes_agree": r.routes_agree,
+        "route_differences": differences,
+        "table1": r.paper.as_ref().map(|p| json!({
+            "name": p.name,
+            "printed": p.printed,
+            "polynomial": p.polynomial.fmt_var("R"),
+            "equals_polynomial": p.polynomial == r.polynomial,
+            "equals_geometric": p.polynomial == r.geometric.polynomial,
+        })),
+        "working_sets": sets(r, true),
+        "failing_sets": sets(r, false),
+        "rank_exceptions": exceptions,
+        "unsupported": r.geometric.unsupported,
+    })
+}
+
+/// The systems of Fig. 13 and the orthogonal ones, with the label used.
+pub const FIG13_CURVES: &[(&str, &str)] = &[
+    ("3S", "3S"),
+    ("4S", "4S-1"),
+    ("5S", "5S"),
+    ("6S", "6S"),
+    ("O4", "O4"),
+    ("O5", "O5"),
+    ("O6-1", "O6-1"),
+    ("O6-2", "O6-2"),
+];
+
+/// P against t/t0 ∈ [0, 2] (201 points, step 0.01) for 3S, 4S (the three 4S
+/// systems share P2), 5S, 6S, O4, O5, O6-1 and O6-2, each system's
+/// polynomial as designed (O6-2: two IMUs used separately, Table 1's P6).
+pub fn fig13_series() -> Vec<(String, Vec<(f64, f64)>)> {
+    FIG13_CURVES
+        .iter()
+        .map(|(label, sys)| {
+            let r = report(sys).expect("the paper's systems have reliability reports");
+            let pts = (0..=200)
+                .map(|i| {
+                    let tau = i as f64 / 100.0;
+                    (tau, at_time(&r.polynomial, tau))
+                })
+                .collect();
+            (label.to_string(), pts)
+        })
+        .collect()
+}
