@@ -13,8 +13,11 @@ use crate::paper::formulas::{EQ37_COUNTS, TABLE1, TABLE1_COMPARISONS};
 use crate::paper::systems::{self as paper, FailureTolerance};
 use serde_json::{json, Value};
 
+/// A checker: decides one claim when called.
+pub type Checker = fn() -> CheckResult;
+
 /// Every checker of this module, by ledger id.
-pub fn checkers() -> Vec<(&'static str, fn() -> CheckResult)> {
+pub fn checkers() -> Vec<(&'static str, Checker)> {
     vec![
         ("rel.eq27", eq27_claim),
         ("rel.table1.P1", p1),
