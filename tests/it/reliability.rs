@@ -411,3 +411,86 @@ fn property_exact_sign_matches_float() {
     qc().tests(300)
         .quickcheck(prop_sign_at_u as fn(u64) -> TestResult);
 }
+
+#[test]
+fn user_arrays_with_exceptional_angles() {
+    use redimu::array::systems::from_rows;
+    // det = u² + u − 1: rank 2 at sin²α = (√5 − 1)/2 only.
+    let arr = from_rows(
+        "golden",
+        &[["1", "0", "0"], ["0", "u", "1"], ["0", "1-u", "u"]],
+    )
+    .unwrap();
+    let r = report_for_array(&arr).unwrap();
+    assert_eq!(r.polynomial, poly("R^3"));
+    let e = &r.geometric.exceptions;
+    assert_eq!(e.len(), 1);
+    assert_eq!(e[0].u.to_string(), "(-1 + sqrt(5))/2");
+    assert_eq!(e[0].polynomial, poly("0"));
+    // det = c + √2·s: Gram det 1 + u + 2√2·s·c is not a constant times a
+    // rational element, so its angles are reported as undecided.
+    let arr = from_rows(
+        "odd",
+        &[
+            ["1", "0", "0"],
+            ["0", "1", "0"],
+            ["0", "s", "c + sqrt(2)*s"],
+        ],
+    )
+    .unwrap();
+    let r = report_for_array(&arr).unwrap();
+    assert_eq!(
+        r.geometric.unsupported.len(),
+        1,
+        "{:?}",
+        r.geometric.unsupported
+    );
+    // det = s³ + c³ > 0 on (0°, 90°) although its norm vanishes at 45°.
+    let arr = from_rows(
+        "6S-ace",
+        &[["s", "0", "c"], ["c", "s", "0"], ["0", "c", "s"]],
+    )
+    .unwrap();
+    assert!(report_for_array(&arr)
+        .unwrap()
+        .geometric
+        .exceptions
+        .is_empty());
+}
+
+fn prop_factored_round_trip(seed: u64) -> TestResult {
+    let mut rng = Pcg64Mcg::seed_from_u64(seed);
+    let mut p: Poly<Q> = Poly::constant(Q::frac(
+        rng.random_range(-9..=9i64),
+        rng.random_range(1..=4i64),
+    ));
+    for _ in 0..rng.random_range(0..=5usize) {
+        let f = match rng.random_range(0..4u8) {
+            0 => Poly::x(),
+            1 => Poly::from_ints(&[1, -1]),
+            2 => Poly::from_ints(&[rng.random_range(-5..=5i64), rng.random_range(1..=4i64)]),
+            _ => Poly::from_ints(&[
+                rng.random_range(-5..=5i64),
+                0,
+                1,
+                rng.random_range(-2..=2i64),
+            ]),
+        };
+        p = p * &f;
+    }
+    if p.is_zero() {
+        return TestResult::discard();
+    }
+    let f = redimu::analyses::reliability_poly::factor(&p).unwrap();
+    if poly(&f.to_string()) == p {
+        TestResult::passed()
+    } else {
+        TestResult::error(format!("seed {seed}: {} printed {f}", p.fmt_var("R")))
+    }
+}
+
+#[test]
+fn property_factored_form_parses_back() {
+    qc().tests(200)
+        .quickcheck(prop_factored_round_trip as fn(u64) -> TestResult);
+}
