@@ -53,11 +53,15 @@ fn int_primitive(p: &Poly<Q>) -> Poly<Q> {
     }
 }
 
-/// The factored form of a nonzero P.
+/// The factored form of P (for P = 0, the constant 0).
 pub fn factor(p: &Poly<Q>) -> Result<Factored> {
     if p.is_zero() {
-        return Err(AlgebraError::Domain {
-            message: "the zero polynomial has no factored form".into(),
+        return Ok(Factored {
+            constant: Q::zero(),
+            r_power: 0,
+            one_minus_r_power: 0,
+            linear: vec![],
+            rest: Poly::one(),
         });
     }
     let mut rest = p.clone();

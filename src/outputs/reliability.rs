@@ -128,7 +128,12 @@ pub fn factored(p: &crate::algebra::Poly<crate::algebra::Q>) -> String {
         .unwrap_or_else(|_| p.fmt_var("R"))
 }
 
-/// The JSON document of `reliability --json`.
+/// The JSON document of `reliability --json`: the contract's `system`,
+/// `polynomial` (expanded, in R), `mttf` (exact, units of t0) and `mttf_f64`,
+/// and the derivation: both routes, Table 1, `working_sets` (kept/failed
+/// sensors of every set that spans at generic α), `failing_sets` (the sets of
+/// three or more that do not; smaller sets never span), `rank_exceptions`
+/// (the α where more sets lose rank, with P there).
 pub fn json(r: &ReliabilityReport) -> Value {
     let exceptions: Vec<Value> = r
         .geometric

@@ -494,3 +494,21 @@ fn property_factored_form_parses_back() {
     qc().tests(200)
         .quickcheck(prop_factored_round_trip as fn(u64) -> TestResult);
 }
+
+#[test]
+fn a_flat_array_never_works() {
+    let arr = redimu::array::systems::from_rows(
+        "flat",
+        &[
+            ["1", "0", "0"],
+            ["0", "1", "0"],
+            ["1", "1", "0"],
+            ["1", "-1", "0"],
+        ],
+    )
+    .unwrap();
+    let r = report_for_array(&arr).unwrap();
+    assert!(r.polynomial.is_zero());
+    assert_eq!(r.factored.to_string(), "0");
+    assert_eq!(r.mttf, Q::int(0));
+}
