@@ -323,7 +323,7 @@ fn abstract_claim() -> CheckResult {
         verdict_of(g, a),
         match (g, a) {
             (true, true) => "every skewed array's P exceeds that of each orthogonal array with as many \
-                             sensors on all of 0 < R < 1 (also at the angles where 6S loses a failure set)"
+                             sensors on all of 0 < R < 1 (also at every angle where a skewed array loses a failure set)"
                 .into(),
             (true, false) => "true at generic α, not at some angle where a skewed array loses rank".into(),
             _ => "some orthogonal array is at least as reliable somewhere in 0 < R < 1".into(),
@@ -351,7 +351,7 @@ fn fig13() -> CheckResult {
         match (g, a) {
             (true, true) => {
                 "t > 0 is 0 < R < 1 (R = e^(-t/t0) decreases); there 6S >= 5S >= 4S >= 3S \
-                             exactly, also at the angle where 6S loses four failure sets"
+                             exactly, also at every angle where an array loses a failure set"
                     .into()
             }
             (true, false) => "ordered at generic α but not at some exceptional angle".into(),
