@@ -341,10 +341,10 @@ impl RealAlg {
         // θ is not a root of q: narrow until q has no root in the interval.
         let mut iv = self.iv.clone();
         loop {
-            if q.is_constant() || q.count_roots(&iv.lo, &iv.hi).unwrap_or(1) == 0 {
-                if q.sign_at(&iv.hi) != 0 {
-                    return q.sign_at(&iv.hi);
-                }
+            if (q.is_constant() || q.count_roots(&iv.lo, &iv.hi).unwrap_or(1) == 0)
+                && q.sign_at(&iv.hi) != 0
+            {
+                return q.sign_at(&iv.hi);
             }
             let w = iv.width() / rat(BigInt::from(4));
             iv = self.poly.refine(&iv, &w);
@@ -394,6 +394,19 @@ impl RealAlg {
     }
 
     /// Exact comparison.
+    ///
+    /// ```
+    /// use redimu::algebra::{Poly, Q, RealAlg};
+    /// use std::cmp::Ordering;
+    /// // x² + x − 1: roots (−1 ∓ √5)/2, isolated in (−2, 0) and (0, 2)
+    /// let r = RealAlg::roots_of(&Poly::<Q>::from_ints(&[-1, 1, 1])).unwrap();
+    /// let one = RealAlg::from_rational(&Q::int(1).0);
+    /// let half = RealAlg::from_rational(&Q::frac(-1, 2).0);
+    /// assert_eq!(r[1].cmp(&one), Ordering::Less);
+    /// assert_eq!(r[0].cmp(&half), Ordering::Less);
+    /// assert_eq!(r[0].to_string(), "(-1 - sqrt(5))/2");
+    /// ```
+    #[allow(clippy::should_implement_trait)]
     pub fn cmp(&self, other: &RealAlg) -> Ordering {
         match (self.as_rational(), other.as_rational()) {
             (Some(a), Some(b)) => return a.cmp(&b),

@@ -4,4 +4,7 @@
 
 pub mod accuracy;
 pub mod accuracy_report;
+pub mod blocks;
 pub mod minimize;
+pub mod reliability;
+pub mod reliability_poly;

@@ -8,5 +8,6 @@ pub mod error_analysis;
 pub mod geometry;
 pub mod ledger;
 pub mod registry;
+pub mod rel;
 pub mod support;
 pub mod verdict;

@@ -20,6 +20,11 @@ pub fn checkers() -> Vec<(String, Checker)> {
     all.extend(super::error_analysis::checkers());
     all.extend(super::conclusions::checkers());
     all.extend(super::app1::checkers());
+    all.extend(
+        super::rel::checkers()
+            .into_iter()
+            .map(|(id, f)| (id.to_string(), plain(f))),
+    );
     all
 }
 

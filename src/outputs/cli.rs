@@ -115,7 +115,16 @@ pub fn run(cli: Cli) -> Result<String> {
                 Ok(super::accuracy::human(&r))
             }
         }
-        Command::Reliability { .. } | Command::Parity { .. } | Command::Analyze { .. } => {
+        Command::Reliability { system: s, json } => {
+            system(&s)?;
+            let r = crate::analyses::reliability::report(&s)?;
+            if json {
+                print_json(&super::reliability::json(&r))
+            } else {
+                Ok(super::reliability::human(&r))
+            }
+        }
+        Command::Parity { .. } | Command::Analyze { .. } => {
             Err(Error::Usage("this command is not built yet".into()))
         }
         Command::Derive { .. } | Command::Plot { .. } => {

@@ -3,4 +3,5 @@
 pub mod accuracy;
 pub mod cli;
 pub mod exact_text;
+pub mod reliability;
 pub mod verify;
