@@ -11,4 +11,5 @@ pub mod analyses;
 pub mod array;
 pub mod claims;
 pub mod numeric;
+pub mod outputs;
 pub mod paper;

@@ -6,7 +6,8 @@
 //! * [`poly`], [`roots`]: polynomials, gcd, square-free parts, Sturm isolation;
 //! * [`ratfunc`]: rational functions in lowest terms;
 //! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
-//! * [`matrix`]: small dense matrices;
+//! * [`matrix`]: small dense matrices; [`linear`]: echelon form, rank, null space;
+//! * [`alpha_zeros`]: where α-field elements vanish for α in (0°, 90°);
 //! * [`algebraic`], [`algebraic_eval`]: real algebraic numbers, values of
 //!   rational functions at them, their square roots;
 //! * [`interval`], [`resultant`]: rational interval arithmetic, resultants,
@@ -16,10 +17,12 @@
 pub mod algebraic;
 pub mod algebraic_eval;
 pub mod alpha;
+pub mod alpha_zeros;
 pub mod error;
 pub mod expr;
 pub mod field;
 pub mod interval;
+pub mod linear;
 pub mod matrix;
 pub mod poly;
 pub mod ratfunc;

@@ -1,5 +1,15 @@
 //! What is computed about an array: accuracy, minimisers and singular
 //! angles, reliability, parity and failure detection. Each written once,
 //! generic over the field where the mathematics is the same.
+//!
+//! Parity (Appendix 2): [`parity`] (basis, relations, span, eq 3, and
+//! [`parity::report`]), [`parity_beta`] (5S with β a parameter), [`fdi`]
+//! (detection, isolation, column index), [`parity_float`] (float
+//! cross-check and Monte Carlo glue), [`parity_report`] (the report).
 
 pub mod accuracy;
+pub mod fdi;
+pub mod parity;
+pub mod parity_beta;
+pub mod parity_float;
+pub mod parity_report;

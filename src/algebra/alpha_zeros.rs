@@ -1,0 +1,208 @@
+//! Where elements of the α-field vanish for α in the open first quadrant.
+//!
+//! An element x = A + B s + C c + D sc (A…D ∈ K(u), s = sin α, c = cos α)
+//! vanishes at α only where its norm N(x) = ∏_{s→±s, c→±c} x ∈ K(u) does
+//! ([`Alpha::norm`]). So the common zeros of x₁, …, x_m with α ∈ (0°, 90°)
+//! are among the roots u₀ ∈ (0, 1) of g = gcd of the numerators of the
+//! norms. Each candidate is then decided exactly: u₀ is written in the
+//! tower (g square-free of degree ≤ 2 over K after removing the factors u
+//! and 1 − u; the discriminant's root is found in or adjoined to the
+//! tower), s₀ = √u₀ and c₀ = √(1 − u₀) are adjoined, and every xᵢ is
+//! evaluated at (s₀, c₀), which is an exact zero test.
+//!
+//! # Examples
+//! ```
+//! use redimu::algebra::{alpha_zeros::{common_zeros, Vanishing}, parse_alpha, Tower};
+//! let mut t = Tower::new();
+//! // 1 − 2u − sc vanishes only at sin²α = (5 − √5)/10 in (0°, 90°)
+//! let x = parse_alpha("1 - 2*u - s*c", &mut t).unwrap();
+//! let Vanishing::At(z) = common_zeros(&[x], &mut t).unwrap() else { panic!() };
+//! assert_eq!(z.len(), 1);
+//! assert_eq!(z[0].u.to_string(), "1/2 - 1/10*sqrt(5)");
+//! assert!((z[0].degrees - 31.717474411461).abs() < 1e-9);
+//! ```
+
+use super::alpha::Alpha;
+use super::error::{AlgebraError, Result};
+use super::field::{Field, OrderedField, Ring, ToF64};
+use super::poly::Poly;
+use super::tower::{Surd, Tower};
+
+/// An angle α in (0°, 90°) given exactly by u = sin²α, with s = sin α and
+/// c = cos α in the tower.
+#[derive(Clone, Debug)]
+pub struct AngleValue {
+    /// u = sin²α, exactly.
+    pub u: Surd,
+    /// sin α > 0.
+    pub s: Surd,
+    /// cos α > 0.
+    pub c: Surd,
+    /// u as an f64.
+    pub u_f64: f64,
+    /// α in degrees.
+    pub degrees: f64,
+}
+
+impl AngleValue {
+    /// The angle with sin²α = u, 0 < u < 1 (an error otherwise); s and c are
+    /// found in or adjoined to `tower`.
+    pub fn from_u(u: &Surd, tower: &mut Tower) -> Result<AngleValue> {
+        let one_minus = Surd::one() - u;
+        if u.signum() <= 0 || one_minus.signum() <= 0 {
+            return Err(AlgebraError::Domain {
+                message: format!("u = sin²α = {u} is not in (0, 1)"),
+            });
+        }
+        let s = tower.sqrt(u)?;
+        let c = tower.sqrt(&one_minus)?;
+        let u_f64 = u.to_f64();
+        Ok(AngleValue {
+            u: u.clone(),
+            s,
+            c,
+            u_f64,
+            degrees: u_f64.sqrt().asin().to_degrees(),
+        })
+    }
+}
+
+/// Where a list of α-field elements vanishes together, for α in (0°, 90°).
+#[derive(Clone, Debug)]
+pub enum Vanishing {
+    /// Every element is zero for every α.
+    Identically,
+    /// Only at these angles (sorted by u, nonempty).
+    At(Vec<AngleValue>),
+    /// At no α in (0°, 90°).
+    Never,
+}
+
+/// The common zeros of `xs` with α in (0°, 90°) (module doc). `tower` must
+/// hold the constants of `xs`; the roots needed are adjoined to it.
+pub fn common_zeros(xs: &[Alpha<Surd>], tower: &mut Tower) -> Result<Vanishing> {
+    let nonzero: Vec<&Alpha<Surd>> = xs.iter().filter(|x| !x.is_zero()).collect();
+    if nonzero.is_empty() {
+        return Ok(Vanishing::Identically);
+    }
+    let mut g: Option<Poly<Surd>> = None;
+    for x in &nonzero {
+        let n = x.norm().numer().clone();
+        g = Some(match g {
+            None => n.monic(),
+            Some(g) => g.gcd(&n),
+        });
+    }
+    let mut g = g.expect("nonempty").squarefree_part();
+    let x = Poly::<Surd>::x();
+    let x_minus_1 = Poly::new(vec![-Surd::one(), Surd::one()]);
+    // u = 0 and u = 1 are outside the open quadrant.
+    for f in [&x, &x_minus_1] {
+        if let Ok(q) = g.exact_div(f) {
+            g = q;
+        }
+    }
+    let candidates: Vec<Surd> = match g.degree() {
+        None | Some(0) => Vec::new(),
+        Some(1) => vec![-(g.coeff(0).div(&g.coeff(1))?)],
+        Some(2) => {
+            let (a, b, c) = (g.coeff(2), g.coeff(1), g.coeff(0));
+            let disc = b.square() - &(Surd::int(4) * &a * &c);
+            let two_a = Surd::int(2) * &a;
+            match disc.signum() {
+                -1 => Vec::new(),
+                0 => vec![(-b).div(&two_a)?],
+                _ => {
+                    let r = nice_sqrt(&disc, tower)?;
+                    vec![(-b.clone() - &r).div(&two_a)?, (-b + &r).div(&two_a)?]
+                }
+            }
+        }
+        Some(d) => {
+            return Err(AlgebraError::Domain {
+                message: format!(
+                    "the common zeros need the roots of a polynomial of degree {d} over the \
+                     tower ({}), which this decision procedure does not write in radicals",
+                    g.fmt_var("u")
+                ),
+            })
+        }
+    };
+    let mut found = Vec::new();
+    for u0 in candidates {
+        let inside = u0.signum() > 0 && (Surd::one() - &u0).signum() > 0;
+        if !inside {
+            continue;
+        }
+        let at = AngleValue::from_u(&u0, tower)?;
+        let mut all = true;
+        for x in &nonzero {
+            if !x.eval_at(&at.s, &at.c)?.is_zero() {
+                all = false;
+                break;
+            }
+        }
+        if all {
+            found.push(at);
+        }
+    }
+    found.sort_by(|a, b| a.u.cmp_exact(&b.u));
+    Ok(if found.is_empty() {
+        Vanishing::Never
+    } else {
+        Vanishing::At(found)
+    })
+}
+
+/// √d in the tower; for a rational d = p/q, as √(pq)/q so that the
+/// adjoined root is of an integer (√5 rather than √(1/5)).
+fn nice_sqrt(d: &Surd, tower: &mut Tower) -> Result<Surd> {
+    match d.as_rational() {
+        Some(q) => {
+            let den = Surd::Rat(num_rational::BigRational::from_integer(q.denom().clone()));
+            let r = tower.sqrt(&(d.clone() * &den * &den))?;
+            r.div(&den)
+        }
+        None => tower.sqrt(d),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::parse_alpha;
+
+    fn zeros(texts: &[&str]) -> Vanishing {
+        let mut t = Tower::new();
+        let xs: Vec<Alpha<Surd>> = texts
+            .iter()
+            .map(|e| parse_alpha(e, &mut t).unwrap())
+            .collect();
+        common_zeros(&xs, &mut t).unwrap()
+    }
+
+    #[test]
+    fn identically_never_and_at() {
+        assert!(matches!(
+            zeros(&["s^2 + c^2 - 1", "0"]),
+            Vanishing::Identically
+        ));
+        assert!(matches!(zeros(&["s"]), Vanishing::Never));
+        assert!(matches!(zeros(&["s + c"]), Vanishing::Never));
+        // s = c only at 45°; s = −c never in the first quadrant
+        let Vanishing::At(z) = zeros(&["s - c"]) else {
+            panic!()
+        };
+        assert_eq!(z[0].u.to_string(), "1/2");
+        // the complementary root (5 + √5)/10 of 5u² − 5u + 1 is rejected
+        let Vanishing::At(z) = zeros(&["1 - 2*u - s*c", "c^2 - s^2 - s*c"]) else {
+            panic!()
+        };
+        assert_eq!(z.len(), 1);
+        assert!(matches!(zeros(&["1 - 2*u + s*c"]), Vanishing::At(_)));
+        assert!(matches!(
+            zeros(&["s - c", "1 - 2*u - s*c"]),
+            Vanishing::Never
+        ));
+    }
+}

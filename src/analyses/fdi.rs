@@ -1,0 +1,215 @@
+//! Failure detection and isolation from a parity matrix V ((n − r) × n,
+//! V H = 0), exactly, under the definitions of the claim ledger.
+//!
+//! A fault on a set S of k sensors adds f (all entries nonzero) to their
+//! outputs and moves the parity vector by V_S f (V_S: the columns of S).
+//!
+//! * S is *detected* iff ker V_S holds no vector with every entry nonzero;
+//!   `no` when V_S = 0 (every fault unseen), `conditional` when ker V_S is a
+//!   nonzero proper subspace with such a vector: the unseen faults are
+//!   exactly those in ker V_S, a lower-dimensional set.
+//! * S and S' ≠ S are *confused* by the faults (f, f') in
+//!   K = ker [V_S | −V_S'] with all 2k entries nonzero. A subspace holds a
+//!   vector with every coordinate nonzero iff no coordinate vanishes on all
+//!   of it. The faults on S so confused are dense in A = π_S(K): `no` when
+//!   dim A = k (almost every fault on S is confused), else `conditional`
+//!   with the exceptional set A.
+//!
+//! A size k is `yes` when every k-set is, `no` when some k-set is `no`,
+//! else `conditional`.
+//!
+//! The column index: with P = I − H(HᵀH)⁻¹Hᵀ = VᵀV for an orthonormal V,
+//! the cosine between columns i, j of V is P_ij/√(P_ii P_jj), so
+//! cos² = P_ij²/(P_ii P_jj) needs no square root.
+
+use crate::algebra::{linear, Field, Matrix};
+use crate::array::failure_sets::combinations;
+use std::fmt::Display;
+
+/// yes, no or conditional.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ability {
+    /// For every fault with all entries nonzero.
+    Yes,
+    /// Fails for almost every fault of some failure set.
+    No,
+    /// Fails only on a lower-dimensional set of fault values.
+    Conditional,
+}
+
+impl Ability {
+    /// The word of the contract.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Ability::Yes => "yes",
+            Ability::No => "no",
+            Ability::Conditional => "conditional",
+        }
+    }
+    fn worst(self, o: Ability) -> Ability {
+        match (self, o) {
+            (Ability::No, _) | (_, Ability::No) => Ability::No,
+            (Ability::Conditional, _) | (_, Ability::Conditional) => Ability::Conditional,
+            _ => Ability::Yes,
+        }
+    }
+}
+
+/// Faults on `sensors` that the parity vector does not see: the span of `directions`.
+#[derive(Clone, Debug)]
+pub struct Unseen {
+    /// The failed sensors (indices).
+    pub sensors: Vec<usize>,
+    /// A basis of ker V_S (exact strings).
+    pub directions: Vec<Vec<String>>,
+    /// Every fault on the set is unseen (V_S = 0).
+    pub all: bool,
+}
+
+/// Faults on `set` that give the parity vector of faults on `other`.
+#[derive(Clone, Debug)]
+pub struct Confusion {
+    /// The failed sensors.
+    pub set: Vec<usize>,
+    /// The other set.
+    pub other: Vec<usize>,
+    /// A basis of K = ker [V_S | −V_S']: (f on set, f' on other).
+    pub pairs: Vec<(Vec<String>, Vec<String>)>,
+    /// dim π_S(K) = k: almost every fault on `set` is confused.
+    pub all: bool,
+}
+
+/// Detection and isolation of k simultaneous failures.
+#[derive(Clone, Debug)]
+pub struct FdiRow {
+    /// The number of failures.
+    pub k: usize,
+    /// Whether every k-set is detected.
+    pub detected: Ability,
+    /// Whether every k-set is isolated.
+    pub isolated: Ability,
+    /// The sets with unseen faults.
+    pub unseen: Vec<Unseen>,
+    /// The confused pairs of sets.
+    pub confused: Vec<Confusion>,
+}
+
+fn columns<F: Field>(v: &[Vec<F>], set: &[usize], sign: i64) -> Vec<Vec<F>> {
+    let k = F::from_int(sign);
+    v.iter()
+        .map(|row| set.iter().map(|&j| row[j].clone() * &k).collect())
+        .collect()
+}
+
+fn strings<F: Display>(x: &[F]) -> Vec<String> {
+    x.iter().map(|a| a.to_string()).collect()
+}
+
+/// Detection and isolation for k = 1 … `kmax` from the rows `v` of V.
+pub fn fdi<F: Field>(v: &[Vec<F>], n: usize, kmax: usize) -> Vec<FdiRow> {
+    (1..=kmax.min(n)).map(|k| fdi_k(v, n, k)).collect()
+}
+
+fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
+    let sets: Vec<Vec<usize>> = combinations(n, k).collect();
+    let mut detected = Ability::Yes;
+    let mut unseen = Vec::new();
+    for s in &sets {
+        let vs = columns(v, s, 1);
+        let ker = if vs.is_empty() {
+            (0..k)
+                .map(|i| (0..k).map(|j| F::from_int((i == j) as i64)).collect())
+                .collect()
+        } else {
+            linear::nullspace(&Matrix::from_rows(vs))
+        };
+        if linear::span_has_full_support(&ker, k) {
+            let all = ker.len() == k;
+            detected = detected.worst(if all {
+                Ability::No
+            } else {
+                Ability::Conditional
+            });
+            unseen.push(Unseen {
+                sensors: s.clone(),
+                directions: ker.iter().map(|x| strings(x)).collect(),
+                all,
+            });
+        }
+    }
+    let mut isolated = Ability::Yes;
+    let mut confused = Vec::new();
+    for (a, s) in sets.iter().enumerate() {
+        for t in &sets[a + 1..] {
+            let mut m = columns(v, s, 1);
+            for (row, extra) in m.iter_mut().zip(columns(v, t, -1)) {
+                row.extend(extra);
+            }
+            let kern = if m.is_empty() {
+                Vec::new()
+            } else {
+                linear::nullspace(&Matrix::from_rows(m))
+            };
+            if !linear::span_has_full_support(&kern, 2 * k) {
+                continue;
+            }
+            let proj = |lo: usize| -> usize {
+                let rows: Vec<Vec<F>> = kern.iter().map(|x| x[lo..lo + k].to_vec()).collect();
+                linear::rank(&Matrix::from_rows(rows))
+            };
+            let all = proj(0) == k || proj(k) == k;
+            isolated = isolated.worst(if all {
+                Ability::No
+            } else {
+                Ability::Conditional
+            });
+            confused.push(Confusion {
+                set: s.clone(),
+                other: t.clone(),
+                pairs: kern
+                    .iter()
+                    .map(|x| (strings(&x[..k]), strings(&x[k..])))
+                    .collect(),
+                all,
+            });
+        }
+    }
+    FdiRow {
+        k,
+        detected,
+        isolated,
+        unseen,
+        confused,
+    }
+}
+
+/// P = I − H(HᵀH)⁻¹Hᵀ, the orthogonal projector onto the parity space.
+pub fn parity_projector<F: Field>(h: &Matrix<F>) -> crate::algebra::Result<Matrix<F>> {
+    let g = h.gram().inverse()?;
+    let q = h.clone() * &g * &h.transpose();
+    let n = h.rows();
+    let mut p: Matrix<F> = Matrix::identity(n);
+    for i in 0..n {
+        for j in 0..n {
+            let x = p.get(i, j).clone() - q.get(i, j);
+            p.set(i, j, x);
+        }
+    }
+    Ok(p)
+}
+
+/// cos² between columns i < j of an orthonormal parity matrix,
+/// P_ij²/(P_ii P_jj), for every pair of nonzero columns.
+pub fn column_cos2<F: Field>(p: &Matrix<F>) -> Vec<(usize, usize, F)> {
+    let n = p.rows();
+    let mut out = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            let d = p.get(i, i).clone() * p.get(j, j);
+            if let Ok(di) = d.inv() {
+                out.push((i, j, p.get(i, j).square() * &di));
+            }
+        }
+    }
+    out
+}

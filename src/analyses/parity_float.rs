@@ -1,0 +1,240 @@
+//! The float cross-check of the exact parity analysis, and the glue that
+//! runs the Monte Carlo study of [`crate::numeric::simulate`] for a system.
+//!
+//! Cross-check: at α = 3°, 7°, …, 87° (22 angles) the exact basis,
+//! evaluated in f64, and [`crate::numeric::parity_basis`] (SVD of H) must
+//! span the same space (largest principal angle < 1e-12), and every paper
+//! relation must have ‖rᵀĤ‖/‖r‖ < 1e-12 wherever it was found to hold.
+
+use super::parity::{h_alpha, internal, RelationCheck};
+use crate::algebra::alpha_zeros::Vanishing;
+use crate::algebra::{AlgebraError, Alpha, Poly, RatFunc, Result, Surd, ToF64};
+use crate::array::SensorArray;
+use crate::numeric::{self, SimConfig, SimReport, DEFAULT_RANK_RTOL};
+
+/// Tolerance of every comparison of the cross-check.
+pub const FLOAT_TOL: f64 = 1e-12;
+
+fn poly_f64(p: &Poly<Surd>, u: f64) -> f64 {
+    p.coeffs()
+        .iter()
+        .rev()
+        .fold(0.0, |acc, a| acc * u + a.to_f64())
+}
+
+fn ratfunc_f64(f: &RatFunc<Surd>, u: f64) -> f64 {
+    poly_f64(f.numer(), u) / poly_f64(f.denom(), u)
+}
+
+/// An α-field element at sin α = s, cos α = c, in f64.
+pub fn alpha_f64(x: &Alpha<Surd>, s: f64, c: f64) -> f64 {
+    let u = s * s;
+    let p = x.parts();
+    ratfunc_f64(&p[0], u)
+        + ratfunc_f64(&p[1], u) * s
+        + ratfunc_f64(&p[2], u) * c
+        + ratfunc_f64(&p[3], u) * s * c
+}
+
+/// H at sin α = s, cos α = c, in f64.
+pub fn h_f64(arr: &SensorArray, s: f64, c: f64) -> Vec<[f64; 3]> {
+    let h = h_alpha(arr);
+    (0..h.rows())
+        .map(|i| {
+            let mut r = [0.0; 3];
+            for (k, x) in r.iter_mut().enumerate() {
+                *x = alpha_f64(h.get(i, k), s, c);
+            }
+            r
+        })
+        .collect()
+}
+
+/// What the cross-check compared.
+#[derive(Clone, Debug, Default)]
+pub struct FloatCheck {
+    /// Angles (degrees) at which the bases were compared.
+    pub angles_deg: Vec<f64>,
+    /// Angles skipped because the exact basis degenerates there.
+    pub skipped_deg: Vec<f64>,
+    /// The largest principal angle seen (radians).
+    pub max_principal_angle: f64,
+    /// The number of relation residuals evaluated.
+    pub residuals: usize,
+    /// The largest relative relation residual seen.
+    pub max_residual: f64,
+}
+
+fn to_numeric(e: numeric::NumericError) -> AlgebraError {
+    internal(format!("float path: {e}"))
+}
+
+/// Compares the exact generic basis and relations with the float path
+/// (module doc); a disagreement is an internal inconsistency.
+pub fn float_check(
+    arr: &SensorArray,
+    basis: &[Vec<Alpha<Surd>>],
+    relations: &[RelationCheck],
+) -> Result<FloatCheck> {
+    let mut out = FloatCheck::default();
+    let dim = basis.len();
+    for k in 0..22 {
+        let deg = 3.0 + 4.0 * k as f64;
+        let (s, c) = deg.to_radians().sin_cos();
+        let h = h_f64(arr, s, c);
+        let fl = numeric::parity_basis(&h, DEFAULT_RANK_RTOL).map_err(to_numeric)?;
+        let ex: Vec<Vec<f64>> = basis
+            .iter()
+            .map(|v| v.iter().map(|x| alpha_f64(x, s, c)).collect())
+            .collect();
+        if fl.v.len() != dim {
+            return Err(internal(format!(
+                "{} at α = {deg}°: exact parity dimension {dim}, float {}",
+                arr.name,
+                fl.v.len()
+            )));
+        }
+        if dim == 0 {
+            out.angles_deg.push(deg);
+            continue;
+        }
+        let th = numeric::principal_angles(&ex, &fl.v).map_err(to_numeric)?;
+        if th.len() < dim {
+            out.skipped_deg.push(deg);
+            continue;
+        }
+        let m = th.iter().copied().fold(0.0, f64::max);
+        if m >= FLOAT_TOL {
+            return Err(internal(format!(
+                "{} at α = {deg}°: exact and float parity spaces differ (principal angle {m:e})",
+                arr.name
+            )));
+        }
+        out.max_principal_angle = out.max_principal_angle.max(m);
+        out.angles_deg.push(deg);
+        for r in relations {
+            if matches!(r.validity, Vanishing::Identically) {
+                residual_ok(arr, r, s, c, &h, &mut out)?;
+            }
+        }
+    }
+    for r in relations {
+        if let Vanishing::At(z) = &r.validity {
+            for p in z {
+                let (s, c) = (p.s.to_f64(), p.c.to_f64());
+                residual_ok(arr, r, s, c, &h_f64(arr, s, c), &mut out)?;
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn residual_ok(
+    arr: &SensorArray,
+    r: &RelationCheck,
+    s: f64,
+    c: f64,
+    h: &[[f64; 3]],
+    out: &mut FloatCheck,
+) -> Result<()> {
+    let v: Vec<f64> = r.coefficients.iter().map(|x| alpha_f64(x, s, c)).collect();
+    let res = numeric::relation_residual(h, &v).map_err(to_numeric)?;
+    if res >= FLOAT_TOL {
+        return Err(internal(format!(
+            "{} {}: exact says it holds at sin α = {s}, float residual {res:e}",
+            arr.name, r.name
+        )));
+    }
+    out.residuals += 1;
+    out.max_residual = out.max_residual.max(res);
+    Ok(())
+}
+
+/// The relations holding at sin α = s, as f64 vectors with their names.
+pub fn relations_f64(
+    arr: &SensorArray,
+    relations: &[RelationCheck],
+    s: f64,
+    c: f64,
+) -> Vec<(String, Vec<f64>)> {
+    let h = h_f64(arr, s, c);
+    relations
+        .iter()
+        .map(|r| {
+            let v: Vec<f64> = r.coefficients.iter().map(|x| alpha_f64(x, s, c)).collect();
+            (r.name.clone(), v)
+        })
+        .filter(|(_, v)| numeric::relation_residual(&h, v).is_ok_and(|x| x < 1e-9))
+        .collect()
+}
+
+/// Options of a simulation study.
+#[derive(Clone, Debug)]
+pub struct SimOptions {
+    /// Fault biases in units of σ (b = 0 gives the false-alarm rate).
+    pub biases: Vec<f64>,
+    /// Trials per bias.
+    pub trials: u64,
+    /// Seed of the generator.
+    pub seed: u64,
+    /// False-alarm probability of the χ² test.
+    pub p_fa: f64,
+    /// Number of faulty sensors, drawn at random in each trial.
+    pub k: usize,
+}
+
+impl Default for SimOptions {
+    /// b = 0, 1, …, 10; 10⁵ trials; seed 296; P_fa = 10⁻³; one fault.
+    fn default() -> Self {
+        SimOptions {
+            biases: (0..=10).map(f64::from).collect(),
+            trials: 100_000,
+            seed: 296,
+            p_fa: 1e-3,
+            k: 1,
+        }
+    }
+}
+
+/// A simulation study of a system at one angle, with the paper's
+/// relations that hold there as the isolation pattern.
+#[derive(Clone, Debug)]
+pub struct SimStudy {
+    /// The system.
+    pub system: String,
+    /// α in degrees.
+    pub alpha_deg: f64,
+    /// The relations used as the pattern.
+    pub relations: Vec<String>,
+    /// The table.
+    pub report: SimReport,
+}
+
+/// Runs [`numeric::simulate`] for `arr` at sin α = s (degrees `deg`).
+pub fn simulate_at(
+    arr: &SensorArray,
+    relations: &[RelationCheck],
+    deg: f64,
+    opts: &SimOptions,
+) -> Result<SimStudy> {
+    let (s, c) = deg.to_radians().sin_cos();
+    let h = h_f64(arr, s, c);
+    let rel = relations_f64(arr, relations, s, c);
+    let mut cfg = SimConfig::new(&h, opts.seed);
+    cfg.biases = opts.biases.clone();
+    cfg.trials = opts.trials;
+    cfg.p_fa = opts.p_fa;
+    cfg.faults = numeric::FaultSpec::Random { k: opts.k };
+    if !rel.is_empty() {
+        cfg.relations = Some(rel.iter().map(|(_, v)| v.clone()).collect());
+    }
+    let report = numeric::simulate(&cfg).map_err(|e| AlgebraError::Domain {
+        message: format!("simulation of {}: {e}", arr.name),
+    })?;
+    Ok(SimStudy {
+        system: arr.name.clone(),
+        alpha_deg: deg,
+        relations: rel.into_iter().map(|(n, _)| n).collect(),
+        report,
+    })
+}

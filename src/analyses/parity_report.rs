@@ -1,0 +1,226 @@
+//! Everything the `parity` command reports about one system, in one struct.
+
+use super::fdi::{column_cos2, fdi, parity_projector, FdiRow};
+use super::parity::{
+    angle, check_relations, clear_denominators, eq3_check, h_alpha, h_at, holds_at,
+    moved_relations, parity_basis, span_checks, At, Eq3Check, RelationCheck, SpanCheck,
+};
+use super::parity_beta::{check_beta, BetaCheck};
+use super::parity_float::{alpha_f64, float_check, FloatCheck};
+use crate::algebra::alpha_zeros::AngleValue;
+use crate::algebra::{linear, OrderedField, Result, SurdAlgebra, ToF64};
+use crate::array::systems::system;
+use crate::array::SensorArray;
+use crate::paper::parity as paper;
+
+/// The largest |cos| between columns of an orthonormal parity matrix.
+#[derive(Clone, Debug, Default)]
+pub struct ColumnIndex {
+    /// (i, j, cos² exactly, cos² in f64 where it is a number).
+    pub pairs: Vec<(usize, usize, String, Option<f64>)>,
+    /// The pair with the largest cos², its cos² exactly and |cos| in f64,
+    /// when it can be named (constant, or at an exact or float α).
+    pub max: Option<(usize, usize, String, f64)>,
+}
+
+/// The parity analysis of one system.
+#[derive(Clone, Debug)]
+pub struct ParityReport {
+    /// System name.
+    pub system: String,
+    /// Sensor names.
+    pub sensors: Vec<String>,
+    /// Where: `generic α`, `sin²α = …`, or `α = …° (float)`.
+    pub place: String,
+    /// The exact angle, when given by u.
+    pub point: Option<AngleValue>,
+    /// α in degrees, when given (or implied by u).
+    pub alpha_deg: Option<f64>,
+    /// n − rank H.
+    pub dimension: usize,
+    /// A basis of the parity space at `place` (generic α when given in degrees).
+    pub basis: Vec<Vec<String>>,
+    /// The paper's relations, decided.
+    pub relations: Vec<RelationCheck>,
+    /// 5S: what each relation needs of β.
+    pub beta: Vec<BetaCheck>,
+    /// Whether the relations span the parity space.
+    pub span: Vec<SpanCheck>,
+    /// 4S No1: eq (3) re-derived from eq (1).
+    pub eq3: Option<Eq3Check>,
+    /// Where detection and isolation were decided.
+    pub fdi_place: String,
+    /// Detection and isolation for k = 1 … n − 3.
+    pub fdi: Vec<FdiRow>,
+    /// The relations each single failure moves.
+    pub moved: Vec<(String, Vec<String>)>,
+    /// The column index.
+    pub column_index: ColumnIndex,
+    /// The float cross-check.
+    pub float_check: FloatCheck,
+}
+
+/// The parity analysis of `name` at `at`. A float cross-check that
+/// disagrees is an error for which [`super::parity::is_internal`] is true.
+pub fn report(name: &str, at: At) -> Result<ParityReport> {
+    let mut arr = system(name)?;
+    let mut relations = check_relations(&mut arr)?;
+    let beta = if name == "5S" {
+        paper::relations("5S")
+            .map(|r| check_beta(&mut arr, r))
+            .collect::<Result<Vec<_>>>()?
+    } else {
+        Vec::new()
+    };
+    let h = h_alpha(&arr);
+    let generic: Vec<Vec<_>> = parity_basis(&h)
+        .iter()
+        .map(|v| clear_denominators(v))
+        .collect();
+    let float = float_check(&arr, &generic, &relations)?;
+    let span = span_checks(&arr, &relations)?;
+    let eq3 = (name == "4S-1").then(eq3_check).transpose()?;
+    let moved = moved_relations(&arr, &relations);
+    let kmax = generic.len();
+    let strings = |b: &[Vec<crate::algebra::Alpha<crate::algebra::Surd>>]| -> Vec<Vec<String>> {
+        b.iter()
+            .map(|v| v.iter().map(|x| x.to_string()).collect())
+            .collect()
+    };
+    let (place, point, alpha_deg, dimension, basis, fdi_place, fdi_rows, column_index) = match &at {
+        At::U(text) => {
+            let p = angle(&mut arr, text)?;
+            for r in relations.iter_mut() {
+                r.holds_at_alpha = Some(holds_at(r, &p)?);
+            }
+            let hp = h_at(&arr, &p.s, &p.c);
+            let b = parity_basis(&hp);
+            let place = format!("sin²α = {} (α = {:.6}°)", p.u, p.degrees);
+            let dim = arr.n() - linear::rank(&hp);
+            let rows = fdi(&b, arr.n(), dim);
+            let ci = column_index_surd(&hp)?;
+            let bs = b
+                .iter()
+                .map(|v| v.iter().map(|x| x.to_string()).collect())
+                .collect();
+            let deg = p.degrees;
+            (place.clone(), Some(p), Some(deg), dim, bs, place, rows, ci)
+        }
+        At::Degrees(deg) => {
+            let (s, c) = deg.to_radians().sin_cos();
+            let hf = super::parity_float::h_f64(&arr, s, c);
+            for r in relations.iter_mut() {
+                let v: Vec<f64> = r.coefficients.iter().map(|x| alpha_f64(x, s, c)).collect();
+                let res = crate::numeric::relation_residual(&hf, &v).unwrap_or(f64::INFINITY);
+                r.holds_at_alpha = Some(res < super::parity_float::FLOAT_TOL);
+            }
+            let ci = column_index_alpha(&arr, Some((s, c)))?;
+            (
+                format!("α = {deg}° (relations checked in f64; basis and FDI at generic α)"),
+                None,
+                Some(*deg),
+                kmax,
+                strings(&generic),
+                "generic α".to_string(),
+                fdi(&generic, arr.n(), kmax),
+                ci,
+            )
+        }
+        At::Generic => (
+            "generic α".to_string(),
+            None,
+            None,
+            kmax,
+            strings(&generic),
+            "generic α".to_string(),
+            fdi(&generic, arr.n(), kmax),
+            column_index_alpha(&arr, None)?,
+        ),
+    };
+    Ok(ParityReport {
+        system: name.to_string(),
+        sensors: arr.sensors.clone(),
+        place,
+        point,
+        alpha_deg,
+        dimension,
+        basis,
+        relations,
+        beta,
+        span,
+        eq3,
+        fdi_place,
+        fdi: fdi_rows,
+        moved,
+        column_index,
+        float_check: float,
+    })
+}
+
+fn column_index_surd(h: &crate::algebra::Matrix<crate::algebra::Surd>) -> Result<ColumnIndex> {
+    if h.rows() <= linear::rank(h) {
+        return Ok(ColumnIndex::default());
+    }
+    let p = parity_projector(h)?;
+    let cos2 = column_cos2(&p);
+    let mut out = ColumnIndex::default();
+    let mut best: Option<usize> = None;
+    for (k, (i, j, x)) in cos2.iter().enumerate() {
+        out.pairs.push((*i, *j, x.to_string(), Some(x.to_f64())));
+        if best.is_none_or(|b| x.cmp_exact(&cos2[b].2).is_gt()) {
+            best = Some(k);
+        }
+    }
+    out.max = best.map(|b| {
+        let (i, j, x) = &cos2[b];
+        (*i, *j, x.to_string(), x.to_f64().sqrt())
+    });
+    Ok(out)
+}
+
+fn column_index_alpha(arr: &SensorArray, at: Option<(f64, f64)>) -> Result<ColumnIndex> {
+    let h = h_alpha(arr);
+    if h.rows() <= linear::rank(&h) {
+        return Ok(ColumnIndex::default());
+    }
+    let p = parity_projector(&h)?;
+    let cos2 = column_cos2(&p);
+    let mut out = ColumnIndex::default();
+    let consts: Option<Vec<_>> = cos2.iter().map(|(_, _, x)| x.as_constant()).collect();
+    for (i, j, x) in &cos2 {
+        let f = match (x.as_constant(), at) {
+            (Some(k), _) => Some(k.to_f64()),
+            (None, Some((s, c))) => Some(alpha_f64(x, s, c)),
+            _ => None,
+        };
+        out.pairs.push((*i, *j, x.to_string(), f));
+    }
+    if let Some(cs) = consts {
+        let mut best: Option<usize> = None;
+        for (k, x) in cs.iter().enumerate() {
+            if best.is_none_or(|b| x.cmp_exact(&cs[b]).is_gt()) {
+                best = Some(k);
+            }
+        }
+        out.max = best.map(|b| {
+            (
+                cos2[b].0,
+                cos2[b].1,
+                cs[b].to_string(),
+                cs[b].to_f64().sqrt(),
+            )
+        });
+    } else if at.is_some() {
+        let mut best: Option<usize> = None;
+        for (k, p) in out.pairs.iter().enumerate() {
+            if best.is_none_or(|b| p.3 > out.pairs[b].3) {
+                best = Some(k);
+            }
+        }
+        out.max = best.map(|b| {
+            let p = &out.pairs[b];
+            (p.0, p.1, p.2.clone(), p.3.unwrap_or(f64::NAN).sqrt())
+        });
+    }
+    Ok(out)
+}

@@ -1,0 +1,3 @@
+//! What the command line prints: readable text and the JSON of the contract.
+
+pub mod parity;
