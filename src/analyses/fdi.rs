@@ -213,3 +213,13 @@ pub fn column_cos2<F: Field>(p: &Matrix<F>) -> Vec<(usize, usize, F)> {
     }
     out
 }
+
+/// Detection and isolation of one further failure after the sensors
+/// `removed` have failed and been taken out: the FDI (k = 1) of the array
+/// of the remaining rows of H, whose parity space is recomputed.
+pub fn fdi_after_removal<F: Field>(h: &Matrix<F>, removed: &[usize]) -> Option<FdiRow> {
+    let keep = crate::array::failure_sets::survivors(h.rows(), removed);
+    let sub = h.select_rows(&keep);
+    let v = linear::nullspace(&sub.transpose());
+    fdi(&v, keep.len(), 1).into_iter().next()
+}
