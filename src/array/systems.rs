@@ -69,8 +69,8 @@ pub fn system(name: &str) -> Result<SensorArray> {
     };
     if let Some(def) = paper::SKEWED.iter().find(|d| d.system == name) {
         for a in def.prose_axes {
-            for k in 0..3 {
-                rows[idx(a.sensor)][k] = Some(entry(&mut env, a.axis[k])?);
+            for (k, text) in a.axis.iter().enumerate() {
+                rows[idx(a.sensor)][k] = Some(entry(&mut env, text)?);
             }
         }
         for d in def.equations {
@@ -82,8 +82,8 @@ pub fn system(name: &str) -> Result<SensorArray> {
             .find(|o| o.system == name)
             .expect("every system is skewed or orthogonal");
         for a in orth.axes {
-            for k in 0..3 {
-                rows[idx(a.sensor)][k] = Some(entry(&mut env, a.axis[k])?);
+            for (k, text) in a.axis.iter().enumerate() {
+                rows[idx(a.sensor)][k] = Some(entry(&mut env, text)?);
             }
         }
     }
