@@ -343,6 +343,18 @@ impl RealAlg {
     }
 
     /// Exact comparison.
+    ///
+    /// ```
+    /// use redimu::algebra::{Poly, Q, RealAlg};
+    /// use std::cmp::Ordering;
+    /// // x² + x − 1: roots (−1 ∓ √5)/2, isolated in (−2, 0) and (0, 2)
+    /// let r = RealAlg::roots_of(&Poly::<Q>::from_ints(&[-1, 1, 1])).unwrap();
+    /// let one = RealAlg::from_rational(&Q::int(1).0);
+    /// let half = RealAlg::from_rational(&Q::frac(-1, 2).0);
+    /// assert_eq!(r[1].cmp(&one), Ordering::Less);
+    /// assert_eq!(r[0].cmp(&half), Ordering::Less);
+    /// assert_eq!(r[0].to_string(), "(-1 - sqrt(5))/2");
+    /// ```
     #[allow(clippy::should_implement_trait)]
     pub fn cmp(&self, other: &RealAlg) -> Ordering {
         match (self.as_rational(), other.as_rational()) {
@@ -403,11 +415,12 @@ impl RealAlg {
         if self.poly.sign_at(q) == 0 {
             return Ordering::Equal;
         }
+        // No sign change on (lo, q]: the root lies in (q, hi).
         let s = self.poly.sign_at(q);
         if s == self.poly.sign_at(&self.iv.lo) {
-            Ordering::Less
-        } else {
             Ordering::Greater
+        } else {
+            Ordering::Less
         }
     }
 }
