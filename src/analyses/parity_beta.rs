@@ -45,7 +45,10 @@ fn beta_env(arr: &SensorArray, s_alpha: i64, c_alpha: i64) -> Env<Alpha<Surd>> {
 }
 
 /// (A, B) per sensor and axis: the entries of the 5S H as sin α·A + cos α·B.
-fn split_entries(arr: &mut SensorArray) -> Result<Vec<[(Alpha<Surd>, Alpha<Surd>); 3]>> {
+/// (A, B) of one entry: E = sin α·A + cos α·B.
+type Split = (Alpha<Surd>, Alpha<Surd>);
+
+fn split_entries(arr: &mut SensorArray) -> Result<Vec<[Split; 3]>> {
     let n = arr.n();
     let zero = (Alpha::zero(), Alpha::zero());
     let mut rows = vec![[zero.clone(), zero.clone(), zero]; n];

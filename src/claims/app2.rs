@@ -193,7 +193,7 @@ fn rel(id: &str, name: &str, rname: &str) -> CheckResult {
             crate::numeric::relation_residual(&h_f64(&arr, s, c), &v).unwrap_or(f64::NAN)
         })
         .collect();
-    if residuals.iter().any(|x| !(x.abs() < 1e-12)) {
+    if residuals.iter().any(|x| x.is_nan() || x.abs() >= 1e-12) {
         return Err(CheckError {
             id: id.into(),
             message: format!("internal inconsistency: exact holds, float residuals {residuals:?}"),

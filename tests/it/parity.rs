@@ -6,7 +6,7 @@ use quickcheck::{Gen, QuickCheck, TestResult};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use redimu::algebra::alpha_zeros::Vanishing;
-use redimu::algebra::{linear, parse_surd, Field, Matrix, Ring, ToF64, Q};
+use redimu::algebra::{linear, parse_surd, Matrix, Ring, ToF64, Q};
 use redimu::analyses::fdi::fdi;
 use redimu::analyses::parity::{check_relations, parity_basis, report, residual, At};
 use redimu::array::systems::system;
@@ -15,7 +15,7 @@ use redimu::claims::verdict::Verdict;
 use redimu::numeric::{self, SimConfig, DEFAULT_RANK_RTOL};
 
 /// Seed of every property run; printed on failure.
-const QC_SEED: u64 = 0x296_A2;
+const QC_SEED: u64 = 0x0002_96A2;
 
 const OPT: &str = "(5-sqrt(5))/10";
 
@@ -261,7 +261,6 @@ fn fdi_of_a_small_exact_matrix() {
     let rows = fdi(&v, 3, 1);
     assert_eq!(rows[0].detected.as_str(), "no");
     assert_eq!(rows[0].isolated.as_str(), "no");
-    let _ = Q::int(1).inv();
 }
 
 #[test]
