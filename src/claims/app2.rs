@@ -519,14 +519,17 @@ fn fdi_6s() -> CheckResult {
     let rows = fdi(&v, arr.n(), 3);
     let (verdict, notes) = compare("6S", &rows);
     let mut after = Vec::new();
+    let mut seq_ok = true;
     for first in 0..arr.n() {
         if let Some(r) = fdi_after_removal(&hp, &[first]) {
+            seq_ok &= (r.detected, r.isolated) == (Ability::Yes, Ability::Yes);
             after.push(json!({"removed": arr.sensors[first], "detected": r.detected.as_str(), "isolated": r.isolated.as_str()}));
         }
     }
     let mut after2 = Vec::new();
     for set in crate::array::failure_sets::combinations(arr.n(), 2) {
         if let Some(r) = fdi_after_removal(&hp, &set) {
+            seq_ok &= (r.detected, r.isolated) == (Ability::Yes, Ability::No);
             after2.push(json!({"removed": set.iter().map(|&i| arr.sensors[i].as_str()).collect::<String>(), "detected": r.detected.as_str(), "isolated": r.isolated.as_str()}));
         }
     }
@@ -538,15 +541,16 @@ fn fdi_6s() -> CheckResult {
             "k = 1, 2 detected and isolated, k = 3 detected only".to_string()
         } else {
             format!(
-                "{}; the {} confused pairs of disjoint 2-sets are listed with their exact fault directions",
+                "{}: {} pairs of disjoint 2-sets confuse faults on an exact line each; read sequentially (failed sensors removed) the statement {}",
                 notes.join("; "),
-                rows.iter().find(|r| r.k == 2).map_or(0, |r| r.confused.len())
+                rows.iter().find(|r| r.k == 2).map_or(0, |r| r.confused.len()),
+                if seq_ok { "holds" } else { "fails too" }
             )
         },
         json!({
             "place": format!("sin²α = {}", fmt_u(&p.u)),
             "fdi": fdi_json(&arr, &rows),
-            "sequential": {"after_one_removed": after, "after_two_removed": after2},
+            "sequential": {"holds": seq_ok, "after_one_removed": after, "after_two_removed": after2},
             "notes": notes,
         }),
     ))
