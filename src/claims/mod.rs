@@ -2,6 +2,7 @@
 //! with evidence, computed when it runs. No verdict is stored.
 
 pub mod app1;
+pub mod app2;
 pub mod conclusions;
 pub mod context;
 pub mod error_analysis;

@@ -21,6 +21,11 @@ pub fn checkers() -> Vec<(String, Checker)> {
     all.extend(super::conclusions::checkers());
     all.extend(super::app1::checkers());
     all.extend(
+        super::app2::checkers()
+            .into_iter()
+            .map(|(id, f)| (id.to_string(), plain(f))),
+    );
+    all.extend(
         super::rel::checkers()
             .into_iter()
             .map(|(id, f)| (id.to_string(), plain(f))),

@@ -124,11 +124,85 @@ pub fn run(cli: Cli) -> Result<String> {
                 Ok(super::reliability::human(&r))
             }
         }
-        Command::Parity { .. } | Command::Analyze { .. } => {
-            Err(Error::Usage("this command is not built yet".into()))
-        }
+        Command::Parity {
+            system: s,
+            alpha,
+            u,
+            simulate,
+            json,
+        } => parity(&s, alpha, u, simulate, json),
+        Command::Analyze { .. } => Err(Error::Usage("this command is not built yet".into())),
         Command::Derive { .. } | Command::Plot { .. } => {
             Err(Error::Usage("this command is not built yet".into()))
         }
     }
+}
+
+fn parity(
+    s: &str,
+    alpha: Option<f64>,
+    u: Option<String>,
+    simulate: bool,
+    json: bool,
+) -> Result<String> {
+    use crate::analyses::parity::{is_internal, At};
+    use crate::analyses::parity_float::{simulate_at, SimOptions};
+    let arr = system(s)?;
+    if let Some(d) = alpha {
+        if !(d.is_finite() && d > 0.0 && d < 90.0) {
+            return Err(Error::Usage(format!(
+                "--alpha {d}: the angle must be in (0, 90) degrees"
+            )));
+        }
+    }
+    let given_u = u.is_some();
+    let at = match (alpha, u) {
+        (Some(d), _) => At::Degrees(d),
+        (None, Some(e)) => At::U(e),
+        _ => At::Generic,
+    };
+    let r = crate::analyses::parity::report(s, at).map_err(|e| {
+        if is_internal(&e) {
+            Error::Inconsistency(e.to_string())
+        } else if given_u {
+            Error::Input(format!("--u: {e}"))
+        } else {
+            Error::Algebra(e)
+        }
+    })?;
+    let sim = if simulate {
+        let deg = alpha.or(r.alpha_deg).unwrap_or_else(|| optimum_deg(s));
+        Some(simulate_at(
+            &arr,
+            &r.relations,
+            deg,
+            &SimOptions::default(),
+        )?)
+    } else {
+        None
+    };
+    if json {
+        let mut v = super::parity::json(&r);
+        if let (Some(sim), Some(obj)) = (&sim, v.as_object_mut()) {
+            obj.insert("simulation".into(), super::parity::simulation_json(sim));
+        }
+        print_json(&v)
+    } else {
+        let mut text = super::parity::human(&r);
+        if let Some(sim) = &sim {
+            text.push('\n');
+            text.push_str(&super::parity::simulation_human(sim));
+        }
+        Ok(text)
+    }
+}
+
+/// The Table 3 optimum of a skewed system in degrees (54.7356° otherwise).
+pub fn optimum_deg(s: &str) -> f64 {
+    crate::paper::formulas::TABLE3
+        .iter()
+        .find(|t| t.system == s)
+        .and_then(|t| crate::algebra::parse_real_alg(t.u).ok())
+        .map(|u| crate::analyses::minimize::alpha_deg(&u))
+        .unwrap_or(54.735_610_317_245_35)
 }

@@ -3,5 +3,6 @@
 pub mod accuracy;
 pub mod cli;
 pub mod exact_text;
+pub mod parity;
 pub mod reliability;
 pub mod verify;

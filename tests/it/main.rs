@@ -1,3 +1,4 @@
 //! The one integration-test binary.
 mod numeric;
+mod parity;
 mod reliability;
