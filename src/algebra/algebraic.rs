@@ -402,11 +402,12 @@ impl RealAlg {
         if self.poly.sign_at(q) == 0 {
             return Ordering::Equal;
         }
+        // No sign change on (lo, q]: the root lies in (q, hi), above q.
         let s = self.poly.sign_at(q);
         if s == self.poly.sign_at(&self.iv.lo) {
-            Ordering::Less
-        } else {
             Ordering::Greater
+        } else {
+            Ordering::Less
         }
     }
 }
