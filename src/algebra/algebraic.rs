@@ -94,6 +94,22 @@ pub fn simplest_between(lo: &BigRational, hi: &BigRational) -> BigRational {
     }
 }
 
+/// What [`RealAlg::reduce`] learns about each root of one square-free
+/// polynomial, computed once for all its roots.
+struct RootCache {
+    rational: Vec<std::cell::OnceCell<Option<BigRational>>>,
+    approx: Vec<std::cell::OnceCell<BigRational>>,
+}
+
+impl RootCache {
+    fn new(n: usize) -> Self {
+        RootCache {
+            rational: (0..n).map(|_| std::cell::OnceCell::new()).collect(),
+            approx: (0..n).map(|_| std::cell::OnceCell::new()).collect(),
+        }
+    }
+}
+
 impl RealAlg {
     /// A rational, as an algebraic number of degree 1.
     pub fn from_rational(q: &BigRational) -> RealAlg {
@@ -114,8 +130,9 @@ impl RealAlg {
         }
         let sf = p.squarefree_part();
         let ivs = sf.isolate_real_roots()?;
+        let cache = RootCache::new(ivs.len());
         Ok((0..ivs.len())
-            .map(|i| RealAlg::reduce(&sf, &ivs, i))
+            .map(|i| RealAlg::reduce(&sf, &ivs, i, &cache))
             .collect())
     }
 
@@ -144,7 +161,12 @@ impl RealAlg {
                 ),
             });
         }
-        Ok(RealAlg::reduce(&sf, &ivs, inside[0]))
+        Ok(RealAlg::reduce(
+            &sf,
+            &ivs,
+            inside[0],
+            &RootCache::new(ivs.len()),
+        ))
     }
 
     fn reduce_no(sf: &Poly<Q>, iv: &RootInterval) -> RealAlg {
@@ -163,7 +185,7 @@ impl RealAlg {
 
     /// Reduces root `i` of the square-free `sf` (isolated by `ivs`) to its
     /// minimal polynomial where that can be certified (module doc).
-    fn reduce(sf: &Poly<Q>, ivs: &[RootInterval], i: usize) -> RealAlg {
+    fn reduce(sf: &Poly<Q>, ivs: &[RootInterval], i: usize, cache: &RootCache) -> RealAlg {
         let iv = &ivs[i];
         if iv.is_exact() {
             return RealAlg::from_rational(&iv.lo);
@@ -171,15 +193,19 @@ impl RealAlg {
         let ints = primitive_integer(sf);
         let lc = ints.last().expect("nonconstant").abs();
         let fine = BigRational::new(BigInt::one(), &lc * &lc * BigInt::from(2));
-        let rational_root = |iv: &RootInterval| -> Option<BigRational> {
-            let r = sf.refine(iv, &fine);
-            if r.is_exact() {
-                return Some(r.lo);
-            }
-            let cand = simplest_between(&r.lo, &r.hi);
-            sf.eval(&Q(cand.clone())).is_zero().then_some(cand)
+        let rational_root = |j: usize| -> Option<BigRational> {
+            cache.rational[j]
+                .get_or_init(|| {
+                    let r = sf.refine(&ivs[j], &fine);
+                    if r.is_exact() {
+                        return Some(r.lo);
+                    }
+                    let cand = simplest_between(&r.lo, &r.hi);
+                    sf.eval(&Q(cand.clone())).is_zero().then_some(cand)
+                })
+                .clone()
         };
-        if let Some(r) = rational_root(iv) {
+        if let Some(r) = rational_root(i) {
             return RealAlg::from_rational(&r);
         }
         let degree = sf.degree().expect("nonconstant");
@@ -192,25 +218,29 @@ impl RealAlg {
         }
         // Approximations to 2^-100 of every real root.
         let eps = BigRational::new(BigInt::one(), BigInt::one() << 100usize);
-        let approx = |iv: &RootInterval| {
-            let r = sf.refine(iv, &eps);
-            (&r.lo + &r.hi) / rat(BigInt::from(2))
+        let approx = |j: usize| {
+            cache.approx[j]
+                .get_or_init(|| {
+                    let r = sf.refine(&ivs[j], &eps);
+                    (&r.lo + &r.hi) / rat(BigInt::from(2))
+                })
+                .clone()
         };
-        let theta = approx(iv);
+        let theta = approx(i);
         let lcq = rat(lc.clone());
         let mut rest = sf.clone();
-        for (j, other) in ivs.iter().enumerate() {
+        for j in 0..ivs.len() {
             if j == i {
                 continue;
             }
-            if let Some(r) = rational_root(other) {
+            if let Some(r) = rational_root(j) {
                 let lin = Poly::new(vec![Q(-r), Q::one()]);
                 if let Ok(q) = rest.exact_div(&lin) {
                     rest = q;
                 }
                 continue;
             }
-            let z = approx(other);
+            let z = approx(j);
             let b = ((&theta + &z) * &lcq).round().to_integer();
             let c = (&theta * &z * &lcq).round().to_integer();
             let cand = int_poly(&[c, -b, lc.clone()]);

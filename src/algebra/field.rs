@@ -95,6 +95,17 @@ pub trait OrderedField: Field + ToF64 {
     fn cmp_exact(&self, other: &Self) -> std::cmp::Ordering {
         (self.clone() - other).signum().cmp(&0)
     }
+    /// The exact sign of `Σ coeffs[k]·x^k` at a rational `x` (Horner's rule
+    /// in the field by default; [`super::Q`] overrides it with integer
+    /// arithmetic, which avoids a gcd per step).
+    fn sign_of_poly_at(coeffs: &[Self], x: &BigRational) -> i32 {
+        let xf = Self::from_rational(x);
+        let mut acc = Self::zero();
+        for a in coeffs.iter().rev() {
+            acc = acc * &xf + a;
+        }
+        acc.signum()
+    }
     /// `|self|`.
     fn abs(&self) -> Self {
         if self.signum() < 0 {

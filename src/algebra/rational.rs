@@ -166,6 +166,41 @@ impl OrderedField for Q {
     fn abs_upper_bound(&self) -> BigRational {
         self.0.abs()
     }
+    /// With x = n/d (d > 0) and L the lcm of the coefficient denominators,
+    /// sign p(x) = sign Σ (L·cₖ)·nᵏ·d^(deg−k): big integers only, no gcd.
+    fn sign_of_poly_at(coeffs: &[Q], x: &BigRational) -> i32 {
+        let Some(top) = coeffs.len().checked_sub(1) else {
+            return 0;
+        };
+        let mut l = BigInt::one();
+        for c in coeffs {
+            if !c.denom().is_one() {
+                l = num_integer::Integer::lcm(&l, c.denom());
+            }
+        }
+        let int = |c: &Q| -> BigInt {
+            if l.is_one() {
+                c.numer().clone()
+            } else {
+                c.numer() * (&l / c.denom())
+            }
+        };
+        let (n, d) = (x.numer(), x.denom());
+        let mut acc = int(&coeffs[top]);
+        let mut dp = BigInt::one();
+        for c in coeffs[..top].iter().rev() {
+            dp *= d;
+            acc = acc * n;
+            if !c.is_zero() {
+                acc += int(c) * &dp;
+            }
+        }
+        match acc.sign() {
+            num_bigint::Sign::Minus => -1,
+            num_bigint::Sign::NoSign => 0,
+            num_bigint::Sign::Plus => 1,
+        }
+    }
 }
 
 /// f64 is an inexact ring: it serves the float analysis of arrays given in

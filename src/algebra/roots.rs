@@ -59,7 +59,7 @@ fn half() -> BigRational {
 impl<F: OrderedField> Poly<F> {
     /// The exact sign of p(x) at a rational x.
     pub fn sign_at(&self, x: &BigRational) -> i32 {
-        self.eval(&F::from_rational(x)).signum()
+        F::sign_of_poly_at(self.coeffs(), x)
     }
 
     /// The Sturm chain p, p′, −rem(p, p′), … of `self`.
@@ -224,11 +224,10 @@ impl<F: OrderedField> Poly<F> {
 
 /// Sign changes of the chain at x, zeros skipped.
 fn sign_changes<F: OrderedField>(seq: &[Poly<F>], x: &BigRational) -> usize {
-    let xf = F::from_rational(x);
     let mut last = 0;
     let mut n = 0;
     for p in seq {
-        let s = p.eval(&xf).signum();
+        let s = p.sign_at(x);
         if s != 0 {
             if last != 0 && s != last {
                 n += 1;
