@@ -50,9 +50,19 @@ pub enum Expr {
     Root(Box<Expr>, Box<Expr>, Box<Expr>, usize),
 }
 
+/// The deepest expression tree accepted: parsing, evaluating and dropping
+/// an [`Expr`] recurse on its depth, so a pathological input (a million
+/// parentheses, or `1+1+…+1` whose tree is a left-deep chain) would
+/// overflow the stack instead of being refused.
+pub const MAX_DEPTH: usize = 1000;
+
 struct Parser<'a> {
     s: &'a [u8],
     i: usize,
+    /// How many nested calls (parentheses, unary signs, sqrt, root) are open.
+    nest: usize,
+    /// The tree depth of the expression parsed last.
+    depth: usize,
 }
 
 fn err<T>(col: usize, message: impl Into<String>) -> Result<T> {
@@ -96,21 +106,46 @@ impl<'a> Parser<'a> {
             }
         }
     }
+    /// Enters one level of recursion, refusing past [`MAX_DEPTH`].
+    fn enter(&mut self) -> Result<()> {
+        self.nest += 1;
+        if self.nest > MAX_DEPTH {
+            return err(
+                self.col(),
+                format!("expression nested deeper than {MAX_DEPTH}"),
+            );
+        }
+        Ok(())
+    }
+    /// The depth of a binary node whose left operand had depth `left`.
+    fn join(&mut self, left: usize, col: usize) -> Result<usize> {
+        let d = 1 + left.max(self.depth);
+        if d > MAX_DEPTH {
+            return err(col, format!("expression nested deeper than {MAX_DEPTH}"));
+        }
+        Ok(d)
+    }
     fn expr(&mut self) -> Result<Expr> {
         let mut e = self.term()?;
+        let mut d = self.depth;
         loop {
+            let col = self.col();
             if self.eat(b'+') {
                 e = Expr::Add(Box::new(e), Box::new(self.term()?));
             } else if self.eat(b'-') {
                 e = Expr::Sub(Box::new(e), Box::new(self.term()?));
             } else {
+                self.depth = d;
                 return Ok(e);
             }
+            d = self.join(d, col)?;
         }
     }
     fn term(&mut self) -> Result<Expr> {
         let mut e = self.unary()?;
+        let mut d = self.depth;
         loop {
+            let col = self.col();
             if self.eat(b'*') {
                 e = Expr::Mul(Box::new(e), Box::new(self.unary()?));
             } else if self.peek() == Some(b'/') {
@@ -118,22 +153,32 @@ impl<'a> Parser<'a> {
                 self.i += 1;
                 e = Expr::Div(Box::new(e), Box::new(self.unary()?), col);
             } else {
+                self.depth = d;
                 return Ok(e);
             }
+            d = self.join(d, col)?;
         }
     }
     fn unary(&mut self) -> Result<Expr> {
         if self.eat(b'-') {
-            return Ok(Expr::Neg(Box::new(self.unary()?)));
+            self.enter()?;
+            let e = Expr::Neg(Box::new(self.unary()?));
+            self.nest -= 1;
+            self.depth += 1;
+            return Ok(e);
         }
         if self.eat(b'+') {
-            return self.unary();
+            self.enter()?;
+            let e = self.unary()?;
+            self.nest -= 1;
+            return Ok(e);
         }
         self.power()
     }
     fn power(&mut self) -> Result<Expr> {
         let base = self.atom()?;
         if self.eat(b'^') {
+            self.depth += 1;
             let neg = self.eat(b'-');
             self.ws();
             let col = self.col();
@@ -157,7 +202,9 @@ impl<'a> Parser<'a> {
             None => err(col, "unexpected end of expression"),
             Some(b'(') => {
                 self.i += 1;
+                self.enter()?;
                 let e = self.expr()?;
+                self.nest -= 1;
                 self.expect(b')')?;
                 Ok(e)
             }
@@ -173,21 +220,32 @@ impl<'a> Parser<'a> {
                 match name.as_str() {
                     "sqrt" => {
                         self.expect(b'(')?;
+                        self.enter()?;
                         let e = self.expr()?;
+                        self.nest -= 1;
+                        self.depth += 1;
                         self.expect(b')')?;
                         Ok(Expr::Sqrt(Box::new(e), col))
                     }
                     "root" => {
                         self.expect(b'(')?;
+                        self.enter()?;
                         let p = self.expr()?;
+                        let mut d = self.depth;
                         self.expect(b',')?;
                         let lo = self.expr()?;
+                        d = d.max(self.depth);
                         self.expect(b',')?;
                         let hi = self.expr()?;
+                        self.depth = 1 + d.max(self.depth);
+                        self.nest -= 1;
                         self.expect(b')')?;
                         Ok(Expr::Root(Box::new(p), Box::new(lo), Box::new(hi), col))
                     }
-                    _ => Ok(Expr::Var { name, col }),
+                    _ => {
+                        self.depth = 1;
+                        Ok(Expr::Var { name, col })
+                    }
                 }
             }
             Some(c) => err(col, format!("unexpected character '{}'", c as char)),
@@ -219,6 +277,7 @@ impl<'a> Parser<'a> {
             .parse()
             .unwrap_or_else(|_| BigInt::zero());
         let den = num_traits::pow(BigInt::from(10), frac.len());
+        self.depth = 1;
         Ok(Expr::Num(BigRational::new(digits, den)))
     }
 }
@@ -228,6 +287,8 @@ pub fn parse(text: &str) -> Result<Expr> {
     let mut p = Parser {
         s: text.as_bytes(),
         i: 0,
+        nest: 0,
+        depth: 0,
     };
     if p.peek().is_none() {
         return err(1, "empty expression");
