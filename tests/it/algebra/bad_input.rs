@@ -1,6 +1,7 @@
 //! Bad input: every refusal is a typed error with a message (and a column
 //! where the input is text), never a panic.
 
+use redimu::algebra::expr::MAX_DEPTH;
 use redimu::algebra::{
     parse, parse_alpha, parse_real_alg, parse_surd, AlgebraError, Alpha, Field, Matrix, Poly,
     RatFunc, RealAlg, Ring, Surd, Tower, Q,
@@ -19,7 +20,10 @@ fn division_by_zero_is_an_error_everywhere() {
     dz(Surd::zero().inv().map(drop));
     dz(RatFunc::<Q>::zero().inv().map(drop));
     dz(RatFunc::new(Poly::<Q>::one(), Poly::zero()).map(drop));
-    dz(RatFunc::<Q>::x().eval(&Q::zero()).and_then(|_| RatFunc::<Q>::x().inv()?.eval(&Q::zero())).map(drop));
+    dz(RatFunc::<Q>::x()
+        .eval(&Q::zero())
+        .and_then(|_| RatFunc::<Q>::x().inv()?.eval(&Q::zero()))
+        .map(drop));
     dz(Alpha::<Q>::zero().inv().map(drop));
     dz(Poly::<Q>::x().divrem(&Poly::zero()).map(drop));
     dz(Matrix::<Q>::zeros(2, 2).inverse().map(drop));
@@ -44,7 +48,10 @@ fn refused_radicands() {
     let r2 = t.adjoin(&Surd::int(2)).unwrap();
     for d in [Surd::int(-3), Surd::zero(), Surd::one() - &r2] {
         let e = t.adjoin(&d).unwrap_err();
-        assert!(matches!(e, AlgebraError::NonPositiveRadicand { .. }), "{d}: {e:?}");
+        assert!(
+            matches!(e, AlgebraError::NonPositiveRadicand { .. }),
+            "{d}: {e:?}"
+        );
         assert!(e.to_string().contains("not positive"), "{e}");
     }
     for (d, root) in [
@@ -54,7 +61,10 @@ fn refused_radicands() {
         (Surd::int(2), "sqrt(2)"),
     ] {
         let e = t.adjoin(&d).unwrap_err();
-        assert!(matches!(e, AlgebraError::AlreadySquare { .. }), "{d}: {e:?}");
+        assert!(
+            matches!(e, AlgebraError::AlreadySquare { .. }),
+            "{d}: {e:?}"
+        );
         assert!(e.to_string().contains(root), "{e}");
     }
     assert_eq!(t.depth(), 1);
@@ -76,9 +86,15 @@ fn refused_radicands() {
 #[test]
 fn root_isolation_of_a_constant() {
     for p in [Poly::<Q>::zero(), Poly::constant(Q::int(3))] {
-        assert_eq!(p.isolate_real_roots().unwrap_err(), AlgebraError::ConstantPolynomial);
+        assert_eq!(
+            p.isolate_real_roots().unwrap_err(),
+            AlgebraError::ConstantPolynomial
+        );
         assert!(p.count_roots(&Q::int(0).0, &Q::int(1).0).is_err());
-        assert_eq!(RealAlg::roots_of(&p).unwrap_err(), AlgebraError::ConstantPolynomial);
+        assert_eq!(
+            RealAlg::roots_of(&p).unwrap_err(),
+            AlgebraError::ConstantPolynomial
+        );
     }
     let e = parse_real_alg("root(3, 0, 1)").unwrap_err();
     assert!(e.to_string().contains("constant"), "{e}");
@@ -136,7 +152,10 @@ fn root_intervals_with_zero_or_two_roots() {
         let e = r.unwrap_err();
         assert!(e.to_string().contains(n), "{text}: {e}");
         let e = parse_surd(text, &mut Tower::new()).unwrap_err();
-        assert!(matches!(e, AlgebraError::Parse { column: 1, .. }), "{text}: {e:?}");
+        assert!(
+            matches!(e, AlgebraError::Parse { column: 1, .. }),
+            "{text}: {e:?}"
+        );
         assert!(e.to_string().contains(n), "{text}: {e}");
     }
     // Not a polynomial, bad bounds, irrational bounds.
@@ -166,18 +185,35 @@ fn alpha_syntax_errors() {
         AlgebraError::Parse { column: 5, .. }
     ));
     assert_eq!(parse_alpha("s^2 + c^2", &mut t).unwrap().to_string(), "1");
-    assert_eq!(parse_alpha("s*c/u", &mut t).unwrap().to_string(), "(1/(u))*s*c");
+    assert_eq!(
+        parse_alpha("s*c/u", &mut t).unwrap().to_string(),
+        "(1/(u))*s*c"
+    );
 }
 
-/// Pathological text does not overflow the stack or hang.
+/// Pathological text is refused with a column instead of overflowing the
+/// stack (it aborted the whole process before `expr::MAX_DEPTH`).
 #[test]
 fn deep_and_long_expressions() {
-    let deep = format!("{}1{}", "(".repeat(100_000), ")".repeat(100_000));
-    let _ = parse(&deep);
-    let neg = format!("{}1", "-".repeat(100_000));
-    let _ = parse(&neg);
-    let long = vec!["1"; 100_000].join("+");
-    if let Ok(e) = parse(&long) {
-        let _ = redimu::algebra::Env::<Surd>::new(Tower::new()).eval(&e);
-    }
+    let refused = |text: &str| {
+        let e = parse(text).unwrap_err();
+        assert!(matches!(e, AlgebraError::Parse { .. }), "{e:?}");
+        assert!(e.to_string().contains("nested deeper than"), "{e}");
+    };
+    refused(&format!("{}1{}", "(".repeat(100_000), ")".repeat(100_000)));
+    refused(&format!("{}1", "-".repeat(100_000)));
+    refused(&format!("{}1", "+".repeat(100_000)));
+    refused(&vec!["1"; 100_000].join("+"));
+    refused(&vec!["2"; 100_000].join("*"));
+    refused(&format!("{}2{}", "sqrt(".repeat(5_000), ")".repeat(5_000)));
+    // Up to the limit, parsing and evaluating (here into the α-field) work.
+    let n = MAX_DEPTH - 2;
+    let sum = vec!["s"; n].join(" + ");
+    let v = parse_alpha(&sum, &mut Tower::new()).unwrap();
+    assert_eq!(v.to_string(), format!("{n}*s"));
+    let nested = format!("{}c{}", "(".repeat(n), ")".repeat(n));
+    assert_eq!(
+        parse_alpha(&nested, &mut Tower::new()).unwrap().to_string(),
+        "c"
+    );
 }

@@ -74,7 +74,10 @@ fn sin36_is_found_inside_the_tower() {
     assert_eq!(p.t.sqrt(&d).unwrap(), s36);
     assert_eq!(p.t.depth(), depth);
     // It is sin 72°·(√5 − 1)/2.
-    assert_eq!(s36, p.s72.clone() * &((p.r5.clone() - &Surd::one()) * &Surd::frac(1, 2)));
+    assert_eq!(
+        s36,
+        p.s72.clone() * &((p.r5.clone() - &Surd::one()) * &Surd::frac(1, 2))
+    );
 }
 
 /// tan(½·arctan 2) = (√5 − 1)/2: with t = tan(θ/2) and tan θ = 2,
@@ -177,7 +180,11 @@ fn sqrt_of_a_product_inside_the_tower() {
         ("sqrt(0)", "0"),
         ("sqrt(9/4)", "3/2"),
     ] {
-        assert_eq!(parse_surd(text, &mut t).unwrap().to_string(), want, "{text}");
+        assert_eq!(
+            parse_surd(text, &mut t).unwrap().to_string(),
+            want,
+            "{text}"
+        );
     }
     assert_eq!(t.depth(), 2);
 }
@@ -203,7 +210,11 @@ fn pentagon_full_array_trace() {
     ];
     let h = Matrix::from_rows(
         rows.iter()
-            .map(|r| r.iter().map(|e| parse_alpha(&sub(e), &mut t).unwrap()).collect())
+            .map(|r| {
+                r.iter()
+                    .map(|e| parse_alpha(&sub(e), &mut t).unwrap())
+                    .collect()
+            })
             .collect(),
     );
     assert_eq!(t.depth(), 2);

@@ -101,7 +101,9 @@ fn field_axioms_ratfunc_q() {
 
 #[test]
 fn ring_axioms_alpha_poly_q() {
-    ring_axioms("α-ring over Q[u]", 100, |d| gen_alpha(d, &|d: &mut Draws| gen_poly(d, 3, &q_small)));
+    ring_axioms("α-ring over Q[u]", 100, |d| {
+        gen_alpha(d, &|d: &mut Draws| gen_poly(d, 3, &q_small))
+    });
 }
 
 #[test]
@@ -124,43 +126,66 @@ fn field_axioms_alpha_q_sqrt5_sin72() {
 /// (sin α = 3/5, cos α = 4/5): evaluation is a ring homomorphism.
 #[test]
 fn alpha_evaluation_is_a_homomorphism() {
-    check("α-ring: eval_at(3/5, 4/5) is a homomorphism", 150, 48, |d| {
-        let g = |d: &mut Draws| gen_alpha(d, &|d: &mut Draws| gen_poly(d, 3, &q_small));
-        let (a, b): (AlphaPoly<Q>, AlphaPoly<Q>) = (g(d), g(d));
-        let (s, c) = (Q::frac(3, 5), Q::frac(4, 5));
-        let ev = |x: &AlphaPoly<Q>| x.eval_at(&s, &c);
-        ensure(ev(&(a.clone() * &b)) == ev(&a) * &ev(&b), || format!("({a})({b})"))?;
-        ensure(ev(&(a.clone() + &b)) == ev(&a) + &ev(&b), || "sum".into())?;
-        let n = a.norm();
-        ensure(n == (a.clone() * &a.flip_c() * &a.flip_s() * &a.flip_s().flip_c()).to_even().unwrap(), || {
-            "norm".into()
-        })?;
-        // The rational-function form agrees, and inverts where it is defined.
-        let af: Alpha<Q> = a.map(|p| RatFunc::poly(p.clone()));
-        ensure(af.eval_at(&s, &c).unwrap() == ev(&a), || "Alpha eval".into())?;
-        if !a.is_zero() && !ev(&a).is_zero() {
-            let inv = af.inv().map_err(|e| e.to_string())?;
-            if let Ok(x) = inv.eval_at(&s, &c) {
-                ensure(x * &ev(&a) == Q::one(), || format!("1/({a}) at (3/5, 4/5)"))?;
+    check(
+        "α-ring: eval_at(3/5, 4/5) is a homomorphism",
+        150,
+        48,
+        |d| {
+            let g = |d: &mut Draws| gen_alpha(d, &|d: &mut Draws| gen_poly(d, 3, &q_small));
+            let (a, b): (AlphaPoly<Q>, AlphaPoly<Q>) = (g(d), g(d));
+            let (s, c) = (Q::frac(3, 5), Q::frac(4, 5));
+            let ev = |x: &AlphaPoly<Q>| x.eval_at(&s, &c);
+            ensure(ev(&(a.clone() * &b)) == ev(&a) * &ev(&b), || {
+                format!("({a})({b})")
+            })?;
+            ensure(ev(&(a.clone() + &b)) == ev(&a) + &ev(&b), || "sum".into())?;
+            let n = a.norm();
+            ensure(
+                n == (a.clone() * &a.flip_c() * &a.flip_s() * &a.flip_s().flip_c())
+                    .to_even()
+                    .unwrap(),
+                || "norm".into(),
+            )?;
+            // The rational-function form agrees, and inverts where it is defined.
+            let af: Alpha<Q> = a.map(|p| RatFunc::poly(p.clone()));
+            ensure(af.eval_at(&s, &c).unwrap() == ev(&a), || {
+                "Alpha eval".into()
+            })?;
+            if !a.is_zero() && !ev(&a).is_zero() {
+                let inv = af.inv().map_err(|e| e.to_string())?;
+                if let Ok(x) = inv.eval_at(&s, &c) {
+                    ensure(x * &ev(&a) == Q::one(), || format!("1/({a}) at (3/5, 4/5)"))?;
+                }
             }
-        }
-        Ok(())
-    });
+            Ok(())
+        },
+    );
 }
 
 // ---- printing then parsing ----
 
 #[test]
 fn print_parse_surd() {
-    for (name, (t, basis)) in [("Q(√2, √3)", tower_2_3()), ("Q(√5, sin 72°)", tower_5_s72())] {
-        check(&format!("print → parse_surd: {name}"), 150, 32, move |d| {
-            let x = gen_surd(d, &basis) * &gen_surd(d, &basis) + &gen_surd(d, &basis);
-            let mut t2 = t.clone();
-            let text = x.to_string();
-            let back = parse_surd(&text, &mut t2).map_err(|e| format!("parse_surd({text}): {e}"))?;
-            ensure(back == x, || format!("{text} parses back as {back}"))?;
-            ensure(t2.depth() == t.depth(), || format!("parsing {text} grew the tower"))
-        });
+    for (name, (t, basis)) in [
+        ("Q(√2, √3)", tower_2_3()),
+        ("Q(√5, sin 72°)", tower_5_s72()),
+    ] {
+        check(
+            &format!("print → parse_surd: {name}"),
+            150,
+            32,
+            move |d| {
+                let x = gen_surd(d, &basis) * &gen_surd(d, &basis) + &gen_surd(d, &basis);
+                let mut t2 = t.clone();
+                let text = x.to_string();
+                let back =
+                    parse_surd(&text, &mut t2).map_err(|e| format!("parse_surd({text}): {e}"))?;
+                ensure(back == x, || format!("{text} parses back as {back}"))?;
+                ensure(t2.depth() == t.depth(), || {
+                    format!("parsing {text} grew the tower")
+                })
+            },
+        );
     }
 }
 
@@ -169,11 +194,13 @@ fn print_parse_poly_and_ratfunc_q() {
     check("print → eval_poly_q / eval_ratfunc_q", 200, 32, |d| {
         let p = gen_poly(d, 6, &gen_q);
         let text = p.to_string();
-        let back = eval_poly_q(&parse(&text).map_err(|e| e.to_string())?, "x").map_err(|e| format!("{text}: {e}"))?;
+        let back = eval_poly_q(&parse(&text).map_err(|e| e.to_string())?, "x")
+            .map_err(|e| format!("{text}: {e}"))?;
         ensure(back == p, || format!("{text} parses back as {back}"))?;
         let f = gen_ratfunc(d, 4, &gen_q);
         let text = f.to_string();
-        let back = eval_ratfunc_q(&parse(&text).map_err(|e| e.to_string())?, "u").map_err(|e| format!("{text}: {e}"))?;
+        let back = eval_ratfunc_q(&parse(&text).map_err(|e| e.to_string())?, "u")
+            .map_err(|e| format!("{text}: {e}"))?;
         ensure(back == f, || format!("{text} parses back as {back}"))
     });
 }
@@ -181,16 +208,24 @@ fn print_parse_poly_and_ratfunc_q() {
 #[test]
 fn print_parse_alpha() {
     let (t, basis) = tower_5_s72();
-    check("print → parse_alpha: α-field over Q(√5, sin 72°)(u)", 60, 48, move |d| {
-        let coef = |d: &mut Draws| gen_surd(d, &basis);
-        let x: Alpha<Surd> = gen_alpha(d, &|d: &mut Draws| gen_ratfunc(d, 3, &coef));
-        x.valid()?;
-        let mut t2 = t.clone();
-        let text = x.to_string();
-        let back = parse_alpha(&text, &mut t2).map_err(|e| format!("parse_alpha({text}): {e}"))?;
-        ensure(back == x, || format!("{text} parses back as {back}"))?;
-        ensure(t2.depth() == t.depth(), || format!("parsing {text} grew the tower"))
-    });
+    check(
+        "print → parse_alpha: α-field over Q(√5, sin 72°)(u)",
+        60,
+        48,
+        move |d| {
+            let coef = |d: &mut Draws| gen_surd(d, &basis);
+            let x: Alpha<Surd> = gen_alpha(d, &|d: &mut Draws| gen_ratfunc(d, 3, &coef));
+            x.valid()?;
+            let mut t2 = t.clone();
+            let text = x.to_string();
+            let back =
+                parse_alpha(&text, &mut t2).map_err(|e| format!("parse_alpha({text}): {e}"))?;
+            ensure(back == x, || format!("{text} parses back as {back}"))?;
+            ensure(t2.depth() == t.depth(), || {
+                format!("parsing {text} grew the tower")
+            })
+        },
+    );
     check("print → parse_alpha: α-field over Q(u)", 100, 48, |d| {
         let x: Alpha<Q> = gen_alpha(d, &|d: &mut Draws| gen_ratfunc(d, 3, &gen_q));
         let text = x.to_string();
@@ -205,7 +240,9 @@ fn print_parse_alpha() {
 
 #[test]
 fn root_isolation_q() {
-    roots::isolation_props("Q", 150, |d| Q(BigRational::new(d.small(3).into(), 32.into())));
+    roots::isolation_props("Q", 150, |d| {
+        Q(BigRational::new(d.small(3).into(), 32.into()))
+    });
 }
 
 #[test]

@@ -18,10 +18,21 @@ fn real_alg_compares_with_a_rational_inside_its_interval() {
     let p: Poly<Q> = Poly::from_ints(&[-2, 0, 0, 1]);
     let r = &RealAlg::roots_of(&p).unwrap()[0];
     assert!(r.interval().lo < q(0, 1) && r.interval().hi > q(2, 1));
-    for (x, want) in [(q(0, 1), Ordering::Greater), (q(5, 4), Ordering::Greater), (q(13, 10), Ordering::Less), (q(2, 1), Ordering::Less)] {
+    for (x, want) in [
+        (q(0, 1), Ordering::Greater),
+        (q(5, 4), Ordering::Greater),
+        (q(13, 10), Ordering::Less),
+        (q(2, 1), Ordering::Less),
+    ] {
         assert_eq!(r.cmp(&RealAlg::from_rational(&x)), want, "∛2 vs {x}");
     }
     assert!(parse_real_alg("root(x^2 - 2, -2, 2)").is_err());
-    assert_eq!(parse_real_alg("root(x^2 - 2, 1, 2)").unwrap().to_string(), "sqrt(2)");
-    assert_eq!(parse_real_alg("root(x^2 - 2, -2, 1)").unwrap().to_string(), "-sqrt(2)");
+    assert_eq!(
+        parse_real_alg("root(x^2 - 2, 1, 2)").unwrap().to_string(),
+        "sqrt(2)"
+    );
+    assert_eq!(
+        parse_real_alg("root(x^2 - 2, -2, 1)").unwrap().to_string(),
+        "-sqrt(2)"
+    );
 }

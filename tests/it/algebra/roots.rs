@@ -72,10 +72,14 @@ pub fn isolation_laws<F: OrderedField>(p: &Poly<F>) -> PropResult {
     let sf = p.squarefree_part();
     for (i, iv) in roots.iter().enumerate() {
         if i > 0 {
-            ensure(roots[i - 1].hi <= iv.lo, || "intervals overlap or are unsorted".into())?;
+            ensure(roots[i - 1].hi <= iv.lo, || {
+                "intervals overlap or are unsorted".into()
+            })?;
         }
         if iv.is_exact() {
-            ensure(p.sign_at(&iv.lo) == 0, || format!("exact root {} is not a root", iv.lo))?;
+            ensure(p.sign_at(&iv.lo) == 0, || {
+                format!("exact root {} is not a root", iv.lo)
+            })?;
         } else {
             ensure(iv.lo < iv.hi, || "lo > hi".into())?;
             ensure(sf.sign_at(&iv.lo) * sf.sign_at(&iv.hi) < 0, || {
@@ -97,7 +101,11 @@ pub fn isolation_laws<F: OrderedField>(p: &Poly<F>) -> PropResult {
     let rq = q.isolate_real_roots().map_err(|e| e.to_string())?;
     let has_zero = p.sign_at(&bq(0)) == 0;
     ensure(rq.len() == roots.len() + usize::from(!has_zero), || {
-        format!("p²·x has {} distinct roots, p has {}", rq.len(), roots.len())
+        format!(
+            "p²·x has {} distinct roots, p has {}",
+            rq.len(),
+            roots.len()
+        )
     })
 }
 
@@ -107,10 +115,15 @@ where
     F: OrderedField,
     G: Fn(&mut Draws) -> F + 'static,
 {
-    check(&format!("root isolation vs f64 sampling: {name}"), tests, 48, move |d| {
-        let p = gen_separated(d, &shift);
-        isolation_laws(&p).map_err(|e| format!("{e}\n  p = {p}"))
-    });
+    check(
+        &format!("root isolation vs f64 sampling: {name}"),
+        tests,
+        48,
+        move |d| {
+            let p = gen_separated(d, &shift);
+            isolation_laws(&p).map_err(|e| format!("{e}\n  p = {p}"))
+        },
+    );
 }
 
 /// A polynomial over Q with rational and quadratic real roots.
@@ -141,12 +154,17 @@ pub fn real_alg_props(tests: u64) {
         let rs = RealAlg::roots_of(&p).map_err(|e| e.to_string())?;
         for (i, r) in rs.iter().enumerate() {
             let f = r.to_f64();
-            ensure(p.eval(&Q(BigRational::from_float(f).unwrap())).0.abs() < bq(1) / bq(1_000_000), || {
-                format!("{r} ≈ {f} is not near a root of {p}")
-            })?;
+            ensure(
+                p.eval(&Q(BigRational::from_float(f).unwrap())).0.abs() < bq(1) / bq(1_000_000),
+                || format!("{r} ≈ {f} is not near a root of {p}"),
+            )?;
             if i > 0 {
-                ensure(rs[i - 1].cmp(r).is_lt(), || format!("roots unsorted: {} !< {r}", rs[i - 1]))?;
-                ensure(r.cmp(&rs[i - 1]).is_gt(), || "cmp not antisymmetric".to_string())?;
+                ensure(rs[i - 1].cmp(r).is_lt(), || {
+                    format!("roots unsorted: {} !< {r}", rs[i - 1])
+                })?;
+                ensure(r.cmp(&rs[i - 1]).is_gt(), || {
+                    "cmp not antisymmetric".to_string()
+                })?;
             }
             let text = r.to_string();
             let back = parse_real_alg(&text).map_err(|e| format!("parse_real_alg({text}): {e}"))?;
@@ -155,13 +173,26 @@ pub fn real_alg_props(tests: u64) {
             // The same number as a root of a different polynomial.
             let p2 = p.clone() * &Poly::from_ints(&[-7, 0, 0, 0, 0, 1]);
             let same = RealAlg::roots_of(&p2).unwrap().into_iter().find(|x| x == r);
-            ensure(same.is_some(), || format!("{r} not found among the roots of {p2}"))?;
+            ensure(same.is_some(), || {
+                format!("{r} not found among the roots of {p2}")
+            })?;
             // sign_of against f64 where q(θ) is not tiny.
-            let q: Poly<Q> = Poly::new(vec![Q(d.rational(9, 5)), Q(d.rational(9, 5)), Q(d.rational(9, 5))]);
-            let qf = q.coeffs().iter().rev().fold(0.0, |acc, c| acc * f + c.to_f64());
+            let q: Poly<Q> = Poly::new(vec![
+                Q(d.rational(9, 5)),
+                Q(d.rational(9, 5)),
+                Q(d.rational(9, 5)),
+            ]);
+            let qf = q
+                .coeffs()
+                .iter()
+                .rev()
+                .fold(0.0, |acc, c| acc * f + c.to_f64());
             if qf.abs() > 1e-6 {
                 ensure(r.sign_of(&q) == if qf > 0.0 { 1 } else { -1 }, || {
-                    format!("sign of {q} at {r} ≈ {f}: exact {} but f64 {qf}", r.sign_of(&q))
+                    format!(
+                        "sign of {q} at {r} ≈ {f}: exact {} but f64 {qf}",
+                        r.sign_of(&q)
+                    )
                 })?;
             }
             // Rationals strictly inside the interval compare right.

@@ -6,9 +6,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed};
-use redimu::algebra::{
-    AlphaOver, Field, Poly, RatFunc, Ring, Surd, Tower, UVar, Q,
-};
+use redimu::algebra::{AlphaOver, Field, Poly, RatFunc, Ring, Surd, Tower, UVar, Q};
 
 /// The canonical-form invariant of a value, checked after every operation.
 pub trait Valid {
@@ -107,9 +105,7 @@ pub fn tower_2_3() -> (Tower, Vec<Surd>) {
 pub fn tower_5_s72() -> (Tower, Vec<Surd>) {
     let mut t = Tower::new();
     let r5 = t.sqrt(&Surd::int(5)).unwrap();
-    let s72 = t
-        .sqrt(&((Surd::int(5) + &r5) * &Surd::frac(1, 8)))
-        .unwrap();
+    let s72 = t.sqrt(&((Surd::int(5) + &r5) * &Surd::frac(1, 8))).unwrap();
     let b3 = r5.clone() * &s72;
     (t, vec![Surd::one(), r5, s72, b3])
 }
