@@ -116,14 +116,47 @@ impl<F: Field> RatFunc<F> {
     }
 }
 
+/// `p/g` for a monic divisor `g` of `p` (free when g = 1).
+fn div_out<F: Field>(p: Poly<F>, g: &Poly<F>) -> Poly<F> {
+    if g.is_one() {
+        p
+    } else {
+        p.exact_div(g).expect("a gcd divides")
+    }
+}
+
 impl<'a, F: Field> Add<&'a RatFunc<F>> for RatFunc<F> {
     type Output = RatFunc<F>;
+    /// Henrici's sum: with g = gcd(b, d), b = g·b', d = g·d' and
+    /// t = a·d' + c·b', t is prime to b' and d', so a/b + c/d =
+    /// (t/h)/(b'·d'·(g/h)) in lowest terms for h = gcd(t, g): two small gcds
+    /// instead of one of the full numerator and denominator.
     fn add(self, o: &'a RatFunc<F>) -> RatFunc<F> {
-        if self.den == o.den {
-            return RatFunc::new(self.num + &o.num, self.den).expect("nonzero");
+        if o.num.is_zero() {
+            return self;
         }
-        let n = self.num * &o.den + &(o.num.clone() * &self.den);
-        RatFunc::new(n, self.den * &o.den).expect("nonzero")
+        if self.num.is_zero() {
+            return o.clone();
+        }
+        let g = self.den.gcd(&o.den);
+        if g.is_one() {
+            let num = self.num * &o.den + &(o.num.clone() * &self.den);
+            return RatFunc {
+                num,
+                den: self.den * &o.den,
+            };
+        }
+        let b1 = div_out(self.den, &g);
+        let d1 = div_out(o.den.clone(), &g);
+        let t = self.num * &d1 + &(o.num.clone() * &b1);
+        if t.is_zero() {
+            return RatFunc::zero();
+        }
+        let h = t.gcd(&g);
+        RatFunc {
+            num: div_out(t, &h),
+            den: b1 * &d1 * &div_out(g, &h),
+        }
     }
 }
 impl<'a, F: Field> Sub<&'a RatFunc<F>> for RatFunc<F> {
@@ -138,7 +171,15 @@ impl<'a, F: Field> Mul<&'a RatFunc<F>> for RatFunc<F> {
         if self.num.is_zero() || o.num.is_zero() {
             return RatFunc::zero();
         }
-        RatFunc::new(self.num * &o.num, self.den * &o.den).expect("nonzero")
+        // Cross-cancel (Henrici): with g₁ = gcd(a, d), g₂ = gcd(c, b),
+        // (a/g₁)(c/g₂) / ((b/g₂)(d/g₁)) is already in lowest terms, and the
+        // denominators stay monic.
+        let g1 = self.num.gcd(&o.den);
+        let g2 = o.num.gcd(&self.den);
+        RatFunc {
+            num: div_out(self.num, &g1) * &div_out(o.num.clone(), &g2),
+            den: div_out(self.den, &g2) * &div_out(o.den.clone(), &g1),
+        }
     }
 }
 impl<F: Field> Neg for RatFunc<F> {
