@@ -321,7 +321,9 @@ impl<'a, F: Ring> Mul<&'a Poly<F>> for Poly<F> {
                 continue;
             }
             for (j, b) in o.c.iter().enumerate() {
-                c[i + j] = c[i + j].clone() + &(a.clone() * b);
+                if !b.is_zero() {
+                    c[i + j] = c[i + j].clone() + &(a.clone() * b);
+                }
             }
         }
         Poly::new(c)

@@ -225,6 +225,8 @@ impl<'a> Add<&'a Surd> for Surd {
     type Output = Surd;
     fn add(self, o: &'a Surd) -> Surd {
         match (&self, o) {
+            (_, Surd::Rat(q)) if q.is_zero() => self,
+            (Surd::Rat(p), _) if p.is_zero() => o.clone(),
             (Surd::Rat(p), Surd::Rat(q)) => Surd::Rat(p + q),
             _ => {
                 let (x, y) = if self.depth() >= o.depth() {
@@ -251,6 +253,10 @@ impl<'a> Mul<&'a Surd> for Surd {
     type Output = Surd;
     fn mul(self, o: &'a Surd) -> Surd {
         match (&self, o) {
+            (Surd::Rat(p), _) if p.is_zero() => self,
+            (_, Surd::Rat(q)) if q.is_zero() => Surd::zero(),
+            (_, Surd::Rat(q)) if q.is_one() => self,
+            (Surd::Rat(p), _) if p.is_one() => o.clone(),
             (Surd::Rat(p), Surd::Rat(q)) => Surd::Rat(p * q),
             _ => {
                 let (x, y) = if self.depth() >= o.depth() {
