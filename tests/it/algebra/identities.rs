@@ -223,3 +223,57 @@ fn pentagon_full_array_trace() {
     assert_eq!(tr, want);
     assert_eq!(tr.to_string(), "(3/5*u - 4/5)/(u^2 - u)");
 }
+
+/// E_R(5,2)² of the pentagonal 5S array, the mean over the ten 2-failure
+/// sets of tr((H_Sᵀ H_S)⁻¹), by adj/det over K[u] as in `benches/engine.rs`:
+/// free of s and c, with rational coefficients.
+#[test]
+fn pentagon_two_failure_trace() {
+    use redimu::algebra::{parse_alpha, Matrix};
+    let mut t = Tower::new();
+    let sub = |e: &str| {
+        e.replace("cb", "((sqrt(5)-1)/4)")
+            .replace("sb", "sqrt((5+sqrt(5))/8)")
+            .replace("ch", "((1+sqrt(5))/4)")
+            .replace("sh", "sqrt((5-sqrt(5))/8)")
+    };
+    let rows = [
+        ["s", "0", "c"],
+        ["s*cb", "s*sb", "c"],
+        ["-s*ch", "s*sh", "c"],
+        ["-s*ch", "-s*sh", "c"],
+        ["s*cb", "-s*sb", "c"],
+    ];
+    let hp = Matrix::from_rows(
+        rows.iter()
+            .map(|r| {
+                r.iter()
+                    .map(|e| parse_alpha(&sub(e), &mut t).unwrap().map(|p| p.numer().clone()))
+                    .collect()
+            })
+            .collect(),
+    );
+    let reps: usize = std::env::var("REDIMU_ER_REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    for _ in 0..reps {
+        let mut acc = RatFunc::<Surd>::zero();
+        let mut sets = 0;
+        for i in 0..5 {
+            for j in i + 1..5 {
+                for k in j + 1..5 {
+                    let g = hp.select_rows(&[i, j, k]).gram();
+                    let tr = g.adjugate().trace().to_even().expect("even");
+                    let det = g.det().to_even().expect("even");
+                    acc = acc + &RatFunc::new(tr, det).unwrap();
+                    sets += 1;
+                }
+            }
+        }
+        assert_eq!(sets, 10);
+        let er = acc * &RatFunc::constant(Surd::frac(1, 10));
+        for c in er.numer().coeffs().iter().chain(er.denom().coeffs()) {
+            assert!(c.as_rational().is_some(), "{c}");
+        }
+        // (14c² + 4s²)/(5s²c²) = (14 − 10u)/(5u(1 − u)).
+        assert_eq!(er.to_string(), "(2*u - 14/5)/(u^2 - u)");
+    }
+}

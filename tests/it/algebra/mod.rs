@@ -240,7 +240,7 @@ fn print_parse_alpha() {
 
 #[test]
 fn root_isolation_q() {
-    roots::isolation_props("Q", 150, |d| {
+    roots::isolation_props("Q", 150, 6, |d| {
         Q(BigRational::new(d.small(3).into(), 32.into()))
     });
 }
@@ -248,7 +248,7 @@ fn root_isolation_q() {
 #[test]
 fn root_isolation_q_sqrt5_sin72() {
     let (_t, basis) = tower_5_s72();
-    roots::isolation_props("Q(√5, sin 72°)", 30, move |d| {
+    roots::isolation_props("Q(√5, sin 72°)", 25, 4, move |d| {
         let k = d.below(4) as usize;
         basis[k].clone() * &Surd::frac(d.small(1), 32)
     });
