@@ -320,10 +320,10 @@ impl RealAlg {
         // θ is not a root of q: narrow until q has no root in the interval.
         let mut iv = self.iv.clone();
         loop {
-            if q.is_constant() || q.count_roots(&iv.lo, &iv.hi).unwrap_or(1) == 0 {
-                if q.sign_at(&iv.hi) != 0 {
-                    return q.sign_at(&iv.hi);
-                }
+            if (q.is_constant() || q.count_roots(&iv.lo, &iv.hi).unwrap_or(1) == 0)
+                && q.sign_at(&iv.hi) != 0
+            {
+                return q.sign_at(&iv.hi);
             }
             let w = iv.width() / rat(BigInt::from(4));
             iv = self.poly.refine(&iv, &w);
@@ -373,6 +373,7 @@ impl RealAlg {
     }
 
     /// Exact comparison.
+    #[allow(clippy::should_implement_trait)] // the public name; RealAlg has no Ord impl
     pub fn cmp(&self, other: &RealAlg) -> Ordering {
         match (self.as_rational(), other.as_rational()) {
             (Some(a), Some(b)) => return a.cmp(&b),

@@ -190,7 +190,7 @@ impl OrderedField for Q {
         let mut dp = BigInt::one();
         for c in coeffs[..top].iter().rev() {
             dp *= d;
-            acc = acc * n;
+            acc *= n;
             if !c.is_zero() {
                 acc += int(c) * &dp;
             }
