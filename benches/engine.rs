@@ -29,7 +29,10 @@ const ROWS: [[&str; 3]; 5] = [
 
 /// H of the 5S array, parsed with `parse_alpha`.
 fn five_s(t: &mut Tower) -> Matrix<Alpha<Surd>> {
-    let sub = |e: &str| DEFS.iter().fold(e.to_string(), |acc, (k, v)| acc.replace(k, v));
+    let sub = |e: &str| {
+        DEFS.iter()
+            .fold(e.to_string(), |acc, (k, v)| acc.replace(k, v))
+    };
     Matrix::from_rows(
         ROWS.iter()
             .map(|r| r.iter().map(|e| parse_alpha(&sub(e), t).unwrap()).collect())
@@ -53,7 +56,11 @@ fn er_5_2(hp: &Matrix<AlphaPoly<Surd>>) -> RatFunc<Surd> {
         for j in i + 1..n {
             for k in j + 1..n {
                 let g = hp.select_rows(&[i, j, k]).gram();
-                let tr = g.adjugate().trace().to_even().expect("tr adj G even in (s, c)");
+                let tr = g
+                    .adjugate()
+                    .trace()
+                    .to_even()
+                    .expect("tr adj G even in (s, c)");
                 let det = g.det().to_even().expect("det G even in (s, c)");
                 acc = acc + &RatFunc::new(tr, det).expect("a nonsingular 3-subset");
             }
@@ -64,7 +71,10 @@ fn er_5_2(hp: &Matrix<AlphaPoly<Surd>>) -> RatFunc<Surd> {
 
 fn check_rational(f: &RatFunc<Surd>) {
     for c in f.numer().coeffs().iter().chain(f.denom().coeffs()) {
-        assert!(c.as_rational().is_some(), "coefficient {c} of {f} is not rational");
+        assert!(
+            c.as_rational().is_some(),
+            "coefficient {c} of {f} is not rational"
+        );
     }
 }
 
@@ -83,9 +93,10 @@ fn bench(c: &mut Criterion) {
     println!("E_R(5,0)^2 = {er0}");
     println!("E_R(5,2)^2 = {er2}");
 
-    c.bench_function("5S: (H^T H)^-1 over the α-field of Q(√5, sin 72°)", |b| {
-        b.iter(|| black_box(&h).gram().inverse().unwrap())
-    });
+    c.bench_function(
+        "5S: (H^T H)^-1 over the α-field of Q(√5, sin 72°)",
+        |b| b.iter(|| black_box(&h).gram().inverse().unwrap()),
+    );
     c.bench_function("5S: E_R(5,2)^2 as a rational function of u", |b| {
         b.iter(|| er_5_2(black_box(&hp)))
     });

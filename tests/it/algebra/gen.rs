@@ -15,7 +15,7 @@ use quickcheck::{Arbitrary, Gen, QuickCheck, TestResult, Testable};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// The fixed seed of every property (each property mixes in its name).
-pub const SEED: u64 = 0x7A1_296_5EED_u64;
+pub const SEED: u64 = 0x007A_1296_5EED_u64;
 
 /// The seed in force: `REDIMU_QC_SEED` (decimal or 0x-hex) or [`SEED`].
 pub fn base_seed() -> u64 {

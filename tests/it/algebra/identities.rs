@@ -248,12 +248,19 @@ fn pentagon_two_failure_trace() {
         rows.iter()
             .map(|r| {
                 r.iter()
-                    .map(|e| parse_alpha(&sub(e), &mut t).unwrap().map(|p| p.numer().clone()))
+                    .map(|e| {
+                        parse_alpha(&sub(e), &mut t)
+                            .unwrap()
+                            .map(|p| p.numer().clone())
+                    })
                     .collect()
             })
             .collect(),
     );
-    let reps: usize = std::env::var("REDIMU_ER_REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    let reps: usize = std::env::var("REDIMU_ER_REPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
     for _ in 0..reps {
         let mut acc = RatFunc::<Surd>::zero();
         let mut sets = 0;
