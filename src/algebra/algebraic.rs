@@ -143,6 +143,10 @@ impl RealAlg {
             return Err(AlgebraError::ConstantPolynomial);
         }
         let sf = p.squarefree_part();
+        if lo == hi && sf.sign_at(lo) == 0 {
+            // Isolation need not land on a rational root exactly.
+            return Ok(RealAlg::from_rational(lo));
+        }
         let ivs = sf.isolate_real_roots()?;
         let inside: Vec<usize> = (0..ivs.len())
             .filter(|&i| {

@@ -36,3 +36,20 @@ fn real_alg_compares_with_a_rational_inside_its_interval() {
         "-sqrt(2)"
     );
 }
+
+/// `root(P, q, q)` names the rational root q itself (documented in
+/// `RealAlg::from_interval`), also when isolation did not land on q exactly.
+#[test]
+fn root_with_equal_bounds_names_the_rational_root() {
+    assert_eq!(
+        parse_real_alg("root(x^2 - 1, 1, 1)").unwrap().to_string(),
+        "1"
+    );
+    assert_eq!(
+        parse_real_alg("root(3*x - 1, 1/3, 1/3)")
+            .unwrap()
+            .to_string(),
+        "1/3"
+    );
+    assert!(parse_real_alg("root(3*x - 1, 1/2, 1/2)").is_err());
+}
