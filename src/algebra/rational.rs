@@ -166,34 +166,40 @@ impl OrderedField for Q {
     fn abs_upper_bound(&self) -> BigRational {
         self.0.abs()
     }
-    /// With integer coefficients and x = p/q, the sign of the homogeneous
-    /// integer value Σ cᵢ pⁱ q^(d−i) = q^d·P(x) (q > 0), free of gcds.
-    fn poly_sign_at(coeffs: &[Q], x: &BigRational) -> i32 {
-        if coeffs.iter().any(|c| !c.0.is_integer()) {
-            let mut acc = BigRational::zero();
-            for c in coeffs.iter().rev() {
-                acc = acc * x + &c.0;
+    /// With x = n/d (d > 0) and L the lcm of the coefficient denominators,
+    /// sign p(x) = sign Σ (L·cₖ)·nᵏ·d^(deg−k): big integers only, no gcd.
+    fn sign_of_poly_at(coeffs: &[Q], x: &BigRational) -> i32 {
+        let Some(top) = coeffs.len().checked_sub(1) else {
+            return 0;
+        };
+        let mut l = BigInt::one();
+        for c in coeffs {
+            if !c.denom().is_one() {
+                l = num_integer::Integer::lcm(&l, c.denom());
             }
-            return sign_of(&acc.numer().clone());
         }
-        let (p, q) = (x.numer(), x.denom());
-        let mut acc = BigInt::zero();
-        let mut qpow = BigInt::one();
-        for c in coeffs.iter().rev() {
-            acc = acc * p + c.0.numer() * &qpow;
-            qpow *= q;
+        let int = |c: &Q| -> BigInt {
+            if l.is_one() {
+                c.numer().clone()
+            } else {
+                c.numer() * (&l / c.denom())
+            }
+        };
+        let (n, d) = (x.numer(), x.denom());
+        let mut acc = int(&coeffs[top]);
+        let mut dp = BigInt::one();
+        for c in coeffs[..top].iter().rev() {
+            dp *= d;
+            acc *= n;
+            if !c.is_zero() {
+                acc += int(c) * &dp;
+            }
         }
-        sign_of(&acc)
-    }
-}
-
-fn sign_of(n: &BigInt) -> i32 {
-    if n.is_zero() {
-        0
-    } else if n.is_negative() {
-        -1
-    } else {
-        1
+        match acc.sign() {
+            num_bigint::Sign::Minus => -1,
+            num_bigint::Sign::NoSign => 0,
+            num_bigint::Sign::Plus => 1,
+        }
     }
 }
 
