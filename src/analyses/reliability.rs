@@ -9,9 +9,8 @@
 //! P(R) = Σ_{S working} R^|S| (1 − R)^(n − |S|).
 //!
 //! The α ∈ (0°, 90°) where a working S loses rank are roots u = sin²α ∈ (0, 1)
-//! of the α-ring norm of its determinant (the product over s → ±s, c → ±c, a
-//! polynomial over Q once a tower constant is divided out), kept only where
-//! the determinant itself vanishes at s, c > 0 ([`sign_at_u`], exact).
+//! of the α-ring norm of its determinant, kept only where the determinant
+//! itself vanishes at s, c > 0 ([`quadrant_zeros`], exact).
 //!
 //! **From the block models** of §4.2 ([`super::blocks`]): series, parallel
 //! and k-out-of-n (eqs 25–27) over the paper's description of each system.
@@ -21,12 +20,11 @@
 
 use super::blocks::{paper_model, Block};
 use super::reliability_poly::{factor, from_working_sizes, mttf, Factored};
-use crate::algebra::alpha_sign::{rational_multiple, sign_at_u};
+use crate::algebra::alpha_zeros::quadrant_zeros;
 use crate::algebra::{expr, AlgebraError, AlphaPoly, Poly, RealAlg, Result, Ring, Surd, Q};
 use crate::array::failure_sets::{combinations, survivors};
 use crate::array::{system, SensorArray};
 use crate::paper::formulas::{ReliabilityEntry, TABLE1};
-use std::cmp::Ordering;
 
 /// One set of kept sensors (at least three) and its rank.
 #[derive(Clone, Debug)]
@@ -77,38 +75,12 @@ impl Geometric {
     }
 }
 
-/// u as α in degrees, α = atan2(√u, √(1 − u)).
-pub fn alpha_deg(u: &RealAlg) -> f64 {
-    let x = u.to_f64();
-    x.sqrt().atan2((1.0 - x).sqrt()).to_degrees()
-}
+pub use super::minimize::alpha_deg;
 
-fn in_open_unit(u: &RealAlg) -> bool {
-    let zero = RealAlg::from_rational(&Q::zero().0);
-    let one = RealAlg::from_rational(&Q::one().0);
-    u.cmp(&zero) == Ordering::Greater && u.cmp(&one) == Ordering::Less
-}
-
-/// The u ∈ (0, 1) where the nonzero `det` vanishes at s, c > 0; `Err` with
-/// a reason when its coefficients are not one tower constant times rationals.
+/// The u ∈ (0, 1) where the nonzero `det` vanishes at s, c > 0
+/// ([`quadrant_zeros`], exact); `Err` with a reason when that cannot be decided.
 fn singular_angles(det: &AlphaPoly<Surd>) -> std::result::Result<Vec<RealAlg>, String> {
-    let Some((_, dq)) = rational_multiple(det) else {
-        return Err(format!(
-            "its determinant {} is not a tower constant times a polynomial over Q",
-            det.fmt_u()
-        ));
-    };
-    let norm = dq.norm();
-    if norm.is_constant() {
-        return Ok(vec![]);
-    }
-    let mut out = Vec::new();
-    for u in RealAlg::roots_of(&norm).map_err(|e| e.to_string())? {
-        if in_open_unit(&u) && sign_at_u(&dq, &u).map_err(|e| e.to_string())? == 0 {
-            out.push(u);
-        }
-    }
-    Ok(out)
+    quadrant_zeros(det).map_err(|e| e.to_string())
 }
 
 /// The geometric route for any exact array.
