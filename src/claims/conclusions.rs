@@ -74,13 +74,7 @@ fn improvement(ctx: &Ctx, n: usize, percent: &str) -> CheckResult {
             "matches": ok,
         }));
     }
-    let verdict = if matching.len() == names.len() {
-        Verdict::Holds
-    } else if matching.is_empty() {
-        Verdict::Fails
-    } else {
-        Verdict::Conditional
-    };
+    let verdict = Verdict::from_cases(matching.len(), names.len() - matching.len());
     let summary = match verdict {
         Verdict::Holds => format!(
             "at the optimum, 1 − E_R({n},0)/E_S rounds to {percent} % for {}",
@@ -193,13 +187,7 @@ fn axes_differ(ctx: &Ctx) -> CheckResult {
             rows.push(json!({"system": t.system, "u": t.u, "m": m, "ex2_rms": ex2.iter().map(|x| x.to_string()).collect::<Vec<_>>(), "all_equal": all_equal}));
         }
     }
-    let verdict = if equal.is_empty() {
-        Verdict::Holds
-    } else if differ.is_empty() {
-        Verdict::Fails
-    } else {
-        Verdict::Conditional
-    };
+    let verdict = Verdict::from_cases(differ.len(), equal.len());
     Ok(ClaimResult::new(
         id,
         verdict,

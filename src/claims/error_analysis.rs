@@ -256,48 +256,56 @@ fn infimum(b: &crate::analyses::accuracy_report::ByFailures) -> Option<crate::al
 }
 
 fn three_left(ctx: &Ctx) -> CheckResult {
-    let id = "err.three-left";
-    let three =
-        crate::algebra::RealAlg::from_rational(&num_rational::BigRational::from_integer(3.into()));
-    let mut rows = Vec::new();
-    let mut ok = true;
-    for &name in SKEWED_NAMES {
-        let arr = ctx.array(id, name)?;
-        let m = arr.n() - 3;
-        let b = ctx.by_failures(id, name, m)?;
-        let inf = infimum(&b).ok_or_else(|| err(id, "no infimum"))?;
-        let above = inf.cmp(&three) == Ordering::Greater;
-        ok &= above;
-        rows.push(json!({"system": name, "m": m, "inf_er2": inf.to_string(), "inf_er2_f64": inf.to_f64(), "above_es2": above}));
-    }
-    Ok(ClaimResult::new(
-        id,
-        Verdict::from_bool(ok),
-        Method::Exact,
+    against_es(
+        ctx,
+        "err.three-left",
+        |n| n - 3,
+        Ordering::Greater,
         "with three sensors left, inf over α of E_R² exceeds E_S² = 3 for every skewed system",
-        json!({"systems": rows}),
-    ))
+    )
 }
 
 fn below_es(ctx: &Ctx) -> CheckResult {
-    let id = "err.below-es";
+    against_es(
+        ctx,
+        "err.below-es",
+        |_| 0,
+        Ordering::Less,
+        "without failures, min over α of E_R² is below E_S² = 3 for every skewed system",
+    )
+}
+
+/// For every skewed system, inf over α of E_R(n, m(n))² compared exactly
+/// with E_S² = 3: the claim is that it is always on the `want` side.
+fn against_es(
+    ctx: &Ctx,
+    id: &str,
+    m_of: fn(usize) -> usize,
+    want: Ordering,
+    summary: &str,
+) -> CheckResult {
     let three =
         crate::algebra::RealAlg::from_rational(&num_rational::BigRational::from_integer(3.into()));
     let mut rows = Vec::new();
     let mut ok = true;
     for &name in SKEWED_NAMES {
-        let b = ctx.by_failures(id, name, 0)?;
+        let m = m_of(ctx.array(id, name)?.n());
+        let b = ctx.by_failures(id, name, m)?;
         let inf = infimum(&b).ok_or_else(|| err(id, "no infimum"))?;
-        let below = inf.cmp(&three) == Ordering::Less;
-        ok &= below;
-        rows.push(json!({"system": name, "min_er2": inf.to_string(), "min_er2_f64": inf.to_f64(), "below_es2": below}));
+        let side = inf.cmp(&three) == want;
+        ok &= side;
+        rows.push(json!({"system": name, "m": m, "inf_er2": inf.to_string(), "inf_er2_f64": inf.to_f64(), "as_claimed": side}));
     }
     Ok(ClaimResult::new(
         id,
         Verdict::from_bool(ok),
         Method::Exact,
-        "without failures, min over α of E_R² is below E_S² = 3 for every skewed system",
-        json!({"systems": rows}),
+        if ok {
+            summary.to_string()
+        } else {
+            format!("not so: {}", serde_json::Value::Array(rows.clone()))
+        },
+        json!({"es2": "3", "systems": rows}),
     ))
 }
 

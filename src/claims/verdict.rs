@@ -24,6 +24,15 @@ impl Verdict {
             Verdict::Conditional => "conditional",
         }
     }
+    /// `holds` when every case is true, `fails` when none is, `conditional`
+    /// when only some are (the evidence then names which).
+    pub fn from_cases(true_cases: usize, false_cases: usize) -> Verdict {
+        match (true_cases, false_cases) {
+            (_, 0) => Verdict::Holds,
+            (0, _) => Verdict::Fails,
+            _ => Verdict::Conditional,
+        }
+    }
     /// `holds` when `b`, else `fails`.
     pub fn from_bool(b: bool) -> Verdict {
         if b {
