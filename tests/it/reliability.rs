@@ -427,8 +427,9 @@ fn user_arrays_with_exceptional_angles() {
     assert_eq!(e.len(), 1);
     assert_eq!(e[0].u.to_string(), "(-1 + sqrt(5))/2");
     assert_eq!(e[0].polynomial, poly("0"));
-    // det = c + √2·s: Gram det 1 + u + 2√2·s·c is not a constant times a
-    // rational element, so its angles are reported as undecided.
+    // det = c + √2·s: Gram det 1 + u + 2√2·s·c has tower coefficients mixed
+    // with rational ones; the first-quadrant zeros are still decided exactly
+    // (there are none: c + √2·s > 0 for s, c > 0).
     let arr = from_rows(
         "odd",
         &[
@@ -439,12 +440,12 @@ fn user_arrays_with_exceptional_angles() {
     )
     .unwrap();
     let r = report_for_array(&arr).unwrap();
-    assert_eq!(
-        r.geometric.unsupported.len(),
-        1,
+    assert!(
+        r.geometric.unsupported.is_empty(),
         "{:?}",
         r.geometric.unsupported
     );
+    assert!(r.geometric.exceptions.is_empty());
     // det = s³ + c³ > 0 on (0°, 90°) although its norm vanishes at 45°.
     let arr = from_rows(
         "6S-ace",
