@@ -132,8 +132,13 @@ pub fn run(cli: Cli) -> Result<String> {
             json,
         } => parity(&s, alpha, u, simulate, json),
         Command::Analyze { .. } => Err(Error::Usage("this command is not built yet".into())),
-        Command::Derive { .. } | Command::Plot { .. } => {
-            Err(Error::Usage("this command is not built yet".into()))
+        Command::Derive { .. } => Err(Error::Usage("this command is not built yet".into())),
+        Command::Plot { out } => {
+            let paths = super::figures::write_all(&out)?;
+            Ok(paths
+                .iter()
+                .map(|p| format!("wrote {}\n", p.display()))
+                .collect())
         }
     }
 }

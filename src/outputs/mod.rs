@@ -3,6 +3,8 @@
 pub mod accuracy;
 pub mod cli;
 pub mod exact_text;
+pub mod figures;
 pub mod parity;
+pub mod plot;
 pub mod reliability;
 pub mod verify;

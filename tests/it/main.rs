@@ -1,5 +1,6 @@
 //! The one integration-test binary.
 mod algebra;
+mod figures;
 mod numeric;
 mod parity;
 mod reliability;
