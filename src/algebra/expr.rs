@@ -505,7 +505,8 @@ pub fn parse_real_alg(text: &str) -> Result<RealAlg> {
     surd_to_real_alg(&v, &t)
 }
 
-/// A tower element of depth ≤ 1 as a real algebraic number.
+/// A tower element as a real algebraic number (any depth; depth ≤ 1 by
+/// its quadratic, deeper by [`nested_to_real_alg`]).
 pub fn surd_to_real_alg(v: &Surd, _t: &Tower) -> Result<RealAlg> {
     match v {
         Surd::Rat(q) => Ok(RealAlg::from_rational(q)),
@@ -527,10 +528,66 @@ pub fn surd_to_real_alg(v: &Surd, _t: &Tower) -> Result<RealAlg> {
                 roots[0].clone()
             })
         }
-        _ => Err(AlgebraError::Domain {
-            message: format!("{v} is nested deeper than one square root"),
-        }),
+        _ => nested_to_real_alg(v),
     }
+}
+
+/// A nonzero polynomial over Q with the root `v`: the norm of x − v down the
+/// tower, one level at a time (P₀ + r·P₁ ↦ P₀² − d·P₁² for r = √d).
+fn rational_annihilator(v: &Surd) -> Result<Poly<Q>> {
+    let mut p: Poly<Surd> = Poly::new(vec![-v.clone(), Surd::one()]);
+    loop {
+        let depth = p.coeffs().iter().map(Surd::depth).max().unwrap_or(0);
+        if depth == 0 {
+            return Ok(p.map(|c| Q(c.as_rational().cloned().unwrap_or_default())));
+        }
+        let Some((_, _, d)) = p
+            .coeffs()
+            .iter()
+            .find(|c| c.depth() == depth)
+            .and_then(Surd::top_parts)
+        else {
+            unreachable!("a coefficient of the greatest depth has top parts")
+        };
+        let (mut p0, mut p1) = (Vec::new(), Vec::new());
+        for c in p.coeffs() {
+            match c.top_parts() {
+                Some((a, b, _)) if c.depth() == depth => {
+                    p0.push(a);
+                    p1.push(b);
+                }
+                _ => {
+                    p0.push(c.clone());
+                    p1.push(Surd::zero());
+                }
+            }
+        }
+        let (p0, p1) = (Poly::new(p0), Poly::new(p1));
+        p = p0.clone() * &p0 - &(p1.clone() * &p1).scale(&d);
+    }
+}
+
+/// A tower element of any depth as a real algebraic number: the root of its
+/// rational annihilator whose isolating interval holds it (exact signs).
+fn nested_to_real_alg(v: &Surd) -> Result<RealAlg> {
+    use super::field::OrderedField;
+    use std::cmp::Ordering;
+    let p = rational_annihilator(v)?;
+    let sf = p.squarefree_part();
+    for iv in sf.isolate_real_roots()? {
+        let (lo, hi) = (Surd::Rat(iv.lo.clone()), Surd::Rat(iv.hi.clone()));
+        let inside = if iv.is_exact() {
+            &lo == v
+        } else {
+            v.cmp_exact(&lo) == Ordering::Greater && v.cmp_exact(&hi) == Ordering::Less
+        };
+        if inside {
+            return RealAlg::from_interval(&sf, &iv.lo, &iv.hi);
+        }
+    }
+    Err(AlgebraError::Domain {
+        message: format!("{v}: no isolating interval of its annihilator holds it"),
+    })
 }
 
 /// Parses a constant into `tower`.
