@@ -74,13 +74,23 @@ pub const FLOAT_TOLERANCE: f64 = 1e-12;
 /// Number of angles of the float cross-check.
 pub const FLOAT_POINTS: usize = 60;
 
-/// The accuracy of `arr` for m = 0 … n−3.
+/// The accuracy of `arr` for m = 0 … n−3, with the float cross-check.
 pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
+    report(arr, true)
+}
+
+/// [`accuracy`] without the float cross-check (`float` is `None`): the
+/// exact part alone, for benchmarks and callers that check otherwise.
+pub fn accuracy_exact(arr: &SensorArray) -> Result<AccuracyReport> {
+    report(arr, false)
+}
+
+fn report(arr: &SensorArray, with_float: bool) -> Result<AccuracyReport> {
     let n = arr.n();
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     for m in 0..=n.saturating_sub(3) {
-        by_failures.push(by_failures_of(arr, m, parametric)?);
+        by_failures.push(by_failures_of(arr, m, parametric, with_float)?);
     }
     Ok(AccuracyReport {
         system: arr.name.clone(),
@@ -90,7 +100,12 @@ pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
     })
 }
 
-fn by_failures_of(arr: &SensorArray, m: usize, parametric: bool) -> Result<ByFailures> {
+fn by_failures_of(
+    arr: &SensorArray,
+    m: usize,
+    parametric: bool,
+    with_float: bool,
+) -> Result<ByFailures> {
     let n = arr.n();
     let mut sum: Alpha<Surd> = Alpha::zero();
     let mut never = Vec::new();
@@ -124,8 +139,8 @@ fn by_failures_of(arr: &SensorArray, m: usize, parametric: bool) -> Result<ByFai
         }
     };
     let float = match &er2 {
-        Some(f) => Some(float_check(arr, m, f, &singular)?),
-        None => None,
+        Some(f) if with_float => Some(float_check(arr, m, f, &singular)?),
+        _ => None,
     };
     Ok(ByFailures {
         m,
