@@ -1,5 +1,8 @@
 //! The one integration-test binary.
+mod accuracy;
 mod algebra;
+mod cli;
 mod numeric;
 mod parity;
 mod reliability;
+mod verdicts;

@@ -10,7 +10,7 @@
 //! * `regressions`: the bugs these tests found.
 
 mod bad_input;
-mod gen;
+pub(crate) mod gen;
 mod identities;
 mod props;
 mod regressions;
