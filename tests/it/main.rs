@@ -1,7 +1,10 @@
 //! The one integration-test binary.
+mod accuracy;
 mod algebra;
+mod cli;
 mod docs;
 mod figures;
 mod numeric;
 mod parity;
 mod reliability;
+mod verdicts;
