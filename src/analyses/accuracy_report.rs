@@ -5,7 +5,8 @@
 use super::accuracy::{as_rational_function, gram_parts, GramRing};
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
 use crate::algebra::{
-    alpha_zeros::quadrant_zeros, Alpha, Field, RatFunc, RealAlg, Ring, Surd, ToF64, Q,
+    alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
+    ToF64, Q,
 };
 use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::array::SensorArray;
@@ -74,13 +75,27 @@ pub const FLOAT_TOLERANCE: f64 = 1e-12;
 /// Number of angles of the float cross-check.
 pub const FLOAT_POINTS: usize = 60;
 
+/// Per-sensor weights of a weighted least-squares analysis.
+#[derive(Clone, Copy, Debug)]
+pub struct Weights<'a> {
+    /// wⱼ of G = Σ wⱼ hⱼhⱼᵀ (1/(σⱼ²|hⱼ|²) for rows hⱼ as written).
+    pub gram: &'a [Surd],
+    /// σⱼ for the float cross-check (which normalises the rows itself).
+    pub sigma_f64: &'a [f64],
+}
+
 /// The accuracy of `arr` for m = 0 … n−3.
 pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
+    accuracy_weighted(arr, None)
+}
+
+/// [`accuracy`] with G_S = Σ_{j∈S} wⱼ hⱼhⱼᵀ (rows of any length, weighted).
+pub fn accuracy_weighted(arr: &SensorArray, w: Option<Weights>) -> Result<AccuracyReport> {
     let n = arr.n();
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     for m in 0..=n.saturating_sub(3) {
-        by_failures.push(by_failures_of(arr, m, parametric)?);
+        by_failures.push(by_failures_of(arr, m, parametric, w)?);
     }
     Ok(AccuracyReport {
         system: arr.name.clone(),
@@ -90,13 +105,45 @@ pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
     })
 }
 
-fn by_failures_of(arr: &SensorArray, m: usize, parametric: bool) -> Result<ByFailures> {
+/// det G and adj G of G = Σ_{j∈keep} wⱼ hⱼhⱼᵀ (wⱼ = 1 without weights).
+pub fn weighted_gram_parts(
+    arr: &SensorArray,
+    keep: &[usize],
+    w: Option<Weights>,
+) -> (AlphaPoly<Surd>, crate::algebra::Matrix<AlphaPoly<Surd>>) {
+    let Some(w) = w else {
+        return gram_parts(&arr.h, keep);
+    };
+    let hs = arr.h.select_rows(keep);
+    let mut wh = hs.clone();
+    for (i, &j) in keep.iter().enumerate() {
+        let k = AlphaPoly::new(
+            Poly::constant(w.gram[j].clone()),
+            Poly::zero(),
+            Poly::zero(),
+            Poly::zero(),
+        );
+        for c in 0..3 {
+            let x = wh.get(i, c).clone() * &k;
+            wh.set(i, c, x);
+        }
+    }
+    let g = hs.transpose() * &wh;
+    (g.det(), g.adjugate())
+}
+
+fn by_failures_of(
+    arr: &SensorArray,
+    m: usize,
+    parametric: bool,
+    w: Option<Weights>,
+) -> Result<ByFailures> {
     let n = arr.n();
     let mut sum: Alpha<Surd> = Alpha::zero();
     let mut never = Vec::new();
     let mut singular: Vec<SingularAngle> = Vec::new();
     for failed in combinations(n, m) {
-        let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
+        let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
         if det.is_zero() {
             never.push(failed);
             continue;
@@ -124,7 +171,7 @@ fn by_failures_of(arr: &SensorArray, m: usize, parametric: bool) -> Result<ByFai
         }
     };
     let float = match &er2 {
-        Some(f) => Some(float_check(arr, m, f, &singular)?),
+        Some(f) => Some(float_check(arr, m, f, &singular, w.map(|w| w.sigma_f64))?),
         None => None,
     };
     Ok(ByFailures {
@@ -164,7 +211,12 @@ fn float_check(
     m: usize,
     f: &RatFunc<Q>,
     singular: &[SingularAngle],
+    sigma: Option<&[f64]>,
 ) -> Result<FloatCheck> {
+    let opts = numeric::LstsqOptions {
+        sigma,
+        ..Default::default()
+    };
     let mut points = 0;
     let mut worst = 0.0f64;
     let count = if arr.is_parametric() { FLOAT_POINTS } else { 1 };
@@ -174,7 +226,7 @@ fn float_check(
             continue;
         }
         let alpha = deg.to_radians();
-        let fl = numeric::failures(&arr.h_f64(alpha), m, &numeric::LstsqOptions::default())
+        let fl = numeric::failures(&arr.h_f64(alpha), m, &opts)
             .map_err(|e| Error::Inconsistency(format!("float path failed at α = {deg}°: {e}")))?;
         if !fl.singular.is_empty() {
             continue;

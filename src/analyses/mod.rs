@@ -9,6 +9,7 @@
 
 pub mod accuracy;
 pub mod accuracy_report;
+pub mod analyze;
 pub mod blocks;
 pub mod fdi;
 pub mod minimize;

@@ -2,6 +2,8 @@
 //! functions of the angle α; the paper's ten systems; arrays from files.
 
 pub mod failure_sets;
+pub mod file;
+pub mod generators;
 pub mod sensor_array;
 pub mod systems;
 

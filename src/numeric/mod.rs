@@ -25,6 +25,7 @@ pub mod lstsq;
 pub mod parity;
 pub mod simulate;
 pub mod stats;
+pub mod sweep;
 
 pub use combinations::{binomial, Combinations};
 pub use failures::{failures, failures_all, FailureSet, Failures, SingularSet};

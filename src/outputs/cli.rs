@@ -65,6 +65,15 @@ pub enum Command {
         /// One JSON document on standard output.
         #[arg(long)]
         json: bool,
+        /// Only m = 0 … K failures.
+        #[arg(long, value_name = "K")]
+        max_failures: Option<usize>,
+        /// Past this many failure sets for one m, sample this many instead.
+        #[arg(long, value_name = "N", default_value_t = crate::numeric::sweep::EXHAUSTIVE_LIMIT)]
+        limit: u64,
+        /// Seed of the failure-set sampler.
+        #[arg(long, value_name = "SEED", default_value_t = 0x5eed_2960)]
+        seed: u64,
     },
     /// Write the derivation documents.
     Derive {
@@ -131,7 +140,28 @@ pub fn run(cli: Cli) -> Result<String> {
             simulate,
             json,
         } => parity(&s, alpha, u, simulate, json),
-        Command::Analyze { .. } => Err(Error::Usage("this command is not built yet".into())),
+        Command::Analyze {
+            file,
+            json,
+            max_failures,
+            limit,
+            seed,
+        } => {
+            if limit == 0 {
+                return Err(Error::Usage("--limit must be at least 1".into()));
+            }
+            let arr = crate::array::file::read(&file)?;
+            let opts = crate::analyses::analyze::Options {
+                max_failures,
+                sweep: crate::numeric::sweep::SweepOptions { limit, seed },
+            };
+            let r = crate::analyses::analyze::analyze(&arr, &opts)?;
+            if json {
+                print_json(&super::analyze::json(&r))
+            } else {
+                Ok(super::analyze::human(&r))
+            }
+        }
         Command::Derive { .. } | Command::Plot { .. } => {
             Err(Error::Usage("this command is not built yet".into()))
         }

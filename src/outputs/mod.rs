@@ -1,6 +1,7 @@
 //! What users see: the command line, text reports, JSON, documents, figures.
 
 pub mod accuracy;
+pub mod analyze;
 pub mod cli;
 pub mod exact_text;
 pub mod parity;

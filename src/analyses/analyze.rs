@@ -1,0 +1,413 @@
+//! Everything `redimu analyze` reports about a user's array.
+//!
+//! For every m = 0 … n−3 (or up to `--max-failures`): E_R(n,m) and the worst
+//! E_T with its failure set from the float sweep ([`crate::numeric::sweep`]),
+//! the exact E_R(n,m)² for an exact array ([`super::accuracy_report`]), the
+//! Pejsa bound E_T ≥ 3/√k (k unit-weight axes; 9/tr G in general) and the
+//! efficiency bound/E; the reliability polynomial and MTTF; the parity
+//! dimension, detection and isolation, and the column index.
+
+use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
+use super::fdi::{fdi, Ability};
+use super::minimize::alpha_deg;
+use super::reliability::{report_for_array, ReliabilityReport};
+use super::reliability_poly::{from_working_sizes, mttf};
+use crate::algebra::{linear, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
+use crate::array::failure_sets::survivors;
+use crate::array::file::UserArray;
+use crate::error::{Error, Result};
+use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepOptions};
+use crate::numeric::{column_separation, parity_basis, ColumnSeparation, DEFAULT_RANK_RTOL};
+
+/// Options of [`analyze`].
+#[derive(Clone, Copy, Debug)]
+pub struct Options {
+    /// Only m ≤ this.
+    pub max_failures: Option<usize>,
+    /// The float sweep's exhaustive limit and seed.
+    pub sweep: SweepOptions,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            max_failures: None,
+            sweep: SweepOptions::default(),
+        }
+    }
+}
+
+/// Most sensors for the parity/FDI part (a full n × n SVD).
+pub const MAX_PARITY_SENSORS: usize = 512;
+/// Most sensors for unequal failure rates (2ⁿ subsets).
+pub const MAX_RATE_SENSORS: usize = 16;
+
+/// One m.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// Failed sensors.
+    pub m: usize,
+    /// C(n, m) (saturating).
+    pub total: u64,
+    /// The float sweep.
+    pub sweep: Sweep,
+    /// E_R(n,m)² exactly, as a function of u (exact arrays without singular sets).
+    pub er2: Option<String>,
+    /// E_T² of the worst set exactly (exact non-parametric arrays).
+    pub worst_et2: Option<String>,
+}
+
+impl Row {
+    /// E_R in f64 (None when a set is singular).
+    pub fn er_f64(&self) -> Option<f64> {
+        self.sweep.mean_et2().map(f64::sqrt)
+    }
+    /// The worst E_T in f64.
+    pub fn worst_et_f64(&self) -> Option<f64> {
+        self.sweep.worst.as_ref().map(|w| w.1.sqrt())
+    }
+    /// The bound √(mean 9/tr G_S) (= 3/√(n−m) for unit weights).
+    pub fn bound(&self) -> Option<f64> {
+        self.sweep.mean_bound2().map(f64::sqrt)
+    }
+    /// bound / E_R.
+    pub fn efficiency(&self) -> Option<f64> {
+        Some(self.bound()? / self.er_f64()?)
+    }
+    /// The worst set's own bound over its E_T.
+    pub fn worst_efficiency(&self) -> Option<f64> {
+        Some(self.sweep.worst_bound2.sqrt() / self.worst_et_f64()?)
+    }
+}
+
+/// The reliability part.
+#[derive(Clone, Debug)]
+pub struct Reliability {
+    /// P(R) (equal failure rates).
+    pub polynomial: Option<Poly<Q>>,
+    /// MTTF in units of t0.
+    pub mttf: Q,
+    /// How the working sets were found.
+    pub method: String,
+}
+
+/// Detection/isolation of k failures.
+#[derive(Clone, Debug)]
+pub struct FdiSummary {
+    /// k.
+    pub k: usize,
+    /// Detected.
+    pub detected: Ability,
+    /// Isolated.
+    pub isolated: Ability,
+}
+
+/// The parity part.
+#[derive(Clone, Debug)]
+pub struct Parity {
+    /// n − rank H.
+    pub dimension: usize,
+    /// Detection and isolation.
+    pub fdi: Vec<FdiSummary>,
+    /// How `fdi` was decided.
+    pub fdi_method: String,
+    /// The column index (f64, unit axes).
+    pub columns: Option<ColumnSeparation>,
+}
+
+/// The report.
+#[derive(Clone, Debug)]
+pub struct AnalyzeReport {
+    /// The array.
+    pub array: UserArray,
+    /// α (degrees) at which the float parts were evaluated (parametric arrays).
+    pub alpha_deg: Option<f64>,
+    /// Where that α came from.
+    pub alpha_source: String,
+    /// One row per m.
+    pub rows: Vec<Row>,
+    /// The exact accuracy report (exact arrays).
+    pub accuracy: Option<AccuracyReport>,
+    /// The exact reliability report (exact arrays, equal rates).
+    pub reliability_report: Option<ReliabilityReport>,
+    /// Reliability, or why not.
+    pub reliability: std::result::Result<Reliability, String>,
+    /// Parity, or why not.
+    pub parity: std::result::Result<Parity, String>,
+    /// The options used.
+    pub options: Options,
+}
+
+/// Analyses an array read by [`crate::array::file::read`].
+pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
+    let n = arr.n();
+    let mmax = opts.max_failures.unwrap_or(n - 3).min(n - 3);
+    let mut accuracy = None;
+    let mut reliability_report = None;
+    if let Some(e) = &arr.exact {
+        let unit = e.weights.iter().all(|w| w == &Surd::one());
+        let w = Weights {
+            gram: &e.weights,
+            sigma_f64: &arr.sigma_f64,
+        };
+        accuracy = Some(accuracy_weighted(&e.array, (!unit).then_some(w))?);
+        reliability_report = Some(report_for_array(&e.array)?);
+    }
+    let (alpha, alpha_source) = if arr.parametric {
+        match (arr.alpha_deg, &accuracy) {
+            (Some(d), _) => (Some(d), "alpha_deg of the file".to_string()),
+            (None, Some(acc)) => match acc.by_failures.iter().find_map(|b| {
+                b.minimum
+                    .as_ref()
+                    .and_then(|m| m.minimizers.first())
+                    .map(|u| (b.m, u))
+            }) {
+                Some((m, u)) => (
+                    Some(alpha_deg(u)),
+                    format!("the minimiser of E_R(n,{m}), the first m whose E_R depends on α"),
+                ),
+                None => (
+                    Some(45.0),
+                    "45° (no E_R(n,m) has an interior minimiser)".to_string(),
+                ),
+            },
+            (None, None) => (Some(45.0), "45°".to_string()),
+        }
+    } else {
+        (None, String::new())
+    };
+    let unit = arr.unit_axes_at(alpha.unwrap_or(45.0));
+    let w = arr.weights_f64();
+    let mut rows = Vec::with_capacity(mmax + 1);
+    for m in 0..=mmax {
+        let sw = sweep(&unit, &w, m, &opts.sweep);
+        let mut row = Row {
+            m,
+            total: binomial_sat(n, m),
+            sweep: sw,
+            er2: None,
+            worst_et2: None,
+        };
+        if let (Some(acc), Some(e)) = (&accuracy, &arr.exact) {
+            let b = &acc.by_failures[m];
+            row.er2 = b.er2.as_ref().map(|f| f.fmt_var("u"));
+            if let (Some(f), false) = (&b.er2, arr.parametric) {
+                let exact = super::accuracy_report::constant_value(f).map(|q| q.to_f64());
+                if let (Some(x), Some(y)) = (exact, row.sweep.mean_et2()) {
+                    if (x - y).abs() > 1e-9 * x.abs().max(1.0) {
+                        return Err(Error::Inconsistency(format!(
+                            "E_R({n},{m})²: exact {x} and the float sweep {y} differ"
+                        )));
+                    }
+                }
+            }
+            if !arr.parametric {
+                if let Some((set, _)) = &row.sweep.worst {
+                    let uw = e.weights.iter().all(|w| w == &Surd::one());
+                    let wt = Weights {
+                        gram: &e.weights,
+                        sigma_f64: &arr.sigma_f64,
+                    };
+                    let (det, adj) =
+                        weighted_gram_parts(&e.array, &survivors(n, set), (!uw).then_some(wt));
+                    let c = |x: &crate::algebra::AlphaPoly<Surd>| x.parts()[0].coeff(0);
+                    if !det.is_zero() {
+                        if let Ok(v) = c(&adj.trace()).div(&c(&det)) {
+                            row.worst_et2 = Some(v.to_string());
+                        }
+                    }
+                }
+            }
+        }
+        rows.push(row);
+    }
+    let reliability = reliability_part(arr, &rows, &reliability_report, mmax, &unit);
+    let parity = parity_part(arr, &unit);
+    Ok(AnalyzeReport {
+        array: arr.clone(),
+        alpha_deg: alpha,
+        alpha_source,
+        rows,
+        accuracy,
+        reliability_report,
+        reliability,
+        parity,
+        options: *opts,
+    })
+}
+
+fn reliability_part(
+    arr: &UserArray,
+    rows: &[Row],
+    exact: &Option<ReliabilityReport>,
+    mmax: usize,
+    unit: &[[f64; 3]],
+) -> std::result::Result<Reliability, String> {
+    let n = arr.n();
+    let rates = &arr.failure_rates;
+    let equal = rates.iter().all(|r| r == &rates[0]);
+    if equal {
+        let lambda = rates[0].clone();
+        let scale = |q: Q| q.div(&lambda).map_err(|e| e.to_string());
+        if let Some(r) = exact {
+            return Ok(Reliability {
+                polynomial: Some(r.polynomial.clone()),
+                mttf: scale(r.mttf.clone())?,
+                method: "exact rank of every set of kept sensors (geometric route)".into(),
+            });
+        }
+        if mmax < n - 3 {
+            return Err("not computed: --max-failures leaves out some failure sets".into());
+        }
+        if rows.iter().any(|r| !r.sweep.exhaustive) {
+            return Err(format!(
+                "not computed: some m has more than {} failure sets (sampled)",
+                rows[0]
+                    .sweep
+                    .sets
+                    .max(1)
+                    .max(crate::numeric::sweep::EXHAUSTIVE_LIMIT)
+            ));
+        }
+        let sizes = rows
+            .iter()
+            .flat_map(|r| std::iter::repeat_n(n - r.m, r.sweep.spanning as usize));
+        let p = from_working_sizes(n, sizes);
+        let t = mttf(&p).map_err(|e| e.to_string())?;
+        return Ok(Reliability {
+            polynomial: Some(p),
+            mttf: scale(t)?,
+            method: format!(
+                "float rank of every set of kept sensors (det G_S > {:e}·(tr G_S/3)³)",
+                crate::numeric::sweep::SWEEP_DET_RTOL
+            ),
+        });
+    }
+    if n > MAX_RATE_SENSORS {
+        return Err(format!(
+            "not computed: unequal failure rates need all 2ⁿ sets, n ≤ {MAX_RATE_SENSORS}"
+        ));
+    }
+    // working[mask of kept sensors]
+    let full = 1usize << n;
+    let mut f: Vec<i64> = vec![0; full];
+    match exact {
+        Some(r) => {
+            for s in r.geometric.sets.iter().filter(|s| s.spans) {
+                f[s.kept.iter().fold(0, |a, &j| a | (1 << j))] = 1;
+            }
+        }
+        None => {
+            for (mask, x) in f.iter_mut().enumerate() {
+                let mut g = [0.0; 6];
+                for (j, a) in unit.iter().enumerate() {
+                    if mask >> j & 1 == 1 {
+                        let o = [
+                            a[0] * a[0],
+                            a[0] * a[1],
+                            a[0] * a[2],
+                            a[1] * a[1],
+                            a[1] * a[2],
+                            a[2] * a[2],
+                        ];
+                        for k in 0..6 {
+                            g[k] += o[k];
+                        }
+                    }
+                }
+                *x = crate::numeric::sweep::inv_trace(&g).is_some() as i64;
+            }
+        }
+    }
+    // Möbius transform: c_T = Σ_{S⊆T} (−1)^{|T∖S|} f(S).
+    for j in 0..n {
+        for mask in 0..full {
+            if mask >> j & 1 == 1 {
+                f[mask] -= f[mask ^ (1 << j)];
+            }
+        }
+    }
+    // P(t) = Σ_T c_T e^{−λ(T) t}; MTTF = Σ_{T≠∅} c_T / λ(T).
+    let mut total = Q::zero();
+    for (mask, &c) in f.iter().enumerate().skip(1) {
+        if c == 0 {
+            continue;
+        }
+        let mut l = Q::zero();
+        for (j, r) in rates.iter().enumerate() {
+            if mask >> j & 1 == 1 {
+                l = l + r;
+            }
+        }
+        total = total + &Q::from_int(c).div(&l).map_err(|e| e.to_string())?;
+    }
+    Ok(Reliability {
+        polynomial: None,
+        mttf: total,
+        method: format!(
+            "unequal failure rates: P(t) = Σ_T c_T exp(−λ_T t) over the {} working sets ({} rank)",
+            f.len(),
+            if exact.is_some() { "exact" } else { "float" }
+        ),
+    })
+}
+
+fn parity_part(arr: &UserArray, unit: &[[f64; 3]]) -> std::result::Result<Parity, String> {
+    let n = arr.n();
+    let dimension = n - 3;
+    if n > MAX_PARITY_SENSORS {
+        return Err(format!("not computed: n > {MAX_PARITY_SENSORS}"));
+    }
+    let columns = if dimension == 0 {
+        None
+    } else {
+        let pb = parity_basis(unit, DEFAULT_RANK_RTOL).map_err(|e| e.to_string())?;
+        Some(column_separation(&pb.v).map_err(|e| e.to_string())?)
+    };
+    if let (Some(e), false, true) = (&arr.exact, arr.parametric, n <= 10) {
+        let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
+        let v = linear::nullspace(&h.transpose());
+        let kmax = dimension.min(if n <= 8 { 3 } else { 2 });
+        let rows = fdi(&v, n, kmax);
+        return Ok(Parity {
+            dimension,
+            fdi: rows
+                .iter()
+                .map(|r| FdiSummary {
+                    k: r.k,
+                    detected: r.detected,
+                    isolated: r.isolated,
+                })
+                .collect(),
+            fdi_method: format!("exact, k ≤ {kmax}"),
+            columns,
+        });
+    }
+    let fdi = match &columns {
+        None => vec![],
+        Some(c) => {
+            let detected = if c.zero_columns.is_empty() {
+                Ability::Yes
+            } else {
+                Ability::No
+            };
+            let isolated =
+                if detected == Ability::Yes && c.max_abs_cos < 1.0 - 1e-9 && dimension >= 2 {
+                    Ability::Yes
+                } else {
+                    Ability::No
+                };
+            vec![FdiSummary {
+                k: 1,
+                detected,
+                isolated,
+            }]
+        }
+    };
+    Ok(Parity {
+        dimension,
+        fdi,
+        fdi_method: "f64, k = 1: detected iff no zero column of V, isolated iff no two columns parallel (|cos| < 1 − 1e-9)".into(),
+        columns,
+    })
+}

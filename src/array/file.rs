@@ -1,0 +1,713 @@
+//! Arrays read from a user's TOML file (the `analyze` command).
+//!
+//! # Format (see `docs/input.md` for examples)
+//!
+//! ```toml
+//! name = "my array"          # optional
+//! alpha_deg = 54.7356        # optional: where a parametric array is evaluated in f64
+//!
+//! [[sensor]]
+//! name = "a"                 # unique over the whole file
+//! axis = ["s", "0", "c"]     # exact strings (s = sin α, c = cos α, u = sin²α allowed),
+//!                            # TOML integers (exact), or TOML floats (plain numbers)
+//! sigma = "2"                # optional noise σ (default 1): weighted least squares
+//! failure_rate = 1           # optional λ (default 1, units of 1/t0)
+//!
+//! [[cone]]                   # n axes at half-angle θ about x3
+//! name = "k"                 # name prefix (sensors k1 … kn); default "cone<i>-"
+//! n = 5
+//! cos = "c"                  # cos θ and sin θ exactly (both), or:
+//! sin = "s"
+//! # half_angle_deg = 54.7356 # exact when an integer multiple of 18°, 30° or 45°
+//! azimuth_deg = 0            # azimuth of the first axis (default 0)
+//!
+//! [[triad]]                  # three orthogonal axes
+//! name = "t"                 # sensors tx, ty, tz
+//! rotation = [["1","0","0"],["0","1","0"],["0","0","1"]]  # optional: axes = its rows
+//!
+//! [[solid]]
+//! kind = "icosahedron"       # tetrahedron | cube | octahedron | icosahedron | dodecahedron
+//! axes = "faces"             # faces | vertices (one axis per antipodal pair)
+//! rotation = …               # optional, applied to every axis (R·a)
+//! ```
+//!
+//! Generators take `sigma` and `failure_rate` too, for all their sensors.
+//!
+//! **Exactness.** The array is exact when every axis entry is exact (a string or
+//! an integer); one plain float makes it a float array, analysed in f64. `sigma`
+//! and `failure_rate` given as floats are read as the decimal they print as
+//! (0.1 → 1/10), so they never make an array inexact.
+//!
+//! **Normalisation.** An exact axis is kept as written in H; the analysis uses
+//! the weighted Gram matrix G = Σ wⱼ aⱼaⱼᵀ with wⱼ = 1/(σⱼ²|aⱼ|²), which needs only
+//! |aⱼ|² in the base field (no square root is adjoined). An exact axis whose length
+//! depends on α is refused. Rank, parity dimension and detection/isolation do not
+//! depend on the row scaling. A float axis is divided by its length.
+
+use super::generators::{self, Value};
+use super::sensor_array::{is_constant, parse_entry, SensorArray};
+use crate::algebra::{
+    parse_surd, AlgebraError, AlphaPoly, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q,
+};
+use crate::error::{Error, Result};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use serde::de::{self, Deserializer, Visitor};
+use serde::Deserialize;
+use std::fmt;
+use std::path::Path;
+use toml::Spanned;
+
+/// Most sensors in an exact array (the exact analysis enumerates every subset).
+pub const MAX_EXACT_SENSORS: usize = 16;
+/// Most sensors in any array.
+pub const MAX_SENSORS: usize = 4096;
+/// Most axes one generator may produce.
+pub const MAX_GENERATED: usize = 1024;
+
+impl<'de> Deserialize<'de> for Value {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Value, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = Value;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an exact expression string or a number")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<Value, E> {
+                Ok(Value::Exact(v.to_string()))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> std::result::Result<Value, E> {
+                Ok(Value::Exact(v.to_string()))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> std::result::Result<Value, E> {
+                Ok(Value::Exact(v.to_string()))
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> std::result::Result<Value, E> {
+                Ok(Value::Num(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileDoc {
+    name: Option<String>,
+    alpha_deg: Option<Spanned<f64>>,
+    #[serde(default)]
+    sensor: Vec<SensorDoc>,
+    #[serde(default)]
+    cone: Vec<ConeDoc>,
+    #[serde(default)]
+    triad: Vec<TriadDoc>,
+    #[serde(default)]
+    solid: Vec<SolidDoc>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SensorDoc {
+    name: Spanned<String>,
+    axis: Spanned<Vec<Spanned<Value>>>,
+    sigma: Option<Spanned<Value>>,
+    failure_rate: Option<Spanned<Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConeDoc {
+    name: Option<String>,
+    n: Spanned<i64>,
+    half_angle_deg: Option<Spanned<f64>>,
+    cos: Option<Spanned<Value>>,
+    sin: Option<Spanned<Value>>,
+    azimuth_deg: Option<f64>,
+    sigma: Option<Spanned<Value>>,
+    failure_rate: Option<Spanned<Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TriadDoc {
+    name: Option<String>,
+    rotation: Option<Spanned<Vec<Vec<Value>>>>,
+    sigma: Option<Spanned<Value>>,
+    failure_rate: Option<Spanned<Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SolidDoc {
+    name: Option<String>,
+    kind: Spanned<String>,
+    axes: Option<String>,
+    rotation: Option<Spanned<Vec<Vec<Value>>>>,
+    sigma: Option<Spanned<Value>>,
+    failure_rate: Option<Spanned<Value>>,
+}
+
+/// The exact part of a user array.
+#[derive(Clone, Debug)]
+pub struct ExactPart {
+    /// H with the axes as written (rows not normalised).
+    pub array: SensorArray,
+    /// wⱼ = 1/(σⱼ²|aⱼ|²), the Gram weights.
+    pub weights: Vec<Surd>,
+    /// σⱼ exactly.
+    pub sigma: Vec<Surd>,
+}
+
+/// An array read from a file.
+#[derive(Clone, Debug)]
+pub struct UserArray {
+    /// The file's `name`, or the file name.
+    pub name: String,
+    /// Sensor names, in file order (sensors, then cones, triads, solids).
+    pub sensors: Vec<String>,
+    /// `Some` when every axis entry is exact.
+    pub exact: Option<ExactPart>,
+    /// Whether some axis depends on α.
+    pub parametric: bool,
+    /// The file's `alpha_deg`.
+    pub alpha_deg: Option<f64>,
+    /// Unit axes in f64 for a non-parametric array (or one evaluated at `alpha_deg`).
+    pub unit_axes: Option<Vec<[f64; 3]>>,
+    /// σⱼ in f64.
+    pub sigma_f64: Vec<f64>,
+    /// Failure rates λⱼ (units of 1/t0), exact.
+    pub failure_rates: Vec<Q>,
+}
+
+impl UserArray {
+    /// n.
+    pub fn n(&self) -> usize {
+        self.sensors.len()
+    }
+    /// Unit axes at α (degrees): the exact axes evaluated and normalised in f64.
+    pub fn unit_axes_at(&self, alpha_deg: f64) -> Vec<[f64; 3]> {
+        match (&self.exact, &self.unit_axes) {
+            (Some(e), _) if self.parametric => {
+                let h = e.array.h_f64(alpha_deg.to_radians());
+                normalise(&h)
+            }
+            (_, Some(u)) => u.clone(),
+            (Some(e), None) => normalise(&e.array.h_f64(0.0)),
+            (None, None) => Vec::new(),
+        }
+    }
+    /// The weights 1/σ² of the f64 path.
+    pub fn weights_f64(&self) -> Vec<f64> {
+        self.sigma_f64.iter().map(|s| 1.0 / (s * s)).collect()
+    }
+    /// Whether every failure rate is 1.
+    pub fn unit_rates(&self) -> bool {
+        self.failure_rates.iter().all(|r| r == &Q::one())
+    }
+}
+
+fn normalise(h: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    h.iter()
+        .map(|a| {
+            let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            [a[0] / l, a[1] / l, a[2] / l]
+        })
+        .collect()
+}
+
+/// Line and column (1-based) of a byte offset.
+fn line_col(src: &str, byte: usize) -> (usize, usize) {
+    let upto = &src[..byte.min(src.len())];
+    let line = upto.matches('\n').count() + 1;
+    let col = upto.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
+struct Ctx<'a> {
+    path: String,
+    src: &'a str,
+}
+
+impl Ctx<'_> {
+    fn at(&self, span: std::ops::Range<usize>, msg: impl fmt::Display) -> Error {
+        let (l, c) = line_col(self.src, span.start);
+        Error::Input(format!("{}:{l}:{c}: {msg}", self.path))
+    }
+    fn file(&self, msg: impl fmt::Display) -> Error {
+        Error::Input(format!("{}: {msg}", self.path))
+    }
+}
+
+/// One sensor before evaluation.
+struct Raw {
+    name: String,
+    axis: [Value; 3],
+    /// Spans of the three entries (or of the generator).
+    spans: [std::ops::Range<usize>; 3],
+    sigma: Option<Spanned<Value>>,
+    rate: Option<Spanned<Value>>,
+}
+
+/// Reads and checks an array file. Every problem is an [`Error::Input`] naming
+/// the file and the line and column (or the sensor).
+pub fn read(path: &Path) -> Result<UserArray> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::Input(format!("{}: cannot read: {e}", path.display())))?;
+    parse_str(&text, &path.display().to_string())
+}
+
+/// [`read`] on a string; `path` names it in messages.
+pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
+    let cx = Ctx {
+        path: path.to_string(),
+        src,
+    };
+    let doc: FileDoc = toml::from_str(src).map_err(|e| match e.span() {
+        Some(sp) => cx.at(sp, e.message().trim_end()),
+        None => cx.file(e.message().trim_end()),
+    })?;
+    let alpha_deg = match &doc.alpha_deg {
+        Some(a) => {
+            let d = *a.get_ref();
+            if !(d.is_finite() && d > 0.0 && d < 90.0) {
+                return Err(cx.at(a.span(), format!("alpha_deg = {d}: must be in (0, 90)")));
+            }
+            Some(d)
+        }
+        None => None,
+    };
+    // A constant exact entry in f64 (generators mixing exact and plain numbers).
+    let to_f64 = |t: &str| -> std::result::Result<f64, String> {
+        let mut tw = Tower::new();
+        let x = parse_entry(t, &mut tw).map_err(|e| format!("'{t}': {e}"))?;
+        if !is_constant(&x) {
+            match alpha_deg {
+                Some(d) => return Ok(x.eval_alpha_f64(d.to_radians())),
+                None => {
+                    return Err(format!(
+                        "'{t}' depends on α and is mixed with plain numbers: give alpha_deg"
+                    ))
+                }
+            }
+        }
+        Ok(x.eval_alpha_f64(0.0))
+    };
+    let mut raws: Vec<Raw> = Vec::new();
+    for s in &doc.sensor {
+        let ax = s.axis.get_ref();
+        if ax.len() != 3 {
+            return Err(cx.at(
+                s.axis.span(),
+                format!(
+                    "sensor '{}': axis has {} entries, 3 needed",
+                    s.name.get_ref(),
+                    ax.len()
+                ),
+            ));
+        }
+        raws.push(Raw {
+            name: s.name.get_ref().clone(),
+            axis: [0, 1, 2].map(|k| ax[k].get_ref().clone()),
+            spans: [0, 1, 2].map(|k| ax[k].span()),
+            sigma: s.sigma.clone(),
+            rate: s.failure_rate.clone(),
+        });
+    }
+    for (i, c) in doc.cone.iter().enumerate() {
+        let n = *c.n.get_ref();
+        if n < 1 || n as usize > MAX_GENERATED {
+            return Err(cx.at(
+                c.n.span(),
+                format!("cone: n = {n} must be in 1 … {MAX_GENERATED}"),
+            ));
+        }
+        let span = c.n.span();
+        let (ct, st) = match (&c.half_angle_deg, &c.cos, &c.sin) {
+            (Some(d), None, None) => {
+                let deg = *d.get_ref();
+                if !deg.is_finite() {
+                    return Err(cx.at(d.span(), "half_angle_deg is not finite"));
+                }
+                match generators::exact_trig(deg) {
+                    Some((c, s)) => (Value::Exact(c), Value::Exact(s)),
+                    None => {
+                        let r = deg.to_radians();
+                        (Value::Num(r.cos()), Value::Num(r.sin()))
+                    }
+                }
+            }
+            (None, Some(co), Some(si)) => (co.get_ref().clone(), si.get_ref().clone()),
+            _ => {
+                return Err(cx.at(
+                    span,
+                    "cone: give either half_angle_deg, or both cos and sin",
+                ))
+            }
+        };
+        let az = c.azimuth_deg.unwrap_or(0.0);
+        if !az.is_finite() {
+            return Err(cx.at(span, "cone: azimuth_deg is not finite"));
+        }
+        let axes = generators::cone(n as usize, &ct, &st, az, &to_f64)
+            .map_err(|e| cx.at(span.clone(), e))?;
+        let prefix = c.name.clone().unwrap_or(format!("cone{}-", i + 1));
+        for (k, a) in axes.into_iter().enumerate() {
+            raws.push(Raw {
+                name: format!("{prefix}{}", k + 1),
+                axis: a,
+                spans: [span.clone(), span.clone(), span.clone()],
+                sigma: c.sigma.clone(),
+                rate: c.failure_rate.clone(),
+            });
+        }
+    }
+    let rotation = |r: &Option<Spanned<Vec<Vec<Value>>>>| -> Result<Option<[[Value; 3]; 3]>> {
+        let Some(r) = r else { return Ok(None) };
+        let m = r.get_ref();
+        if m.len() != 3 || m.iter().any(|row| row.len() != 3) {
+            return Err(cx.at(r.span(), "rotation must be a 3×3 array of rows"));
+        }
+        for x in m.iter().flatten() {
+            if let Value::Num(v) = x {
+                if !v.is_finite() {
+                    return Err(cx.at(r.span(), "rotation has a non-finite entry"));
+                }
+            }
+        }
+        let rm = [0, 1, 2].map(|i| [0, 1, 2].map(|j| m[i][j].clone()));
+        // Orthogonality in f64 (exact parametric rotations are not checked).
+        let f: std::result::Result<Vec<f64>, String> = m
+            .iter()
+            .flatten()
+            .map(|v| match v {
+                Value::Num(x) => Ok(*x),
+                Value::Exact(t) => to_f64(t),
+            })
+            .collect();
+        if let Ok(f) = f {
+            for i in 0..3 {
+                for j in 0..3 {
+                    let d: f64 = (0..3).map(|k| f[3 * i + k] * f[3 * j + k]).sum();
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    if (d - want).abs() > 1e-9 {
+                        return Err(cx.at(r.span(), "rotation is not orthogonal (R Rᵀ ≠ I)"));
+                    }
+                }
+            }
+        }
+        Ok(Some(rm))
+    };
+    for (i, t) in doc.triad.iter().enumerate() {
+        let prefix = t.name.clone().unwrap_or(format!("triad{}-", i + 1));
+        let span = t.rotation.as_ref().map_or(0..0, |r| r.span());
+        let axes: [[Value; 3]; 3] = match rotation(&t.rotation)? {
+            Some(r) => r,
+            None => {
+                [0, 1, 2].map(|i| [0, 1, 2].map(|j| Value::Exact(((i == j) as i32).to_string())))
+            }
+        };
+        for (a, suffix) in axes.into_iter().zip(["x", "y", "z"]) {
+            raws.push(Raw {
+                name: format!("{prefix}{suffix}"),
+                axis: a,
+                spans: [span.clone(), span.clone(), span.clone()],
+                sigma: t.sigma.clone(),
+                rate: t.failure_rate.clone(),
+            });
+        }
+    }
+    for (i, s) in doc.solid.iter().enumerate() {
+        let kind = s.kind.get_ref();
+        let span = s.kind.span();
+        let axes = generators::solid(kind, s.axes.as_deref().unwrap_or("faces"))
+            .map_err(|e| cx.at(span.clone(), format!("solid: {e}")))?;
+        let r = rotation(&s.rotation)?;
+        let prefix = s.name.clone().unwrap_or(format!("{kind}{}-", i + 1));
+        for (k, a) in axes.into_iter().enumerate() {
+            let a = match &r {
+                Some(r) => {
+                    generators::rotate(r, &a, &to_f64).map_err(|e| cx.at(span.clone(), e))?
+                }
+                None => a,
+            };
+            raws.push(Raw {
+                name: format!("{prefix}{}", k + 1),
+                axis: a,
+                spans: [span.clone(), span.clone(), span.clone()],
+                sigma: s.sigma.clone(),
+                rate: s.failure_rate.clone(),
+            });
+        }
+    }
+    build(&cx, doc.name, alpha_deg, raws)
+}
+
+fn build(
+    cx: &Ctx,
+    name: Option<String>,
+    alpha_deg: Option<f64>,
+    raws: Vec<Raw>,
+) -> Result<UserArray> {
+    let n = raws.len();
+    if n < 3 {
+        return Err(cx.file(format!(
+            "{n} sensor(s): an array needs at least three (add [[sensor]], [[cone]], [[triad]] or [[solid]])"
+        )));
+    }
+    if n > MAX_SENSORS {
+        return Err(cx.file(format!("{n} sensors: at most {MAX_SENSORS}")));
+    }
+    for (i, r) in raws.iter().enumerate() {
+        if r.name.is_empty() {
+            return Err(cx.at(r.spans[0].clone(), "a sensor name is empty"));
+        }
+        if let Some(j) = raws[..i].iter().position(|q| q.name == r.name) {
+            let (l, _) = line_col(cx.src, raws[j].spans[0].start);
+            return Err(cx.at(
+                r.spans[0].clone(),
+                format!("duplicate sensor name '{}' (first at line {l})", r.name),
+            ));
+        }
+        for (k, v) in r.axis.iter().enumerate() {
+            if let Value::Num(x) = v {
+                if !x.is_finite() {
+                    return Err(cx.at(
+                        r.spans[k].clone(),
+                        format!("sensor '{}': axis entry {} is not finite", r.name, k + 1),
+                    ));
+                }
+            }
+        }
+    }
+    let sensors: Vec<String> = raws.iter().map(|r| r.name.clone()).collect();
+    let exact = raws.iter().all(|r| r.axis.iter().all(Value::is_exact));
+    let mut tower = Tower::new();
+    // σ and λ, exactly.
+    let mut sigma = Vec::with_capacity(n);
+    let mut rates = Vec::with_capacity(n);
+    for r in &raws {
+        sigma.push(positive(cx, &r.sigma, &mut tower, &r.name, "sigma", false)?);
+        let l = positive(cx, &r.rate, &mut tower, &r.name, "failure_rate", true)?;
+        rates.push(Q(l.as_rational().cloned().unwrap_or_default()));
+    }
+    let sigma_f64: Vec<f64> = sigma.iter().map(|s| s.to_f64()).collect();
+    let file_name = Path::new(&cx.path)
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_default();
+    let name = name.unwrap_or(file_name);
+    if exact {
+        let mut h = Vec::with_capacity(n);
+        for r in &raws {
+            let mut row = Vec::with_capacity(3);
+            for (k, v) in r.axis.iter().enumerate() {
+                let Value::Exact(t) = v else { unreachable!() };
+                let x = parse_entry(t, &mut tower).map_err(|e| {
+                    cx.at(
+                        r.spans[k].clone(),
+                        format!("sensor '{}': axis entry {} '{t}': {e}", r.name, k + 1),
+                    )
+                })?;
+                row.push(x);
+            }
+            h.push(row);
+        }
+        let array = SensorArray {
+            name: name.clone(),
+            sensors: sensors.clone(),
+            h: Matrix::from_rows(h),
+            tower,
+        };
+        let mut weights = Vec::with_capacity(n);
+        for (j, l2) in array.squared_lengths().iter().enumerate() {
+            let r = &raws[j];
+            if l2.is_zero() {
+                return Err(cx.at(
+                    r.spans[0].clone(),
+                    format!("sensor '{}': the axis is zero", r.name),
+                ));
+            }
+            if !is_constant(l2) {
+                return Err(cx.at(
+                    r.spans[0].clone(),
+                    format!(
+                        "sensor '{}': the axis length² {} depends on α; write an axis of constant length",
+                        r.name,
+                        l2.fmt_u()
+                    ),
+                ));
+            }
+            let c = l2.parts()[0].coeff(0);
+            let w = (sigma[j].clone() * &sigma[j] * &c)
+                .inv()
+                .map_err(|e| cx.at(r.spans[0].clone(), e))?;
+            weights.push(w);
+        }
+        let parametric = array.is_parametric();
+        if array.h.gram().det().is_zero() {
+            return Err(cx.file("the axes span fewer than three dimensions (rank H < 3)"));
+        }
+        if n > MAX_EXACT_SENSORS {
+            return Err(cx.file(format!(
+                "{n} exact sensors: the exhaustive exact analysis takes at most {MAX_EXACT_SENSORS} \
+                 (write one entry as a plain float to analyse in f64)"
+            )));
+        }
+        let unit_axes = if parametric {
+            alpha_deg.map(|d| normalise(&array.h_f64(d.to_radians())))
+        } else {
+            Some(normalise(&array.h_f64(0.0)))
+        };
+        if !parametric && alpha_deg.is_some() {
+            // harmless: nothing depends on α
+        }
+        return Ok(UserArray {
+            name,
+            sensors,
+            exact: Some(ExactPart {
+                array,
+                weights,
+                sigma,
+            }),
+            parametric,
+            alpha_deg,
+            unit_axes,
+            sigma_f64,
+            failure_rates: rates,
+        });
+    }
+    // The float array.
+    let mut axes = Vec::with_capacity(n);
+    let mut parametric = false;
+    for r in &raws {
+        let mut a = [0.0; 3];
+        for (k, v) in r.axis.iter().enumerate() {
+            a[k] = match v {
+                Value::Num(x) => *x,
+                Value::Exact(t) => {
+                    let mut tw = tower.clone();
+                    let x = parse_entry(t, &mut tw).map_err(|e| {
+                        cx.at(
+                            r.spans[k].clone(),
+                            format!("sensor '{}': axis entry {} '{t}': {e}", r.name, k + 1),
+                        )
+                    })?;
+                    if !is_constant(&x) {
+                        parametric = true;
+                        let Some(d) = alpha_deg else {
+                            return Err(cx.at(
+                                r.spans[k].clone(),
+                                format!(
+                                    "sensor '{}': '{t}' depends on α in a float array: give alpha_deg",
+                                    r.name
+                                ),
+                            ));
+                        };
+                        x.eval_alpha_f64(d.to_radians())
+                    } else {
+                        x.eval_alpha_f64(0.0)
+                    }
+                }
+            };
+        }
+        let l2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+        if !(l2.is_finite() && l2 > 0.0) || a.iter().any(|x| !x.is_finite()) {
+            return Err(cx.at(
+                r.spans[0].clone(),
+                format!("sensor '{}': the axis is zero or not finite", r.name),
+            ));
+        }
+        axes.push(a);
+    }
+    let unit = normalise(&axes);
+    let mut g = [0.0; 6];
+    for a in &unit {
+        let o = [
+            a[0] * a[0],
+            a[0] * a[1],
+            a[0] * a[2],
+            a[1] * a[1],
+            a[1] * a[2],
+            a[2] * a[2],
+        ];
+        for k in 0..6 {
+            g[k] += o[k];
+        }
+    }
+    if crate::numeric::sweep::inv_trace(&g).is_none() {
+        return Err(cx.file(format!(
+            "the axes span fewer than three dimensions (rank H < 3 at relative det tolerance {:e})",
+            crate::numeric::sweep::SWEEP_DET_RTOL
+        )));
+    }
+    Ok(UserArray {
+        name,
+        sensors,
+        exact: None,
+        parametric,
+        alpha_deg,
+        unit_axes: Some(unit),
+        sigma_f64,
+        failure_rates: rates,
+    })
+}
+
+/// A positive constant: σ (default 1) or λ (default 1, rational when `rational`).
+fn positive(
+    cx: &Ctx,
+    v: &Option<Spanned<Value>>,
+    tower: &mut Tower,
+    sensor: &str,
+    what: &str,
+    rational: bool,
+) -> Result<Surd> {
+    let Some(v) = v else { return Ok(Surd::one()) };
+    let at = |m: String| cx.at(v.span(), format!("sensor '{sensor}': {what}: {m}"));
+    let x = match v.get_ref() {
+        Value::Num(x) => Surd::Rat(decimal(*x).ok_or_else(|| at(format!("{x} is not finite")))?),
+        Value::Exact(t) => parse_surd(t, tower).map_err(|e| at(format!("'{t}': {e}")))?,
+    };
+    if x.signum() <= 0 {
+        return Err(at(format!("{x} must be positive")));
+    }
+    if rational && x.as_rational().is_none() {
+        return Err(at(format!("{x} must be rational")));
+    }
+    Ok(x)
+}
+
+/// The exact decimal that `x` prints as (0.1 → 1/10).
+pub fn decimal(x: f64) -> Option<BigRational> {
+    if !x.is_finite() {
+        return None;
+    }
+    let s = format!("{x}");
+    let (neg, s) = s
+        .strip_prefix('-')
+        .map_or((false, s.as_str()), |r| (true, r));
+    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
+    let digits: BigInt = format!("{int}{frac}").parse().ok()?;
+    let den = num_traits::pow(BigInt::from(10), frac.len());
+    let q = BigRational::new(digits, den);
+    Some(if neg { -q } else { q })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimals() {
+        assert_eq!(decimal(0.1).unwrap(), BigRational::new(1.into(), 10.into()));
+        assert_eq!(
+            decimal(-2.5).unwrap(),
+            BigRational::new((-5).into(), 2.into())
+        );
+        assert_eq!(decimal(3.0).unwrap(), BigRational::from_integer(3.into()));
+    }
+
+    #[test]
+    fn line_columns() {
+        assert_eq!(line_col("ab\ncd", 4), (2, 2));
+    }
+}
