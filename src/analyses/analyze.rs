@@ -20,21 +20,12 @@ use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepOptions};
 use crate::numeric::{column_separation, parity_basis, ColumnSeparation, DEFAULT_RANK_RTOL};
 
 /// Options of [`analyze`].
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Options {
     /// Only m ≤ this.
     pub max_failures: Option<usize>,
     /// The float sweep's exhaustive limit and seed.
     pub sweep: SweepOptions,
-}
-
-impl Default for Options {
-    fn default() -> Self {
-        Options {
-            max_failures: None,
-            sweep: SweepOptions::default(),
-        }
-    }
 }
 
 /// Most sensors for the parity/FDI part (a full n × n SVD).

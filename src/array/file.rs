@@ -46,9 +46,7 @@
 
 use super::generators::{self, Value};
 use super::sensor_array::{is_constant, parse_entry, SensorArray};
-use crate::algebra::{
-    parse_surd, AlgebraError, AlphaPoly, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q,
-};
+use crate::algebra::{parse_surd, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q};
 use crate::error::{Error, Result};
 use num_bigint::BigInt;
 use num_rational::BigRational;

@@ -195,8 +195,10 @@ pub fn solid(kind: &str, through: &str) -> Result<Vec<[Value; 3]>, String> {
                 "axes = '{through}': expected 'faces' or 'vertices'"
             ))
         }
-        _ => return Err(format!(
+        _ => {
+            return Err(format!(
             "kind = '{kind}': expected tetrahedron, cube, octahedron, icosahedron or dodecahedron"
-        )),
+        ))
+        }
     })
 }

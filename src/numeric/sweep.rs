@@ -137,7 +137,8 @@ pub fn inv_trace(g: &G6) -> Option<(f64, f64)> {
     let det = a * c00 - b * (b * f - e * c) + c * (b * e - d * c);
     let tr = a + d + f;
     let t3 = tr / 3.0;
-    if !(det > SWEEP_DET_RTOL * t3 * t3 * t3) || !det.is_finite() {
+    let spans = det > SWEEP_DET_RTOL * t3 * t3 * t3;
+    if !spans || !det.is_finite() {
         return None;
     }
     Some(((c00 + c11 + c22) / det, 9.0 / tr))

@@ -1,5 +1,6 @@
 //! The one integration-test binary.
 mod algebra;
+mod analyze;
 mod numeric;
 mod parity;
 mod reliability;
