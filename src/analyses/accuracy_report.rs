@@ -5,7 +5,8 @@
 use super::accuracy::{as_rational_function, gram_parts, GramRing};
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
 use crate::algebra::{
-    alpha_zeros::quadrant_zeros, Alpha, Field, RatFunc, RealAlg, Ring, Surd, ToF64, Q,
+    alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
+    ToF64, Q,
 };
 use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::array::SensorArray;
@@ -74,23 +75,37 @@ pub const FLOAT_TOLERANCE: f64 = 1e-12;
 /// Number of angles of the float cross-check.
 pub const FLOAT_POINTS: usize = 60;
 
+/// Per-sensor weights of a weighted least-squares analysis.
+#[derive(Clone, Copy, Debug)]
+pub struct Weights<'a> {
+    /// wⱼ of G = Σ wⱼ hⱼhⱼᵀ (1/(σⱼ²|hⱼ|²) for rows hⱼ as written).
+    pub gram: &'a [Surd],
+    /// σⱼ for the float cross-check (which normalises the rows itself).
+    pub sigma_f64: &'a [f64],
+}
+
 /// The accuracy of `arr` for m = 0 … n−3, with the float cross-check.
 pub fn accuracy(arr: &SensorArray) -> Result<AccuracyReport> {
-    report(arr, true)
+    report(arr, None, true)
 }
 
 /// [`accuracy`] without the float cross-check (`float` is `None`): the
 /// exact part alone, for benchmarks and callers that check otherwise.
 pub fn accuracy_exact(arr: &SensorArray) -> Result<AccuracyReport> {
-    report(arr, false)
+    report(arr, None, false)
 }
 
-fn report(arr: &SensorArray, with_float: bool) -> Result<AccuracyReport> {
+/// [`accuracy`] with G_S = Σ_{j∈S} wⱼ hⱼhⱼᵀ (rows of any length, weighted).
+pub fn accuracy_weighted(arr: &SensorArray, w: Option<Weights>) -> Result<AccuracyReport> {
+    report(arr, w, true)
+}
+
+fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<AccuracyReport> {
     let n = arr.n();
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     for m in 0..=n.saturating_sub(3) {
-        by_failures.push(by_failures_of(arr, m, parametric, with_float)?);
+        by_failures.push(by_failures_of(arr, m, parametric, w, with_float)?);
     }
     Ok(AccuracyReport {
         system: arr.name.clone(),
@@ -100,10 +115,38 @@ fn report(arr: &SensorArray, with_float: bool) -> Result<AccuracyReport> {
     })
 }
 
+/// det G and adj G of G = Σ_{j∈keep} wⱼ hⱼhⱼᵀ (wⱼ = 1 without weights).
+pub fn weighted_gram_parts(
+    arr: &SensorArray,
+    keep: &[usize],
+    w: Option<Weights>,
+) -> (AlphaPoly<Surd>, crate::algebra::Matrix<AlphaPoly<Surd>>) {
+    let Some(w) = w else {
+        return gram_parts(&arr.h, keep);
+    };
+    let hs = arr.h.select_rows(keep);
+    let mut wh = hs.clone();
+    for (i, &j) in keep.iter().enumerate() {
+        let k = AlphaPoly::new(
+            Poly::constant(w.gram[j].clone()),
+            Poly::zero(),
+            Poly::zero(),
+            Poly::zero(),
+        );
+        for c in 0..3 {
+            let x = wh.get(i, c).clone() * &k;
+            wh.set(i, c, x);
+        }
+    }
+    let g = hs.transpose() * &wh;
+    (g.det(), g.adjugate())
+}
+
 fn by_failures_of(
     arr: &SensorArray,
     m: usize,
     parametric: bool,
+    w: Option<Weights>,
     with_float: bool,
 ) -> Result<ByFailures> {
     let n = arr.n();
@@ -111,7 +154,7 @@ fn by_failures_of(
     let mut never = Vec::new();
     let mut singular: Vec<SingularAngle> = Vec::new();
     for failed in combinations(n, m) {
-        let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
+        let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
         if det.is_zero() {
             never.push(failed);
             continue;
@@ -139,7 +182,7 @@ fn by_failures_of(
         }
     };
     let float = match &er2 {
-        Some(f) if with_float => Some(float_check(arr, m, f, &singular)?),
+        Some(f) if with_float => Some(float_check(arr, m, f, &singular, w.map(|w| w.sigma_f64))?),
         _ => None,
     };
     Ok(ByFailures {
@@ -179,7 +222,12 @@ fn float_check(
     m: usize,
     f: &RatFunc<Q>,
     singular: &[SingularAngle],
+    sigma: Option<&[f64]>,
 ) -> Result<FloatCheck> {
+    let opts = numeric::LstsqOptions {
+        sigma,
+        ..Default::default()
+    };
     let mut points = 0;
     let mut worst = 0.0f64;
     let count = if arr.is_parametric() { FLOAT_POINTS } else { 1 };
@@ -189,7 +237,7 @@ fn float_check(
             continue;
         }
         let alpha = deg.to_radians();
-        let fl = numeric::failures(&arr.h_f64(alpha), m, &numeric::LstsqOptions::default())
+        let fl = numeric::failures(&arr.h_f64(alpha), m, &opts)
             .map_err(|e| Error::Inconsistency(format!("float path failed at α = {deg}°: {e}")))?;
         if !fl.singular.is_empty() {
             continue;

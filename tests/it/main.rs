@@ -1,6 +1,7 @@
 //! The one integration-test binary.
 mod accuracy;
 mod algebra;
+mod analyze;
 mod cli;
 mod docs;
 mod figures;
