@@ -216,7 +216,8 @@ fn add_singular(
 }
 
 /// Compares E_R(n,m)² with faer's least squares at [`FLOAT_POINTS`] angles
-/// kept 0.5° away from the singular ones; a disagreement is an error.
+/// from 2° to 88°, kept 2° away from the singular ones (where the float route loses digits
+/// as the condition number grows); a disagreement is an error.
 fn float_check(
     arr: &SensorArray,
     m: usize,
@@ -232,8 +233,13 @@ fn float_check(
     let mut worst = 0.0f64;
     let count = if arr.is_parametric() { FLOAT_POINTS } else { 1 };
     for k in 0..count {
-        let deg = 90.0 * (k as f64 + 0.5) / count as f64;
-        if singular.iter().any(|s| (s.alpha_deg - deg).abs() < 0.5) {
+        // 2° to 88°: α = 0° and 90° are singular too (s or c vanishes).
+        let deg = if count == 1 {
+            45.0
+        } else {
+            2.0 + 86.0 * k as f64 / (count - 1) as f64
+        };
+        if singular.iter().any(|s| (s.alpha_deg - deg).abs() < 2.0) {
             continue;
         }
         let alpha = deg.to_radians();

@@ -177,14 +177,16 @@ fn axes_differ(ctx: &Ctx) -> CheckResult {
                 .iter()
                 .map(|a| crate::algebra::Field::div(a, &k).map_err(|e| err(id, e)))
                 .collect::<Result<_, _>>()?;
+            // §7: "それぞれ異なっている", each differs from the others.
+            let each_differs = ex2[0] != ex2[1] && ex2[1] != ex2[2] && ex2[0] != ex2[2];
             let all_equal = ex2[0] == ex2[1] && ex2[1] == ex2[2];
             let tag = format!("{} m = {m}", t.system);
-            if all_equal {
-                equal.push(tag)
-            } else {
+            if each_differs {
                 differ.push(tag)
+            } else {
+                equal.push(tag)
             }
-            rows.push(json!({"system": t.system, "u": t.u, "m": m, "ex2_rms": ex2.iter().map(|x| x.to_string()).collect::<Vec<_>>(), "all_equal": all_equal}));
+            rows.push(json!({"system": t.system, "u": t.u, "m": m, "ex2_rms": ex2.iter().map(|x| x.to_string()).collect::<Vec<_>>(), "all_equal": all_equal, "each_differs": each_differs}));
         }
     }
     let verdict = Verdict::from_cases(differ.len(), equal.len());
@@ -197,12 +199,12 @@ fn axes_differ(ctx: &Ctx) -> CheckResult {
                 "at the optimum the three per-axis errors differ for every system and m".to_string()
             }
             _ => format!(
-                "at the optimum E_x1 = E_x2 = E_x3 exactly for {}; they differ only for {}",
+                "at the optimum two or all three of E_x1, E_x2, E_x3 are equal exactly for {} (all equal wherever HᵀH = (n/3)I){}",
                 equal.join(", "),
                 if differ.is_empty() {
-                    "none".to_string()
+                    String::new()
                 } else {
-                    differ.join(", ")
+                    format!("; each differs only for {}", differ.join(", "))
                 }
             ),
         },

@@ -67,6 +67,7 @@ const EXPECTED: &[(&str, &str, &str)] = &[
     ("concl.improvement.5S", H, "1 − √(9/5)/√3 = 1 − √(3/5) = 22.5 %"),
     ("concl.improvement.6S", H, "1 − √(3/2)/√3 = 1 − √(1/2) = 29.3 %"),
     ("concl.alpha-independent", F, "5S with two failures is optimal at α = 53.83°, not at the 54.74° of no failure"),
+    ("concl.axes-differ", F, "at every optimum without failures HᵀH = (n/3)I, so E_x1 = E_x2 = E_x3; even the one unequal case, 5S with two failures (21/10, 21/10, 12/5), has two equal"),
     ("app1.eq1-2", H, "for 4S No1, E_x1² = E_x2² = (3 + c²)/4 and E_x3² = (1 + s²)/2 identically"),
     ("app1.eq3", H, "E_x1² + E_x2² + E_x3² = (3 + c²)/2 + (1 + s²)/2 = 5/2"),
     ("app1.eq4-5", H, "6S has HᵀH = 2I for every α, so each E_xi² = 1/2 and E_R(6,0)² = 3/2"),
@@ -108,12 +109,7 @@ const EXPECTED: &[(&str, &str, &str)] = &[
 
 /// Verdicts under review: (id, current verdict, proposed verdict, why).
 /// Either is accepted; anything else fails the test.
-const DISPUTED: &[(&str, &str, &str, &str)] = &[(
-    "concl.axes-differ",
-    C,
-    F,
-    "at every system's optimum without failures HᵀH = (n/3)I, so E_x1 = E_x2 = E_x3; they are unequal only for 5S with two failures (21/10, 21/10, 12/5), and even there not each different",
-)];
+const DISPUTED: &[(&str, &str, &str, &str)] = &[];
 
 #[test]
 fn the_verdict_of_every_claim() {
