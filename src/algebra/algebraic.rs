@@ -140,7 +140,8 @@ impl RealAlg {
                 if (root_at_lo && holds(lo)) || (root_at_hi && holds(hi)) {
                     break;
                 }
-                if (iv.hi <= *lo || iv.lo >= *hi) && !(iv.is_exact() && &iv.lo > lo && &iv.lo < hi) {
+                if (iv.hi <= *lo || iv.lo >= *hi) && !(iv.is_exact() && &iv.lo > lo && &iv.lo < hi)
+                {
                     break;
                 }
                 if iv.lo >= *lo && iv.hi <= *hi {

@@ -37,8 +37,13 @@ pub fn checkers() -> Vec<(String, Checker)> {
 /// ledger's order. A claim without a checker, or a checker that cannot
 /// decide, is an internal inconsistency.
 pub fn verify(only: Option<&str>) -> Result<Vec<ClaimResult>> {
+    verify_in(&Ctx::new(), only)
+}
+
+/// [`verify`] with a cache the caller keeps (the derivation documents reuse
+/// its arrays and accuracy reports).
+pub fn verify_in(ctx: &Ctx, only: Option<&str>) -> Result<Vec<ClaimResult>> {
     let table = checkers();
-    let ctx = Ctx::new();
     let mut out = Vec::new();
     let wanted: Vec<&str> = CLAIMS
         .iter()
@@ -56,7 +61,7 @@ pub fn verify(only: Option<&str>) -> Result<Vec<ClaimResult>> {
             .iter()
             .find(|(k, _)| k == id)
             .ok_or_else(|| Error::Inconsistency(format!("claim {id} has no checker")))?;
-        let r = check(&ctx).map_err(|e| Error::Inconsistency(e.to_string()))?;
+        let r = check(ctx).map_err(|e| Error::Inconsistency(e.to_string()))?;
         if r.id != id {
             return Err(Error::Inconsistency(format!(
                 "the checker of {id} answered for {}",

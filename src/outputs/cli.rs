@@ -66,9 +66,10 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Write the derivation documents.
+    /// Write the derivation documents (and the errata).
     Derive {
-        /// Where (default `proofs/`).
+        /// Where the documents go (default `proofs/`; the errata then go to
+        /// `docs/errata.md`, else to `DIR/errata.md`).
         #[arg(long, value_name = "DIR", default_value = "proofs")]
         out: PathBuf,
     },
@@ -132,9 +133,15 @@ pub fn run(cli: Cli) -> Result<String> {
             json,
         } => parity(&s, alpha, u, simulate, json),
         Command::Analyze { .. } => Err(Error::Usage("this command is not built yet".into())),
-        Command::Derive { .. } | Command::Plot { .. } => {
-            Err(Error::Usage("this command is not built yet".into()))
+        Command::Derive { out } => {
+            let default_out = out == std::path::Path::new("proofs");
+            let written = super::derive::write(&out, default_out)?;
+            Ok(written
+                .iter()
+                .map(|p| format!("{}\n", p.display()))
+                .collect())
         }
+        Command::Plot { .. } => Err(Error::Usage("this command is not built yet".into())),
     }
 }
 

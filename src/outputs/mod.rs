@@ -2,6 +2,7 @@
 
 pub mod accuracy;
 pub mod cli;
+pub mod derive;
 pub mod exact_text;
 pub mod parity;
 pub mod reliability;

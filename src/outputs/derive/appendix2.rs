@@ -1,0 +1,62 @@
+//! Appendix 2: the paper's relation vectors r, rᵀH, and where it vanishes.
+
+use super::cert;
+use super::latex::{vector, Tex};
+use super::{m, Doc, Run};
+use crate::algebra::alpha_common_zeros::Vanishing;
+use crate::analyses::parity::check_relations;
+use crate::claims::ledger::CLAIMS;
+use crate::error::Result;
+
+/// The document.
+pub fn document(run: &Run) -> Result<String> {
+    let mut d = Doc::new(
+        "Appendix 2: parity relations",
+        "With error-free outputs $\\omega = H\\omega_x$ (eq 28), a vector $r$ gives a relation $r^\\mathsf{T}\\omega = 0$ for every body rate exactly when $r^\\mathsf{T}H = 0$. For each tabulated relation: $r$, the product $r^\\mathsf{T}H$ computed now, and the angles $0° < \\alpha < 90°$ where all three components vanish. The `residual` certificates give $H$, $r$ and $r^\\mathsf{T}H$ (and the angle where it must vanish, when it is not identically zero).",
+    );
+    for name in ["4S-1", "4S-2", "4S-3", "5S", "6S"] {
+        let mut arr = (*run.array(name)?).clone();
+        let checks = check_relations(&mut arr)?;
+        d.h(2, &format!("System {name}"));
+        for c in &checks {
+            let (where_, at) = match &c.validity {
+                Vanishing::Identically => ("identically in $\\alpha$".to_string(), None),
+                Vanishing::Never => ("at no $\\alpha$".to_string(), None),
+                Vanishing::At(z) => (
+                    z.iter()
+                        .map(|a| format!("at $u = {}$ ({:.4}°)", a.u.tex(), a.degrees))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    z.first().map(|a| a.u.to_string()),
+                ),
+            };
+            d.p(&format!(
+                "**{}**: {} and {}; zero {}.",
+                c.name,
+                m(&format!(
+                    "r^\\mathsf{{T}} = {}",
+                    vector(&c.coefficients, true)
+                )),
+                m(&format!("r^\\mathsf{{T}}H = {}", vector(&c.residual, true))),
+                where_
+            ));
+            d.cert(&cert::residual(
+                name,
+                &c.name,
+                &arr.h,
+                &c.coefficients,
+                &c.residual,
+                at.as_deref(),
+            ));
+        }
+    }
+    d.h(2, "The claims");
+    for c in CLAIMS.iter().filter(|c| c.id.starts_with("app2.")) {
+        d.claim(
+            run,
+            c.id,
+            "From the relations above and the parity space of each array (`redimu parity`).",
+        )?;
+    }
+    Ok(d.finish())
+}

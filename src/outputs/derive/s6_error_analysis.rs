@@ -1,0 +1,313 @@
+//! §6: E_T² of every failure set, their mean E_R(n,m)², its closed form,
+//! the derivative's numerator, its roots in (0, 1), and the minimisers.
+
+use super::cert;
+use super::latex::{real_alg, set_name, Tex};
+use super::{m, Doc, Run};
+use crate::algebra::{Alpha, Field, RatFunc, Ring, Surd, Q};
+use crate::analyses::accuracy::{as_rational_function, gram_parts, GramRing};
+use crate::analyses::minimize::{alpha_deg, Limit};
+use crate::array::failure_sets::{binomial, combinations, survivors};
+use crate::array::systems::SKEWED_NAMES;
+use crate::claims::ledger::CLAIMS;
+use crate::claims::support::paper_function;
+use crate::error::{Error, Result};
+use crate::paper::formulas::{ER_FORMULAS, TABLE3};
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use serde_json::json;
+
+/// The anchor of a system's section.
+pub fn anchor(system: &str) -> String {
+    format!("s6-error-analysis.md#system-{}", system.to_lowercase())
+}
+
+fn limit(l: &Limit) -> String {
+    match l {
+        Limit::Finite(x) => real_alg(x),
+        Limit::Infinite => "+\\infty".into(),
+    }
+}
+
+/// E_T² of one set as a rational function of u when it is one, else as an α-ring element.
+fn et2_tex(x: &Alpha<Surd>) -> String {
+    match as_rational_function(x, "E_T²") {
+        Ok(f) => f.tex(),
+        Err(_) => x.tex(),
+    }
+}
+
+fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
+    let arr = run.array(name)?;
+    let rep = run.accuracy(name)?;
+    let n = arr.n();
+    d.h(2, &format!("System {name}"));
+    d.p(&format!(
+        "The array of the defining equations (see [§3](s3-geometry.md)), sensors {}:",
+        arr.sensors.join(", ")
+    ));
+    d.math(&format!("H = {}", super::latex::matrix(&arr.h)));
+    for b in &rep.by_failures {
+        let mm = b.m;
+        d.h(3, &format!("{name}: E_R({n},{mm})"));
+        let mut rows = Vec::new();
+        let mut sum: Alpha<Surd> = Alpha::zero();
+        let mut sets = Vec::new();
+        for failed in combinations(n, mm) {
+            let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
+            if det.is_zero() {
+                return Err(Error::Inconsistency(format!(
+                    "{name}: the failure set {failed:?} never spans"
+                )));
+            }
+            let tr = adj.trace();
+            let et2 = tr.to_frac() * &det.to_frac().inv()?;
+            sum = sum + &et2;
+            rows.push(vec![
+                set_name(&arr.sensors, &failed),
+                m(&det.tex()),
+                m(&tr.tex()),
+                m(&et2_tex(&et2)),
+            ]);
+            sets.push(json!({"failed": set_name(&arr.sensors, &failed), "det": det.fmt_u(), "trace_adj": tr.fmt_u()}));
+        }
+        let k = binomial(n, mm);
+        let sets_text = if mm == 0 {
+            "No sensor failed.".to_string()
+        } else {
+            format!("The $\\binom{{{n}}}{{{mm}}} = {k}$ sets of {mm} failed sensor(s).")
+        };
+        d.p(&format!(
+            "{sets_text} For each, with $G$ the Gram matrix of the sensors left, $E_T^2 = \\operatorname{{tr}} G^{{-1}} = \\operatorname{{tr}}\\,\\operatorname{{adj}} G / \\det G$ (eqs 38–45):"
+        ));
+        d.table(
+            &[
+                "failed",
+                "$\\det G$",
+                "$\\operatorname{tr}\\,\\operatorname{adj} G$",
+                "$E_T^2$",
+            ],
+            &rows,
+        );
+        let mean = sum.div(&Alpha::from_int(k as i64))?;
+        let f = as_rational_function(&mean, "E_R²")?;
+        if b.er2.as_ref() != Some(&f) {
+            return Err(Error::Inconsistency(format!(
+                "{name} m = {mm}: the sum differs from the accuracy report"
+            )));
+        }
+        d.p(&format!(
+            "Their mean, reduced to lowest terms over $\\mathbb{{Q}}(u)$ (every odd part in $s$, $c$ cancels):"
+        ));
+        d.math(&format!(
+            "E_R({n},{mm})^2 = {}{}",
+            if k == 1 {
+                String::new()
+            } else {
+                format!("\\frac{{1}}{{{k}}}\\sum_S E_T(S)^2 = ")
+            },
+            f.tex()
+        ));
+        d.cert(&json!({"kind": "er2", "system": name, "n": n, "m": mm, "count": k, "sets": sets, "closed_form": f.to_string()}));
+        let (gc, g) = cert::gcd(
+            &format!("{name} E_R({n},{mm})² in lowest terms"),
+            f.numer(),
+            f.denom(),
+        );
+        if !g.is_constant() {
+            return Err(Error::Inconsistency(format!(
+                "{name}: E_R² not in lowest terms"
+            )));
+        }
+        d.p("Numerator and denominator are coprime (Bézout cofactors):");
+        d.cert(&gc);
+        let Some(min) = &b.minimum else {
+            if let Some(v) = &b.min_er {
+                d.p(&format!(
+                    "The array is fixed: $E_R({n},{mm}) = {}$.",
+                    real_alg(v)
+                ));
+            }
+            continue;
+        };
+        if let Some(c) = &min.constant {
+            d.p(&format!(
+                "$E_R({n},{mm})^2 = {}$ does not depend on $\\alpha$.",
+                real_alg(c)
+            ));
+            continue;
+        }
+        let (dc, fp) = cert::derivative(&f);
+        if fp.numer() != &min.derivative_numerator {
+            return Err(Error::Inconsistency(format!(
+                "{name}: derivative numerator differs"
+            )));
+        }
+        d.p(&format!(
+            "The derivative in $u$ is $N(u)/D(u)$ with $D = {}$ and numerator",
+            fp.denom().tex()
+        ));
+        d.math(&format!("N(u) = {}", fp.numer().tex()));
+        d.cert(&dc);
+        let (zero, one) = (BigRational::zero(), BigRational::one());
+        let (sc, ivs) = cert::sturm(
+            &format!("{name} m = {mm}: critical points"),
+            fp.numer(),
+            &zero,
+            &one,
+        )?;
+        d.p(&format!(
+            "Its roots in $0 < u < 1$, isolated by Sturm's theorem ({} of them; sign changes of the Sturm chain at each end in the certificate):",
+            ivs.len()
+        ));
+        d.cert(&sc);
+        let mut crit = Vec::new();
+        for (u, v) in &min.critical {
+            let iv = u.interval();
+            let is_min = min.minimizers.iter().any(|x| x == u);
+            crit.push(vec![
+                m(&real_alg(u)),
+                format!(
+                    "$({}, {})$",
+                    super::latex::rational(&iv.lo),
+                    super::latex::rational(&iv.hi)
+                ),
+                format!("{:.4}°", alpha_deg(u)),
+                m(&real_alg(v)),
+                if is_min {
+                    "**global minimum**".into()
+                } else {
+                    String::new()
+                },
+            ]);
+            if u.degree() <= 2 && v.degree() <= 2 {
+                d.cert(&cert::value(&f, &u.to_string(), &v.to_string()));
+            }
+        }
+        d.table(
+            &["critical $u$", "interval", "$\\alpha$", "$E_R^2$", ""],
+            &crit,
+        );
+        d.p(&format!(
+            "Limits at the ends: $u \\to 0^+$: ${}$; $u \\to 1^-$: ${}$.{}",
+            limit(&min.at_zero),
+            limit(&min.at_one),
+            if min.poles.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " Poles inside: {}.",
+                    min.poles
+                        .iter()
+                        .map(|p| m(&real_alg(p)))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
+        ));
+        match (&min.min_value, &b.min_er) {
+            (Some(v), Some(e)) => d.p(&format!(
+                "So the global minimum over $0° < \\alpha < 90°$ is $E_R({n},{mm})^2 = {}$, $E_R = {}$, at {}.",
+                real_alg(v),
+                real_alg(e),
+                min.minimizers
+                    .iter()
+                    .map(|u| format!("$u = {}$ ($\\alpha = {:.4}°$)", real_alg(u), alpha_deg(u)))
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            )),
+            _ => d.p("The infimum is not attained inside $(0°, 90°)$."),
+        }
+        if !b.singular.is_empty() {
+            d.p(&format!(
+                "Angles where some failure set of this size loses rank: {}.",
+                b.singular
+                    .iter()
+                    .map(|s| format!(
+                        "$u = {}$ ({:.4}°: {})",
+                        real_alg(&s.u),
+                        s.alpha_deg,
+                        s.sets
+                            .iter()
+                            .map(|f| set_name(&arr.sensors, f))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn claim_body(run: &Run, id: &str) -> Result<String> {
+    if id == "err.eq57" {
+        return Ok(format!("See [System 3S]({}): the conventional array is the identity, $G = I$, so $E_S^2 = \\operatorname{{tr}} I = 3$.", anchor("3S")));
+    }
+    for f in ER_FORMULAS {
+        if id == format!("err.eq{}", f.equation) {
+            let paper = paper_function(id, f.er_squared)
+                .map_err(|e| Error::Inconsistency(e.to_string()))?;
+            let derived = run
+                .accuracy(f.system)?
+                .by_failures
+                .iter()
+                .find(|b| b.m == f.m)
+                .and_then(|b| b.er2.clone())
+                .ok_or_else(|| Error::Inconsistency(format!("{id}: no E_R")))?;
+            let diff: RatFunc<Q> = derived.clone() - &paper;
+            return Ok(format!(
+                "The paper prints\n\n$$\n{}\n$$\n\nwhose square, read as a rational function of $u$ ($s^2 = u$, $c^2 = 1 - u$) and reduced, is\n\n$$\n{}^2 = {}\n$$\n\nThe derivation ([System {}]({})) gives $E_R({},{})^2 = {}$; the difference is ${}$.",
+                f.latex,
+                f.q_name,
+                paper.tex(),
+                f.system,
+                anchor(f.system),
+                f.n,
+                f.m,
+                derived.tex(),
+                diff.tex()
+            ));
+        }
+    }
+    for t in TABLE3 {
+        if id == format!("err.table3.{}", t.system) {
+            return Ok(format!(
+                "The paper's Table 3 gives $\\sin^2\\alpha = {}$ ($\\alpha = {}°$) for {}. The critical points, their values and the global minimiser are computed in [System {}]({}).",
+                t.u, t.alpha_deg, t.q_name, t.system, anchor(t.system)
+            ));
+        }
+    }
+    if let Some(sys) = id.strip_prefix("err.select.") {
+        return Ok(format!(
+            "The minimisers of every $E_R({{\\cdot}},m)$ of {sys} are computed in [System {sys}]({}); the claim compares them.",
+            anchor(sys)
+        ));
+    }
+    Ok(format!(
+        "From the derivations above ({}).",
+        SKEWED_NAMES
+            .iter()
+            .map(|s| format!("[{s}]({})", anchor(s)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ))
+}
+
+/// The document.
+pub fn document(run: &Run) -> Result<String> {
+    let mut d = Doc::new(
+        "§6 Error analysis and the optimal angle",
+        "With unit sensor errors (eq 56) the least-squares estimate has covariance $(H^\\mathsf{T}H)^{-1}$, so the per-axis errors are $E_{x_i}^2 = [G^{-1}]_{ii}$, the total $E_T^2 = \\operatorname{tr} G^{-1}$ (eq 45), and $E_R(n,m)^2$ is the mean of $E_T^2$ over the $\\binom{n}{m}$ failure sets of size $m$ (eqs 47–55). Everything is a rational function of $u = \\sin^2\\alpha$; $\\alpha$ ranges over $(0°, 90°)$, i.e. $0 < u < 1$. For each system the derivation comes first, then the claims.",
+    );
+    for name in std::iter::once(&"3S").chain(SKEWED_NAMES.iter()) {
+        system_section(&mut d, run, name)?;
+    }
+    d.h(2, "The claims");
+    for c in CLAIMS.iter().filter(|c| c.id.starts_with("err.")) {
+        let body = claim_body(run, c.id)?;
+        d.claim(run, c.id, &body)?;
+    }
+    Ok(d.finish())
+}
