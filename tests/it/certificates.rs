@@ -164,7 +164,7 @@ fn check_sturm(v: &Value) {
     for r in roots {
         let (a, b) = (rat(s(r, "lo")), rat(s(r, "hi")));
         assert!(
-            lo < a && b < hi || (a == b && lo < a && a <= hi),
+            lo <= a && b <= hi && (a < b || lo < a),
             "interval outside: {r}"
         );
         if a == b {
@@ -188,10 +188,10 @@ fn check_sturm(v: &Value) {
         "{v}"
     );
     for w in roots.windows(2) {
+        // sorted and disjoint: they may share an end, which is then no root
         assert!(
-            rat(s(&w[0], "hi")) < rat(s(&w[1], "lo"))
-                || rat(s(&w[0], "hi")) == rat(s(&w[0], "lo"))
-                    && rat(s(&w[0], "lo")) < rat(s(&w[1], "lo"))
+            rat(s(&w[0], "hi")) <= rat(s(&w[1], "lo")),
+            "intervals overlap: {v}"
         );
     }
 }

@@ -37,17 +37,16 @@ pub fn rows(m: &Matrix<AlphaPoly<Surd>>) -> Value {
     )
 }
 
-/// `gram`: H, G = HᵀH, adj G and det G.
-pub fn gram(
-    system: &str,
-    failed: &str,
-    h: &Matrix<AlphaPoly<Surd>>,
-) -> (
+/// A `gram` certificate with G, adj G and det G.
+pub type Gram = (
     Value,
     Matrix<AlphaPoly<Surd>>,
     Matrix<AlphaPoly<Surd>>,
     AlphaPoly<Surd>,
-) {
+);
+
+/// `gram`: H, G = HᵀH, adj G and det G.
+pub fn gram(system: &str, failed: &str, h: &Matrix<AlphaPoly<Surd>>) -> Gram {
     let g = h.gram();
     let adj = g.adjugate();
     let det = g.det();
@@ -111,7 +110,7 @@ pub fn sturm(
                 let w = iv.width() / BigRational::from_integer(4.into());
                 iv = sf.refine(&iv, &w);
             }
-            if iv.lo <= *lo || iv.hi > *hi {
+            if iv.lo < *lo || iv.hi > *hi || (!iv.is_exact() && (iv.hi == *lo || iv.lo == *hi)) {
                 continue;
             }
             let entry = if iv.is_exact() {

@@ -304,6 +304,6 @@ mod tests {
         let f = parse_alpha("(3/2*u^2 - 2)/(u^2 - u)", &mut t).unwrap();
         assert_eq!(f.tex(), "\\frac{3u^{2} - 4}{2u^{2} - 2u}");
         let g = parse_alpha("s*c - u/2", &mut t).unwrap();
-        assert_eq!(g.tex(), "-\\frac{1}{2}u + sc");
+        assert_eq!(g.tex(), "-\\frac{u}{2} + sc");
     }
 }

@@ -96,9 +96,7 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                 "{name} m = {mm}: the sum differs from the accuracy report"
             )));
         }
-        d.p(&format!(
-            "Their mean, reduced to lowest terms over $\\mathbb{{Q}}(u)$ (every odd part in $s$, $c$ cancels):"
-        ));
+        d.p(r"Their mean, reduced to lowest terms over $\mathbb{Q}(u)$ (every odd part in $s$, $c$ cancels):");
         d.math(&format!(
             "E_R({n},{mm})^2 = {}{}",
             if k == 1 {
