@@ -40,7 +40,7 @@ fn facts(v: &Value, out: &mut Vec<String>) {
             let l = label(o);
             for (k, x) in o {
                 match x {
-                    Value::Bool(false) => out.push(if l.is_empty() {
+                    Value::Bool(false) if k != "constant" => out.push(if l.is_empty() {
                         format!("`{k}` is false")
                     } else {
                         format!("for {l}, `{k}` is false")
