@@ -75,9 +75,10 @@ pub enum Command {
         #[arg(long, value_name = "SEED", default_value_t = 0x5eed_2960)]
         seed: u64,
     },
-    /// Write the derivation documents.
+    /// Write the derivation documents (and the errata).
     Derive {
-        /// Where (default `proofs/`).
+        /// Where the documents go (default `proofs/`; the errata then go to
+        /// `docs/errata.md`, else to `DIR/errata.md`).
         #[arg(long, value_name = "DIR", default_value = "proofs")]
         out: PathBuf,
     },
@@ -162,7 +163,14 @@ pub fn run(cli: Cli) -> Result<String> {
                 Ok(super::analyze::human(&r))
             }
         }
-        Command::Derive { .. } => Err(Error::Usage("this command is not built yet".into())),
+        Command::Derive { out } => {
+            let default_out = out == std::path::Path::new("proofs");
+            let written = super::derive::write(&out, default_out)?;
+            Ok(written
+                .iter()
+                .map(|p| format!("{}\n", p.display()))
+                .collect())
+        }
         Command::Plot { out } => {
             let paths = super::figures::write_all(&out)?;
             Ok(paths

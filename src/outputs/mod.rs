@@ -3,6 +3,7 @@
 pub mod accuracy;
 pub mod analyze;
 pub mod cli;
+pub mod derive;
 pub mod exact_text;
 pub mod figures;
 pub mod parity;
