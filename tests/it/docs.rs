@@ -89,9 +89,37 @@ const STEPS: &[Step] = &[
         args: &["parity", "6S", "--u", "(5-sqrt(5))/10"],
     },
     Step {
+        heading: "Your own array: `redimu analyze FILE`",
+        prose: "A TOML file of sensors (exact strings or plain numbers), or generators: cones, \
+                triads, the Platonic solids' face or vertex axes, and unions of these \
+                (`docs/input.md`). Exact axes are analysed exactly, any plain number makes the \
+                analysis f64. For every m: E_R, the worst failure set, the bound 3/√(n−m) and the \
+                efficiency against it; the reliability polynomial and MTTF; the parity space and \
+                the detection/isolation table.",
+        args: &["analyze", "tests/data/tetra_triad.toml"],
+    },
+    Step {
+        heading: "The derivations: `redimu derive [--out DIR]`",
+        prose: "Writes one Markdown document per section of the paper, every step exact, with \
+                certificates that `tests/it/certificates.rs` re-checks; by default into `proofs/`, \
+                with the errata in `docs/errata.md` (with `--out DIR`, both into DIR).",
+        args: &["derive", "--out", "target/guide/proofs"],
+    },
+    Step {
+        heading: "The figures: `redimu plot [--out DIR]`",
+        prose: "Figs. 13–18 of the paper recomputed, and the 6S detection study, as SVG; by \
+                default into `docs/figures/`.",
+        args: &["plot", "--out", "target/guide/figures"],
+    },
+    Step {
         heading: "Bad input",
         prose: "A clear message on standard error, exit status 2, nothing on standard output.",
         args: &["accuracy", "7S"],
+    },
+    Step {
+        heading: "A bad file",
+        prose: "The message names the file, line and column, or the sensor.",
+        args: &["analyze", "tests/data/bad/duplicate.toml"],
     },
 ];
 
