@@ -47,7 +47,8 @@ impl Iterator for Combinations {
     }
 }
 
-/// C(n, m), the number of failure sets of size m (eq 37).
+/// C(n, m), the number of failure sets of size m (eq 37), saturating at
+/// `u128::MAX` (acc·(n − i)/(i + 1) is an integer at every step).
 pub fn binomial(n: usize, m: usize) -> u128 {
     if m > n {
         return 0;
@@ -55,9 +56,24 @@ pub fn binomial(n: usize, m: usize) -> u128 {
     let m = m.min(n - m);
     let mut acc: u128 = 1;
     for i in 0..m {
-        acc = acc * (n - i) as u128 / (i + 1) as u128;
+        match acc.checked_mul((n - i) as u128) {
+            Some(x) => acc = x / (i + 1) as u128,
+            None => return u128::MAX,
+        }
     }
     acc
+}
+
+/// [`binomial`] saturating at `u64::MAX`.
+pub fn binomial_u64(n: usize, m: usize) -> u64 {
+    u64::try_from(binomial(n, m)).unwrap_or(u64::MAX)
+}
+
+impl Combinations {
+    /// The same as [`combinations`].
+    pub fn new(n: usize, m: usize) -> Combinations {
+        combinations(n, m)
+    }
 }
 
 /// The indices kept when `failed` (sorted) are removed from 0..n.

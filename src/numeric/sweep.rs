@@ -145,20 +145,7 @@ pub fn inv_trace(g: &G6) -> Option<(f64, f64)> {
 }
 
 /// C(n, m) saturating at u64::MAX.
-pub fn binomial_sat(n: usize, m: usize) -> u64 {
-    if m > n {
-        return 0;
-    }
-    let m = m.min(n - m);
-    let mut acc: u128 = 1;
-    for i in 0..m {
-        acc = acc * (n - i) as u128 / (i + 1) as u128;
-        if acc > u64::MAX as u128 {
-            return u64::MAX;
-        }
-    }
-    acc as u64
-}
+pub use crate::array::failure_sets::binomial_u64 as binomial_sat;
 
 struct Acc {
     out: Sweep,
