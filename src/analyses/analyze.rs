@@ -290,22 +290,12 @@ fn reliability_part(
         }
         None => {
             for (mask, x) in f.iter_mut().enumerate() {
-                let mut g = [0.0; 6];
-                for (j, a) in unit.iter().enumerate() {
-                    if mask >> j & 1 == 1 {
-                        let o = [
-                            a[0] * a[0],
-                            a[0] * a[1],
-                            a[0] * a[2],
-                            a[1] * a[1],
-                            a[1] * a[2],
-                            a[2] * a[2],
-                        ];
-                        for k in 0..6 {
-                            g[k] += o[k];
-                        }
-                    }
-                }
+                let g = crate::numeric::sweep::gram6(
+                    unit.iter()
+                        .enumerate()
+                        .filter(|(j, _)| mask >> j & 1 == 1)
+                        .map(|(_, a)| a),
+                );
                 *x = crate::numeric::sweep::inv_trace(&g).is_some() as i64;
             }
         }

@@ -618,20 +618,7 @@ fn build(
         axes.push(a);
     }
     let unit = normalise(&axes);
-    let mut g = [0.0; 6];
-    for a in &unit {
-        let o = [
-            a[0] * a[0],
-            a[0] * a[1],
-            a[0] * a[2],
-            a[1] * a[1],
-            a[1] * a[2],
-            a[2] * a[2],
-        ];
-        for k in 0..6 {
-            g[k] += o[k];
-        }
-    }
+    let g = crate::numeric::sweep::gram6(&unit);
     if crate::numeric::sweep::inv_trace(&g).is_none() {
         return Err(cx.file(format!(
             "the axes span fewer than three dimensions (rank H < 3 at relative det tolerance {:e})",

@@ -127,6 +127,25 @@ fn sub(a: &G6, b: &G6) -> G6 {
     ]
 }
 
+/// The packed Gram matrix Σ aaᵀ (xx, xy, xz, yy, yz, zz) of a set of axes.
+pub fn gram6<'a>(axes: impl IntoIterator<Item = &'a [f64; 3]>) -> G6 {
+    let mut g = [0.0; 6];
+    for a in axes {
+        let o = [
+            a[0] * a[0],
+            a[0] * a[1],
+            a[0] * a[2],
+            a[1] * a[1],
+            a[1] * a[2],
+            a[2] * a[2],
+        ];
+        for k in 0..6 {
+            g[k] += o[k];
+        }
+    }
+    g
+}
+
 /// (tr G⁻¹, 9 / tr G) of a symmetric 3×3 G, or `None` when singular by the relative test.
 #[inline(always)]
 pub fn inv_trace(g: &G6) -> Option<(f64, f64)> {
