@@ -36,6 +36,7 @@ pub mod ratfunc;
 pub mod rational;
 pub mod resultant;
 pub mod roots;
+pub mod sym3;
 pub mod tower;
 pub mod tower_roots;
 

@@ -129,6 +129,18 @@ pub struct AnalyzeReport {
     pub options: Options,
 }
 
+/// The exact accuracy report of an array with exact axes (weighted when σ differ),
+/// `None` for an f64 array.
+pub fn exact_accuracy(arr: &UserArray) -> Result<Option<AccuracyReport>> {
+    let Some(e) = &arr.exact else { return Ok(None) };
+    let unit = e.weights.iter().all(|w| w == &Surd::one());
+    let w = Weights {
+        gram: &e.weights,
+        sigma_f64: &arr.sigma_f64,
+    };
+    Ok(Some(accuracy_weighted(&e.array, (!unit).then_some(w))?))
+}
+
 /// Analyses an array read by [`crate::array::file::read`].
 pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
     let n = arr.n();
@@ -136,12 +148,7 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
     let mut accuracy = None;
     let mut reliability_report = None;
     if let Some(e) = &arr.exact {
-        let unit = e.weights.iter().all(|w| w == &Surd::one());
-        let w = Weights {
-            gram: &e.weights,
-            sigma_f64: &arr.sigma_f64,
-        };
-        accuracy = Some(accuracy_weighted(&e.array, (!unit).then_some(w))?);
+        accuracy = exact_accuracy(arr)?;
         reliability_report = Some(report_for_array(&e.array)?);
     }
     let (alpha, alpha_source) = if arr.parametric {
@@ -270,7 +277,7 @@ fn reliability_part(
             mttf: scale(t)?,
             method: format!(
                 "float rank of every set of kept sensors (det G_S > {:e}·(tr G_S/3)³)",
-                crate::numeric::sweep::SWEEP_DET_RTOL
+                crate::algebra::sym3::DET_RTOL
             ),
         });
     }
@@ -290,13 +297,13 @@ fn reliability_part(
         }
         None => {
             for (mask, x) in f.iter_mut().enumerate() {
-                let g = crate::numeric::sweep::gram6(
+                let g = crate::algebra::sym3::gram(
                     unit.iter()
                         .enumerate()
                         .filter(|(j, _)| mask >> j & 1 == 1)
                         .map(|(_, a)| a),
                 );
-                *x = crate::numeric::sweep::inv_trace(&g).is_some() as i64;
+                *x = crate::algebra::sym3::inv_trace(&g).is_some() as i64;
             }
         }
     }

@@ -11,6 +11,7 @@ pub mod accuracy;
 pub mod accuracy_report;
 pub mod analyze;
 pub mod blocks;
+pub mod design;
 pub mod fdi;
 pub mod minimize;
 pub mod parity;

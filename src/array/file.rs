@@ -187,10 +187,10 @@ impl UserArray {
         match (&self.exact, &self.unit_axes) {
             (Some(e), _) if self.parametric => {
                 let h = e.array.h_f64(alpha_deg.to_radians());
-                normalise(&h)
+                crate::algebra::sym3::unit_rows(&h)
             }
             (_, Some(u)) => u.clone(),
-            (Some(e), None) => normalise(&e.array.h_f64(0.0)),
+            (Some(e), None) => crate::algebra::sym3::unit_rows(&e.array.h_f64(0.0)),
             (None, None) => Vec::new(),
         }
     }
@@ -202,15 +202,6 @@ impl UserArray {
     pub fn unit_rates(&self) -> bool {
         self.failure_rates.iter().all(|r| r == &Q::one())
     }
-}
-
-fn normalise(h: &[[f64; 3]]) -> Vec<[f64; 3]> {
-    h.iter()
-        .map(|a| {
-            let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            [a[0] / l, a[1] / l, a[2] / l]
-        })
-        .collect()
 }
 
 /// Line and column (1-based) of a byte offset.
@@ -552,9 +543,9 @@ fn build(
             )));
         }
         let unit_axes = if parametric {
-            alpha_deg.map(|d| normalise(&array.h_f64(d.to_radians())))
+            alpha_deg.map(|d| crate::algebra::sym3::unit_rows(&array.h_f64(d.to_radians())))
         } else {
-            Some(normalise(&array.h_f64(0.0)))
+            Some(crate::algebra::sym3::unit_rows(&array.h_f64(0.0)))
         };
         if !parametric && alpha_deg.is_some() {
             // harmless: nothing depends on α
@@ -617,12 +608,12 @@ fn build(
         }
         axes.push(a);
     }
-    let unit = normalise(&axes);
-    let g = crate::numeric::sweep::gram6(&unit);
-    if crate::numeric::sweep::inv_trace(&g).is_none() {
+    let unit = crate::algebra::sym3::unit_rows(&axes);
+    let g = crate::algebra::sym3::gram(&unit);
+    if crate::algebra::sym3::inv_trace(&g).is_none() {
         return Err(cx.file(format!(
             "the axes span fewer than three dimensions (rank H < 3 at relative det tolerance {:e})",
-            crate::numeric::sweep::SWEEP_DET_RTOL
+            crate::algebra::sym3::DET_RTOL
         )));
     }
     Ok(UserArray {

@@ -37,8 +37,8 @@
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
-/// Relative determinant tolerance of the rank test.
-pub const SWEEP_DET_RTOL: f64 = 1e-10;
+/// Relative determinant tolerance of the rank test ([`crate::algebra::sym3::DET_RTOL`]).
+pub const SWEEP_DET_RTOL: f64 = crate::algebra::sym3::DET_RTOL;
 /// Default number of failure sets past which one m is sampled.
 pub const EXHAUSTIVE_LIMIT: u64 = 200_000;
 /// How many singular sets are listed (all are counted).
@@ -102,66 +102,7 @@ impl Sweep {
     }
 }
 
-type G6 = [f64; 6];
-
-fn outer(a: &[f64; 3], w: f64) -> G6 {
-    [
-        w * a[0] * a[0],
-        w * a[0] * a[1],
-        w * a[0] * a[2],
-        w * a[1] * a[1],
-        w * a[1] * a[2],
-        w * a[2] * a[2],
-    ]
-}
-
-#[inline(always)]
-fn sub(a: &G6, b: &G6) -> G6 {
-    [
-        a[0] - b[0],
-        a[1] - b[1],
-        a[2] - b[2],
-        a[3] - b[3],
-        a[4] - b[4],
-        a[5] - b[5],
-    ]
-}
-
-/// The packed Gram matrix Σ aaᵀ (xx, xy, xz, yy, yz, zz) of a set of axes.
-pub fn gram6<'a>(axes: impl IntoIterator<Item = &'a [f64; 3]>) -> G6 {
-    let mut g = [0.0; 6];
-    for a in axes {
-        let o = [
-            a[0] * a[0],
-            a[0] * a[1],
-            a[0] * a[2],
-            a[1] * a[1],
-            a[1] * a[2],
-            a[2] * a[2],
-        ];
-        for k in 0..6 {
-            g[k] += o[k];
-        }
-    }
-    g
-}
-
-/// (tr G⁻¹, 9 / tr G) of a symmetric 3×3 G, or `None` when singular by the relative test.
-#[inline(always)]
-pub fn inv_trace(g: &G6) -> Option<(f64, f64)> {
-    let [a, b, c, d, e, f] = *g;
-    let c00 = d * f - e * e;
-    let c11 = a * f - c * c;
-    let c22 = a * d - b * b;
-    let det = a * c00 - b * (b * f - e * c) + c * (b * e - d * c);
-    let tr = a + d + f;
-    let t3 = tr / 3.0;
-    let spans = det > SWEEP_DET_RTOL * t3 * t3 * t3;
-    if !spans || !det.is_finite() {
-        return None;
-    }
-    Some(((c00 + c11 + c22) / det, 9.0 / tr))
-}
+use crate::algebra::sym3::{inv_trace, outer, sub, Sym3 as G6};
 
 /// C(n, m) saturating at u64::MAX.
 pub use crate::array::failure_sets::binomial_u64 as binomial_sat;

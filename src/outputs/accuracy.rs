@@ -10,7 +10,8 @@ fn names(r: &AccuracyReport, set: &[usize]) -> Vec<String> {
     set.iter().map(|&i| r.sensors[i].clone()).collect()
 }
 
-fn min_er_text(b: &ByFailures) -> Option<String> {
+/// The exact minimum of E_R(n,m) as text (a square root of the exact E_R² minimum).
+pub fn min_er_text(b: &ByFailures) -> Option<String> {
     let root = b.min_er.as_ref()?;
     let m = b.minimum.as_ref();
     let v = m.and_then(|m| m.constant.clone().or_else(|| m.min_value.clone()));

@@ -75,6 +75,45 @@ pub enum Command {
         #[arg(long, value_name = "SEED", default_value_t = 0x5eed_2960)]
         seed: u64,
     },
+    /// Arrays that minimise an objective: exactly over a one-parameter family, or by a
+    /// seeded multi-start search over the sphere.
+    Optimize {
+        /// A paper system or an array file. With the angle α (and without --sphere):
+        /// the exact minimisers of E_R(n,m) for every m, as `accuracy` gives them.
+        /// Otherwise the search over the sphere starts from it too and compares with it.
+        target: Option<String>,
+        /// Search over the sphere for this many axes.
+        #[arg(long, value_name = "N")]
+        n: Option<usize>,
+        /// Search over the sphere even when TARGET is a one-parameter family.
+        #[arg(long)]
+        sphere: bool,
+        /// er(M), worst, worst(K), parity, or a weighted sum such as "er(1) + 0.5*parity".
+        #[arg(long, value_name = "EXPR", default_value = "er(1)")]
+        objective: String,
+        /// Random starts.
+        #[arg(long, value_name = "K", default_value_t = 32)]
+        starts: usize,
+        /// Seed of the random starts.
+        #[arg(long, value_name = "SEED", default_value_t = 1)]
+        seed: u64,
+        /// L-BFGS iterations per start and smoothing stage.
+        #[arg(long, value_name = "K", default_value_t = 300)]
+        iters: u64,
+        /// Write the best array as an input file of `analyze`.
+        #[arg(long, value_name = "FILE")]
+        write: Option<PathBuf>,
+        /// Write the table of the best arrays for n = 4 … 10 under every objective
+        /// (docs/optimal-arrays.md) to FILE, and nothing else.
+        #[arg(long, value_name = "FILE", conflicts_with_all = ["target", "n", "write", "json"])]
+        table: Option<PathBuf>,
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+        /// No progress bar on standard error.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Write the derivation documents (and the errata).
     Derive {
         /// Where the documents go (default `proofs/`; the errata then go to
@@ -90,7 +129,7 @@ pub enum Command {
     },
 }
 
-fn print_json(v: &serde_json::Value) -> Result<String> {
+pub fn print_json(v: &serde_json::Value) -> Result<String> {
     serde_json::to_string_pretty(v)
         .map(|s| s + "\n")
         .map_err(|e| Error::Inconsistency(e.to_string()))
@@ -162,6 +201,40 @@ pub fn run(cli: Cli) -> Result<String> {
             } else {
                 Ok(super::analyze::human(&r))
             }
+        }
+        Command::Optimize {
+            target,
+            n,
+            sphere,
+            objective,
+            starts,
+            seed,
+            iters,
+            write,
+            table,
+            json,
+            quiet,
+        } => {
+            if let Some(path) = table {
+                let doc = super::optimal_arrays::document()?;
+                super::write_atomically(&path, &doc)?;
+                return Ok(format!("wrote {}\n", path.display()));
+            }
+            let args = super::optimize::Args {
+                target,
+                n,
+                sphere,
+                objective,
+                options: crate::analyses::design::SearchOptions {
+                    starts,
+                    seed,
+                    max_iters: iters,
+                },
+                write,
+                json,
+                progress: !quiet && !json,
+            };
+            super::optimize::run(&args)
         }
         Command::Derive { out } => {
             let default_out = out == std::path::Path::new("proofs");

@@ -2,6 +2,7 @@
 //! binary: the commands, their JSON, read-back of every exact string, and
 //! the exit status of bad usage.
 
+use crate::bin::{json, ok, usage_error};
 use redimu::algebra::expr::eval_ratfunc_q;
 use redimu::algebra::{parse, parse_real_alg, RealAlg};
 use redimu::analyses::accuracy_report::accuracy;
@@ -10,55 +11,6 @@ use redimu::array::systems::SYSTEM_NAMES;
 use redimu::claims::ledger::CLAIMS;
 use serde_json::Value;
 use std::cmp::Ordering;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        !err.contains("panicked"),
-        "redimu {args:?} panicked:\n{err}"
-    );
-    out
-}
-
-/// Runs a command that must succeed; its standard output.
-fn ok(args: &[&str]) -> String {
-    let out = run(args);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "redimu {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("UTF-8 output")
-}
-
-/// Runs a `--json` command: exactly one JSON document on standard output.
-fn json(args: &[&str]) -> Value {
-    let text = ok(args);
-    serde_json::from_str(&text)
-        .unwrap_or_else(|e| panic!("redimu {args:?}: not one JSON document: {e}"))
-}
-
-/// Bad usage: exit status 2, a message on standard error, nothing on
-/// standard output.
-fn usage_error(args: &[&str]) {
-    let out = run(args);
-    assert_eq!(out.status.code(), Some(2), "redimu {args:?}");
-    assert!(
-        out.stdout.is_empty(),
-        "redimu {args:?} wrote to stdout: {:?}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    assert!(
-        !String::from_utf8_lossy(&out.stderr).trim().is_empty(),
-        "redimu {args:?}: no message"
-    );
-}
 
 fn s<'a>(v: &'a Value, key: &str) -> &'a str {
     v[key]

@@ -1,4 +1,4 @@
-//! docs/guide.md and docs/paper-map.md are generated here from the real
+//! docs/guide.md, docs/paper-map.md and docs/optimal-arrays.md are generated here from the real
 //! binary and the real source; the test fails when the committed files
 //! drift. `UPDATE_DOCS=1 cargo test --release --test it docs` rewrites them.
 
@@ -99,6 +99,31 @@ const STEPS: &[Step] = &[
         args: &["analyze", "tests/data/tetra_triad.toml"],
     },
     Step {
+        heading: "Better arrays: `redimu optimize --n N --objective EXPR`",
+        prose: "A seeded multi-start search over the sphere (L-BFGS from random unit axes) for the \
+                n axes that minimise an objective: `er(m)` (E_R(n,m)), `worst(K)` (the worst \
+                E_R(n,m)·√(n − m)/3 over m ≤ K), `parity` (the parity-column index) or a weighted \
+                sum such as `er(1) + 0.5*parity`. It reports the best array with its value \
+                against the exact lower bound, E_R and the worst E_T for every m (recomputed by \
+                SVD), and the paper's arrays of the same n at their best α. `--write FILE` writes \
+                the array as an input file of `analyze`; a progress bar appears on a terminal.",
+        args: &["optimize", "--n", "6", "--objective", "parity"],
+    },
+    Step {
+        heading: "Exact minimisers of a family: `redimu optimize SYSTEM`",
+        prose: "For a one-parameter family (a paper system, or a file whose axes depend on α) \
+                `optimize` gives the exact minimisers of E_R(n,m) for every m, as `accuracy` \
+                does; `--sphere` searches the whole sphere instead, starting from the family at \
+                its best α.",
+        args: &["optimize", "5S"],
+    },
+    Step {
+        heading: "Improving your own array: `redimu optimize FILE`",
+        prose: "A file without α is the first start of the search and its baseline: the report \
+                gives its value before the search.",
+        args: &["optimize", "tests/data/oct8.toml", "--objective", "er(2)", "--starts", "8"],
+    },
+    Step {
         heading: "The derivations: `redimu derive [--out DIR]`",
         prose: "Writes one Markdown document per section of the paper, every step exact, with \
                 certificates that `tests/it/certificates.rs` re-checks; by default into `proofs/`, \
@@ -168,6 +193,12 @@ fn shell(args: &[&str]) -> String {
         })
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+#[test]
+fn optimal_arrays_is_current() {
+    let text = redimu::outputs::optimal_arrays::document().expect("the searches run");
+    check_or_update("docs/optimal-arrays.md", &text);
 }
 
 #[test]

@@ -2,11 +2,13 @@
 mod accuracy;
 mod algebra;
 mod analyze;
+mod bin;
 mod certificates;
 mod cli;
 mod docs;
 mod figures;
 mod numeric;
+mod optimize;
 mod parity;
 mod proofs;
 mod reliability;

@@ -1,0 +1,25 @@
+//! Array design: n axes on the sphere chosen to minimise a stated objective.
+//!
+//! | file | holds |
+//! | --- | --- |
+//! | [`objective`] | the objectives (E_R(n,m), the worst efficiency over m, the parity-column index, weighted sums), their syntax, values and gradients |
+//! | [`failure_table`] | the failure sets an objective visits, enumerated once |
+//! | [`search`] | the seeded multi-start L-BFGS search |
+//! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
+//! | [`frame`] | the canonical frame an array is shown in |
+//! | [`report`] | one search and what is said of its result, cross-checked by SVD |
+//!
+//! The one-parameter families (a paper system, a file with α) are minimised exactly by
+//! [`crate::analyses::accuracy_report`]; this module is the float search over the whole
+//! sphere, whose results are checked against exact bounds (3/√(n − m), Welch).
+
+pub mod baseline;
+pub mod failure_table;
+pub mod frame;
+pub mod objective;
+pub mod report;
+pub mod search;
+
+pub use failure_table::FailureTable;
+pub use objective::{Objective, Term};
+pub use search::{search, SearchOptions, SearchResult};

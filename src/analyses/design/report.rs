@@ -1,0 +1,205 @@
+//! One search over the sphere and everything said about its result: the value against
+//! the objective's lower bound, E_R(n,m) and the worst E_T for each m against
+//! 3/√(n − m), the parity-column index against the Welch bound, the paper's arrays of
+//! the same n, and the arrays the caller gave as starts.
+//!
+//! The per-m figures are recomputed by the float path's independent route (thin SVD of
+//! H_F, [`crate::numeric::failures`]); the objective's own value of each E_R(n,m) it
+//! uses must agree with it to a relative 10⁻⁹, else the report is an inconsistency.
+
+use super::baseline::{baselines, Baseline};
+use super::failure_table::FailureTable;
+use super::frame::canonical;
+use super::objective::{parity_index, welch_bound, Objective, Term};
+use super::search::{search, SearchOptions, SearchResult};
+use crate::array::failure_sets::binomial;
+use crate::error::{Error, Result};
+use crate::numeric::{failures, LstsqOptions};
+
+/// Past this many failure sets an m is left out of the per-m table.
+pub const ROW_SET_LIMIT: u128 = 20_000;
+
+/// What to search for.
+#[derive(Clone, Debug)]
+pub struct Request {
+    /// The objective.
+    pub objective: Objective,
+    /// The number of axes.
+    pub n: usize,
+    /// Arrays to start from as well (name, unit axes).
+    pub given: Vec<(String, Vec<[f64; 3]>)>,
+    /// Starts, seed, iterations.
+    pub options: SearchOptions,
+}
+
+/// The best array at one m.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// Failed sensors.
+    pub m: usize,
+    /// E_R(n,m) (f64, by SVD), `None` when some m-set is singular.
+    pub er: Option<f64>,
+    /// 3/√(n − m).
+    pub bound: f64,
+    /// The worst E_T and its failure set.
+    pub worst: Option<(Vec<usize>, f64)>,
+}
+
+/// A given start before the search.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Given {
+    /// Its name.
+    pub name: String,
+    /// The objective there.
+    pub value: Option<f64>,
+}
+
+/// The report of one search.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DesignReport {
+    /// The objective.
+    pub objective: Objective,
+    /// n.
+    pub n: usize,
+    /// The options.
+    pub options: SearchOptions,
+    /// The search result (axes as found).
+    pub result: SearchResult,
+    /// The best axes in the canonical frame (axis 1 on +z, axis 2 in the xz-plane).
+    pub axes: Vec<[f64; 3]>,
+    /// Σ wₖ · (bound of term k): 3/√(n − m) for er(m), 1 for worst, Welch for parity.
+    pub lower_bound: f64,
+    /// The best array for m = 0 … (up to n − 3, within [`ROW_SET_LIMIT`] sets).
+    pub rows: Vec<Row>,
+    /// Its parity-column index (n ≥ 4).
+    pub parity_index: Option<f64>,
+    /// The Welch bound (n ≥ 4).
+    pub welch: Option<f64>,
+    /// The paper's arrays with n sensors.
+    pub baselines: Vec<Baseline>,
+    /// The caller's arrays, valued before the search.
+    pub given: Vec<Given>,
+}
+
+impl DesignReport {
+    /// value / lower bound (≥ 1).
+    pub fn ratio(&self) -> f64 {
+        self.result.value / self.lower_bound
+    }
+    /// The best paper array (lowest value), if any.
+    pub fn best_baseline(&self) -> Option<&Baseline> {
+        self.baselines
+            .iter()
+            .filter(|b| b.value.is_some())
+            .min_by(|a, b| {
+                a.value
+                    .partial_cmp(&b.value)
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
+    }
+}
+
+/// The lower bound of an objective for n axes.
+pub fn lower_bound(objective: &Objective, n: usize) -> f64 {
+    objective
+        .terms
+        .iter()
+        .map(|(w, t)| {
+            w * match t {
+                Term::Er(m) => 3.0 / ((n - m) as f64).sqrt(),
+                Term::Worst(_) => 1.0,
+                Term::Parity => welch_bound(n),
+            }
+        })
+        .sum()
+}
+
+/// Runs the search and builds the report; `progress(done, total)` after each start.
+pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<DesignReport> {
+    let n = req.n;
+    let obj = &req.objective;
+    obj.check(n).map_err(Error::Usage)?;
+    let table = FailureTable::new(n, obj.max_failures(n)).map_err(Error::Usage)?;
+    let given: Vec<Vec<[f64; 3]>> = req.given.iter().map(|(_, a)| a.clone()).collect();
+    if let Some((name, a)) = req.given.iter().find(|(_, a)| a.len() != n) {
+        return Err(Error::Usage(format!(
+            "start '{name}' has {} axes, the search {n}",
+            a.len()
+        )));
+    }
+    let result = search(obj, n, &given, &req.options, progress).map_err(Error::Usage)?;
+    let rows = rows(&result.axes)?;
+    cross_check(obj, &table, &result.axes, &rows)?;
+    Ok(DesignReport {
+        objective: obj.clone(),
+        n,
+        options: req.options,
+        axes: canonical(&result.axes),
+        lower_bound: lower_bound(obj, n),
+        parity_index: (n >= 4)
+            .then(|| parity_index(&result.axes, f64::INFINITY, None))
+            .flatten(),
+        welch: (n >= 4).then(|| welch_bound(n)),
+        baselines: baselines(obj, n),
+        given: req
+            .given
+            .iter()
+            .map(|(name, a)| Given {
+                name: name.clone(),
+                value: obj.evaluate(&table, a),
+            })
+            .collect(),
+        rows,
+        result,
+    })
+}
+
+/// E_R and the worst E_T for every m with at most [`ROW_SET_LIMIT`] sets, by SVD.
+fn rows(axes: &[[f64; 3]]) -> Result<Vec<Row>> {
+    let n = axes.len();
+    let opts = LstsqOptions::default();
+    (0..=n - 3)
+        .take_while(|&m| binomial(n, m) <= ROW_SET_LIMIT)
+        .map(|m| {
+            let f = failures(axes, m, &opts).map_err(|e| Error::Inconsistency(e.to_string()))?;
+            Ok(Row {
+                m,
+                er: f.e_r,
+                bound: 3.0 / ((n - m) as f64).sqrt(),
+                worst: f.worst,
+            })
+        })
+        .collect()
+}
+
+/// Every er(m) the objective uses, by its Gram route, against the SVD route.
+fn cross_check(
+    obj: &Objective,
+    table: &FailureTable,
+    axes: &[[f64; 3]],
+    rows: &[Row],
+) -> Result<()> {
+    let n = axes.len();
+    let ms: Vec<usize> = obj
+        .terms
+        .iter()
+        .flat_map(|(_, t)| match t {
+            Term::Er(m) => vec![*m],
+            Term::Worst(k) => (0..=k.unwrap_or(n - 3)).collect(),
+            Term::Parity => vec![],
+        })
+        .collect();
+    for m in ms {
+        let Some(row) = rows.get(m) else { continue };
+        let gram = super::objective::er(table, axes, m, None);
+        match (gram, row.er) {
+            (Some(a), Some(b)) if (a - b).abs() <= 1e-9 * b.abs().max(1.0) => {}
+            (a, b) => {
+                return Err(Error::Inconsistency(format!(
+                    "E_R({n},{m}) of the best array: {a:?} by the Gram matrices, {b:?} by SVD"
+                )))
+            }
+        }
+    }
+    Ok(())
+}

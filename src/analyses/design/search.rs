@@ -1,0 +1,275 @@
+//! The seeded multi-start search over the sphere: n axes, each a point of S², chosen to
+//! minimise an [`Objective`].
+//!
+//! Parametrisation: x ∈ ℝ³ⁿ, aⱼ = xⱼ/‖xⱼ‖ (every objective is invariant under the scale
+//! and the sign of each axis), with ∂f/∂xⱼ = (I − aⱼaⱼᵀ) ∂f/∂aⱼ / ‖xⱼ‖; the
+//! search minimises ln f, whose gradient is ∇f / f. Each start is a
+//! set of n uniform random unit vectors (rejection from the cube, a seeded PCG stream
+//! per start) or an array given by the caller; each is minimised by argmin's L-BFGS with
+//! a Moré–Thuente line search. An objective with a maximum is minimised in stages
+//! p = 10, 10², …, 10⁵ of its log-sum-exp smoothing, each warm-started from the last.
+//! A start is judged by its exact (unsmoothed) value at the best point it evaluated.
+
+use super::failure_table::FailureTable;
+use super::objective::Objective;
+use argmin::core::{CostFunction, Executor, Gradient};
+use argmin::solver::linesearch::MoreThuenteLineSearch;
+use argmin::solver::quasinewton::LBFGS;
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64Mcg;
+use std::cell::{Cell, RefCell};
+
+/// Options of [`search`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SearchOptions {
+    /// Random starts (besides the given ones).
+    pub starts: usize,
+    /// Seed of the starts.
+    pub seed: u64,
+    /// L-BFGS iterations per start and smoothing stage.
+    pub max_iters: u64,
+}
+
+impl Default for SearchOptions {
+    fn default() -> Self {
+        SearchOptions {
+            starts: 32,
+            seed: 1,
+            max_iters: 300,
+        }
+    }
+}
+
+/// How one start ended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartResult {
+    /// `given` for an array of the caller, else `random`.
+    pub kind: StartKind,
+    /// The exact objective at the end, `None` when it stayed singular.
+    pub value: Option<f64>,
+}
+
+/// Where a start came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StartKind {
+    /// An array given by the caller.
+    Given,
+    /// Random unit vectors.
+    Random,
+}
+
+/// What the search found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SearchResult {
+    /// The best unit axes found.
+    pub axes: Vec<[f64; 3]>,
+    /// Their exact objective value.
+    pub value: f64,
+    /// The index of the start that found them (given starts first).
+    pub start: usize,
+    /// Every start, in order.
+    pub starts: Vec<StartResult>,
+    /// Objective evaluations (with gradient) in all.
+    pub evaluations: u64,
+}
+
+impl SearchResult {
+    /// How many starts ended within a relative 10⁻⁶ of the best value.
+    pub fn hits(&self) -> usize {
+        self.starts
+            .iter()
+            .filter(|s| {
+                s.value
+                    .is_some_and(|v| v - self.value <= 1e-6 * self.value.abs())
+            })
+            .count()
+    }
+}
+
+/// n uniform random unit vectors from `rng`: rejection from the cube [−1, 1]³, so only
+/// +, ×, √ are used and a seed gives the same vectors on every IEEE machine.
+pub fn random_axes(rng: &mut Pcg64Mcg, n: usize) -> Vec<[f64; 3]> {
+    (0..n)
+        .map(|_| loop {
+            let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+            let r2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+            if r2 > 1e-6 && r2 <= 1.0 {
+                let r = r2.sqrt();
+                break [v[0] / r, v[1] / r, v[2] / r];
+            }
+        })
+        .collect()
+}
+
+/// Unit vectors of x (3 entries an axis), or `None` if one is zero or not finite.
+pub fn unit_of(x: &[f64]) -> Option<Vec<[f64; 3]>> {
+    x.chunks_exact(3)
+        .map(|c| {
+            let r = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+            (r.is_finite() && r > 0.0).then(|| [c[0] / r, c[1] / r, c[2] / r])
+        })
+        .collect()
+}
+
+/// (x, f, ∇f) of one evaluation.
+type Evaluation = (Vec<f64>, f64, Vec<f64>);
+
+/// The objective at one smoothing as an argmin problem, remembering the best point it
+/// evaluated (line-search trials included) and its last evaluation.
+struct Problem<'a> {
+    objective: &'a Objective,
+    table: &'a FailureTable,
+    p: f64,
+    last: RefCell<Option<Evaluation>>,
+    best: RefCell<Option<(f64, Vec<f64>)>>,
+    evaluations: Cell<u64>,
+}
+
+impl Problem<'_> {
+    fn eval(&self, x: &[f64]) -> Result<(f64, Vec<f64>), argmin::core::Error> {
+        if let Some((lx, f, g)) = self.last.borrow().as_ref() {
+            if lx.as_slice() == x {
+                return Ok((*f, g.clone()));
+            }
+        }
+        self.evaluations.set(self.evaluations.get() + 1);
+        let unit = unit_of(x).ok_or_else(|| argmin::core::Error::msg("zero axis"))?;
+        let mut ga = vec![[0.0; 3]; unit.len()];
+        let f = self
+            .objective
+            .value_grad(self.table, &unit, self.p, Some(&mut ga))
+            .ok_or_else(|| argmin::core::Error::msg("singular"))?;
+        // The search minimises ln f (same minimisers; a barrier near a singular set
+        // grows like ln instead of like 1/det, which keeps L-BFGS steps sane).
+        if !(f.is_finite() && f > 0.0) {
+            return Err(argmin::core::Error::msg("not finite"));
+        }
+        let mut g = vec![0.0; x.len()];
+        for (j, (a, ga)) in unit.iter().zip(&ga).enumerate() {
+            let xj = &x[3 * j..3 * j + 3];
+            let r = (xj[0] * xj[0] + xj[1] * xj[1] + xj[2] * xj[2]).sqrt();
+            let d = a[0] * ga[0] + a[1] * ga[1] + a[2] * ga[2];
+            for c in 0..3 {
+                g[3 * j + c] = (ga[c] - d * a[c]) / (r * f);
+            }
+        }
+        let f = f.ln();
+        if !(f.is_finite() && g.iter().all(|v| v.is_finite())) {
+            return Err(argmin::core::Error::msg("not finite"));
+        }
+        let better = self.best.borrow().as_ref().is_none_or(|(b, _)| f < *b);
+        if better {
+            *self.best.borrow_mut() = Some((f, x.to_vec()));
+        }
+        *self.last.borrow_mut() = Some((x.to_vec(), f, g.clone()));
+        Ok((f, g))
+    }
+}
+
+impl CostFunction for &Problem<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        self.eval(x).map(|(f, _)| f)
+    }
+}
+
+impl Gradient for &Problem<'_> {
+    type Param = Vec<f64>;
+    type Gradient = Vec<f64>;
+    fn gradient(&self, x: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
+        self.eval(x).map(|(_, g)| g)
+    }
+}
+
+/// Minimises from one start; returns the unit axes of the best point and the evaluations.
+fn descend(
+    objective: &Objective,
+    table: &FailureTable,
+    start: &[[f64; 3]],
+    max_iters: u64,
+) -> (Vec<[f64; 3]>, u64) {
+    let stages: &[f64] = if objective.is_minimax() {
+        &[1e1, 1e2, 1e3, 1e4, 1e5]
+    } else {
+        &[f64::INFINITY]
+    };
+    let mut x: Vec<f64> = start.iter().flatten().copied().collect();
+    let mut evaluations = 0;
+    for &p in stages {
+        let problem = Problem {
+            objective,
+            table,
+            p,
+            last: RefCell::new(None),
+            best: RefCell::new(None),
+            evaluations: Cell::new(0),
+        };
+        // The best point is tracked by the problem itself, so a run that stops on a
+        // singular or non-finite trial point still yields its best point.
+        let solver = LBFGS::new(MoreThuenteLineSearch::new(), 8);
+        let solver = solver
+            .with_tolerance_grad(1e-12)
+            .and_then(|s| s.with_tolerance_cost(1e-15));
+        let Ok(solver) = solver else { break };
+        let _ = Executor::new(&problem, solver)
+            .configure(|s| s.param(x.clone()).max_iters(max_iters))
+            .run();
+        evaluations += problem.evaluations.get();
+        if let Some((_, bx)) = problem.best.into_inner() {
+            x = bx;
+        }
+        if let Some(u) = unit_of(&x) {
+            x = u.iter().flatten().copied().collect();
+        }
+    }
+    (unit_of(&x).unwrap_or_else(|| start.to_vec()), evaluations)
+}
+
+/// The multi-start search for n axes: first the `given` arrays (each of n unit axes),
+/// then `opts.starts` random ones; `progress(done, total)` is called after each start.
+pub fn search(
+    objective: &Objective,
+    n: usize,
+    given: &[Vec<[f64; 3]>],
+    opts: &SearchOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<SearchResult, String> {
+    objective.check(n)?;
+    let table = FailureTable::new(n, objective.max_failures(n))?;
+    let total = given.len() + opts.starts;
+    if total == 0 {
+        return Err("no start: give at least one start".into());
+    }
+    let mut best: Option<(f64, Vec<[f64; 3]>, usize)> = None;
+    let mut starts = Vec::with_capacity(total);
+    let mut evaluations = 0;
+    for k in 0..total {
+        let (kind, start) = if k < given.len() {
+            (StartKind::Given, given[k].clone())
+        } else {
+            let r = (k - given.len()) as u64;
+            let mut rng =
+                Pcg64Mcg::seed_from_u64(opts.seed ^ r.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            (StartKind::Random, random_axes(&mut rng, n))
+        };
+        let (axes, e) = descend(objective, &table, &start, opts.max_iters);
+        evaluations += e;
+        let value = objective.evaluate(&table, &axes);
+        if let Some(v) = value {
+            if best.as_ref().is_none_or(|(b, _, _)| v < *b) {
+                best = Some((v, axes, k));
+            }
+        }
+        starts.push(StartResult { kind, value });
+        progress(k + 1, total);
+    }
+    let (value, axes, start) = best.ok_or_else(|| "every start stayed singular".to_string())?;
+    Ok(SearchResult {
+        axes,
+        value,
+        start,
+        starts,
+        evaluations,
+    })
+}

@@ -1,0 +1,335 @@
+//! `redimu optimize`: the search over the sphere against exact results of the engine,
+//! the exact family mode, the written array file read back by `analyze`, determinism,
+//! bad usage, and seeded properties of the objectives.
+
+use crate::bin::{json, ok, run, usage_error};
+use quickcheck::{Gen, QuickCheck, TestResult};
+use redimu::analyses::accuracy_report::accuracy;
+use redimu::analyses::design::report::{run as search, Request};
+use redimu::analyses::design::{FailureTable, Objective, SearchOptions};
+use redimu::array::system;
+
+fn value(v: &serde_json::Value) -> f64 {
+    v["value"].as_f64().expect("value")
+}
+
+/// The exact minimum of E_R(n,m) over a paper family, from the engine.
+fn exact_min(sys: &str, m: usize) -> f64 {
+    let r = accuracy(&system(sys).unwrap()).unwrap();
+    r.by_failures[m]
+        .min_er
+        .as_ref()
+        .expect("a minimum")
+        .to_f64()
+}
+
+#[test]
+fn search_reaches_the_exact_minima_of_the_paper_families() {
+    // E_R(5,2): the exact minimum of 5S is at an irrational angle; the search over the
+    // whole sphere lands on the same value.
+    for (n, m, sys) in [(5, 2, "5S"), (6, 2, "6S"), (4, 1, "4S-3"), (5, 1, "5S")] {
+        let v = json(&[
+            "optimize",
+            "--n",
+            &n.to_string(),
+            "--objective",
+            &format!("er({m})"),
+            "--starts",
+            "12",
+            "--json",
+            "--quiet",
+        ]);
+        let found = value(&v);
+        let exact = exact_min(sys, m);
+        assert!(
+            (found - exact).abs() <= 1e-9 * exact,
+            "n = {n}, er({m}): found {found}, exact minimum of {sys} {exact}"
+        );
+        assert!(found >= v["lower_bound"].as_f64().unwrap() - 1e-12);
+        assert_eq!(v["comparison"]["verdict"], "equal to", "{v}");
+    }
+}
+
+#[test]
+fn parity_index_of_six_reaches_the_welch_bound() {
+    let v = json(&[
+        "optimize",
+        "--n",
+        "6",
+        "--objective",
+        "parity",
+        "--json",
+        "--starts",
+        "8",
+    ]);
+    let welch = (1.0f64 / 5.0).sqrt();
+    assert!((v["welch_bound"].as_f64().unwrap() - welch).abs() < 1e-15);
+    let found = value(&v);
+    assert!(
+        found >= welch - 1e-12 && found - welch < 1e-7,
+        "{found} vs {welch}"
+    );
+    // and the six axes are pairwise at the icosahedral angle arccos(1/√5) = 63.43°
+    let axes: Vec<[f64; 3]> = serde_json::from_value(v["axes"].clone()).unwrap();
+    for i in 0..6 {
+        for j in i + 1..6 {
+            let c: f64 = (0..3).map(|k| axes[i][k] * axes[j][k]).sum();
+            assert!(
+                (c.abs() - welch).abs() < 1e-5,
+                "axes {i}, {j}: |cos| {}",
+                c.abs()
+            );
+        }
+    }
+}
+
+#[test]
+fn er0_attains_the_bound_for_every_n() {
+    for n in 3..=9 {
+        let v = json(&[
+            "optimize",
+            "--n",
+            &n.to_string(),
+            "--objective",
+            "er(0)",
+            "--starts",
+            "4",
+            "--json",
+        ]);
+        let bound = 3.0 / (n as f64).sqrt();
+        assert!(
+            (value(&v) - bound).abs() < 1e-9 * bound,
+            "n = {n}: {}",
+            value(&v)
+        );
+        assert!((v["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn family_mode_is_the_exact_accuracy_report() {
+    for sys in ["5S", "4S-2"] {
+        assert_eq!(
+            ok(&["optimize", sys, "--json"]),
+            ok(&["accuracy", sys, "--json"])
+        );
+    }
+    // a file with α: the same exact report as `analyze` builds for it
+    let v = json(&["optimize", "tests/data/5S.toml", "--json"]);
+    let a = json(&["accuracy", "5S", "--json"]);
+    for m in 0..3 {
+        assert_eq!(
+            v["by_failures"][m]["er2"], a["by_failures"][m]["er2"],
+            "m = {m}"
+        );
+    }
+}
+
+#[test]
+fn written_array_reads_back_and_analyze_agrees() {
+    let dir = std::env::temp_dir().join(format!("redimu-opt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("best.toml");
+    let f = file.to_str().unwrap();
+    let v = json(&[
+        "optimize",
+        "O6-1",
+        "--objective",
+        "er(1)",
+        "--starts",
+        "6",
+        "--write",
+        f,
+        "--json",
+    ]);
+    // the given start is O6-1 itself, valued before the search
+    assert_eq!(v["starts"][0]["kind"], "given");
+    assert!((v["given"][0]["value"].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-12);
+    assert!(value(&v) <= v["given"][0]["value"].as_f64().unwrap() + 1e-12);
+    let a = json(&["analyze", f, "--json"]);
+    assert_eq!(a["n"], 6);
+    assert_eq!(a["exact"], false);
+    for m in 0..=3 {
+        let x = a["by_failures"][m]["er_f64"].as_f64().unwrap();
+        let y = v["by_failures"][m]["er_f64"].as_f64().unwrap();
+        assert!(
+            (x - y).abs() < 1e-9 * y,
+            "m = {m}: analyze {x}, optimize {y}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn same_seed_same_result() {
+    let args = [
+        "optimize",
+        "--n",
+        "7",
+        "--objective",
+        "worst(2) + 0.5*parity",
+        "--starts",
+        "5",
+        "--seed",
+        "9",
+        "--json",
+    ];
+    assert_eq!(ok(&args), ok(&args));
+}
+
+#[test]
+fn bad_usage_exits_2() {
+    usage_error(&["optimize", "--n", "6", "--objective", "bogus"]);
+    usage_error(&["optimize", "--n", "6", "--objective", "er(4)"]);
+    usage_error(&["optimize", "--n", "6", "--objective", "-1*er(1)"]);
+    usage_error(&["optimize", "--n", "2"]);
+    usage_error(&["optimize", "--n", "3", "--objective", "parity"]);
+    usage_error(&["optimize"]);
+    usage_error(&["optimize", "5S", "--n", "5"]);
+    usage_error(&["optimize", "O4", "--n", "5", "--objective", "er(0)"]);
+    usage_error(&["optimize", "no-such-file.toml"]);
+    usage_error(&["optimize", "tests/data/tetra_triad.toml"]);
+    usage_error(&["optimize", "--n", "40", "--objective", "worst"]);
+    usage_error(&["optimize", "--n", "6", "--starts", "0"]);
+    // a bad file is a bad file here too
+    usage_error(&["optimize", "tests/data/bad/duplicate.toml"]);
+    let out = run(&["optimize", "--n", "6", "--objective", "er(1) + bogus"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("term 2") && err.contains("bogus"), "{err}");
+    // nothing half-written: a file in a missing folder is not created
+    let dir = std::env::temp_dir().join(format!("redimu-missing-{}", std::process::id()));
+    let f = dir.join("x.toml");
+    usage_error(&[
+        "optimize",
+        "--n",
+        "4",
+        "--starts",
+        "1",
+        "--write",
+        f.to_str().unwrap(),
+    ]);
+    assert!(!f.exists());
+}
+
+fn rotation(g: &mut Gen) -> [[f64; 3]; 3] {
+    // a rotation from a random unit quaternion
+    let mut q = [0.0f64; 4];
+    loop {
+        for x in q.iter_mut() {
+            *x = (u32::arbitrary_in(g) as f64 / u32::MAX as f64) * 2.0 - 1.0;
+        }
+        let r: f64 = q.iter().map(|x| x * x).sum();
+        if r > 1e-3 && r <= 1.0 {
+            let r = r.sqrt();
+            q.iter_mut().for_each(|x| *x /= r);
+            break;
+        }
+    }
+    let [w, x, y, z] = q;
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
+trait ArbitraryIn {
+    fn arbitrary_in(g: &mut Gen) -> Self;
+}
+
+impl ArbitraryIn for u32 {
+    fn arbitrary_in(g: &mut Gen) -> u32 {
+        <u32 as quickcheck::Arbitrary>::arbitrary(g)
+    }
+}
+
+/// Every objective is invariant under a rotation of the array and the sign of each
+/// axis (the search relies on it only for showing results; a failure here would mean
+/// a wrong formula).
+fn prop_invariant(seed: u64) -> TestResult {
+    let mut g = Gen::from_size_and_seed(32, seed);
+    let n = 4 + (u32::arbitrary_in(&mut g) % 5) as usize;
+    let mut rng = <rand_pcg::Pcg64Mcg as rand::SeedableRng>::seed_from_u64(seed);
+    let axes = redimu::analyses::design::search::random_axes(&mut rng, n);
+    let r = rotation(&mut g);
+    let moved: Vec<[f64; 3]> = axes
+        .iter()
+        .map(|a| {
+            let s = if u32::arbitrary_in(&mut g).is_multiple_of(2) {
+                1.0
+            } else {
+                -1.0
+            };
+            std::array::from_fn(|i| s * (r[i][0] * a[0] + r[i][1] * a[1] + r[i][2] * a[2]))
+        })
+        .collect();
+    let o = Objective::parse("er(0) + er(1) + worst + parity").unwrap();
+    let table = FailureTable::new(n, n - 3).unwrap();
+    match (o.evaluate(&table, &axes), o.evaluate(&table, &moved)) {
+        // to a relative 1e-7: a nearly coplanar triple amplifies round-off (E_T up to ~10³)
+        (Some(x), Some(y)) if (x - y).abs() <= 1e-7 * x.abs().max(1.0) => TestResult::passed(),
+        (None, None) => TestResult::discard(),
+        (x, y) => TestResult::error(format!("seed {seed}, n = {n}: {x:?} and {y:?}")),
+    }
+}
+
+#[test]
+fn objectives_are_invariant_under_rotation_and_sign() {
+    let seed = 0x0071_2026;
+    eprintln!("objectives_are_invariant_under_rotation_and_sign: seed {seed}");
+    QuickCheck::new()
+        .rng(Gen::from_size_and_seed(100, seed))
+        .tests(200)
+        .quickcheck(prop_invariant as fn(u64) -> TestResult);
+}
+
+/// The search never ends above a start it was given.
+fn prop_not_worse_than_given(seed: u64) -> TestResult {
+    let mut rng = <rand_pcg::Pcg64Mcg as rand::SeedableRng>::seed_from_u64(seed);
+    let n = 4 + (seed % 4) as usize;
+    let start = redimu::analyses::design::search::random_axes(&mut rng, n);
+    let objective = Objective::parse(if seed.is_multiple_of(2) {
+        "er(1)"
+    } else {
+        "worst(1) + parity"
+    })
+    .unwrap();
+    let table = FailureTable::new(n, objective.max_failures(n)).unwrap();
+    let Some(before) = objective.evaluate(&table, &start) else {
+        return TestResult::discard();
+    };
+    let req = Request {
+        objective,
+        n,
+        given: vec![("start".into(), start)],
+        options: SearchOptions {
+            starts: 0,
+            seed,
+            max_iters: 100,
+        },
+    };
+    let r = search(&req, &mut |_, _| {}).unwrap();
+    TestResult::from_bool(r.result.value <= before * (1.0 + 1e-12))
+}
+
+#[test]
+fn search_is_never_worse_than_its_given_start() {
+    let seed = 0x0072_2026;
+    eprintln!("search_is_never_worse_than_its_given_start: seed {seed}");
+    QuickCheck::new()
+        .rng(Gen::from_size_and_seed(100, seed))
+        .tests(40)
+        .quickcheck(prop_not_worse_than_given as fn(u64) -> TestResult);
+}
