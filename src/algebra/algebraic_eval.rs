@@ -22,11 +22,7 @@ use num_traits::{One, Signed, Zero};
 
 /// A rigorous enclosure of p over `x`, by Horner's rule in interval arithmetic.
 pub fn enclose_poly(p: &Poly<Q>, x: &Interval) -> Interval {
-    let mut acc = Interval::point(BigRational::zero());
-    for c in p.coeffs().iter().rev() {
-        acc = acc.mul(x).add(&Interval::point(c.0.clone()));
-    }
-    acc
+    x.horner(p.coeffs(), |c| Interval::point(c.0.clone()))
 }
 
 fn rat(n: i64) -> BigRational {
@@ -151,22 +147,33 @@ impl RealAlg {
             if !x.lo.is_positive() {
                 return None;
             }
-            Some(Interval::new(sqrt_lower(&x.lo), sqrt_upper(&x.hi)))
+            Some(enclose_sqrt(x))
         })
     }
 }
 
 const SQRT_BITS: usize = 200;
 
+/// [√lo, √hi] widened outward to rationals: an enclosure of √x over x ∈ `x`
+/// (a lower end ≤ 0 gives the lower bound 0).
+pub(crate) fn enclose_sqrt(x: &Interval) -> Interval {
+    let lo = if x.lo.is_positive() {
+        sqrt_lower(&x.lo)
+    } else {
+        BigRational::zero()
+    };
+    Interval::new(lo, sqrt_upper(&x.hi))
+}
+
 /// A rational ≤ √q for q > 0, within 2⁻²⁰⁰ relative.
-pub(crate) fn sqrt_lower(q: &BigRational) -> BigRational {
+fn sqrt_lower(q: &BigRational) -> BigRational {
     let scale = BigInt::one() << (2 * SQRT_BITS);
     let n = (q * BigRational::from_integer(scale)).floor().to_integer();
     BigRational::new(n.sqrt(), BigInt::one() << SQRT_BITS)
 }
 
 /// A rational ≥ √q for q > 0.
-pub(crate) fn sqrt_upper(q: &BigRational) -> BigRational {
+fn sqrt_upper(q: &BigRational) -> BigRational {
     let scale = BigInt::one() << (2 * SQRT_BITS);
     let n = (q * BigRational::from_integer(scale)).ceil().to_integer();
     let r = n.sqrt();

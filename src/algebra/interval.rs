@@ -62,6 +62,15 @@ impl Interval {
         let inv = Interval::new(o.hi.recip(), o.lo.recip());
         Some(self.mul(&inv))
     }
+    /// A rigorous enclosure of Σ cₖ xᵏ over x ∈ `self`, by Horner's rule
+    /// (…(c_n·x + c_{n−1})·x + …)·x + c₀, each cₖ enclosed by `enclose`.
+    pub fn horner<T>(&self, coeffs: &[T], enclose: impl Fn(&T) -> Interval) -> Interval {
+        let mut acc = Interval::point(BigRational::zero());
+        for c in coeffs.iter().rev() {
+            acc = acc.mul(self).add(&enclose(c));
+        }
+        acc
+    }
     /// The width `hi − lo`.
     pub fn width(&self) -> BigRational {
         &self.hi - &self.lo

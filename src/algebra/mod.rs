@@ -6,9 +6,8 @@
 //! * [`poly`], [`roots`]: polynomials, gcd, square-free parts, Sturm isolation;
 //! * [`ratfunc`]: rational functions in lowest terms;
 //! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
-//! * [`alpha_common_zeros`], [`alpha_zeros`]: where α-ring elements vanish for α in (0°, 90°);
-//! * [`alpha_sign`]: the exact sign of an α-ring element at an algebraic angle;
-//! * [`matrix`]: small dense matrices;
+//! * [`alpha_zeros`]: where α-ring elements vanish for α in (0°, 90°), alone
+//!   or together, and their exact sign at an algebraic angle;
 //! * [`matrix`]: small dense matrices; [`linear`]: echelon form, rank, null space;
 //! * [`algebraic`], [`algebraic_eval`]: real algebraic numbers, values of
 //!   rational functions at them, their square roots;
@@ -20,8 +19,6 @@
 pub mod algebraic;
 pub mod algebraic_eval;
 pub mod alpha;
-pub mod alpha_common_zeros;
-pub mod alpha_sign;
 pub mod alpha_zeros;
 pub mod error;
 pub mod expr;

@@ -6,8 +6,8 @@
 //! constructor), so each element has one representation and equality is
 //! structural. The real embedding takes every r_k > 0; the sign is exact:
 //!
-//! sign(a + b√d) = sign(a) when sign(a) = sign(b) or b = 0, else
-//! sign(a)·sign(a² − b²d).
+//! sign(a + b√d) = sign(a) when sign(a) = sign(b) or b = 0, sign(b) when
+//! a = 0, else sign(a)·sign(a² − b²d).
 //!
 //! Elements of one tower, at any of its levels, mix freely; mixing two
 //! towers that do not share their chain is a programming error and panics.
@@ -85,6 +85,45 @@ fn same_level(a: &Rc<Level>, b: &Rc<Level>) -> bool {
         "elements of two different quadratic towers were mixed"
     );
     false
+}
+
+/// Two elements, not both rational, brought to the level L of the higher one
+/// (r = √d the root of L): that one's node a + b·r, and the other as c + e·r
+/// (c, e below L; e = 0 when it lies below L). Shared by `+` and `×`.
+fn aligned<'a>(x: &'a Surd, y: &'a Surd) -> (&'a ExtNode, (Surd, Surd)) {
+    let (hi, lo) = if x.depth() >= y.depth() {
+        (x, y)
+    } else {
+        (y, x)
+    };
+    let Surd::Ext(n) = hi else {
+        unreachable!("one of the two is not rational")
+    };
+    (n, lo.split_at(&n.level))
+}
+
+/// sign(a + b√d) for d > 0 from σa = sign a, σb = sign b and, called only
+/// when σa = −σb ≠ 0, σN = sign(a² − b²d):
+///
+/// sign(a + b√d) = σa when σb = 0 or σa = σb; σb when σa = 0; else σa·σN,
+///
+/// since a + b√d = (a² − b²d)/(a − b√d) and sign(a − b√d) = σa then.
+pub(crate) fn sign_with_root(sa: i32, sb: i32, norm_sign: impl FnOnce() -> i32) -> i32 {
+    if sb == 0 || sa == sb {
+        sa
+    } else if sa == 0 {
+        sb
+    } else {
+        sa * norm_sign()
+    }
+}
+
+impl ExtNode {
+    /// N(a + b√d) = (a + b√d)(a − b√d) = a² − b²d, one level down; nonzero
+    /// for a nonzero element because d is not a square there.
+    fn norm(&self) -> Surd {
+        self.a.square() - &(self.b.square() * &self.level.radicand)
+    }
 }
 
 impl Surd {
@@ -246,13 +285,7 @@ impl<'a> Add<&'a Surd> for Surd {
             (Surd::Rat(p), _) if p.is_zero() => o.clone(),
             (Surd::Rat(p), Surd::Rat(q)) => Surd::Rat(p + q),
             _ => {
-                let (x, y) = if self.depth() >= o.depth() {
-                    (&self, o)
-                } else {
-                    (o, &self)
-                };
-                let Surd::Ext(n) = x else { unreachable!() };
-                let (ya, yb) = y.split_at(&n.level);
+                let (n, (ya, yb)) = aligned(&self, o);
                 Surd::mk(&n.level, n.a.clone() + &ya, n.b.clone() + &yb)
             }
         }
@@ -276,13 +309,7 @@ impl<'a> Mul<&'a Surd> for Surd {
             (Surd::Rat(p), _) if p.is_one() => o.clone(),
             (Surd::Rat(p), Surd::Rat(q)) => Surd::Rat(p * q),
             _ => {
-                let (x, y) = if self.depth() >= o.depth() {
-                    (&self, o)
-                } else {
-                    (o, &self)
-                };
-                let Surd::Ext(n) = x else { unreachable!() };
-                let (ya, yb) = y.split_at(&n.level);
+                let (n, (ya, yb)) = aligned(&self, o);
                 if yb.is_zero() {
                     return Surd::mk(&n.level, n.a.clone() * &ya, n.b.clone() * &ya);
                 }
@@ -333,8 +360,7 @@ impl Field for Surd {
             }),
             Surd::Rat(q) => Ok(Surd::Rat(q.recip())),
             Surd::Ext(n) => {
-                let norm = n.a.square() - &(n.b.square() * &n.level.radicand);
-                let k = norm.inv()?;
+                let k = n.norm().inv()?;
                 Ok(Surd::mk(&n.level, n.a.clone() * &k, -(n.b.clone() * &k)))
             }
         }
@@ -353,8 +379,7 @@ impl ToF64 for Surd {
                 if n.a.signum() * n.b.signum() >= 0 {
                     fa + fb * root
                 } else {
-                    let norm = n.a.square() - &(n.b.square() * &n.level.radicand);
-                    norm.to_f64() / (fa - fb * root)
+                    n.norm().to_f64() / (fa - fb * root)
                 }
             }
         }
@@ -382,19 +407,7 @@ impl OrderedField for Surd {
                     1
                 }
             }
-            Surd::Ext(n) => {
-                let (sa, sb) = (n.a.signum(), n.b.signum());
-                if sa == 0 || sa == sb {
-                    if sa == 0 {
-                        sb
-                    } else {
-                        sa
-                    }
-                } else {
-                    let norm = n.a.square() - &(n.b.square() * &n.level.radicand);
-                    sa * norm.signum()
-                }
-            }
+            Surd::Ext(n) => sign_with_root(n.a.signum(), n.b.signum(), || n.norm().signum()),
         }
     }
     /// |a| + |b|·⌈√⌈|d|⌉⌉, recursively.

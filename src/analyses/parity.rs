@@ -9,10 +9,10 @@
 //! (an exact α), with denominators cleared.
 //!
 //! A relation r holds at α iff the three components of rᵀH vanish there;
-//! [`crate::algebra::alpha_common_zeros::common_zeros`] decides for which α in
+//! [`crate::algebra::alpha_zeros::common_zeros`] decides for which α in
 //! (0°, 90°) exactly.
 
-use crate::algebra::alpha_common_zeros::{common_zeros, AngleValue, Vanishing};
+use crate::algebra::alpha_zeros::{common_zeros, AngleValue, Vanishing};
 use crate::algebra::{
     linear, parse_surd, AlgebraError, Alpha, Field, Matrix, Poly, RatFunc, Result, Ring, Surd,
 };

@@ -13,7 +13,7 @@
 //! (0°, 180°)) are found exactly. The x2 component of sensor a, which the
 //! equations leave out, is 0 by unit length for every β.
 
-use crate::algebra::alpha_common_zeros::{common_zeros, Vanishing};
+use crate::algebra::alpha_zeros::{common_zeros, Vanishing};
 use crate::algebra::{AlgebraError, Alpha, Env, Result, Ring, Surd, SurdAlgebra};
 use crate::array::SensorArray;
 use crate::paper::parity::ParityRelation;

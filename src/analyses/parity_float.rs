@@ -7,7 +7,7 @@
 //! relation must have ‖rᵀĤ‖/‖r‖ < 1e-12 wherever it was found to hold.
 
 use super::parity::{h_alpha, internal, RelationCheck};
-use crate::algebra::alpha_common_zeros::Vanishing;
+use crate::algebra::alpha_zeros::Vanishing;
 use crate::algebra::{AlgebraError, Alpha, Poly, RatFunc, Result, Surd, ToF64};
 use crate::array::SensorArray;
 use crate::numeric::{self, SimConfig, SimReport, DEFAULT_RANK_RTOL};

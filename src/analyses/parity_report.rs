@@ -7,7 +7,7 @@ use super::parity::{
 };
 use super::parity_beta::{check_beta, BetaCheck};
 use super::parity_float::{alpha_f64, float_check, FloatCheck};
-use crate::algebra::alpha_common_zeros::AngleValue;
+use crate::algebra::alpha_zeros::AngleValue;
 use crate::algebra::{linear, OrderedField, Result, SurdAlgebra, ToF64};
 use crate::array::systems::system;
 use crate::array::SensorArray;

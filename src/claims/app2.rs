@@ -3,7 +3,7 @@
 //! [`crate::analyses::fdi`] when the checker runs.
 
 use super::verdict::{fail_check, CheckError, CheckResult, ClaimResult, Method, Verdict};
-use crate::algebra::alpha_common_zeros::{AngleValue, Vanishing};
+use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
 use crate::algebra::{AlgebraError, Alpha, Surd, ToF64};
 use crate::analyses::fdi::{fdi, fdi_after_removal, Ability, FdiRow};
 use crate::analyses::parity::{

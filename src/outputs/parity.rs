@@ -1,6 +1,6 @@
 //! The `parity` command's output: readable text and the JSON of the contract.
 
-use crate::algebra::alpha_common_zeros::{AngleValue, Vanishing};
+use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};
 use crate::analyses::parity::ParityReport;
 use crate::analyses::parity_float::SimStudy;

@@ -5,7 +5,7 @@
 use quickcheck::{Gen, QuickCheck, TestResult};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
-use redimu::algebra::alpha_common_zeros::Vanishing;
+use redimu::algebra::alpha_zeros::Vanishing;
 use redimu::algebra::{linear, parse_surd, Matrix, Ring, ToF64, Q};
 use redimu::analyses::fdi::fdi;
 use redimu::analyses::parity::{check_relations, parity_basis, report, residual, At};

@@ -4,7 +4,7 @@
 use quickcheck::{Gen, QuickCheck, TestResult};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
-use redimu::algebra::alpha_sign::sign_at_u;
+use redimu::algebra::alpha_zeros::sign_at_u;
 use redimu::algebra::expr::{eval_poly_q, parse};
 use redimu::algebra::interval_sign::{sign_pattern, unit_interval};
 use redimu::algebra::{AlphaPoly, Matrix, Poly, RealAlg, Surd, Tower, Q};

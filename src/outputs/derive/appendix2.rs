@@ -3,7 +3,7 @@
 use super::cert;
 use super::latex::{vector, Tex};
 use super::{m, Doc, Run};
-use crate::algebra::alpha_common_zeros::Vanishing;
+use crate::algebra::alpha_zeros::Vanishing;
 use crate::analyses::parity::check_relations;
 use crate::claims::ledger::CLAIMS;
 use crate::error::Result;

@@ -1,32 +1,17 @@
-//! Where elements of the α-field vanish for α in the open first quadrant.
-//!
-//! An element x = A + B s + C c + D sc (A…D ∈ K(u), s = sin α, c = cos α)
-//! vanishes at α only where its norm N(x) = ∏_{s→±s, c→±c} x ∈ K(u) does
-//! ([`Alpha::norm`]). So the common zeros of x₁, …, x_m with α ∈ (0°, 90°)
-//! are among the roots u₀ ∈ (0, 1) of g = gcd of the numerators of the
-//! norms. Each candidate is then decided exactly: u₀ is written in the
-//! tower (g square-free of degree ≤ 2 over K after removing the factors u
-//! and 1 − u; the discriminant's root is found in or adjoined to the
-//! tower), s₀ = √u₀ and c₀ = √(1 − u₀) are adjoined, and every xᵢ is
-//! evaluated at (s₀, c₀), which is an exact zero test.
-//!
-//! # Examples
-//! ```
-//! use redimu::algebra::{alpha_common_zeros::{common_zeros, Vanishing}, parse_alpha, Tower};
-//! let mut t = Tower::new();
-//! // 1 − 2u − sc vanishes only at sin²α = (5 − √5)/10 in (0°, 90°)
-//! let x = parse_alpha("1 - 2*u - s*c", &mut t).unwrap();
-//! let Vanishing::At(z) = common_zeros(&[x], &mut t).unwrap() else { panic!() };
-//! assert_eq!(z.len(), 1);
-//! assert_eq!(z[0].u.to_string(), "1/2 - 1/10*sqrt(5)");
-//! assert!((z[0].degrees - 31.717474411461).abs() < 1e-9);
-//! ```
+//! Common zeros of elements of K(u)[s, c] in (0°, 90°), written exactly in
+//! the tower (parent module doc).
 
-use super::alpha::Alpha;
-use super::error::{AlgebraError, Result};
-use super::field::{Field, OrderedField, Ring, ToF64};
-use super::poly::Poly;
-use super::tower::{Surd, Tower};
+use crate::algebra::alpha::Alpha;
+use crate::algebra::error::{AlgebraError, Result};
+use crate::algebra::field::{Field, OrderedField, Ring, ToF64};
+use crate::algebra::poly::Poly;
+use crate::algebra::tower::{Surd, Tower};
+use num_rational::BigRational;
+
+/// Whether 0 < u < 1, that is, u = sin²α for an α ∈ (0°, 90°).
+fn in_open_unit(u: &Surd) -> bool {
+    u.signum() > 0 && (Surd::one() - u).signum() > 0
+}
 
 /// An angle α in (0°, 90°) given exactly by u = sin²α, with s = sin α and
 /// c = cos α in the tower.
@@ -45,17 +30,16 @@ pub struct AngleValue {
 }
 
 impl AngleValue {
-    /// The angle with sin²α = u, 0 < u < 1 (an error otherwise); s and c are
-    /// found in or adjoined to `tower`.
+    /// The angle with sin²α = u, 0 < u < 1 (an error otherwise); s = √u and
+    /// c = √(1 − u) are found in or adjoined to `tower`.
     pub fn from_u(u: &Surd, tower: &mut Tower) -> Result<AngleValue> {
-        let one_minus = Surd::one() - u;
-        if u.signum() <= 0 || one_minus.signum() <= 0 {
+        if !in_open_unit(u) {
             return Err(AlgebraError::Domain {
                 message: format!("u = sin²α = {u} is not in (0, 1)"),
             });
         }
         let s = tower.sqrt(u)?;
-        let c = tower.sqrt(&one_minus)?;
+        let c = tower.sqrt(&(Surd::one() - u))?;
         let u_f64 = u.to_f64();
         Ok(AngleValue {
             u: u.clone(),
@@ -94,15 +78,42 @@ pub fn common_zeros(xs: &[Alpha<Surd>], tower: &mut Tower) -> Result<Vanishing> 
         });
     }
     let mut g = g.expect("nonempty").squarefree_part();
-    let x = Poly::<Surd>::x();
-    let x_minus_1 = Poly::new(vec![-Surd::one(), Surd::one()]);
     // u = 0 and u = 1 are outside the open quadrant.
-    for f in [&x, &x_minus_1] {
-        if let Ok(q) = g.exact_div(f) {
+    for f in [Poly::x(), Poly::new(vec![-Surd::one(), Surd::one()])] {
+        if let Ok(q) = g.exact_div(&f) {
             g = q;
         }
     }
-    let candidates: Vec<Surd> = match g.degree() {
+    let mut found = Vec::new();
+    for u0 in roots_in_tower(&g, tower)? {
+        if !in_open_unit(&u0) {
+            continue;
+        }
+        let at = AngleValue::from_u(&u0, tower)?;
+        let mut all = true;
+        for x in &nonzero {
+            if !x.eval_at(&at.s, &at.c)?.is_zero() {
+                all = false;
+                break;
+            }
+        }
+        if all {
+            found.push(at);
+        }
+    }
+    found.sort_by(|a, b| a.u.cmp_exact(&b.u));
+    Ok(if found.is_empty() {
+        Vanishing::Never
+    } else {
+        Vanishing::At(found)
+    })
+}
+
+/// The real roots of g (degree ≤ 2) in the tower: −g₀/g₁, or
+/// (−b ± √(b² − 4ac))/2a for g = a u² + b u + c (√ found or adjoined); an
+/// error for a higher degree.
+fn roots_in_tower(g: &Poly<Surd>, tower: &mut Tower) -> Result<Vec<Surd>> {
+    Ok(match g.degree() {
         None | Some(0) => Vec::new(),
         Some(1) => vec![-(g.coeff(0).div(&g.coeff(1))?)],
         Some(2) => {
@@ -127,30 +138,6 @@ pub fn common_zeros(xs: &[Alpha<Surd>], tower: &mut Tower) -> Result<Vanishing> 
                 ),
             })
         }
-    };
-    let mut found = Vec::new();
-    for u0 in candidates {
-        let inside = u0.signum() > 0 && (Surd::one() - &u0).signum() > 0;
-        if !inside {
-            continue;
-        }
-        let at = AngleValue::from_u(&u0, tower)?;
-        let mut all = true;
-        for x in &nonzero {
-            if !x.eval_at(&at.s, &at.c)?.is_zero() {
-                all = false;
-                break;
-            }
-        }
-        if all {
-            found.push(at);
-        }
-    }
-    found.sort_by(|a, b| a.u.cmp_exact(&b.u));
-    Ok(if found.is_empty() {
-        Vanishing::Never
-    } else {
-        Vanishing::At(found)
     })
 }
 
@@ -159,7 +146,7 @@ pub fn common_zeros(xs: &[Alpha<Surd>], tower: &mut Tower) -> Result<Vanishing> 
 fn nice_sqrt(d: &Surd, tower: &mut Tower) -> Result<Surd> {
     match d.as_rational() {
         Some(q) => {
-            let den = Surd::Rat(num_rational::BigRational::from_integer(q.denom().clone()));
+            let den = Surd::Rat(BigRational::from_integer(q.denom().clone()));
             let r = tower.sqrt(&(d.clone() * &den * &den))?;
             r.div(&den)
         }
