@@ -504,7 +504,7 @@ fn random_unit(rng: &mut Pcg64Mcg) -> [f64; 3] {
 }
 
 /// A random rotation from a random unit quaternion.
-fn random_rotation(rng: &mut Pcg64Mcg) -> [[f64; 3]; 3] {
+pub(crate) fn random_rotation(rng: &mut Pcg64Mcg) -> [[f64; 3]; 3] {
     let u = random_unit(rng);
     let th: f64 = rng.random_range(0.0..std::f64::consts::TAU);
     let (s, c) = (th / 2.0).sin_cos();

@@ -183,6 +183,7 @@ fn bad_usage_exits_2() {
     usage_error(&["optimize", "--n", "6", "--objective", "er(4)"]);
     usage_error(&["optimize", "--n", "6", "--objective", "-1*er(1)"]);
     usage_error(&["optimize", "--n", "2"]);
+    usage_error(&["optimize", "--n", "257", "--objective", "er(0)"]);
     usage_error(&["optimize", "--n", "3", "--objective", "parity"]);
     usage_error(&["optimize"]);
     usage_error(&["optimize", "5S", "--n", "5"]);
@@ -211,63 +212,19 @@ fn bad_usage_exits_2() {
     assert!(!f.exists());
 }
 
-fn rotation(g: &mut Gen) -> [[f64; 3]; 3] {
-    // a rotation from a random unit quaternion
-    let mut q = [0.0f64; 4];
-    loop {
-        for x in q.iter_mut() {
-            *x = (u32::arbitrary_in(g) as f64 / u32::MAX as f64) * 2.0 - 1.0;
-        }
-        let r: f64 = q.iter().map(|x| x * x).sum();
-        if r > 1e-3 && r <= 1.0 {
-            let r = r.sqrt();
-            q.iter_mut().for_each(|x| *x /= r);
-            break;
-        }
-    }
-    let [w, x, y, z] = q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
-
-trait ArbitraryIn {
-    fn arbitrary_in(g: &mut Gen) -> Self;
-}
-
-impl ArbitraryIn for u32 {
-    fn arbitrary_in(g: &mut Gen) -> u32 {
-        <u32 as quickcheck::Arbitrary>::arbitrary(g)
-    }
-}
-
 /// Every objective is invariant under a rotation of the array and the sign of each
 /// axis (the search relies on it only for showing results; a failure here would mean
 /// a wrong formula).
 fn prop_invariant(seed: u64) -> TestResult {
-    let mut g = Gen::from_size_and_seed(32, seed);
-    let n = 4 + (u32::arbitrary_in(&mut g) % 5) as usize;
+    use rand::RngExt;
     let mut rng = <rand_pcg::Pcg64Mcg as rand::SeedableRng>::seed_from_u64(seed);
+    let n = rng.random_range(4..9usize);
     let axes = redimu::analyses::design::search::random_axes(&mut rng, n);
-    let r = rotation(&mut g);
+    let r = crate::numeric::random_rotation(&mut rng);
     let moved: Vec<[f64; 3]> = axes
         .iter()
         .map(|a| {
-            let s = if u32::arbitrary_in(&mut g).is_multiple_of(2) {
+            let s = if rng.random_range(0..2) == 0 {
                 1.0
             } else {
                 -1.0
@@ -332,4 +289,69 @@ fn search_is_never_worse_than_its_given_start() {
         .rng(Gen::from_size_and_seed(100, seed))
         .tests(40)
         .quickcheck(prop_not_worse_than_given as fn(u64) -> TestResult);
+}
+
+/// Objective texts from pieces of the syntax, shuffled: parsing, checking and evaluating
+/// never panic, and what parses prints back to a text that parses to the same objective.
+fn prop_objective_text(seed: u64) -> TestResult {
+    use rand::RngExt;
+    const PIECES: &[&str] = &[
+        "er",
+        "(",
+        ")",
+        "0",
+        "1",
+        "2",
+        "7",
+        "12",
+        "*",
+        "+",
+        "worst",
+        "parity",
+        " ",
+        "-",
+        ".",
+        "0.5",
+        "1e3",
+        "nan",
+        "inf",
+        "er(1)",
+        "worst(2)",
+        "x",
+        "((",
+        "99999999999999999999",
+    ];
+    let mut rng = <rand_pcg::Pcg64Mcg as rand::SeedableRng>::seed_from_u64(seed);
+    let k = rng.random_range(1..10usize);
+    let text: String = (0..k)
+        .map(|_| PIECES[rng.random_range(0..PIECES.len())])
+        .collect();
+    let Ok(o) = Objective::parse(&text) else {
+        return TestResult::passed();
+    };
+    let back = Objective::parse(&o.to_string());
+    if back.as_ref() != Ok(&o) {
+        return TestResult::error(format!("'{text}' → '{o}' → {back:?}"));
+    }
+    for n in 3..8 {
+        if o.check(n).is_ok() {
+            let axes = redimu::analyses::design::search::random_axes(&mut rng, n);
+            if let Ok(table) = FailureTable::new(n, o.max_failures(n)) {
+                let _ = o.evaluate(&table, &axes);
+            }
+        }
+    }
+    TestResult::passed()
+}
+
+#[test]
+fn objective_texts_never_panic_and_print_back() {
+    let seed = 0x0073_2026;
+    let cases = 2000;
+    eprintln!("objective_texts_never_panic_and_print_back: seed {seed}, {cases} cases");
+    QuickCheck::new()
+        .rng(Gen::from_size_and_seed(100, seed))
+        .tests(cases)
+        .max_tests(cases)
+        .quickcheck(prop_objective_text as fn(u64) -> TestResult);
 }

@@ -27,6 +27,9 @@ use super::failure_table::FailureTable;
 use crate::algebra::sym3::{self, Sym3};
 use std::fmt;
 
+/// The most axes a search takes (the parity index works on n × n matrices).
+pub const MAX_AXES: usize = 256;
+
 /// One term of an objective.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Term {
@@ -155,6 +158,9 @@ impl Objective {
     pub fn check(&self, n: usize) -> Result<(), String> {
         if n < 3 {
             return Err(format!("n = {n}: an array needs at least three sensors"));
+        }
+        if n > MAX_AXES {
+            return Err(format!("n = {n}: the search takes at most {MAX_AXES} axes"));
         }
         for (_, t) in &self.terms {
             match t {
