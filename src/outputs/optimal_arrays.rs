@@ -121,7 +121,7 @@ pub fn document() -> Result<String> {
     let _ = writeln!(s, "## The arrays\n");
     let _ = writeln!(
         s,
-        "Unit axes, rotated so that s1 is +z and s2 lies in the xz-plane, each axis signed so \
+        "Unit axes, rotated so that s1 is +z and the first axis not parallel to it (s2 here) lies in the xz-plane with x > 0, each axis signed so \
          that its first nonzero component (z, x, y) is positive; to six decimals. \
          `redimu optimize --n N --objective EXPR --starts {} --write FILE` writes one as an input \
          file of `redimu analyze`.\n",

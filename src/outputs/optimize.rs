@@ -160,12 +160,12 @@ pub fn human(r: &DesignReport) -> String {
     let _ = writeln!(s);
     let _ = writeln!(
         s,
-        "axes (unit; shown with axis 1 on +z and axis 2 in the xz-plane):"
+        "axes (unit, to 6 decimals: at a smooth minimum f64 fixes them to about √ε ≈ 1e-8;\n shown with s1 on +z, s2 in the xz-plane with x > 0, each axis signed up):"
     );
     for (j, a) in r.axes.iter().enumerate() {
         let _ = writeln!(
             s,
-            "  {:<4} {:>13.9} {:>13.9} {:>13.9}",
+            "  {:<4} {:>10.6} {:>10.6} {:>10.6}",
             sensor_name(j),
             shown(a[0]),
             shown(a[1]),

@@ -65,7 +65,7 @@ pub struct DesignReport {
     pub options: SearchOptions,
     /// The search result (axes as found).
     pub result: SearchResult,
-    /// The best axes in the canonical frame (axis 1 on +z, axis 2 in the xz-plane).
+    /// The best axes in the canonical frame of [`super::frame::canonical`].
     pub axes: Vec<[f64; 3]>,
     /// Σ wₖ · (bound of term k): 3/√(n − m) for er(m), 1 for worst, Welch for parity.
     pub lower_bound: f64,
