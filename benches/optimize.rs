@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| black_box(search(n, text, 32)))
         });
     }
-    group.bench_function("docs/optimal-arrays.md (46 searches of 24 starts)", |b| {
+    group.bench_function("docs/optimal-arrays.md (47 searches of 24 starts)", |b| {
         b.iter(|| black_box(redimu::outputs::optimal_arrays::document().unwrap().len()))
     });
     group.finish();

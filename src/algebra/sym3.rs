@@ -23,8 +23,9 @@
 pub type Sym3 = [f64; 6];
 
 /// Relative determinant tolerance of the rank test: G is singular when
-/// det G ≤ `DET_RTOL` · (tr G / 3)³ (the ratio is 1 for an isotropic G and about
-/// 27 λ_min/λ_max for an ill-conditioned one).
+/// det G ≤ `DET_RTOL` · (tr G / 3)³. The ratio det G/(tr G/3)³ = 27 λ₁λ₂λ₃/(λ₁+λ₂+λ₃)³
+/// is 1 for an isotropic G, and about 27 λ_min/(8 λ_max) when one eigenvalue is small
+/// and the other two equal λ_max.
 pub const DET_RTOL: f64 = 1e-10;
 
 /// w aaᵀ.
@@ -118,6 +119,29 @@ pub fn square(g: &Sym3) -> Sym3 {
         b * c + d * e + e * f,
         c * c + e * e + f * f,
     ]
+}
+
+/// a · b.
+#[inline(always)]
+pub fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// a × b.
+#[inline(always)]
+pub fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// a/|a|, or `None` when |a| ≤ `tiny` or a is not finite.
+#[inline(always)]
+pub fn unit(a: &[f64; 3], tiny: f64) -> Option<[f64; 3]> {
+    let r = dot(a, a).sqrt();
+    (r.is_finite() && r > tiny).then(|| [a[0] / r, a[1] / r, a[2] / r])
 }
 
 /// Each row divided by its Euclidean length (rows must be nonzero).

@@ -12,9 +12,8 @@
 //! normal-equations route; [`super::failures`] (thin SVD of H_F) is the
 //! independent one and the tests compare the two.
 //!
-//! Rank test: G_F is singular when det G_F ≤ [`SWEEP_DET_RTOL`] · (tr G_F / 3)³
-//! (for a unit-weight array the ratio is 1 for an isotropic set and ≈ 27·λ_min/λ_max
-//! for an ill-conditioned one).
+//! Rank test: G_F is singular when det G_F ≤ [`SWEEP_DET_RTOL`] · (tr G_F / 3)³ (the
+//! ratio is described at [`crate::algebra::sym3::DET_RTOL`]).
 //!
 //! Past `limit` sets for one m, `limit` failure sets are drawn uniformly (with a
 //! seeded PCG generator, Floyd's algorithm) and the mean and worst are those of the

@@ -88,24 +88,31 @@ pub enum Command {
         /// Search over the sphere even when TARGET is a one-parameter family.
         #[arg(long)]
         sphere: bool,
-        /// er(M), worst, worst(K), parity, or a weighted sum such as "er(1) + 0.5*parity".
-        #[arg(long, value_name = "EXPR", default_value = "er(1)")]
-        objective: String,
-        /// Random starts.
-        #[arg(long, value_name = "K", default_value_t = 32)]
-        starts: usize,
-        /// Seed of the random starts.
-        #[arg(long, value_name = "SEED", default_value_t = 1)]
-        seed: u64,
-        /// L-BFGS iterations per start and smoothing stage.
-        #[arg(long, value_name = "K", default_value_t = 300)]
-        iters: u64,
+        /// er(M), worst, worst(K), parity, or a weighted sum such as "er(1) + 0.5*parity"
+        /// [default: er(1)].
+        #[arg(long, value_name = "EXPR")]
+        objective: Option<String>,
+        /// Random starts [default: 32; at most 1000000].
+        #[arg(long, value_name = "K")]
+        starts: Option<usize>,
+        /// Seed of the random starts [default: 1].
+        #[arg(long, value_name = "SEED")]
+        seed: Option<u64>,
+        /// L-BFGS iterations per start and smoothing stage [default: 300].
+        #[arg(long, value_name = "K")]
+        iters: Option<u64>,
         /// Write the best array as an input file of `analyze`.
         #[arg(long, value_name = "FILE")]
         write: Option<PathBuf>,
         /// Write the table of the best arrays for n = 4 … 10 under every objective
         /// (docs/optimal-arrays.md) to FILE, and nothing else.
-        #[arg(long, value_name = "FILE", conflicts_with_all = ["target", "n", "write", "json"])]
+        #[arg(
+            long,
+            value_name = "FILE",
+            conflicts_with_all = [
+                "target", "n", "sphere", "objective", "starts", "seed", "iters", "write", "json"
+            ]
+        )]
         table: Option<PathBuf>,
         /// One JSON document on standard output.
         #[arg(long)]
@@ -225,11 +232,9 @@ pub fn run(cli: Cli) -> Result<String> {
                 n,
                 sphere,
                 objective,
-                options: crate::analyses::design::SearchOptions {
-                    starts,
-                    seed,
-                    max_iters: iters,
-                },
+                starts,
+                seed,
+                iters,
                 write,
                 json,
                 progress: !quiet && !json,

@@ -19,7 +19,11 @@ pub fn write_atomically(path: &std::path::Path, text: &str) -> crate::error::Res
     let name = path.file_name().ok_or_else(|| {
         crate::error::Error::Usage(format!("{}: not a file name", path.display()))
     })?;
-    let tmp = path.with_file_name(format!(".{}.tmp", name.to_string_lossy()));
+    let tmp = path.with_file_name(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     std::fs::write(&tmp, text)
         .and_then(|_| std::fs::rename(&tmp, path))
         .map_err(|e| {

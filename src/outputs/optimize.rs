@@ -3,6 +3,7 @@
 
 use crate::analyses::design::baseline::Baseline;
 use crate::analyses::design::report::DesignReport;
+use crate::analyses::design::{Objective, SearchOptions};
 use serde::Serialize;
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -28,7 +29,7 @@ pub fn smallest_angle_deg(axes: &[[f64; 3]]) -> Option<f64> {
     let mut best: Option<f64> = None;
     for (i, a) in axes.iter().enumerate() {
         for b in &axes[i + 1..] {
-            let c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]).abs().min(1.0);
+            let c = crate::algebra::sym3::dot(a, b).abs().min(1.0);
             let d = c.acos().to_degrees();
             best = Some(best.map_or(d, |x: f64| x.min(d)));
         }
@@ -36,28 +37,52 @@ pub fn smallest_angle_deg(axes: &[[f64; 3]]) -> Option<f64> {
     best
 }
 
-/// A component as printed: below 10⁻¹² in magnitude it is 0 (no "-0.000000000").
-pub fn shown(x: f64) -> f64 {
-    if x.abs() < 1e-12 {
+/// A component as printed to `decimals` places: 0 when it would round to zero (no
+/// "-0.000000").
+pub fn shown(x: f64, decimals: i32) -> f64 {
+    if x.abs() < 0.5 * 10f64.powi(-decimals) {
         0.0
     } else {
         x
     }
 }
 
-/// How the best array compares with the paper's best of the same n.
-pub fn comparison(r: &DesignReport) -> Option<(String, f64, &'static str)> {
+/// How a found value stands to a paper array's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standing {
+    /// Lower by more than a relative 10⁻⁹.
+    Better,
+    /// Equal to a relative 10⁻⁹.
+    Equal,
+    /// Higher by more than a relative 10⁻⁹.
+    Worse,
+}
+
+impl Standing {
+    /// "better than", "equal to", "worse than".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Standing::Better => "better than",
+            Standing::Equal => "equal to",
+            Standing::Worse => "worse than",
+        }
+    }
+}
+
+/// How the best array compares with the paper's best of the same n: (system, relative
+/// difference (paper − found)/paper, standing).
+pub fn comparison(r: &DesignReport) -> Option<(String, f64, Standing)> {
     let b = r.best_baseline()?;
     let v = b.value?;
     let rel = (v - r.result.value) / v;
-    let word = if rel > 1e-9 {
-        "better than"
+    let standing = if rel > 1e-9 {
+        Standing::Better
     } else if rel >= -1e-9 {
-        "equal to"
+        Standing::Equal
     } else {
-        "worse than"
+        Standing::Worse
     };
-    Some((b.system.clone(), rel, word))
+    Some((b.system.clone(), rel, standing))
 }
 
 fn baseline_text(b: &Baseline) -> String {
@@ -101,7 +126,7 @@ pub fn human(r: &DesignReport) -> String {
     );
     let _ = writeln!(
         s,
-        "{} of {} starts reached the best value (first: start {})",
+        "{} of {} starts reached the best value (within a relative 1e-6); the best is from start {}",
         res.hits(),
         res.starts.len(),
         res.start + 1
@@ -148,10 +173,18 @@ pub fn human(r: &DesignReport) -> String {
             row.m, er, row.bound, eff, wt
         );
     }
-    if let (Some(p), Some(w)) = (r.parity_index, r.welch) {
+    if let (Some(p), Some(w)) = (r.parity_index, r.parity_bound) {
         let _ = writeln!(
             s,
-            "parity-column index max |cos| = {p:.9}   (Welch bound {w:.9})"
+            "parity-column index max |cos| = {p:.9}   (lower bound {w:.9})"
+        );
+    }
+    if !r.cross_checked.is_empty() {
+        let ms: Vec<String> = r.cross_checked.iter().map(|m| m.to_string()).collect();
+        let _ = writeln!(
+            s,
+            "E_R(n,m) of the objective, m = {}: Gram route and SVD route agree to 1e-9",
+            ms.join(", ")
         );
     }
     if let Some(a) = smallest_angle_deg(&r.axes) {
@@ -160,16 +193,18 @@ pub fn human(r: &DesignReport) -> String {
     let _ = writeln!(s);
     let _ = writeln!(
         s,
-        "axes (unit, to 6 decimals: at a smooth minimum f64 fixes them to about √ε ≈ 1e-8;\n shown with s1 on +z, s2 in the xz-plane with x > 0, each axis signed up):"
+        "one best array (minimisers are rarely unique: any rotation, and often whole families,\n \
+         give the same value); unit axes to 6 decimals, s1 on +z, s2 in the xz-plane with\n \
+         x > 0, each axis signed up:"
     );
     for (j, a) in r.axes.iter().enumerate() {
         let _ = writeln!(
             s,
             "  {:<4} {:>10.6} {:>10.6} {:>10.6}",
             sensor_name(j),
-            shown(a[0]),
-            shown(a[1]),
-            shown(a[2])
+            shown(a[0], 6),
+            shown(a[1], 6),
+            shown(a[2], 6)
         );
     }
     let _ = writeln!(s);
@@ -183,10 +218,11 @@ pub fn human(r: &DesignReport) -> String {
         for b in &r.baselines {
             let _ = writeln!(s, "  {}", baseline_text(b));
         }
-        if let Some((sys, rel, word)) = comparison(r) {
+        if let Some((sys, rel, standing)) = comparison(r) {
             let _ = writeln!(
                 s,
-                "the best array found is {word} the paper's best ({sys}): relative difference {:+.3e}",
+                "the best array found is {} the paper's best ({sys}): relative difference {:+.3e}",
+                standing.as_str(),
                 rel
             );
         }
@@ -230,16 +266,17 @@ pub fn json(r: &DesignReport) -> Value {
             "worst_set": row.worst.as_ref().map(|w| w.0.iter().map(|&j| sensor_name(j)).collect::<Vec<_>>()),
         })).collect::<Vec<_>>(),
         "parity_index": f(r.parity_index),
-        "welch_bound": f(r.welch),
+        "parity_bound": f(r.parity_bound),
         "paper": r.baselines.iter().map(|b| json!({
             "system": b.system,
             "alpha_deg": f(b.alpha_deg),
             "flat_in_alpha": b.flat,
             "value": f(b.value),
         })).collect::<Vec<_>>(),
-        "comparison": comparison(r).map(|(sys, rel, word)| json!({
-            "system": sys, "relative_difference": rel, "verdict": word,
+        "comparison": comparison(r).map(|(sys, rel, standing)| json!({
+            "system": sys, "relative_difference": rel, "verdict": standing.as_str(),
         })),
+        "cross_checked_m": r.cross_checked,
         "given": r.given.iter().map(|g| json!({"name": g.name, "value": f(g.value)})).collect::<Vec<_>>(),
     })
 }
@@ -256,8 +293,9 @@ struct File {
     sensor: Vec<FileSensor>,
 }
 
-/// The best array as an input file of `analyze` (plain numbers, so analysed in f64).
-pub fn array_file(r: &DesignReport) -> crate::error::Result<String> {
+/// The best array as an input file of `analyze` (plain numbers, so analysed in f64),
+/// with the command that wrote it.
+pub fn array_file(r: &DesignReport, command: &str) -> crate::error::Result<String> {
     let file = File {
         name: format!("optimize n = {} {}", r.n, r.objective),
         sensor: r
@@ -266,21 +304,24 @@ pub fn array_file(r: &DesignReport) -> crate::error::Result<String> {
             .enumerate()
             .map(|(j, a)| FileSensor {
                 name: sensor_name(j),
-                axis: a.map(shown),
+                axis: a.map(|x| shown(x, 15)),
             })
             .collect(),
     };
     let body = toml::to_string(&file)
         .map_err(|e| crate::error::Error::Inconsistency(format!("writing the array file: {e}")))?;
     Ok(format!(
-        "# Written by `redimu optimize --n {} --objective \"{}\" --starts {} --seed {}`.\n\
-         # Objective value {:.12} (lower bound {:.12}).\n{body}",
-        r.n, r.objective, r.options.starts, r.options.seed, r.result.value, r.lower_bound
+        "# Written by `{command}`.\n\
+         # Objective {}: value {:.12} (lower bound {:.12}).\n{body}",
+        r.objective, r.result.value, r.lower_bound
     ))
 }
 
-/// The arguments of `redimu optimize` (without `--table`).
-#[derive(Clone, Debug)]
+/// The objective when none is given.
+pub const DEFAULT_OBJECTIVE: &str = "er(1)";
+
+/// The arguments of `redimu optimize` (without `--table`); `None` is "not given".
+#[derive(Clone, Debug, Default)]
 pub struct Args {
     /// A paper system or an array file.
     pub target: Option<String>,
@@ -288,10 +329,14 @@ pub struct Args {
     pub n: Option<usize>,
     /// `--sphere`.
     pub sphere: bool,
-    /// `--objective`.
-    pub objective: String,
-    /// Starts, seed, iterations.
-    pub options: crate::analyses::design::SearchOptions,
+    /// `--objective` (default [`DEFAULT_OBJECTIVE`]).
+    pub objective: Option<String>,
+    /// `--starts`.
+    pub starts: Option<usize>,
+    /// `--seed`.
+    pub seed: Option<u64>,
+    /// `--iters`.
+    pub iters: Option<u64>,
     /// `--write`.
     pub write: Option<std::path::PathBuf>,
     /// `--json`.
@@ -300,106 +345,95 @@ pub struct Args {
     pub progress: bool,
 }
 
-/// Unit axes at an angle α in degrees.
-type AxesAt = Box<dyn Fn(f64) -> Vec<[f64; 3]>>;
+impl Args {
+    /// The search options, defaults filled in.
+    pub fn options(&self) -> SearchOptions {
+        let d = SearchOptions::default();
+        SearchOptions {
+            starts: self.starts.unwrap_or(d.starts),
+            seed: self.seed.unwrap_or(d.seed),
+            max_iters: self.iters.unwrap_or(d.max_iters),
+        }
+    }
 
-/// What TARGET names.
-enum Target {
-    System(crate::array::SensorArray),
-    File(crate::array::file::UserArray),
+    /// The command that repeats this search (for the header of a written file).
+    pub fn command(&self, objective: &Objective) -> String {
+        let o = self.options();
+        let mut c = String::from("redimu optimize");
+        if let Some(t) = &self.target {
+            c += &format!(" {t}");
+            if self.sphere {
+                c += " --sphere";
+            }
+        }
+        if let Some(n) = self.n {
+            c += &format!(" --n {n}");
+        }
+        c += &format!(
+            " --objective \"{objective}\" --starts {} --seed {} --iters {}",
+            o.starts, o.seed, o.max_iters
+        );
+        c
+    }
 }
 
-fn target(t: &str) -> crate::error::Result<Target> {
-    if crate::array::systems::SYSTEM_NAMES.contains(&t) {
-        return Ok(Target::System(
-            crate::array::system(t).map_err(|e| crate::error::Error::Usage(e.to_string()))?,
-        ));
-    }
-    let path = std::path::Path::new(t);
-    if !path.exists() {
+/// Refuses a `--write` path that cannot be written, before a long search.
+fn check_writable(path: &std::path::Path) -> crate::error::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    if path.is_dir() || !dir.is_dir() {
         return Err(crate::error::Error::Usage(format!(
-            "'{t}' is neither a system ({}) nor a file",
-            crate::array::systems::SYSTEM_NAMES.join(" ")
+            "--write {}: not a file in an existing folder",
+            path.display()
         )));
     }
-    Ok(Target::File(crate::array::file::read(path)?))
+    Ok(())
 }
 
 /// Runs `redimu optimize` and returns what it prints.
 pub fn run(a: &Args) -> crate::error::Result<String> {
-    use crate::analyses::design::baseline::best_angle;
     use crate::analyses::design::report::{run as search, Request};
-    use crate::analyses::design::{FailureTable, Objective};
+    use crate::analyses::design::target::Target;
     use crate::error::Error;
-    let objective = Objective::parse(&a.objective).map_err(Error::Usage)?;
+    let objective_text = a.objective.as_deref().unwrap_or(DEFAULT_OBJECTIVE);
+    let objective = Objective::parse(objective_text).map_err(Error::Usage)?;
     let mut given: Vec<(String, Vec<[f64; 3]>)> = Vec::new();
     if let Some(t) = &a.target {
-        let tg = target(t)?;
-        let parametric = match &tg {
-            Target::System(s) => s.is_parametric(),
-            Target::File(f) => f.parametric,
-        };
-        if parametric && !a.sphere {
-            if a.n.is_some() || a.write.is_some() {
+        let tg = Target::open(t)?;
+        if tg.is_family() && !a.sphere {
+            let search_only = [
+                (a.n.is_some(), "--n"),
+                (a.objective.is_some(), "--objective"),
+                (a.starts.is_some(), "--starts"),
+                (a.seed.is_some(), "--seed"),
+                (a.iters.is_some(), "--iters"),
+                (a.write.is_some(), "--write"),
+            ];
+            if let Some((_, flag)) = search_only.iter().find(|(given, _)| *given) {
                 return Err(Error::Usage(format!(
-                    "'{t}' is a one-parameter family: its minimisers are exact; \
-                     add --sphere to search over the sphere (with --n or --write)"
+                    "'{t}' is a one-parameter family: optimize gives the exact minimisers of \
+                     every E_R(n,m) over α; {flag} belongs to a search over the sphere \
+                     (add --sphere)"
                 )));
             }
-            let r = match &tg {
-                Target::System(s) => crate::analyses::accuracy_report::accuracy(s)?,
-                Target::File(f) => {
-                    crate::analyses::analyze::exact_accuracy(f)?.ok_or_else(|| {
-                        Error::Usage(format!("'{t}': a family with α needs exact axes"))
-                    })?
-                }
-            };
+            let r = tg.exact_accuracy()?;
             return if a.json {
                 super::cli::print_json(&super::accuracy::json(&r))
             } else {
                 Ok(super::accuracy::human(&r))
             };
         }
-        let (name, n, at): (String, usize, AxesAt) = match tg {
-            Target::System(s) => {
-                let name = s.name.clone();
-                let n = s.n();
-                (
-                    name,
-                    n,
-                    Box::new(move |d: f64| {
-                        crate::algebra::sym3::unit_rows(&s.h_f64(d.to_radians()))
-                    }),
-                )
-            }
-            Target::File(f) => {
-                if f.sigma_f64.iter().any(|&x| x != f.sigma_f64[0]) {
-                    return Err(Error::Usage(format!(
-                        "'{t}': the search assumes sensors of equal noise; the file gives \
-                         different sigma"
-                    )));
-                }
-                (
-                    f.name.clone(),
-                    f.n(),
-                    Box::new(move |d: f64| f.unit_axes_at(d)),
-                )
-            }
-        };
         if let Some(m) = a.n {
-            if m != n {
-                return Err(Error::Usage(format!("--n {m}, but '{t}' has {n} sensors")));
+            if m != tg.n() {
+                return Err(Error::Usage(format!(
+                    "--n {m}, but '{t}' has {} sensors",
+                    tg.n()
+                )));
             }
         }
-        objective.check(n).map_err(Error::Usage)?;
-        let table = FailureTable::new(n, objective.max_failures(n)).map_err(Error::Usage)?;
-        let axes = if parametric {
-            let (deg, _, _) = best_angle(&|d| objective.evaluate(&table, &at(d)));
-            at(deg)
-        } else {
-            at(45.0)
-        };
-        given.push((name, axes));
+        given.push((tg.name(), tg.start(&objective)?));
     }
     let n = match (a.n, given.first()) {
         (_, Some((_, axes))) => axes.len(),
@@ -410,11 +444,14 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
             ))
         }
     };
+    if let Some(path) = &a.write {
+        check_writable(path)?;
+    }
     let req = Request {
-        objective,
+        objective: objective.clone(),
         n,
         given,
-        options: a.options,
+        options: a.options(),
     };
     let bar = if a.progress {
         indicatif::ProgressBar::new(0)
@@ -437,7 +474,7 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         human(&report)
     };
     if let Some(path) = &a.write {
-        super::write_atomically(path, &array_file(&report)?)?;
+        super::write_atomically(path, &array_file(&report, &a.command(&objective))?)?;
     }
     Ok(text)
 }

@@ -63,7 +63,7 @@ fn parity_index_of_six_reaches_the_welch_bound() {
         "8",
     ]);
     let welch = (1.0f64 / 5.0).sqrt();
-    assert!((v["welch_bound"].as_f64().unwrap() - welch).abs() < 1e-15);
+    assert!((v["parity_bound"].as_f64().unwrap() - welch).abs() < 1e-15);
     let found = value(&v);
     assert!(
         found >= welch - 1e-12 && found - welch < 1e-7,
@@ -81,6 +81,32 @@ fn parity_index_of_six_reaches_the_welch_bound() {
             );
         }
     }
+}
+
+#[test]
+fn er1_found_is_the_tight_frame_value() {
+    // Every array with HᵀH = (n/3)I has E_R(n,1)² = 9(n − 2)/(n(n − 3)) (Sherman–Morrison);
+    // the search lands there, and the table's check (`tight_frame_er1`) says the same.
+    for n in 4..=9 {
+        let v = json(&["optimize", "--n", &n.to_string(), "--starts", "6", "--json"]);
+        let nf = n as f64;
+        let tight = (9.0 * (nf - 2.0) / (nf * (nf - 3.0))).sqrt();
+        assert!(
+            (value(&v) - tight).abs() <= 1e-9 * tight,
+            "n = {n}: {}",
+            value(&v)
+        );
+        assert!((redimu::outputs::optimal_arrays::tight_frame_er1(n) - tight).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn parity_index_of_five_reaches_cos_pi_over_5() {
+    // five parity columns in a plane: equally spaced lines, max |cos| = cos 36°
+    let v = json(&["optimize", "--n", "5", "--objective", "parity", "--json", "--starts", "8"]);
+    let bound = (std::f64::consts::PI / 5.0).cos();
+    assert!((v["parity_bound"].as_f64().unwrap() - bound).abs() < 1e-15);
+    assert!((value(&v) - bound).abs() < 1e-7, "{}", value(&v));
 }
 
 #[test]
@@ -161,6 +187,26 @@ fn written_array_reads_back_and_analyze_agrees() {
 }
 
 #[test]
+fn objective_syntax_details() {
+    // a repeated term adds its weights; an exponent's sign is not a term separator
+    let o = Objective::parse("er(1) + 2*er(1) + 1e+0*parity").unwrap();
+    assert_eq!(o.to_string(), "3*er(1) + parity");
+    let v = json(&[
+        "optimize",
+        "--n",
+        "5",
+        "--objective",
+        "er(1)+er(1)",
+        "--starts",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(v["objective"], "2*er(1)");
+    let e = json(&["optimize", "--n", "5", "--starts", "2", "--json"]);
+    assert!((value(&v) - 2.0 * value(&e)).abs() < 1e-9);
+}
+
+#[test]
 fn same_seed_same_result() {
     let args = [
         "optimize",
@@ -192,6 +238,18 @@ fn bad_usage_exits_2() {
     usage_error(&["optimize", "tests/data/tetra_triad.toml"]);
     usage_error(&["optimize", "--n", "40", "--objective", "worst"]);
     usage_error(&["optimize", "--n", "6", "--starts", "0"]);
+    usage_error(&["optimize", "--n", "6", "--starts", "18446744073709551615"]);
+    usage_error(&["optimize", "O4", "--starts", "18446744073709551615"]);
+    usage_error(&["optimize", "--n", "6", "--objective", "1e13*er(1)"]);
+    usage_error(&["optimize", "--n", "100", "--objective", "er(3) + worst(3)"]);
+    let many: Vec<String> = (0..17).map(|m| format!("er({m})")).collect();
+    usage_error(&["optimize", "--n", "30", "--objective", &many.join("+")]);
+    // a family gives exact minimisers: search options are refused, not ignored
+    usage_error(&["optimize", "5S", "--objective", "parity"]);
+    usage_error(&["optimize", "5S", "--starts", "3"]);
+    usage_error(&["optimize", "--table", "target/x.md", "--starts", "3"]);
+    // a --write path that is a folder is refused before the search
+    usage_error(&["optimize", "--n", "4", "--write", "tests"]);
     // a bad file is a bad file here too
     usage_error(&["optimize", "tests/data/bad/duplicate.toml"]);
     let out = run(&["optimize", "--n", "6", "--objective", "er(1) + bogus"]);

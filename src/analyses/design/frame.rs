@@ -4,21 +4,13 @@
 //! xz-plane with x > 0, and each axis signed so that its first component of magnitude
 //! above 10⁻⁹ (in z, x, y order) is positive.
 
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
+use crate::algebra::sym3::{cross, dot};
 
-fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
+/// Below this, a length or a component counts as zero.
+const TINY: f64 = 1e-9;
 
 fn unit(a: [f64; 3]) -> Option<[f64; 3]> {
-    let r = dot(&a, &a).sqrt();
-    (r > 1e-12).then(|| [a[0] / r, a[1] / r, a[2] / r])
+    crate::algebra::sym3::unit(&a, TINY)
 }
 
 /// The axes in the canonical frame (unchanged when fewer than two axes are independent).
@@ -51,7 +43,7 @@ pub fn canonical(axes: &[[f64; 3]]) -> Vec<[f64; 3]> {
     let signed = |v: [f64; 3]| {
         let lead = [v[2], v[0], v[1]]
             .into_iter()
-            .find(|x| x.abs() > 1e-9)
+            .find(|x| x.abs() > TINY)
             .unwrap_or(1.0);
         let s = if lead < 0.0 { -1.0 } else { 1.0 };
         // + 0.0 turns −0.0 into 0.0

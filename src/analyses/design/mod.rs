@@ -8,10 +8,12 @@
 //! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
 //! | [`frame`] | the canonical frame an array is shown in |
 //! | [`report`] | one search and what is said of its result, cross-checked by SVD |
+//! | [`target`] | a paper system or a file as a family (exact) or as a start |
 //!
 //! The one-parameter families (a paper system, a file with α) are minimised exactly by
 //! [`crate::analyses::accuracy_report`]; this module is the float search over the whole
-//! sphere, whose results are checked against exact bounds (3/√(n − m), Welch).
+//! sphere; a result below its exact lower bound (3/√(n − m), 1, the parity bound) is an
+//! inconsistency.
 
 pub mod baseline;
 pub mod failure_table;
@@ -19,6 +21,7 @@ pub mod frame;
 pub mod objective;
 pub mod report;
 pub mod search;
+pub mod target;
 
 pub use failure_table::FailureTable;
 pub use objective::{Objective, Term};

@@ -12,7 +12,8 @@
 //! * `parity`: the parity-column index max_{i<j} |cos ∠(vᵢ, vⱼ)| of the columns of an
 //!   orthonormal parity matrix V (V H = 0); cos² = P_ij²/(P_ii P_jj) with
 //!   P = I − H G⁻¹ Hᵀ = VᵀV. Small means single faults are told apart well. It is at
-//!   least the Welch bound √(3/((n − 3)(n − 1))) for n vectors in n − 3 dimensions.
+//!   least [`parity_bound`]: 1 for n = 4, cos(π/5) for n = 5, the Welch bound
+//!   √(3/((n − 3)(n − 1))) for n ≥ 6.
 //!
 //! The maxima are smoothed for the gradient search by the log-sum-exp
 //! L_p(x) = max x + (1/p) ln Σ exp(p(xᵢ − max x)), which exceeds the maximum by at most
@@ -26,6 +27,37 @@
 use super::failure_table::FailureTable;
 use crate::algebra::sym3::{self, Sym3};
 use std::fmt;
+
+/// The largest weight of a term.
+pub const MAX_WEIGHT: f64 = 1e12;
+
+/// The most different terms of an objective (a repeated term adds its weights).
+pub const MAX_TERMS: usize = 16;
+
+/// Splits an objective at each `+` outside parentheses that is not the sign of an
+/// exponent (`1e+3`).
+fn split_terms(text: &str) -> Vec<String> {
+    let mut parts = vec![String::new()];
+    let mut depth = 0i32;
+    let mut prev: [char; 2] = [' ', ' '];
+    for ch in text.chars() {
+        let exponent = matches!(prev[1], 'e' | 'E') && (prev[0].is_ascii_digit() || prev[0] == '.');
+        match ch {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            _ => {}
+        }
+        if ch == '+' && depth == 0 && !exponent {
+            parts.push(String::new());
+        } else if let Some(last) = parts.last_mut() {
+            last.push(ch);
+        }
+        if !ch.is_whitespace() {
+            prev = [prev[1], ch];
+        }
+    }
+    parts
+}
 
 /// The most axes a search takes (the parity index works on n × n matrices).
 pub const MAX_AXES: usize = 256;
@@ -84,8 +116,8 @@ impl Objective {
     /// assert!(Objective::parse("er(1) +").is_err());
     /// ```
     pub fn parse(text: &str) -> Result<Objective, String> {
-        let mut terms = Vec::new();
-        for (k, part) in text.split('+').enumerate() {
+        let mut terms: Vec<(f64, Term)> = Vec::new();
+        for (k, part) in split_terms(text).into_iter().enumerate() {
             let part: String = part.chars().filter(|c| !c.is_whitespace()).collect();
             let at = |msg: &str| format!("objective '{text}', term {}: {msg}", k + 1);
             if part.is_empty() {
@@ -96,8 +128,10 @@ impl Objective {
                     let w: f64 = w
                         .parse()
                         .map_err(|_| at(&format!("weight '{w}' is not a number")))?;
-                    if !(w.is_finite() && w > 0.0) {
-                        return Err(at("a weight must be positive and finite"));
+                    if !(w.is_finite() && w > 0.0 && w <= MAX_WEIGHT) {
+                        return Err(at(&format!(
+                            "a weight must be positive and at most {MAX_WEIGHT:e}"
+                        )));
                     }
                     (w, a.to_string())
                 }
@@ -128,7 +162,13 @@ impl Objective {
                     "unknown term '{atom}' (expected er(M), worst, worst(K) or parity)"
                 )));
             };
-            terms.push((w, term));
+            match terms.iter_mut().find(|(_, t)| *t == term) {
+                Some((v, _)) => *v += w,
+                None => terms.push((w, term)),
+            }
+            if terms.len() > MAX_TERMS {
+                return Err(at(&format!("more than {MAX_TERMS} different terms")));
+            }
         }
         Ok(Objective { terms })
     }
@@ -154,7 +194,24 @@ impl Objective {
             .unwrap_or(0)
     }
 
-    /// Checks the objective against n: every m ≤ n − 3, and n ≥ 4 for `parity`.
+    /// Failure sets one evaluation visits for n axes (Σ over terms).
+    pub fn sets_per_evaluation(&self, n: usize) -> u128 {
+        use crate::array::failure_sets::binomial;
+        self.terms
+            .iter()
+            .map(|(_, t)| match t {
+                Term::Er(m) => binomial(n, *m),
+                Term::Worst(k) => (0..=k.unwrap_or(n.saturating_sub(3)))
+                    .map(|m| binomial(n, m))
+                    .sum(),
+                Term::Parity => 0,
+            })
+            .fold(0u128, |a, b| a.saturating_add(b))
+    }
+
+    /// Checks the objective against n: every m ≤ n − 3, n ≥ 4 for `parity`, n ≤
+    /// [`MAX_AXES`], and at most [`super::failure_table::MAX_SETS`] failure sets an
+    /// evaluation.
     pub fn check(&self, n: usize) -> Result<(), String> {
         if n < 3 {
             return Err(format!("n = {n}: an array needs at least three sensors"));
@@ -175,6 +232,14 @@ impl Objective {
                 }
                 _ => {}
             }
+        }
+        let sets = self.sets_per_evaluation(n);
+        if sets > super::failure_table::MAX_SETS {
+            return Err(format!(
+                "n = {n}: one evaluation of {self} visits {sets} failure sets (at most {}): \
+                 choose terms with fewer failures",
+                super::failure_table::MAX_SETS
+            ));
         }
         Ok(())
     }
@@ -328,19 +393,20 @@ fn worst(
     Some(v)
 }
 
-/// The parity projector P = I − A K Aᵀ (n × n, row-major) and K = G⁻¹.
-pub fn parity_projector(unit: &[[f64; 3]]) -> Option<(Vec<f64>, Sym3)> {
+/// The parity projector P = I − A K Aᵀ (n × n, row-major) and the rows of B = A K
+/// (K = G⁻¹).
+pub fn parity_projector(unit: &[[f64; 3]]) -> Option<(Vec<f64>, Vec<[f64; 3]>)> {
     let n = unit.len();
     let k = sym3::inverse(&sym3::gram(unit))?;
     let b: Vec<[f64; 3]> = unit.iter().map(|a| sym3::mul_vec(&k, a)).collect();
     let mut p = vec![0.0; n * n];
     for i in 0..n {
         for j in 0..n {
-            let q = unit[i][0] * b[j][0] + unit[i][1] * b[j][1] + unit[i][2] * b[j][2];
+            let q = sym3::dot(&unit[i], &b[j]);
             p[i * n + j] = (i == j) as i32 as f64 - q;
         }
     }
-    Some((p, k))
+    Some((p, b))
 }
 
 /// max_{i<j} |cos| between parity columns (smoothed: √L_p of the cos²), with its
@@ -348,7 +414,7 @@ pub fn parity_projector(unit: &[[f64; 3]]) -> Option<(Vec<f64>, Sym3)> {
 /// (P_jj = 0: its column of V vanishes).
 pub fn parity_index(unit: &[[f64; 3]], p: f64, grad: Option<&mut [[f64; 3]]>) -> Option<f64> {
     let n = unit.len();
-    let (pm, k) = parity_projector(unit)?;
+    let (pm, b) = parity_projector(unit)?;
     let d: Vec<f64> = (0..n).map(|i| pm[i * n + i]).collect();
     if d.iter().any(|&x| x <= 1e-12) {
         return None;
@@ -383,7 +449,6 @@ pub fn parity_index(unit: &[[f64; 3]], p: f64, grad: Option<&mut [[f64; 3]]>) ->
             }
         }
         // ∂f/∂A = −2 P W B with B = A K.
-        let b: Vec<[f64; 3]> = unit.iter().map(|a| sym3::mul_vec(&k, a)).collect();
         let mut wb = vec![[0.0; 3]; n];
         for i in 0..n {
             for j in 0..n {
@@ -403,85 +468,16 @@ pub fn parity_index(unit: &[[f64; 3]], p: f64, grad: Option<&mut [[f64; 3]]>) ->
     Some(value)
 }
 
-/// The Welch bound √(3/((n − 3)(n − 1))) on the parity-column index (n ≥ 4): n unit
-/// vectors in n − 3 dimensions have max |cos| at least this.
-pub fn welch_bound(n: usize) -> f64 {
-    (3.0 / ((n as f64 - 3.0) * (n as f64 - 1.0))).sqrt()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn axes(n: usize) -> Vec<[f64; 3]> {
-        (0..n)
-            .map(|k| {
-                let t = 0.9 + 1.7 * k as f64;
-                let z = (0.4 + 0.77 * k as f64).cos();
-                let r = (1.0 - z * z).sqrt();
-                [r * t.cos(), r * t.sin(), z]
-            })
-            .collect()
-    }
-
-    /// The analytic gradient against central differences along the sphere's tangent.
-    fn check(text: &str, n: usize, p: f64) {
-        let o = Objective::parse(text).unwrap();
-        let table = FailureTable::new(n, o.max_failures(n)).unwrap();
-        let a = axes(n);
-        let mut g = vec![[0.0; 3]; n];
-        o.value_grad(&table, &a, p, Some(&mut g)).unwrap();
-        let h = 1e-6;
-        for j in 0..n {
-            for c in 0..3 {
-                let mut ap = a.clone();
-                let mut am = a.clone();
-                ap[j][c] += h;
-                am[j][c] -= h;
-                let fp = o.value_grad(&table, &ap, p, None).unwrap();
-                let fm = o.value_grad(&table, &am, p, None).unwrap();
-                let fd = (fp - fm) / (2.0 * h);
-                assert!(
-                    (fd - g[j][c]).abs() <= 1e-6 * (1.0 + fd.abs()),
-                    "{text}, n = {n}, axis {j}, component {c}: analytic {} vs {fd}",
-                    g[j][c]
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn gradients_match_central_differences() {
-        check("er(0)", 5, f64::INFINITY);
-        check("er(2)", 7, f64::INFINITY);
-        check("worst", 6, 3.0);
-        check("parity", 6, 7.0);
-        check("parity", 8, 40.0);
-        check("er(1) + 0.5*parity + 2*worst(2)", 7, 5.0);
-    }
-
-    #[test]
-    fn soft_max_bounds_the_maximum() {
-        let (v, w) = soft_max(&[1.0, 2.0, 2.0], 10.0);
-        assert!(v > 2.0 && v <= 2.0 + 3f64.ln() / 10.0);
-        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
-        assert_eq!(soft_max(&[1.0, 3.0], f64::INFINITY), (3.0, vec![0.0, 1.0]));
-    }
-
-    #[test]
-    fn parse_errors_name_the_term() {
-        let e = Objective::parse("er(1) + bogus").unwrap_err();
-        assert!(e.contains("term 2") && e.contains("bogus"), "{e}");
-        assert!(Objective::parse("-1*er(1)").is_err());
-        assert!(Objective::parse("er").is_err());
-        assert!(Objective::parse("er(x)").is_err());
-        assert!(Objective::parse("er(4)").unwrap().check(6).is_err());
-        assert!(Objective::parse("parity").unwrap().check(3).is_err());
-        assert_eq!(
-            Objective::parse(" er(1)+0.5 * parity ")
-                .unwrap()
-                .to_string(),
-            "er(1) + 0.5*parity"
-        );
+/// A lower bound on the parity-column index of n ≥ 4 axes. The normalised columns of V
+/// are n unit vectors in d = n − 3 dimensions, so:
+/// * d = 1 (n = 4): every column is ± the same vector, the index is 1;
+/// * d = 2 (n = 5): n lines through the origin of a plane have two at an angle of at
+///   most π/n, so the index is at least cos(π/n) (equally spaced lines attain it);
+/// * d ≥ 3: the Welch bound max cos² ≥ (n − d)/(d(n − 1)) = 3/((n − 3)(n − 1)).
+pub fn parity_bound(n: usize) -> f64 {
+    match n {
+        4 => 1.0,
+        5 => (std::f64::consts::PI / 5.0).cos(),
+        _ => (3.0 / ((n as f64 - 3.0) * (n as f64 - 1.0))).sqrt(),
     }
 }

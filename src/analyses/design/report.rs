@@ -3,14 +3,19 @@
 //! 3/√(n − m), the parity-column index against the Welch bound, the paper's arrays of
 //! the same n, and the arrays the caller gave as starts.
 //!
-//! The per-m figures are recomputed by the float path's independent route (thin SVD of
-//! H_F, [`crate::numeric::failures`]); the objective's own value of each E_R(n,m) it
-//! uses must agree with it to a relative 10⁻⁹, else the report is an inconsistency.
+//! Checks, each an inconsistency (exit 1) when it fails:
+//! * every E_R(n,m) the objective uses, by its Gram matrices, agrees with the float
+//!   path's independent route (thin SVD of H_F, [`crate::numeric::failures`]) to a
+//!   relative 10⁻⁹ — for every such m with at most [`ROW_SET_LIMIT`] sets; the report
+//!   lists the m it checked;
+//! * the parity-column index agrees with the one of the SVD parity basis
+//!   ([`crate::numeric::column_separation`]) to 10⁻⁹;
+//! * the best value is not below its exact lower bound (by more than a relative 10⁻¹²).
 
 use super::baseline::{baselines, Baseline};
 use super::failure_table::FailureTable;
 use super::frame::canonical;
-use super::objective::{parity_index, welch_bound, Objective, Term};
+use super::objective::{parity_bound, parity_index, Objective, Term};
 use super::search::{search, SearchOptions, SearchResult};
 use crate::array::failure_sets::binomial;
 use crate::error::{Error, Result};
@@ -73,8 +78,10 @@ pub struct DesignReport {
     pub rows: Vec<Row>,
     /// Its parity-column index (n ≥ 4).
     pub parity_index: Option<f64>,
-    /// The Welch bound (n ≥ 4).
-    pub welch: Option<f64>,
+    /// Its lower bound [`parity_bound`] (n ≥ 4).
+    pub parity_bound: Option<f64>,
+    /// The m whose E_R(n,m) was recomputed by SVD and agreed.
+    pub cross_checked: Vec<usize>,
     /// The paper's arrays with n sensors.
     pub baselines: Vec<Baseline>,
     /// The caller's arrays, valued before the search.
@@ -108,7 +115,7 @@ pub fn lower_bound(objective: &Objective, n: usize) -> f64 {
             w * match t {
                 Term::Er(m) => 3.0 / ((n - m) as f64).sqrt(),
                 Term::Worst(_) => 1.0,
-                Term::Parity => welch_bound(n),
+                Term::Parity => parity_bound(n),
             }
         })
         .sum()
@@ -129,17 +136,38 @@ pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<Desi
     }
     let result = search(obj, n, &given, &req.options, progress).map_err(Error::Usage)?;
     let rows = rows(&result.axes)?;
-    cross_check(obj, &table, &result.axes, &rows)?;
+    let cross_checked = cross_check(obj, &table, &result.axes, &rows)?;
+    let bound = lower_bound(obj, n);
+    if result.value < bound * (1.0 - 1e-12) {
+        return Err(Error::Inconsistency(format!(
+            "the best value {} of {obj} is below its lower bound {bound}",
+            result.value
+        )));
+    }
+    let parity = (n >= 4)
+        .then(|| parity_index(&result.axes, f64::INFINITY, None))
+        .flatten();
+    if let Some(p) = parity {
+        let svd = crate::numeric::parity_basis(&result.axes, crate::numeric::DEFAULT_RANK_RTOL)
+            .and_then(|b| crate::numeric::column_separation(&b.v))
+            .map_err(|e| Error::Inconsistency(e.to_string()))?;
+        if (svd.max_abs_cos - p).abs() > 1e-9 {
+            return Err(Error::Inconsistency(format!(
+                "parity-column index of the best array: {p} from P = I − H G⁻¹ Hᵀ, {} from \
+                 the SVD parity basis",
+                svd.max_abs_cos
+            )));
+        }
+    }
     Ok(DesignReport {
         objective: obj.clone(),
         n,
         options: req.options,
         axes: canonical(&result.axes),
-        lower_bound: lower_bound(obj, n),
-        parity_index: (n >= 4)
-            .then(|| parity_index(&result.axes, f64::INFINITY, None))
-            .flatten(),
-        welch: (n >= 4).then(|| welch_bound(n)),
+        lower_bound: bound,
+        parity_index: parity,
+        cross_checked,
+        parity_bound: (n >= 4).then(|| parity_bound(n)),
         baselines: baselines(obj, n),
         given: req
             .given
@@ -178,9 +206,9 @@ fn cross_check(
     table: &FailureTable,
     axes: &[[f64; 3]],
     rows: &[Row],
-) -> Result<()> {
+) -> Result<Vec<usize>> {
     let n = axes.len();
-    let ms: Vec<usize> = obj
+    let mut ms: Vec<usize> = obj
         .terms
         .iter()
         .flat_map(|(_, t)| match t {
@@ -189,8 +217,12 @@ fn cross_check(
             Term::Parity => vec![],
         })
         .collect();
+    ms.sort_unstable();
+    ms.dedup();
+    let mut checked = Vec::new();
     for m in ms {
         let Some(row) = rows.get(m) else { continue };
+        checked.push(m);
         let gram = super::objective::er(table, axes, m, None);
         match (gram, row.er) {
             (Some(a), Some(b)) if (a - b).abs() <= 1e-9 * b.abs().max(1.0) => {}
@@ -201,5 +233,5 @@ fn cross_check(
             }
         }
     }
-    Ok(())
+    Ok(checked)
 }

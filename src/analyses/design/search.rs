@@ -7,8 +7,9 @@
 //! set of n uniform random unit vectors (rejection from the cube, a seeded PCG stream
 //! per start) or an array given by the caller; each is minimised by argmin's L-BFGS with
 //! a Moré–Thuente line search. An objective with a maximum is minimised in stages
-//! p = 10, 10², …, 10⁵ of its log-sum-exp smoothing, each warm-started from the last.
-//! A start is judged by its exact (unsmoothed) value at the best point it evaluated.
+//! p = 10, 10², …, 10⁵ of its log-sum-exp smoothing, each warm-started from the best
+//! point the last evaluated. A start ends at whichever of its start and its stage ends
+//! has the lowest exact (unsmoothed) value, so a search is never worse than its starts.
 
 use super::failure_table::FailureTable;
 use super::objective::Objective;
@@ -18,6 +19,9 @@ use argmin::solver::quasinewton::LBFGS;
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::cell::{Cell, RefCell};
+
+/// Most random starts a search takes.
+pub const MAX_STARTS: usize = 1_000_000;
 
 /// Options of [`search`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,12 +108,13 @@ pub fn random_axes(rng: &mut Pcg64Mcg, n: usize) -> Vec<[f64; 3]> {
 /// Unit vectors of x (3 entries an axis), or `None` if one is zero or not finite.
 pub fn unit_of(x: &[f64]) -> Option<Vec<[f64; 3]>> {
     x.chunks_exact(3)
-        .map(|c| {
-            let r = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
-            (r.is_finite() && r > 0.0).then(|| [c[0] / r, c[1] / r, c[2] / r])
-        })
+        .map(|c| crate::algebra::sym3::unit(&[c[0], c[1], c[2]], 0.0))
         .collect()
 }
+
+/// ln f returned at a singular trial point (f = e¹⁰⁰⁰: above any value the objectives
+/// reach at a rank-3 point in f64).
+const SINGULAR_WALL: f64 = 1e3;
 
 /// (x, f, ∇f) of one evaluation.
 type Evaluation = (Vec<f64>, f64, Vec<f64>);
@@ -135,10 +140,14 @@ impl Problem<'_> {
         self.evaluations.set(self.evaluations.get() + 1);
         let unit = unit_of(x).ok_or_else(|| argmin::core::Error::msg("zero axis"))?;
         let mut ga = vec![[0.0; 3]; unit.len()];
-        let f = self
+        let Some(f) = self
             .objective
             .value_grad(self.table, &unit, self.p, Some(&mut ga))
-            .ok_or_else(|| argmin::core::Error::msg("singular"))?;
+        else {
+            // A trial point on a singular set: a wall (ln f = SINGULAR_WALL, flat), so
+            // the line search steps back instead of ending the stage.
+            return Ok((SINGULAR_WALL, vec![0.0; x.len()]));
+        };
         // The search minimises ln f (same minimisers; a barrier near a singular set
         // grows like ln instead of like 1/det, which keeps L-BFGS steps sane).
         if !(f.is_finite() && f > 0.0) {
@@ -182,18 +191,21 @@ impl Gradient for &Problem<'_> {
     }
 }
 
-/// Minimises from one start; returns the unit axes of the best point and the evaluations.
+/// Minimises from one start; returns the unit axes with the lowest exact value among the
+/// start and the end of every smoothing stage (so never worse than the start), and the
+/// evaluations.
 fn descend(
     objective: &Objective,
     table: &FailureTable,
     start: &[[f64; 3]],
     max_iters: u64,
-) -> (Vec<[f64; 3]>, u64) {
+) -> (Vec<[f64; 3]>, Option<f64>, u64) {
     let stages: &[f64] = if objective.is_minimax() {
         &[1e1, 1e2, 1e3, 1e4, 1e5]
     } else {
         &[f64::INFINITY]
     };
+    let mut kept = (start.to_vec(), objective.evaluate(table, start));
     let mut x: Vec<f64> = start.iter().flatten().copied().collect();
     let mut evaluations = 0;
     for &p in stages {
@@ -219,11 +231,14 @@ fn descend(
         if let Some((_, bx)) = problem.best.into_inner() {
             x = bx;
         }
-        if let Some(u) = unit_of(&x) {
-            x = u.iter().flatten().copied().collect();
+        let Some(u) = unit_of(&x) else { break };
+        let v = objective.evaluate(table, &u);
+        if v.is_some_and(|v| kept.1.is_none_or(|k| v < k)) {
+            kept = (u.clone(), v);
         }
+        x = u.iter().flatten().copied().collect();
     }
-    (unit_of(&x).unwrap_or_else(|| start.to_vec()), evaluations)
+    (kept.0, kept.1, evaluations)
 }
 
 /// The multi-start search for n axes: first the `given` arrays (each of n unit axes),
@@ -237,12 +252,18 @@ pub fn search(
 ) -> Result<SearchResult, String> {
     objective.check(n)?;
     let table = FailureTable::new(n, objective.max_failures(n))?;
+    if opts.starts > MAX_STARTS {
+        return Err(format!(
+            "{} random starts: at most {MAX_STARTS}",
+            opts.starts
+        ));
+    }
     let total = given.len() + opts.starts;
     if total == 0 {
         return Err("no start: give at least one start".into());
     }
     let mut best: Option<(f64, Vec<[f64; 3]>, usize)> = None;
-    let mut starts = Vec::with_capacity(total);
+    let mut starts = Vec::new();
     let mut evaluations = 0;
     for k in 0..total {
         let (kind, start) = if k < given.len() {
@@ -253,9 +274,8 @@ pub fn search(
                 Pcg64Mcg::seed_from_u64(opts.seed ^ r.wrapping_mul(0x9E37_79B9_7F4A_7C15));
             (StartKind::Random, random_axes(&mut rng, n))
         };
-        let (axes, e) = descend(objective, &table, &start, opts.max_iters);
+        let (axes, value, e) = descend(objective, &table, &start, opts.max_iters);
         evaluations += e;
-        let value = objective.evaluate(&table, &axes);
         if let Some(v) = value {
             if best.as_ref().is_none_or(|(b, _, _)| v < *b) {
                 best = Some((v, axes, k));
