@@ -103,7 +103,16 @@ fn er1_found_is_the_tight_frame_value() {
 #[test]
 fn parity_index_of_five_reaches_cos_pi_over_5() {
     // five parity columns in a plane: equally spaced lines, max |cos| = cos 36°
-    let v = json(&["optimize", "--n", "5", "--objective", "parity", "--json", "--starts", "8"]);
+    let v = json(&[
+        "optimize",
+        "--n",
+        "5",
+        "--objective",
+        "parity",
+        "--json",
+        "--starts",
+        "8",
+    ]);
     let bound = (std::f64::consts::PI / 5.0).cos();
     assert!((v["parity_bound"].as_f64().unwrap() - bound).abs() < 1e-15);
     assert!((value(&v) - bound).abs() < 1e-7, "{}", value(&v));

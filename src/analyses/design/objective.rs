@@ -481,3 +481,88 @@ pub fn parity_bound(n: usize) -> f64 {
         _ => (3.0 / ((n as f64 - 3.0) * (n as f64 - 1.0))).sqrt(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn axes(n: usize) -> Vec<[f64; 3]> {
+        (0..n)
+            .map(|k| {
+                let t = 0.9 + 1.7 * k as f64;
+                let z = (0.4 + 0.77 * k as f64).cos();
+                let r = (1.0 - z * z).sqrt();
+                [r * t.cos(), r * t.sin(), z]
+            })
+            .collect()
+    }
+
+    /// The analytic gradient against central differences in the ambient coordinates of
+    /// each axis (the objectives are defined for any nonzero axes).
+    fn check(text: &str, n: usize, p: f64) {
+        let o = Objective::parse(text).unwrap();
+        let table = FailureTable::new(n, o.max_failures(n)).unwrap();
+        let a = axes(n);
+        let mut g = vec![[0.0; 3]; n];
+        o.value_grad(&table, &a, p, Some(&mut g)).unwrap();
+        let h = 1e-6;
+        for j in 0..n {
+            for c in 0..3 {
+                let mut ap = a.clone();
+                let mut am = a.clone();
+                ap[j][c] += h;
+                am[j][c] -= h;
+                let fp = o.value_grad(&table, &ap, p, None).unwrap();
+                let fm = o.value_grad(&table, &am, p, None).unwrap();
+                let fd = (fp - fm) / (2.0 * h);
+                assert!(
+                    (fd - g[j][c]).abs() <= 1e-6 * (1.0 + fd.abs()),
+                    "{text}, n = {n}, axis {j}, component {c}: analytic {} vs {fd}",
+                    g[j][c]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn gradients_match_central_differences() {
+        check("er(0)", 5, f64::INFINITY);
+        check("er(2)", 7, f64::INFINITY);
+        check("worst", 6, 3.0);
+        check("parity", 6, 7.0);
+        check("parity", 8, 40.0);
+        check("er(1) + 0.5*parity + 2*worst(2)", 7, 5.0);
+    }
+
+    #[test]
+    fn parity_bound_cases() {
+        assert_eq!(parity_bound(4), 1.0);
+        assert!((parity_bound(5) - (5f64.sqrt() + 1.0) / 4.0).abs() < 1e-15);
+        assert!((parity_bound(6) - 0.2f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn soft_max_bounds_the_maximum() {
+        let (v, w) = soft_max(&[1.0, 2.0, 2.0], 10.0);
+        assert!(v > 2.0 && v <= 2.0 + 3f64.ln() / 10.0);
+        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        assert_eq!(soft_max(&[1.0, 3.0], f64::INFINITY), (3.0, vec![0.0, 1.0]));
+    }
+
+    #[test]
+    fn parse_errors_name_the_term() {
+        let e = Objective::parse("er(1) + bogus").unwrap_err();
+        assert!(e.contains("term 2") && e.contains("bogus"), "{e}");
+        assert!(Objective::parse("-1*er(1)").is_err());
+        assert!(Objective::parse("er").is_err());
+        assert!(Objective::parse("er(x)").is_err());
+        assert!(Objective::parse("er(4)").unwrap().check(6).is_err());
+        assert!(Objective::parse("parity").unwrap().check(3).is_err());
+        assert_eq!(
+            Objective::parse(" er(1)+0.5 * parity ")
+                .unwrap()
+                .to_string(),
+            "er(1) + 0.5*parity"
+        );
+    }
+}
