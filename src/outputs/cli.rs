@@ -77,50 +77,7 @@ pub enum Command {
     },
     /// Arrays that minimise an objective: exactly over a one-parameter family, or by a
     /// seeded multi-start search over the sphere.
-    Optimize {
-        /// A paper system or an array file. With the angle α (and without --sphere):
-        /// the exact minimisers of E_R(n,m) for every m, as `accuracy` gives them.
-        /// Otherwise the search over the sphere starts from it too and compares with it.
-        target: Option<String>,
-        /// Search over the sphere for this many axes.
-        #[arg(long, value_name = "N")]
-        n: Option<usize>,
-        /// Search over the sphere even when TARGET is a one-parameter family.
-        #[arg(long)]
-        sphere: bool,
-        /// er(M), worst, worst(K), parity, or a weighted sum such as "er(1) + 0.5*parity"
-        /// [default: er(1)].
-        #[arg(long, value_name = "EXPR")]
-        objective: Option<String>,
-        /// Random starts [default: 32; at most 1000000].
-        #[arg(long, value_name = "K")]
-        starts: Option<usize>,
-        /// Seed of the random starts [default: 1].
-        #[arg(long, value_name = "SEED")]
-        seed: Option<u64>,
-        /// L-BFGS iterations per start and smoothing stage [default: 300].
-        #[arg(long, value_name = "K")]
-        iters: Option<u64>,
-        /// Write the best array as an input file of `analyze`.
-        #[arg(long, value_name = "FILE")]
-        write: Option<PathBuf>,
-        /// Write the table of the best arrays for n = 4 … 10 under every objective
-        /// (docs/optimal-arrays.md) to FILE, and nothing else.
-        #[arg(
-            long,
-            value_name = "FILE",
-            conflicts_with_all = [
-                "target", "n", "sphere", "objective", "starts", "seed", "iters", "write", "json"
-            ]
-        )]
-        table: Option<PathBuf>,
-        /// One JSON document on standard output.
-        #[arg(long)]
-        json: bool,
-        /// No progress bar on standard error.
-        #[arg(long)]
-        quiet: bool,
-    },
+    Optimize(super::optimize::Args),
     /// Write the derivation documents (and the errata).
     Derive {
         /// Where the documents go (default `proofs/`; the errata then go to
@@ -209,36 +166,12 @@ pub fn run(cli: Cli) -> Result<String> {
                 Ok(super::analyze::human(&r))
             }
         }
-        Command::Optimize {
-            target,
-            n,
-            sphere,
-            objective,
-            starts,
-            seed,
-            iters,
-            write,
-            table,
-            json,
-            quiet,
-        } => {
-            if let Some(path) = table {
+        Command::Optimize(args) => {
+            if let Some(path) = &args.table {
                 let doc = super::optimal_arrays::document()?;
-                super::write_atomically(&path, &doc)?;
+                super::write_atomically(path, &doc)?;
                 return Ok(format!("wrote {}\n", path.display()));
             }
-            let args = super::optimize::Args {
-                target,
-                n,
-                sphere,
-                objective,
-                starts,
-                seed,
-                iters,
-                write,
-                json,
-                progress: !quiet && !json,
-            };
             super::optimize::run(&args)
         }
         Command::Derive { out } => {

@@ -320,29 +320,51 @@ pub fn array_file(r: &DesignReport, command: &str) -> crate::error::Result<Strin
 /// The objective when none is given.
 pub const DEFAULT_OBJECTIVE: &str = "er(1)";
 
-/// The arguments of `redimu optimize` (without `--table`); `None` is "not given".
-#[derive(Clone, Debug, Default)]
+/// The arguments of `redimu optimize`; `None` is "not given".
+#[derive(clap::Args, Clone, Debug, Default)]
 pub struct Args {
-    /// A paper system or an array file.
+    /// A paper system or an array file. With the angle α (and without --sphere):
+    /// the exact minimisers of E_R(n,m) for every m, as `accuracy` gives them.
+    /// Otherwise the search over the sphere starts from it too and compares with it.
     pub target: Option<String>,
-    /// `--n`.
+    /// Search over the sphere for this many axes.
+    #[arg(long, value_name = "N")]
     pub n: Option<usize>,
-    /// `--sphere`.
+    /// Search over the sphere even when TARGET is a one-parameter family.
+    #[arg(long)]
     pub sphere: bool,
-    /// `--objective` (default [`DEFAULT_OBJECTIVE`]).
+    /// er(M), worst, worst(K), parity, or a weighted sum such as "er(1) + 0.5*parity"
+    /// [default: er(1)].
+    #[arg(long, value_name = "EXPR")]
     pub objective: Option<String>,
-    /// `--starts`.
+    /// Random starts [default: 32; at most 1000000].
+    #[arg(long, value_name = "K")]
     pub starts: Option<usize>,
-    /// `--seed`.
+    /// Seed of the random starts [default: 1].
+    #[arg(long, value_name = "SEED")]
     pub seed: Option<u64>,
-    /// `--iters`.
+    /// L-BFGS iterations per start and smoothing stage [default: 300].
+    #[arg(long, value_name = "K")]
     pub iters: Option<u64>,
-    /// `--write`.
+    /// Write the best array as an input file of `analyze`.
+    #[arg(long, value_name = "FILE")]
     pub write: Option<std::path::PathBuf>,
-    /// `--json`.
+    /// Write the table of the best arrays for n = 4 … 10 under every objective
+    /// (docs/optimal-arrays.md) to FILE, and nothing else.
+    #[arg(
+        long,
+        value_name = "FILE",
+        conflicts_with_all = [
+        "target", "n", "sphere", "objective", "starts", "seed", "iters", "write", "json"
+        ]
+    )]
+    pub table: Option<std::path::PathBuf>,
+    /// One JSON document on standard output.
+    #[arg(long)]
     pub json: bool,
-    /// Whether to draw a progress bar on standard error (only where it is a terminal).
-    pub progress: bool,
+    /// No progress bar on standard error.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 impl Args {
@@ -453,7 +475,7 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         given,
         options: a.options(),
     };
-    let bar = if a.progress {
+    let bar = if !a.quiet && !a.json {
         indicatif::ProgressBar::new(0)
     } else {
         indicatif::ProgressBar::hidden()
