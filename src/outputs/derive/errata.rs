@@ -114,7 +114,7 @@ pub fn document(run: &Run) -> Result<String> {
             ));
         }
         d.p(&para);
-        let ev = serde_json::to_string_pretty(&r.evidence).unwrap_or_default();
+        let ev = crate::outputs::json_text::to_string_fitted(&r.evidence);
         d.details("Exact evidence", &format!("```json\n{ev}\n```"));
     }
     d.p(&format!(

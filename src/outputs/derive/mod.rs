@@ -142,7 +142,7 @@ impl Doc {
             r.method.as_str(),
             r.summary
         ));
-        let ev = serde_json::to_string_pretty(&r.evidence).unwrap_or_default();
+        let ev = crate::outputs::json_text::to_string_fitted(&r.evidence);
         self.details("Evidence", &format!("```json\n{ev}\n```"));
     }
     /// A claim with the given derivation between its heading and verdict.
