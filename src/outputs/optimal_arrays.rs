@@ -3,7 +3,7 @@
 //! `redimu optimize --table docs/optimal-arrays.md`; `tests/it/docs.rs` fails when the
 //! committed file drifts from what the binary computes.
 
-use super::optimize::{comparison, sensor_name, shown, smallest_angle_deg, Standing};
+use super::optimize::{comparison, shown_axes, smallest_angle_deg, Standing};
 use crate::analyses::design::report::{run, DesignReport, Request};
 use crate::analyses::design::{Objective, SearchOptions, Term};
 use crate::error::{Error, Result};
@@ -169,15 +169,8 @@ pub fn document() -> Result<String> {
                 .collect::<String>()
         );
         let _ = writeln!(s, "| sensor | x | y | z |\n|---|---|---|---|");
-        for (j, a) in r.axes.iter().enumerate() {
-            let _ = writeln!(
-                s,
-                "| {} | {:.6} | {:.6} | {:.6} |",
-                sensor_name(j),
-                shown(a[0], 6),
-                shown(a[1], 6),
-                shown(a[2], 6)
-            );
+        for (name, [x, y, z]) in shown_axes(&r.axes) {
+            let _ = writeln!(s, "| {name} | {x:.6} | {y:.6} | {z:.6} |");
         }
         let _ = writeln!(s);
     }

@@ -24,6 +24,14 @@ fn set_text(set: &[usize]) -> String {
     }
 }
 
+/// (name, axis) of each sensor, components as printed to 6 decimals ([`shown`]).
+pub fn shown_axes(axes: &[[f64; 3]]) -> Vec<(String, [f64; 3])> {
+    axes.iter()
+        .enumerate()
+        .map(|(j, a)| (sensor_name(j), a.map(|x| shown(x, 6))))
+        .collect()
+}
+
 /// The smallest angle between two axes (as lines), in degrees.
 pub fn smallest_angle_deg(axes: &[[f64; 3]]) -> Option<f64> {
     let mut best: Option<f64> = None;
@@ -197,15 +205,8 @@ pub fn human(r: &DesignReport) -> String {
          give the same value); unit axes to 6 decimals, s1 on +z, s2 in the xz-plane with\n \
          x > 0, each axis signed up:"
     );
-    for (j, a) in r.axes.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "  {:<4} {:>10.6} {:>10.6} {:>10.6}",
-            sensor_name(j),
-            shown(a[0], 6),
-            shown(a[1], 6),
-            shown(a[2], 6)
-        );
+    for (name, [x, y, z]) in shown_axes(&r.axes) {
+        let _ = writeln!(s, "  {name:<4} {x:>10.6} {y:>10.6} {z:>10.6}");
     }
     let _ = writeln!(s);
     if r.baselines.is_empty() {
