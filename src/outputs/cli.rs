@@ -80,10 +80,12 @@ pub enum Command {
     Optimize(super::optimize::Args),
     /// Write the derivation documents (and the errata).
     Derive {
-        /// Where the documents go (default `proofs/`; the errata then go to
-        /// `docs/errata.md`, else to `DIR/errata.md`).
+        /// Where the derivation documents go.
         #[arg(long, value_name = "DIR", default_value = "proofs")]
         out: PathBuf,
+        /// Where the errata go.
+        #[arg(long, value_name = "FILE", default_value = "docs/errata.md")]
+        errata: PathBuf,
     },
     /// Write the figures.
     Plot {
@@ -174,9 +176,8 @@ pub fn run(cli: Cli) -> Result<String> {
             }
             super::optimize::run(&args)
         }
-        Command::Derive { out } => {
-            let default_out = out == std::path::Path::new("proofs");
-            let written = super::derive::write(&out, default_out)?;
+        Command::Derive { out, errata } => {
+            let written = super::derive::write(&out, &errata)?;
             Ok(written
                 .iter()
                 .map(|p| format!("{}\n", p.display()))

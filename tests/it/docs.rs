@@ -124,11 +124,12 @@ const STEPS: &[Step] = &[
         args: &["optimize", "tests/data/oct8.toml", "--objective", "er(2)", "--starts", "8"],
     },
     Step {
-        heading: "The derivations: `redimu derive [--out DIR]`",
+        heading: "The derivations: `redimu derive [--out DIR] [--errata FILE]`",
         prose: "Writes one Markdown document per section of the paper, every step exact, with \
                 certificates that `tests/it/certificates.rs` re-checks; by default into `proofs/`, \
-                with the errata in `docs/errata.md` (with `--out DIR`, both into DIR).",
-        args: &["derive", "--out", "target/guide/proofs"],
+                with the errata in `docs/errata.md` (`--errata FILE` puts them elsewhere; DIR \
+                holds exactly what `proofs/` holds).",
+        args: &["derive", "--out", "target/guide/proofs", "--errata", "target/guide/errata.md"],
     },
     Step {
         heading: "The figures: `redimu plot [--out DIR]`",

@@ -6,17 +6,12 @@ use std::path::Path;
 #[test]
 fn committed_proofs_are_current() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let files = redimu::outputs::derive::outputs(&root.join("proofs"), false).unwrap();
+    let files =
+        redimu::outputs::derive::outputs(&root.join("proofs"), &root.join("docs/errata.md"))
+            .unwrap();
     let update = std::env::var("UPDATE_PROOFS").is_ok_and(|v| v == "1");
     let mut stale = Vec::new();
     for (path, text) in files {
-        // outputs(.., false) puts the errata beside the proofs; the
-        // committed copy lives in docs/ (the default of the CLI).
-        let path = if path.file_name().is_some_and(|n| n == "errata.md") {
-            root.join("docs").join("errata.md")
-        } else {
-            path
-        };
         let old = std::fs::read_to_string(&path).unwrap_or_default();
         if old != text {
             if update {

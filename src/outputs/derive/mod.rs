@@ -6,9 +6,9 @@
 //! `s3-geometry.md`, `s4-reliability.md`, `s5-transformation.md`,
 //! `s6-error-analysis.md`, `s7-conclusions.md`, `appendix1.md`,
 //! `appendix2.md`, and the errata `docs/errata.md`. [`write`] writes them
-//! only once all are built: the proofs under `--out` (default `proofs/`), the
-//! errata at `docs/errata.md`, or at `DIR/errata.md` when `--out DIR` is not
-//! the default.
+//! only once all are built: the proofs under `--out DIR` (default `proofs/`, so
+//! that DIR holds exactly what `proofs/` holds), the errata at `--errata FILE`
+//! (default `docs/errata.md`).
 
 pub mod appendix1;
 pub mod appendix2;
@@ -258,18 +258,13 @@ fn readme(run: &Run) -> String {
 
 /// The derivation documents and the errata, all built before anything is
 /// written: (path, text).
-pub fn outputs(out: &Path, default_out: bool) -> Result<Vec<(PathBuf, String)>> {
+pub fn outputs(out: &Path, errata_path: &Path) -> Result<Vec<(PathBuf, String)>> {
     let run = Run::new()?;
     let mut files: Vec<(PathBuf, String)> = documents_of(&run)?
         .into_iter()
         .map(|(name, text)| (out.join(name), text))
         .collect();
-    let errata_path = if default_out {
-        PathBuf::from("docs").join("errata.md")
-    } else {
-        out.join("errata.md")
-    };
-    files.push((errata_path, errata::document(&run)?));
+    files.push((errata_path.to_path_buf(), errata::document(&run)?));
     Ok(files)
 }
 
@@ -279,8 +274,8 @@ pub fn errata_text() -> Result<String> {
 }
 
 /// Builds every document, then writes them; returns the paths written.
-pub fn write(out: &Path, default_out: bool) -> Result<Vec<PathBuf>> {
-    let files = outputs(out, default_out)?;
+pub fn write(out: &Path, errata_path: &Path) -> Result<Vec<PathBuf>> {
+    let files = outputs(out, errata_path)?;
     for (path, _) in &files {
         if let Some(dir) = path.parent() {
             if !dir.as_os_str().is_empty() {
