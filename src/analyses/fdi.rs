@@ -46,6 +46,16 @@ impl Ability {
             Ability::Conditional => "conditional",
         }
     }
+    /// The ability of a set with failing faults: `No` when almost all of its faults
+    /// fail (`all`), else `Conditional` (a lower-dimensional set of them).
+    fn failing(all: bool) -> Ability {
+        if all {
+            Ability::No
+        } else {
+            Ability::Conditional
+        }
+    }
+
     fn worst(self, o: Ability) -> Ability {
         match (self, o) {
             (Ability::No, _) | (_, Ability::No) => Ability::No,
@@ -125,11 +135,7 @@ fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
         };
         if linear::span_has_full_support(&ker, k) {
             let all = ker.len() == k;
-            detected = detected.worst(if all {
-                Ability::No
-            } else {
-                Ability::Conditional
-            });
+            detected = detected.worst(Ability::failing(all));
             unseen.push(Unseen {
                 sensors: s.clone(),
                 directions: ker.iter().map(|x| strings(x)).collect(),
@@ -158,11 +164,7 @@ fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
                 linear::rank(&Matrix::from_rows(rows))
             };
             let all = proj(0) == k || proj(k) == k;
-            isolated = isolated.worst(if all {
-                Ability::No
-            } else {
-                Ability::Conditional
-            });
+            isolated = isolated.worst(Ability::failing(all));
             confused.push(Confusion {
                 set: s.clone(),
                 other: t.clone(),

@@ -27,17 +27,16 @@ pub struct Baseline {
 }
 
 /// Every paper system with n sensors, at its best angle for `objective`.
-pub fn baselines(objective: &Objective, n: usize) -> Vec<Baseline> {
-    let Ok(table) = FailureTable::new(n, objective.max_failures(n)) else {
-        return Vec::new();
-    };
+/// `table` is the failure table of the objective for n = `table.n()`.
+pub fn baselines(objective: &Objective, table: &FailureTable) -> Vec<Baseline> {
+    let n = table.n();
     SYSTEM_NAMES
         .iter()
         .filter_map(|name| crate::array::system(name).ok())
         .filter(|s| s.n() == n)
         .map(|s| {
             let at = |deg: f64| crate::algebra::sym3::unit_rows(&s.h_f64(deg.to_radians()));
-            let f = |deg: f64| objective.evaluate(&table, &at(deg));
+            let f = |deg: f64| objective.evaluate(table, &at(deg));
             if !s.is_parametric() {
                 return Baseline {
                     system: s.name.clone(),

@@ -134,7 +134,7 @@ pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<Desi
             a.len()
         )));
     }
-    let result = search(obj, n, &given, &req.options, progress).map_err(Error::Usage)?;
+    let result = search(obj, &table, &given, &req.options, progress).map_err(Error::Usage)?;
     let rows = rows(&result.axes)?;
     let cross_checked = cross_check(obj, &table, &result.axes, &rows)?;
     let bound = lower_bound(obj, n);
@@ -168,7 +168,7 @@ pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<Desi
         parity_index: parity,
         cross_checked,
         parity_bound: (n >= 4).then(|| parity_bound(n)),
-        baselines: baselines(obj, n),
+        baselines: baselines(obj, &table),
         given: req
             .given
             .iter()

@@ -241,17 +241,17 @@ fn descend(
     (kept.0, kept.1, evaluations)
 }
 
-/// The multi-start search for n axes: first the `given` arrays (each of n unit axes),
-/// then `opts.starts` random ones; `progress(done, total)` is called after each start.
+/// The multi-start search for n = `table.n()` axes (the objective checked against n and
+/// `table` built for it): first the `given` arrays (each of n unit axes), then
+/// `opts.starts` random ones; `progress(done, total)` is called after each start.
 pub fn search(
     objective: &Objective,
-    n: usize,
+    table: &FailureTable,
     given: &[Vec<[f64; 3]>],
     opts: &SearchOptions,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<SearchResult, String> {
-    objective.check(n)?;
-    let table = FailureTable::new(n, objective.max_failures(n))?;
+    let n = table.n();
     if opts.starts > MAX_STARTS {
         return Err(format!(
             "{} random starts: at most {MAX_STARTS}",
@@ -274,7 +274,7 @@ pub fn search(
                 Pcg64Mcg::seed_from_u64(opts.seed ^ r.wrapping_mul(0x9E37_79B9_7F4A_7C15));
             (StartKind::Random, random_axes(&mut rng, n))
         };
-        let (axes, value, e) = descend(objective, &table, &start, opts.max_iters);
+        let (axes, value, e) = descend(objective, table, &start, opts.max_iters);
         evaluations += e;
         if let Some(v) = value {
             if best.as_ref().is_none_or(|(b, _, _)| v < *b) {

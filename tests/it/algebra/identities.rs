@@ -189,12 +189,9 @@ fn sqrt_of_a_product_inside_the_tower() {
     assert_eq!(t.depth(), 2);
 }
 
-/// E_R(5,0)² of the pentagonal 5S array: tr((HᵀH)⁻¹) = (4c² + s²)/(5c²s²),
-/// eq. (61).
-#[test]
-fn pentagon_full_array_trace() {
-    use redimu::algebra::{parse_alpha, Matrix};
-    let mut t = Tower::new();
+/// H of the pentagonal 5S array (eqs 13–19) over the α-field, axes at azimuths
+/// 0°, ±72°, ±144°.
+fn pentagon_h(t: &mut Tower) -> redimu::algebra::Matrix<redimu::algebra::Alpha<Surd>> {
     let sub = |e: &str| {
         e.replace("cb", "((sqrt(5)-1)/4)")
             .replace("sb", "sqrt((5+sqrt(5))/8)")
@@ -208,15 +205,24 @@ fn pentagon_full_array_trace() {
         ["-s*ch", "-s*sh", "c"],
         ["s*cb", "-s*sb", "c"],
     ];
-    let h = Matrix::from_rows(
+    redimu::algebra::Matrix::from_rows(
         rows.iter()
             .map(|r| {
                 r.iter()
-                    .map(|e| parse_alpha(&sub(e), &mut t).unwrap())
+                    .map(|e| redimu::algebra::parse_alpha(&sub(e), t).unwrap())
                     .collect()
             })
             .collect(),
-    );
+    )
+}
+
+/// E_R(5,0)² of the pentagonal 5S array: tr((HᵀH)⁻¹) = (4c² + s²)/(5c²s²),
+/// eq. (61).
+#[test]
+fn pentagon_full_array_trace() {
+    use redimu::algebra::parse_alpha;
+    let mut t = Tower::new();
+    let h = pentagon_h(&mut t);
     assert_eq!(t.depth(), 2);
     let tr = h.gram().inverse().unwrap().trace();
     let want = parse_alpha("(4*c^2 + s^2)/(5*c^2*s^2)", &mut t).unwrap();
@@ -229,30 +235,14 @@ fn pentagon_full_array_trace() {
 /// free of s and c, with rational coefficients.
 #[test]
 fn pentagon_two_failure_trace() {
-    use redimu::algebra::{parse_alpha, Matrix};
+    use redimu::algebra::Matrix;
     let mut t = Tower::new();
-    let sub = |e: &str| {
-        e.replace("cb", "((sqrt(5)-1)/4)")
-            .replace("sb", "sqrt((5+sqrt(5))/8)")
-            .replace("ch", "((1+sqrt(5))/4)")
-            .replace("sh", "sqrt((5-sqrt(5))/8)")
-    };
-    let rows = [
-        ["s", "0", "c"],
-        ["s*cb", "s*sb", "c"],
-        ["-s*ch", "s*sh", "c"],
-        ["-s*ch", "-s*sh", "c"],
-        ["s*cb", "-s*sb", "c"],
-    ];
+    let h = pentagon_h(&mut t);
     let hp = Matrix::from_rows(
-        rows.iter()
-            .map(|r| {
-                r.iter()
-                    .map(|e| {
-                        parse_alpha(&sub(e), &mut t)
-                            .unwrap()
-                            .map(|p| p.numer().clone())
-                    })
+        (0..5)
+            .map(|i| {
+                (0..3)
+                    .map(|j| h.get(i, j).map(|p| p.numer().clone()))
                     .collect()
             })
             .collect(),
