@@ -575,3 +575,15 @@ impl fmt::Display for RealAlg {
         write!(f, ")")
     }
 }
+
+/// √v as a string: the square root's own form when it is rational or
+/// quadratic, else `sqrt(v)` when v is, else the root's `root(...)` form.
+pub fn sqrt_text(v: &RealAlg, root: &RealAlg) -> String {
+    if root.degree() <= 2 {
+        root.to_string()
+    } else if v.degree() <= 2 {
+        format!("sqrt({v})")
+    } else {
+        root.to_string()
+    }
+}

@@ -505,6 +505,16 @@ pub fn parse_real_alg(text: &str) -> Result<RealAlg> {
     surd_to_real_alg(&v, &t)
 }
 
+/// An exact tower element for printing: a square-root form such as
+/// `(5 - sqrt(5))/10` where the value has degree ≤ 2 over Q, else the
+/// tower's own form.
+pub fn surd_text(u: &Surd) -> String {
+    match surd_to_real_alg(u, &Tower::new()) {
+        Ok(r) => r.to_string(),
+        Err(_) => u.to_string(),
+    }
+}
+
 /// A tower element as a real algebraic number (any depth; depth ≤ 1 by
 /// its quadratic, deeper by [`nested_to_real_alg`]).
 pub fn surd_to_real_alg(v: &Surd, _t: &Tower) -> Result<RealAlg> {

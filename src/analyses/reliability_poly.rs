@@ -53,6 +53,14 @@ fn int_primitive(p: &Poly<Q>) -> Poly<Q> {
     }
 }
 
+/// The factored form of P as text in R (the expanded form where it does not
+/// factor over Q).
+pub fn factored_text(p: &Poly<Q>) -> String {
+    factor(p)
+        .map(|f| f.to_string())
+        .unwrap_or_else(|_| p.fmt_var("R"))
+}
+
 /// The factored form of P (for P = 0, the constant 0).
 pub fn factor(p: &Poly<Q>) -> Result<Factored> {
     if p.is_zero() {

@@ -49,8 +49,21 @@ fn entry(env: &mut Env<Alpha<Surd>>, text: &str) -> Result<AlphaPoly<Surd>> {
     })
 }
 
-/// One of the ten systems by name (`3S`, `4S-1`, …, `O6-2`).
-pub fn system(name: &str) -> Result<SensorArray> {
+/// The components of a system's axes as its equations give them: row i,
+/// column k is `Some(h_ik)` where eqs (1)–(22) (or the prose) state
+/// i_sensor·i_xk, `None` where they are silent.
+pub struct GivenAxes {
+    /// The sensors, in the paper's order.
+    pub sensors: Vec<String>,
+    /// The stated components.
+    pub rows: Vec<Vec<Option<AlphaPoly<Surd>>>>,
+    /// The tower of the constants.
+    pub tower: Tower,
+}
+
+/// The stated components of a system's axes ([`GivenAxes`]), before unit
+/// length fixes the rest.
+pub fn given_axes(name: &str) -> Result<GivenAxes> {
     let info = paper::system(name).ok_or_else(|| AlgebraError::Domain {
         message: format!(
             "unknown system '{name}'; the systems are {}",
@@ -87,13 +100,34 @@ pub fn system(name: &str) -> Result<SensorArray> {
             }
         }
     }
+    Ok(GivenAxes {
+        sensors,
+        rows,
+        tower: env.tower,
+    })
+}
+
+/// The squared length of the stated components of one row, Σ h_ik² over the
+/// k that are given.
+pub fn given_squared_length(row: &[Option<AlphaPoly<Surd>>]) -> AlphaPoly<Surd> {
+    row.iter()
+        .flatten()
+        .fold(AlphaPoly::zero(), |acc, x| acc + &(x.clone() * x))
+}
+
+/// One of the ten systems by name (`3S`, `4S-1`, …, `O6-2`): the stated
+/// components of [`given_axes`], and every component the equations leave out
+/// fixed by unit length, which must force it to 0.
+pub fn system(name: &str) -> Result<SensorArray> {
+    let GivenAxes {
+        sensors,
+        rows,
+        tower,
+    } = given_axes(name)?;
+    let n = sensors.len();
     let mut h = Vec::with_capacity(n);
     for (i, row) in rows.into_iter().enumerate() {
-        let known: AlphaPoly<Surd> = row
-            .iter()
-            .flatten()
-            .fold(AlphaPoly::zero(), |acc, x| acc + &(x.clone() * x));
-        let rest = AlphaPoly::one() - &known;
+        let rest = AlphaPoly::one() - &given_squared_length(&row);
         let mut full = Vec::with_capacity(3);
         for (k, x) in row.into_iter().enumerate() {
             match x {
@@ -116,7 +150,7 @@ pub fn system(name: &str) -> Result<SensorArray> {
         name: name.to_string(),
         sensors,
         h: Matrix::from_rows(h),
-        tower: env.tower,
+        tower,
     })
 }
 

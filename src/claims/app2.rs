@@ -4,6 +4,7 @@
 
 use super::verdict::{fail_check, CheckError, CheckResult, ClaimResult, Method, Verdict};
 use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
+use crate::algebra::expr::surd_text;
 use crate::algebra::{AlgebraError, Alpha, Surd, ToF64};
 use crate::analyses::fdi::{fdi, fdi_after_removal, Ability, FdiRow};
 use crate::analyses::parity::{
@@ -14,7 +15,6 @@ use crate::analyses::parity_beta::check_beta;
 use crate::analyses::parity_float::{alpha_f64, h_f64};
 use crate::array::systems::system;
 use crate::array::SensorArray;
-use crate::outputs::parity::{fmt_u, validity_word};
 use crate::paper::parity::{self as paper, FdiAbility};
 use serde_json::{json, Value};
 use std::cell::RefCell;
@@ -94,11 +94,11 @@ fn validity_json(v: &Vanishing) -> Value {
     let at: Vec<Value> = match v {
         Vanishing::At(z) => z
             .iter()
-            .map(|a| json!({"u": fmt_u(&a.u), "alpha_deg": a.degrees}))
+            .map(|a| json!({"u": surd_text(&a.u), "alpha_deg": a.degrees}))
             .collect(),
         _ => Vec::new(),
     };
-    json!({"valid": validity_word(v), "at": at})
+    json!({"valid": v.word(), "at": at})
 }
 
 fn holds_at_stated(
@@ -159,7 +159,7 @@ fn rel(id: &str, name: &str, rname: &str) -> CheckResult {
             Verdict::Holds,
             format!(
                 "{name} {rname}: rᵀH = 0 for every α (so also at the stated sin²α = {})",
-                fmt_u(&p.u)
+                surd_text(&p.u)
             ),
             vec![(p.s.to_f64(), p.c.to_f64())],
         ),
@@ -167,7 +167,7 @@ fn rel(id: &str, name: &str, rname: &str) -> CheckResult {
             Verdict::Holds,
             format!(
                 "{name} {rname}: rᵀH = 0 at the stated sin²α = {} (and at no other α)",
-                fmt_u(&p.u)
+                surd_text(&p.u)
             ),
             vec![(p.s.to_f64(), p.c.to_f64())],
         ),
@@ -252,14 +252,17 @@ fn five_s_beta() -> CheckResult {
     for r in paper::relations("5S") {
         let b = check_beta(&mut arr, r).map_err(fail_check(id))?;
         let betas: Vec<(String, f64)> = match &b.validity {
-            Vanishing::At(z) => z.iter().map(|a| (fmt_u(&a.u), 2.0 * a.degrees)).collect(),
+            Vanishing::At(z) => z
+                .iter()
+                .map(|a| (surd_text(&a.u), 2.0 * a.degrees))
+                .collect(),
             _ => Vec::new(),
         };
         let exact72 = matches!(&b.validity, Vanishing::At(z) if z.len() == 1 && z[0].u == target);
         only_72 &= exact72;
         rows.push(json!({
             "name": b.name,
-            "valid": validity_word(&b.validity),
+            "valid": b.validity.word(),
             "beta_deg": betas.iter().map(|x| x.1).collect::<Vec<_>>(),
             "sin2_half_beta": betas.iter().map(|x| x.0.clone()).collect::<Vec<_>>(),
             "conditions": vstr(&b.conditions),
@@ -323,7 +326,7 @@ fn six_s_alpha() -> CheckResult {
             "need_optimum": only_opt,
             "valid_for_every_alpha": every,
             "other": other_rows,
-            "valid_at_complementary_u": {"u": fmt_u(&other.u), "relations": at_complement},
+            "valid_at_complementary_u": {"u": surd_text(&other.u), "relations": at_complement},
             "condition": "the restriction holds for the relations other than those valid for every α",
             "generic_span": span_generic.first().map(|s| json!({"relations": s.relations, "rank": s.rank, "dimension": s.dimension})),
         }),
@@ -548,7 +551,7 @@ fn fdi_6s() -> CheckResult {
             )
         },
         json!({
-            "place": format!("sin²α = {}", fmt_u(&p.u)),
+            "place": format!("sin²α = {}", surd_text(&p.u)),
             "fdi": fdi_json(&arr, &rows),
             "sequential": {"holds": seq_ok, "after_one_removed": after, "after_two_removed": after2},
             "notes": notes,

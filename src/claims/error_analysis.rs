@@ -4,7 +4,7 @@ use super::context::{err, Ctx};
 use super::registry::Checker;
 use super::support::{angle_in, contains, minimizers, paper_function, paper_number, u_json};
 use super::verdict::{CheckResult, ClaimResult, Method, Verdict};
-use crate::algebra::{Ring, Surd};
+use crate::algebra::{AlphaPoly, Matrix, Ring, Surd};
 use crate::analyses::accuracy::all_set_errors;
 use crate::analyses::minimize::alpha_deg;
 use crate::array::systems::SKEWED_NAMES;
@@ -311,12 +311,27 @@ fn against_es(
 
 fn fail_sets_differ(ctx: &Ctx) -> CheckResult {
     let id = "err.fail-sets-differ";
+    let mut arrays = Vec::new();
+    for &name in SKEWED_NAMES {
+        arrays.push(ctx.array(id, name)?);
+    }
+    set_dependence(id, arrays.iter().map(|a| (a.name.as_str(), &a.h)))
+}
+
+/// The rule of `err.fail-sets-differ` over some arrays: for each array and
+/// each m ≥ 1 with three sensors left, whether the E_T² of the C(n, m) sets
+/// (as exact functions of α) are not all one function. `holds` when that is
+/// so in every case, `fails` when in none, `conditional` naming the cases
+/// where every set gives the same E_T.
+fn set_dependence<'a>(
+    id: &str,
+    arrays: impl IntoIterator<Item = (&'a str, &'a Matrix<AlphaPoly<Surd>>)>,
+) -> CheckResult {
     let mut rows = Vec::new();
     let mut equal_cases = Vec::new();
-    for &name in SKEWED_NAMES {
-        let arr = ctx.array(id, name)?;
-        for m in 1..=arr.n() - 3 {
-            let sets = all_set_errors(&arr.h, m).map_err(|e| err(id, e))?;
+    for (name, h) in arrays {
+        for m in 1..=h.rows().saturating_sub(3) {
+            let sets = all_set_errors(h, m).map_err(|e| err(id, e))?;
             let mut distinct: Vec<&crate::algebra::Alpha<Surd>> = Vec::new();
             for s in &sets {
                 if !distinct.contains(&&s.et2) {
@@ -329,24 +344,33 @@ fn fail_sets_differ(ctx: &Ctx) -> CheckResult {
             rows.push(json!({"system": name, "m": m, "sets": sets.len(), "distinct_et2_functions": distinct.len()}));
         }
     }
-    let verdict = if equal_cases.is_empty() {
-        Verdict::Holds
-    } else {
-        Verdict::Conditional
+    let verdict = Verdict::from_cases(rows.len() - equal_cases.len(), equal_cases.len());
+    let exceptions = || {
+        equal_cases
+            .iter()
+            .map(|c| format!("{} with m = {}", c["system"].as_str().unwrap_or(""), c["m"]))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let summary = match verdict {
+        Verdict::Holds => {
+            "for every system and m ≥ 1, E_T differs between failure sets of the same size"
+                .to_string()
+        }
+        Verdict::Fails => format!(
+            "in no case does E_T depend on which sensors failed: every failure set of the same size gives the same E_T ({})",
+            exceptions()
+        ),
+        Verdict::Conditional => format!(
+            "E_T depends on which sensors failed except in {}: there every failure set gives the same E_T",
+            exceptions()
+        ),
     };
     Ok(ClaimResult::new(
         id,
         verdict,
         Method::Exact,
-        if equal_cases.is_empty() {
-            "for every skewed system and m ≥ 1, E_T differs between failure sets of the same size"
-                .to_string()
-        } else {
-            format!(
-                "E_T depends on which sensors failed except in {}: there every failure set gives the same E_T",
-                equal_cases.iter().map(|c| format!("{} with m = {}", c["system"].as_str().unwrap_or(""), c["m"])).collect::<Vec<_>>().join(", ")
-            )
-        },
+        summary,
         json!({"cases": rows, "exceptions": equal_cases}),
     ))
 }
@@ -410,4 +434,37 @@ fn select(ctx: &Ctx, s: &Selection) -> CheckResult {
         },
         json!({"criterion_m": s.criterion_m, "criterion_minimizers": crit_min.as_ref().map(|v| u_json(v)), "others": rows}),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::array::systems::{from_rows, system};
+
+    fn verdict_of(arrays: &[&crate::array::SensorArray]) -> Verdict {
+        set_dependence("t", arrays.iter().map(|a| (a.name.as_str(), &a.h)))
+            .expect("decided")
+            .verdict
+    }
+
+    /// The rule can give each of its three verdicts: a regular tetrahedron
+    /// (every single failure leaves a congruent triple, so one E_T), 4S No1
+    /// (E_T(d) differs from E_T(a)), and both together.
+    #[test]
+    fn fail_sets_differ_has_three_outcomes() {
+        let tetra = from_rows(
+            "tetra",
+            &[
+                ["1", "1", "1"],
+                ["1", "-1", "-1"],
+                ["-1", "1", "-1"],
+                ["-1", "-1", "1"],
+            ],
+        )
+        .expect("tetrahedron");
+        let four = system("4S-1").expect("4S-1");
+        assert_eq!(verdict_of(&[&tetra]), Verdict::Fails);
+        assert_eq!(verdict_of(&[&four]), Verdict::Holds);
+        assert_eq!(verdict_of(&[&four, &tetra]), Verdict::Conditional);
+    }
 }

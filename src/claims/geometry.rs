@@ -7,7 +7,9 @@ use super::verdict::{ClaimResult, Method, Verdict};
 use crate::algebra::{AlphaPoly, Matrix, Ring, Surd};
 use crate::analyses::accuracy::gram_parts;
 use crate::array::failure_sets::{combinations, survivors};
-use crate::array::systems::{table2_differences, SKEWED_NAMES, SYSTEM_NAMES};
+use crate::array::systems::{
+    given_axes, given_squared_length, table2_differences, GivenAxes, SKEWED_NAMES, SYSTEM_NAMES,
+};
 use crate::paper::systems::SKEWED;
 use serde_json::json;
 
@@ -74,17 +76,44 @@ fn table2(ctx: &Ctx, id: &str, name: &str) -> super::verdict::CheckResult {
     ))
 }
 
-/// hᵢ·hᵢ = 1 identically in α for every sensor of every system.
-fn unit(ctx: &Ctx) -> super::verdict::CheckResult {
+/// hᵢ·hᵢ = 1 identically in α for every sensor of every system, decided on
+/// the components the paper states: where eqs (1)–(22) give all three,
+/// Σ h_ik² = 1; where they leave components out, the stated ones must
+/// already have Σ h_ik² = 1, which is what forces the others to 0 (the build
+/// of [`crate::array::systems::system`] relies on it). The evidence lists,
+/// per axis, which components were stated and which were solved.
+fn unit(_ctx: &Ctx) -> super::verdict::CheckResult {
     let id = "geom.unit";
-    let mut bad = Vec::new();
-    let mut count = 0;
+    let mut systems = Vec::new();
     for &name in SYSTEM_NAMES {
-        let arr = ctx.array(id, name)?;
-        for (i, l) in arr.squared_lengths().into_iter().enumerate() {
+        systems.push((name, given_axes(name).map_err(|e| err(id, e))?));
+    }
+    unit_rule(id, &systems)
+}
+
+/// The rule of `geom.unit` on stated components (see [`unit`]).
+fn unit_rule(id: &str, systems: &[(&str, GivenAxes)]) -> super::verdict::CheckResult {
+    let mut bad = Vec::new();
+    let mut axes = Vec::new();
+    let (mut count, mut solved_count) = (0, 0);
+    for (name, given) in systems {
+        for (i, row) in given.rows.iter().enumerate() {
             count += 1;
+            let stated: Vec<usize> = (0..3)
+                .filter(|&k| row[k].is_some())
+                .map(|k| k + 1)
+                .collect();
+            let solved: Vec<usize> = (0..3)
+                .filter(|&k| row[k].is_none())
+                .map(|k| k + 1)
+                .collect();
+            solved_count += solved.len();
+            let l = given_squared_length(row);
             if !l.is_one() {
-                bad.push(json!({"system": name, "sensor": arr.sensors[i], "squared_length": l.to_string()}));
+                bad.push(json!({"system": name, "sensor": given.sensors[i], "stated": stated, "stated_squared_length": l.to_string()}));
+            }
+            if !solved.is_empty() {
+                axes.push(json!({"system": name, "sensor": given.sensors[i], "stated": stated, "solved_to_zero": solved}));
             }
         }
     }
@@ -94,12 +123,15 @@ fn unit(ctx: &Ctx) -> super::verdict::CheckResult {
         Method::Exact,
         if bad.is_empty() {
             format!(
-                "all {count} axes of the ten systems have |h|² = 1 identically in α (s² + c² = 1)"
+                "all {count} axes of the ten systems have unit length identically in α: the components the paper states have Σ h² = 1 (s² + c² = 1), so the {solved_count} components it leaves out are 0"
             )
         } else {
-            format!("{} axes are not unit vectors", bad.len())
+            format!(
+                "{} axes: the components the paper states do not have squared length 1",
+                bad.len()
+            )
         },
-        json!({"axes_checked": count, "not_unit": bad}),
+        json!({"axes_checked": count, "not_unit": bad, "components_solved": axes}),
     ))
 }
 
@@ -138,4 +170,34 @@ fn left_inverse(ctx: &Ctx) -> super::verdict::CheckResult {
         ),
         json!({"sets_checked": checked, "failures": bad}),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::Alpha;
+    use crate::array::sensor_array::to_alpha_poly;
+
+    /// A stated axis (s, s, c) has squared length 1 + u, not 1: the rule
+    /// says `fails`, where the build would have had nothing to solve.
+    #[test]
+    fn unit_can_fail_on_stated_components() {
+        let s = to_alpha_poly(&Alpha::s()).expect("s");
+        let c = to_alpha_poly(&Alpha::c()).expect("c");
+        let good = GivenAxes {
+            sensors: vec!["a".into()],
+            rows: vec![vec![Some(s.clone()), None, Some(c.clone())]],
+            tower: crate::algebra::Tower::new(),
+        };
+        let bad = GivenAxes {
+            sensors: vec!["a".into()],
+            rows: vec![vec![Some(s.clone()), Some(s), Some(c)]],
+            tower: crate::algebra::Tower::new(),
+        };
+        let r = unit_rule("t", &[("good", good)]).expect("decided");
+        assert_eq!(r.verdict, Verdict::Holds);
+        assert_eq!(r.evidence["components_solved"][0]["solved_to_zero"][0], 2);
+        let r = unit_rule("t", &[("bad", bad)]).expect("decided");
+        assert_eq!(r.verdict, Verdict::Fails);
+    }
 }

@@ -385,7 +385,7 @@ pub const CLAIMS: &[ClaimInfo] = &[
     claim(
         "concl.axes-differ",
         S7,
-        "At the optimal α the three per-axis errors are not all equal, so the assignment of roll, pitch and yaw to the body axes matters.",
+        "At the optimal α the per-axis errors E_x1, E_x2, E_x3 each differ from the others (§7: 「それぞれ異なっている」), so which body axis is taken as roll, pitch or yaw must be chosen.",
         "§7 p11",
     ),
     claim(

@@ -6,9 +6,9 @@ use super::verdict::{fail_check, CheckResult, ClaimResult, Method, Verdict};
 use crate::algebra::{Poly, Result, Q};
 use crate::analyses::blocks::{eq27, Block};
 use crate::analyses::reliability::{report, table1_poly, ReliabilityReport};
+use crate::analyses::reliability_poly::factored_text;
 use crate::analyses::reliability_poly::{compare, from_working_sizes, Comparison};
 use crate::array::failure_sets::{binomial, combinations};
-use crate::outputs::reliability::factored;
 use crate::paper::formulas::{EQ37_COUNTS, TABLE1, TABLE1_COMPARISONS};
 use crate::paper::systems::{self as paper, FailureTolerance};
 use serde_json::{json, Value};
@@ -45,7 +45,7 @@ fn done(id: &str, v: Verdict, summary: String, evidence: Value) -> CheckResult {
 }
 
 fn poly_json(p: &Poly<Q>) -> Value {
-    json!({ "expanded": p.fmt_var("R"), "factored": factored(p) })
+    json!({ "expanded": p.fmt_var("R"), "factored": factored_text(p) })
 }
 
 fn cmp_json(c: &Comparison) -> Value {

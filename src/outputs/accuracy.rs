@@ -1,6 +1,7 @@
 //! `redimu accuracy SYSTEM`: the report as text and as JSON.
 
-use super::exact_text::{dec, sqrt_text};
+use super::exact_text::dec;
+use crate::algebra::algebraic::sqrt_text;
 use crate::analyses::accuracy_report::{AccuracyReport, ByFailures};
 use crate::analyses::minimize::{alpha_deg, Limit};
 use serde_json::{json, Value};

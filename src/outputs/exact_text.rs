@@ -1,18 +1,5 @@
-//! Exact values as strings of the expression syntax, chosen for reading.
-
-use crate::algebra::RealAlg;
-
-/// √v as a string: the square root's own form when it is rational or
-/// quadratic, else `sqrt(v)` when v is, else the root's `root(...)` form.
-pub fn sqrt_text(v: &RealAlg, root: &RealAlg) -> String {
-    if root.degree() <= 2 {
-        root.to_string()
-    } else if v.degree() <= 2 {
-        format!("sqrt({v})")
-    } else {
-        root.to_string()
-    }
-}
+//! Floats as reports print them (exact values are printed by the algebra
+//! layer: `algebra::algebraic::sqrt_text`, `algebra::expr::surd_text`).
 
 /// A float for reports: 6 significant digits after the point where useful.
 pub fn dec(x: f64) -> String {

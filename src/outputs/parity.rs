@@ -1,6 +1,7 @@
 //! The `parity` command's output: readable text and the JSON of the contract.
 
 use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
+use crate::algebra::expr::surd_text;
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};
 use crate::analyses::parity::ParityReport;
 use crate::analyses::parity_float::SimStudy;
@@ -8,14 +9,6 @@ use serde_json::{json, Value};
 use std::fmt::Write;
 
 /// `identically`, `at` or `never`.
-pub fn validity_word(v: &Vanishing) -> &'static str {
-    match v {
-        Vanishing::Identically => "identically",
-        Vanishing::At(_) => "at",
-        Vanishing::Never => "never",
-    }
-}
-
 fn angles(v: &Vanishing) -> &[AngleValue] {
     match v {
         Vanishing::At(z) => z,
@@ -82,9 +75,9 @@ pub fn json(r: &ParityReport) -> Value {
         .map(|c| {
             let mut o = json!({
                 "name": c.name,
-                "valid": validity_word(&c.validity),
+                "valid": c.validity.word(),
                 "valid_alpha_deg": angles(&c.validity).iter().map(|a| a.degrees).collect::<Vec<_>>(),
-                "valid_u": angles(&c.validity).iter().map(|a| fmt_u(&a.u)).collect::<Vec<_>>(),
+                "valid_u": angles(&c.validity).iter().map(|a| surd_text(&a.u)).collect::<Vec<_>>(),
                 "coefficients": c.coefficients.iter().map(|x| x.to_string()).collect::<Vec<_>>(),
                 "residual": c.residual.iter().map(|x| x.to_string()).collect::<Vec<_>>(),
             });
@@ -100,16 +93,16 @@ pub fn json(r: &ParityReport) -> Value {
         "n": r.sensors.len(),
         "sensors": r.sensors,
         "place": r.place,
-        "u": r.point.as_ref().map(|p| fmt_u(&p.u)),
+        "u": r.point.as_ref().map(|p| surd_text(&p.u)),
         "alpha_deg": r.alpha_deg,
         "dimension": r.dimension,
         "basis": r.basis,
         "relations": relations,
         "beta": r.beta.iter().map(|b| json!({
             "name": b.name,
-            "valid": validity_word(&b.validity),
+            "valid": b.validity.word(),
             "valid_beta_deg": angles(&b.validity).iter().map(|a| 2.0 * a.degrees).collect::<Vec<_>>(),
-            "valid_half_beta_u": angles(&b.validity).iter().map(|a| fmt_u(&a.u)).collect::<Vec<_>>(),
+            "valid_half_beta_u": angles(&b.validity).iter().map(|a| surd_text(&a.u)).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
         "span": r.span.iter().map(|s| json!({
             "place": s.place, "relations": s.relations, "rank": s.rank,
@@ -161,7 +154,7 @@ pub fn human(r: &ParityReport) -> String {
     for c in &r.relations {
         let at: Vec<String> = angles(&c.validity)
             .iter()
-            .map(|a| format!("sin²α = {} (α = {:.6}°)", fmt_u(&a.u), a.degrees))
+            .map(|a| format!("sin²α = {} (α = {:.6}°)", surd_text(&a.u), a.degrees))
             .collect();
         let holds = c.holds_at_alpha.map_or(String::new(), |h| {
             format!("; at this α: {}", if h { "holds" } else { "fails" })
@@ -170,7 +163,7 @@ pub fn human(r: &ParityReport) -> String {
             o,
             "  {:<4} {}{}{}",
             c.name,
-            validity_word(&c.validity),
+            c.validity.word(),
             if at.is_empty() {
                 String::new()
             } else {
@@ -182,13 +175,19 @@ pub fn human(r: &ParityReport) -> String {
     for b in &r.beta {
         let at: Vec<String> = angles(&b.validity)
             .iter()
-            .map(|a| format!("β = {:.6}° (sin²(β/2) = {})", 2.0 * a.degrees, fmt_u(&a.u)))
+            .map(|a| {
+                format!(
+                    "β = {:.6}° (sin²(β/2) = {})",
+                    2.0 * a.degrees,
+                    surd_text(&a.u)
+                )
+            })
             .collect();
         let _ = writeln!(
             o,
             "  {:<4} for every α needs: {} {}",
             b.name,
-            validity_word(&b.validity),
+            b.validity.word(),
             at.join(", ")
         );
     }
@@ -345,14 +344,4 @@ pub fn simulation_series(s: &SimStudy) -> Vec<(String, Vec<(f64, f64)>)> {
         out.push(("isolation (relation pattern) correct".to_string(), pat));
     }
     out
-}
-
-/// An exact u for printing: a square-root form such as `(5 - sqrt(5))/10`
-/// where the value has degree ≤ 2 over Q, else the tower's own form.
-pub fn fmt_u(u: &crate::algebra::Surd) -> String {
-    let t = crate::algebra::Tower::new();
-    match crate::algebra::expr::surd_to_real_alg(u, &t) {
-        Ok(r) => r.to_string(),
-        Err(_) => u.to_string(),
-    }
 }

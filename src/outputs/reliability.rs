@@ -3,7 +3,7 @@
 
 use crate::algebra::ToF64;
 use crate::analyses::reliability::{report, Derivation, ReliabilityReport};
-use crate::analyses::reliability_poly::at_time;
+use crate::analyses::reliability_poly::{at_time, factored_text};
 use serde_json::{json, Value};
 use std::fmt::Write;
 
@@ -50,7 +50,7 @@ pub fn human(r: &ReliabilityReport) -> String {
         let verdict = if r.routes_agree { "agree" } else { "differ" };
         let _ = writeln!(o, "  geometry and block model {verdict}:");
         let _ = writeln!(o, "    geometry:    {}", r.geometric_factored);
-        let _ = writeln!(o, "    block model: {}", factored(&b.polynomial));
+        let _ = writeln!(o, "    block model: {}", factored_text(&b.polynomial));
         for d in &r.differences {
             let _ = writeln!(
                 o,
@@ -112,20 +112,13 @@ pub fn human(r: &ReliabilityReport) -> String {
             e.u,
             e.alpha_deg,
             lost.join(" "),
-            factored(&e.polynomial)
+            factored_text(&e.polynomial)
         );
     }
     for u in &r.geometric.unsupported {
         let _ = writeln!(o, "  not decided (unsupported): {u}");
     }
     o
-}
-
-/// The factored form as a string (the polynomial itself if it is zero).
-pub fn factored(p: &crate::algebra::Poly<crate::algebra::Q>) -> String {
-    crate::analyses::reliability_poly::factor(p)
-        .map(|f| f.to_string())
-        .unwrap_or_else(|_| p.fmt_var("R"))
 }
 
 /// The JSON document of `reliability --json`: the contract's `system`,
@@ -146,7 +139,7 @@ pub fn json(r: &ReliabilityReport) -> Value {
                 "alpha_deg": e.alpha_deg,
                 "singular_sets": e.singular.iter().map(|k| r.names(k)).collect::<Vec<_>>(),
                 "polynomial": e.polynomial.fmt_var("R"),
-                "factored": factored(&e.polynomial),
+                "factored": factored_text(&e.polynomial),
             })
         })
         .collect();

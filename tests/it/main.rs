@@ -8,6 +8,7 @@ mod cli;
 mod docs;
 mod figures;
 mod json_text;
+mod layers;
 mod numeric;
 mod optimize;
 mod parity;

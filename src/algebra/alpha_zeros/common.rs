@@ -62,6 +62,17 @@ pub enum Vanishing {
     Never,
 }
 
+impl Vanishing {
+    /// The contract's word for it: `identically`, `at` or `never`.
+    pub fn word(&self) -> &'static str {
+        match self {
+            Vanishing::Identically => "identically",
+            Vanishing::At(_) => "at",
+            Vanishing::Never => "never",
+        }
+    }
+}
+
 /// The common zeros of `xs` with α in (0°, 90°) (module doc). `tower` must
 /// hold the constants of `xs`; the roots needed are adjoined to it.
 pub fn common_zeros(xs: &[Alpha<Surd>], tower: &mut Tower) -> Result<Vanishing> {
