@@ -125,6 +125,8 @@ pub struct AnalyzeReport {
     pub reliability: std::result::Result<Reliability, String>,
     /// Parity, or why not.
     pub parity: std::result::Result<Parity, String>,
+    /// The analysis over failures of whole parts, when the file has failure groups.
+    pub parts: Option<std::result::Result<super::part_failures::PartReport, String>>,
     /// The options used.
     pub options: Options,
 }
@@ -219,7 +221,21 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         }
         rows.push(row);
     }
-    let reliability = reliability_part(arr, &rows, &reliability_report, mmax, &unit);
+    let parts = if arr.has_groups() {
+        Some(super::part_failures::analyze_parts(arr, &unit, alpha)?)
+    } else {
+        None
+    };
+    let reliability = match &parts {
+        // With failure groups, reliability follows the parts.
+        Some(Ok(p)) => Ok(Reliability {
+            polynomial: p.reliability.polynomial.clone(),
+            mttf: p.reliability.mttf.clone(),
+            method: format!("over part failures: {}", p.reliability.method),
+        }),
+        Some(Err(why)) => Err(why.clone()),
+        None => reliability_part(arr, &rows, &reliability_report, mmax, &unit),
+    };
     let parity = parity_part(arr, &unit);
     Ok(AnalyzeReport {
         array: arr.clone(),
@@ -230,6 +246,7 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         reliability_report,
         reliability,
         parity,
+        parts,
         options: *opts,
     })
 }

@@ -56,7 +56,8 @@ impl Ability {
         }
     }
 
-    fn worst(self, o: Ability) -> Ability {
+    /// The worse of two: `No` over `Conditional` over `Yes`.
+    pub fn worst(self, o: Ability) -> Ability {
         match (self, o) {
             (Ability::No, _) | (_, Ability::No) => Ability::No,
             (Ability::Conditional, _) | (_, Ability::Conditional) => Ability::Conditional,

@@ -18,5 +18,6 @@ pub mod parity;
 pub mod parity_beta;
 pub mod parity_float;
 pub mod parity_report;
+pub mod part_failures;
 pub mod reliability;
 pub mod reliability_poly;

@@ -110,6 +110,7 @@ struct SensorDoc {
     axis: Spanned<Vec<Spanned<Value>>>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
+    group: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -123,6 +124,7 @@ struct ConeDoc {
     azimuth_deg: Option<f64>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
+    group: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -132,6 +134,7 @@ struct TriadDoc {
     rotation: Option<Spanned<Vec<Vec<Value>>>>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
+    group: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -143,6 +146,7 @@ struct SolidDoc {
     rotation: Option<Spanned<Vec<Vec<Value>>>>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
+    group: Option<Spanned<String>>,
 }
 
 /// The exact part of a user array.
@@ -175,6 +179,8 @@ pub struct UserArray {
     pub sigma_f64: Vec<f64>,
     /// Failure rates λⱼ (units of 1/t0), exact.
     pub failure_rates: Vec<Q>,
+    /// The failure group of each sensor (`group`), `None` outside any.
+    pub groups: Vec<Option<String>>,
 }
 
 impl UserArray {
@@ -201,6 +207,31 @@ impl UserArray {
     /// Whether every failure rate is 1.
     pub fn unit_rates(&self) -> bool {
         self.failure_rates.iter().all(|r| r == &Q::one())
+    }
+    /// Whether some sensor belongs to a failure group.
+    pub fn has_groups(&self) -> bool {
+        self.groups.iter().any(Option::is_some)
+    }
+    /// The parts that fail as one ([`super::parts::parts`]).
+    pub fn parts(&self) -> Vec<super::parts::Part> {
+        super::parts::parts(&self.sensors, &self.groups, &self.failure_rates)
+    }
+    /// Whether the sensors `keep` span three axes: exactly (at generic α for a
+    /// parametric array: det G_S is not the zero element of the α-ring) for an
+    /// exact array, else by the f64 rank test of [`crate::algebra::sym3::inv_trace`]
+    /// on the unit axes (at `alpha_deg` for a parametric float array).
+    pub fn kept_spans(&self, keep: &[usize]) -> bool {
+        if keep.len() < 3 {
+            return false;
+        }
+        match (&self.exact, &self.unit_axes) {
+            (Some(e), _) => !e.array.h.select_rows(keep).gram().det().is_zero(),
+            (None, Some(u)) => {
+                let g = crate::algebra::sym3::gram(keep.iter().map(|&j| &u[j]));
+                crate::algebra::sym3::inv_trace(&g).is_some()
+            }
+            (None, None) => false,
+        }
     }
 }
 
@@ -235,6 +266,8 @@ struct Raw {
     spans: [std::ops::Range<usize>; 3],
     sigma: Option<Spanned<Value>>,
     rate: Option<Spanned<Value>>,
+    /// The part it fails with (`group`).
+    group: Option<Spanned<String>>,
 }
 
 /// Reads and checks an array file. Every problem is an [`Error::Input`] naming
@@ -300,6 +333,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
             spans: [0, 1, 2].map(|k| ax[k].span()),
             sigma: s.sigma.clone(),
             rate: s.failure_rate.clone(),
+            group: s.group.clone(),
         });
     }
     for (i, c) in doc.cone.iter().enumerate() {
@@ -347,6 +381,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 spans: [span.clone(), span.clone(), span.clone()],
                 sigma: c.sigma.clone(),
                 rate: c.failure_rate.clone(),
+                group: c.group.clone(),
             });
         }
     }
@@ -402,6 +437,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 spans: [span.clone(), span.clone(), span.clone()],
                 sigma: t.sigma.clone(),
                 rate: t.failure_rate.clone(),
+                group: t.group.clone(),
             });
         }
     }
@@ -425,6 +461,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 spans: [span.clone(), span.clone(), span.clone()],
                 sigma: s.sigma.clone(),
                 rate: s.failure_rate.clone(),
+                group: s.group.clone(),
             });
         }
     }
@@ -469,6 +506,7 @@ fn build(
         }
     }
     let sensors: Vec<String> = raws.iter().map(|r| r.name.clone()).collect();
+    let groups = check_group_names(cx, &raws)?;
     let exact = raws.iter().all(|r| r.axis.iter().all(Value::is_exact));
     let mut tower = Tower::new();
     // σ and λ, exactly.
@@ -479,6 +517,7 @@ fn build(
         let l = positive(cx, &r.rate, &mut tower, &r.name, "failure_rate", true)?;
         rates.push(Q(l.as_rational().cloned().unwrap_or_default()));
     }
+    check_group_rates(cx, &raws, &rates)?;
     let sigma_f64: Vec<f64> = sigma.iter().map(|s| s.to_f64()).collect();
     let file_name = Path::new(&cx.path)
         .file_stem()
@@ -550,7 +589,7 @@ fn build(
         if !parametric && alpha_deg.is_some() {
             // harmless: nothing depends on α
         }
-        return Ok(UserArray {
+        let arr = UserArray {
             name,
             sensors,
             exact: Some(ExactPart {
@@ -563,7 +602,10 @@ fn build(
             unit_axes,
             sigma_f64,
             failure_rates: rates,
-        });
+            groups,
+        };
+        check_some_part_tolerable(cx, &arr)?;
+        return Ok(arr);
     }
     // The float array.
     let mut axes = Vec::with_capacity(n);
@@ -616,7 +658,7 @@ fn build(
             crate::algebra::sym3::DET_RTOL
         )));
     }
-    Ok(UserArray {
+    let arr = UserArray {
         name,
         sensors,
         exact: None,
@@ -625,7 +667,86 @@ fn build(
         unit_axes: Some(unit),
         sigma_f64,
         failure_rates: rates,
-    })
+        groups,
+    };
+    check_some_part_tolerable(cx, &arr)?;
+    Ok(arr)
+}
+
+/// The `group` of each sensor: a group name is not empty and is not the name of
+/// a sensor outside any group (parts are named by their group or their sensor).
+fn check_group_names(cx: &Ctx, raws: &[Raw]) -> Result<Vec<Option<String>>> {
+    for r in raws {
+        let Some(g) = &r.group else { continue };
+        let name = g.get_ref();
+        if name.trim().is_empty() {
+            return Err(cx.at(
+                g.span(),
+                format!("sensor '{}': group name is empty", r.name),
+            ));
+        }
+        if let Some(q) = raws.iter().find(|q| q.group.is_none() && &q.name == name) {
+            return Err(cx.at(
+                g.span(),
+                format!(
+                    "group '{name}' has the name of sensor '{}', which is outside any group: \
+                     name the group differently",
+                    q.name
+                ),
+            ));
+        }
+    }
+    Ok(raws
+        .iter()
+        .map(|r| r.group.as_ref().map(|g| g.get_ref().clone()))
+        .collect())
+}
+
+/// The sensors of one group fail as one part, so their failure rates must agree.
+fn check_group_rates(cx: &Ctx, raws: &[Raw], rates: &[Q]) -> Result<()> {
+    for (j, r) in raws.iter().enumerate() {
+        let Some(g) = &r.group else { continue };
+        let first = raws
+            .iter()
+            .position(|q| q.group.as_ref().map(|h| h.get_ref()) == Some(g.get_ref()))
+            .unwrap_or(j);
+        if rates[first] != rates[j] {
+            let at = r.rate.as_ref().map_or(g.span(), |v| v.span());
+            return Err(cx.at(
+                at,
+                format!(
+                    "group '{}': sensor '{}' has failure_rate {} but sensor '{}' has {}; \
+                     a group fails as one part, at one rate",
+                    g.get_ref(),
+                    r.name,
+                    rates[j],
+                    raws[first].name,
+                    rates[first]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// With failure groups, at least one part's failure must leave three independent
+/// axes; otherwise the groups make every failure fatal, which is a mistake in the file.
+fn check_some_part_tolerable(cx: &Ctx, arr: &UserArray) -> Result<()> {
+    if !arr.has_groups() {
+        return Ok(());
+    }
+    let parts = arr.parts();
+    let tolerable = (0..parts.len())
+        .any(|p| arr.kept_spans(&super::parts::kept_sensors(&parts, arr.n(), &[p])));
+    if tolerable {
+        return Ok(());
+    }
+    let names: Vec<&str> = parts.iter().map(|p| p.name.as_str()).collect();
+    Err(cx.file(format!(
+        "the failure groups leave no part failure tolerable: losing any one of the parts {} \
+         leaves fewer than three independent axes",
+        names.join(", ")
+    )))
 }
 
 /// A positive constant: σ (default 1) or λ (default 1, rational when `rational`).

@@ -4,6 +4,7 @@
 pub mod failure_sets;
 pub mod file;
 pub mod generators;
+pub mod parts;
 pub mod sensor_array;
 pub mod systems;
 

@@ -254,3 +254,29 @@ fn singular_values(m: &Mat<f64>, what: &'static str) -> Result<Vec<f64>, Numeric
     m.singular_values()
         .map_err(|e| NumericError::Svd(SvdFailure::new(what, e)))
 }
+
+/// Absolute singular-value tolerance of [`column_rank`]: the columns of an
+/// orthonormal parity matrix V have entries of size at most 1.
+pub const COLUMN_RANK_TOL: f64 = 1e-9;
+
+/// The rank of the columns `cols` of V (rows of `v` are the basis vectors of an
+/// orthonormal parity matrix): the number of singular values of V_cols above
+/// [`COLUMN_RANK_TOL`], from faer's SVD. 0 when V has no rows or `cols` is empty.
+///
+/// ```
+/// use redimu::numeric::parity::column_rank;
+/// let v = [vec![1.0, -1.0, 0.0], vec![0.0, 0.0, 0.0]];
+/// assert_eq!(column_rank(&v, &[0, 1]).unwrap(), 1);
+/// assert_eq!(column_rank(&v, &[2]).unwrap(), 0);
+/// ```
+pub fn column_rank<R: AsRef<[f64]>>(v: &[R], cols: &[usize]) -> Result<usize, NumericError> {
+    if v.is_empty() || cols.is_empty() {
+        return Ok(0);
+    }
+    let a = Mat::from_fn(v.len(), cols.len(), |i, k| v[i].as_ref()[cols[k]]);
+    let svd = a.svd().map_err(|e| SvdFailure::new("V (column rank)", e))?;
+    let s = svd.S().column_vector();
+    Ok((0..v.len().min(cols.len()))
+        .filter(|&i| s[i] > COLUMN_RANK_TOL)
+        .count())
+}

@@ -1,6 +1,7 @@
 //! `redimu analyze FILE`: the report as text and as JSON.
 
 use crate::analyses::analyze::AnalyzeReport;
+use crate::analyses::part_failures::PartReport;
 use crate::numeric::sweep::SWEEP_DET_RTOL;
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -84,7 +85,203 @@ pub fn json(r: &AnalyzeReport) -> Value {
         "parity": parity,
         "accuracy": r.accuracy.as_ref().map(super::accuracy::json),
         "reliability_report": r.reliability_report.as_ref().map(super::reliability::json),
+        "array": array_json(r),
+        "parts": r.parts.as_ref().map(|p| match p {
+            Ok(p) => parts_json(r, p),
+            Err(why) => json!({ "not_computed": why }),
+        }),
     })
+}
+
+/// `array`: each sensor as analysed (unit axis in f64 at the report's α, σ, λ, its group).
+fn array_json(r: &AnalyzeReport) -> Value {
+    let a = &r.array;
+    let unit = a.unit_axes_at(r.alpha_deg.unwrap_or(45.0));
+    let entries: Vec<Value> = (0..a.n())
+        .map(|j| {
+            let mut e = json!({
+                "name": a.sensors[j],
+                "axis": unit.get(j),
+                "sigma": a.sigma_f64[j],
+                "failure_rate": crate::algebra::ToF64::to_f64(&a.failure_rates[j]),
+            });
+            if let Some(g) = &a.groups[j] {
+                e["group"] = json!(g);
+            }
+            e
+        })
+        .collect();
+    json!(entries)
+}
+
+fn part_names(p: &PartReport, set: &[usize]) -> Vec<String> {
+    set.iter().map(|&i| p.parts[i].name.clone()).collect()
+}
+
+fn part_joined(p: &PartReport, set: &[usize]) -> String {
+    if set.is_empty() {
+        "none".into()
+    } else {
+        part_names(p, set).join(",")
+    }
+}
+
+/// `parts`: the analysis over failures of whole parts.
+fn parts_json(r: &AnalyzeReport, p: &PartReport) -> Value {
+    let rel = &p.reliability;
+    json!({
+        "parts": p.parts.iter().map(|q| json!({
+            "name": q.name,
+            "sensors": names(r, &q.sensors),
+            "failure_rate": q.rate.to_string(),
+            "grouped": q.grouped,
+        })).collect::<Vec<_>>(),
+        "by_failures": p.rows.iter().map(|b| json!({
+            "m": b.m,
+            "sets": b.sets,
+            "er2": b.er2,
+            "er_f64": b.er_f64,
+            "worst_et_f64": b.worst.as_ref().map(|w| w.1.sqrt()),
+            "worst_set": b.worst.as_ref().map(|w| part_names(p, &w.0)),
+            "worst_et2": b.worst_et2,
+            "singular_sets": b.singular.iter().map(|s| part_names(p, s)).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "reliability": {
+            "polynomial": rel.polynomial.as_ref().map(|q| q.fmt_var("R")),
+            "lambda": rel.lambda.as_ref().map(|l| l.to_string()),
+            "polynomial_t0": rel.polynomial_t0.as_ref().map(|q| q.fmt_var("R")),
+            "mttf": rel.mttf.to_string(),
+            "mttf_f64": crate::algebra::ToF64::to_f64(&rel.mttf),
+            "working_sets": rel.working,
+            "method": rel.method,
+        },
+        "fdi": match &p.fdi {
+            Ok(f) => json!({
+                "k": 1,
+                "detected": f.detected.as_str(),
+                "isolated": f.isolated.as_str(),
+                "ranks": f.ranks,
+                "unseen": f.unseen.iter().map(|(i, a)| json!({
+                    "part": p.parts[*i].name, "detected": a.as_str()
+                })).collect::<Vec<_>>(),
+                "confused": f.confused.iter().map(|(a, b, d, ab)| json!({
+                    "parts": [p.parts[*a].name.clone(), p.parts[*b].name.clone()],
+                    "shared_dimension": d,
+                    "isolated": ab.as_str(),
+                })).collect::<Vec<_>>(),
+                "method": f.method,
+            }),
+            Err(why) => json!({ "not_computed": why }),
+        },
+    })
+}
+
+/// The text of the part-failure analysis.
+fn parts_human(s: &mut String, r: &AnalyzeReport, p: &PartReport) {
+    let list: Vec<String> = p
+        .parts
+        .iter()
+        .filter(|q| q.grouped)
+        .map(|q| format!("{} = {{{}}}", q.name, joined(r, &q.sensors)))
+        .collect();
+    let alone = p.parts.iter().filter(|q| !q.grouped).count();
+    let _ = writeln!(
+        s,
+        "
+failure groups: {} part{} ({}{})",
+        p.parts.len(),
+        if p.parts.len() == 1 { "" } else { "s" },
+        list.join(", "),
+        match alone {
+            0 => String::new(),
+            1 => ", and 1 sensor failing alone".into(),
+            k => format!(", and {k} sensors failing alone"),
+        }
+    );
+    for b in &p.rows {
+        let _ = writeln!(
+            s,
+            "  {} failed part{} ({} set{}): E_R = {}{}",
+            b.m,
+            if b.m == 1 { "" } else { "s" },
+            b.sets,
+            if b.sets == 1 { "" } else { "s" },
+            opt(b.er_f64),
+            b.er2
+                .as_ref()
+                .map_or(String::new(), |e| format!(", E_R² = {e}"))
+        );
+        if let Some((set, t)) = &b.worst {
+            let _ = writeln!(
+                s,
+                "    worst E_T = {:.9} (failed: {}){}",
+                t.sqrt(),
+                part_joined(p, set),
+                b.worst_et2
+                    .as_ref()
+                    .map_or(String::new(), |e| format!(", E_T² = {e}"))
+            );
+        }
+        if !b.singular.is_empty() {
+            let l: Vec<String> = b.singular.iter().map(|x| part_joined(p, x)).collect();
+            let _ = writeln!(s, "    fewer than three axes left after losing: {}", l.join("; "));
+        }
+    }
+    let rel = &p.reliability;
+    if let (Some(q), Some(l)) = (&rel.polynomial, &rel.lambda) {
+        let _ = writeln!(
+            s,
+            "  reliability over parts P(R) = {}   (R = exp(−{l}·t/t0), each part)",
+            q.fmt_var("R")
+        );
+    }
+    if let Some(q) = &rel.polynomial_t0 {
+        let _ = writeln!(s, "  in R = exp(−t/t0): P = {}", q.fmt_var("R"));
+    }
+    let _ = writeln!(
+        s,
+        "  MTTF = {} t0 ≈ {:.9} t0   ({} of {} sets of surviving parts work; {})",
+        rel.mttf,
+        crate::algebra::ToF64::to_f64(&rel.mttf),
+        rel.working,
+        1usize << p.parts.len(),
+        rel.method
+    );
+    match &p.fdi {
+        Ok(f) => {
+            let _ = writeln!(
+                s,
+                "  1 failed part: detected {}, isolated {}   ({})",
+                f.detected.as_str(),
+                f.isolated.as_str(),
+                f.method
+            );
+            for (i, a) in &f.unseen {
+                let q = &p.parts[*i];
+                let _ = writeln!(
+                    s,
+                    "    {}: detected {} (rank of its parity columns {} of {})",
+                    q.name,
+                    a.as_str(),
+                    f.ranks[*i],
+                    q.sensors.len()
+                );
+            }
+            for (a, b, d, ab) in &f.confused {
+                let _ = writeln!(
+                    s,
+                    "    {} and {}: isolated {} (their parity columns share {d} dimension{})",
+                    p.parts[*a].name,
+                    p.parts[*b].name,
+                    ab.as_str(),
+                    if *d == 1 { "" } else { "s" }
+                );
+            }
+        }
+        Err(why) => {
+            let _ = writeln!(s, "  detection/isolation of parts: {why}");
+        }
+    }
 }
 
 fn opt(x: Option<f64>) -> String {
@@ -215,6 +412,13 @@ pub fn human(r: &AnalyzeReport) -> String {
         Err(why) => {
             let _ = writeln!(s, "parity: {why}");
         }
+    }
+    match &r.parts {
+        Some(Ok(p)) => parts_human(&mut s, r, p),
+        Some(Err(why)) => {
+            let _ = writeln!(s, "\nfailure groups: {why}");
+        }
+        None => {}
     }
     s
 }

@@ -1,0 +1,414 @@
+//! The analysis of an array whose sensors fail in parts (failure groups,
+//! [`crate::array::parts`]): accuracy, reliability and detection/isolation over
+//! the failures of whole parts.
+//!
+//! With K parts, a failure set is a set F of failed parts; the sensors lost are
+//! the union of their sensors, and S(F) the sensors kept.
+//!
+//! * **Accuracy**: E_T(F)² = tr G_S(F)⁻¹ (weighted, as for sensors) and
+//!   E_R(K,m)² = (1/C(K,m)) Σ_{|F|=m} E_T(F)², for m = 0 … the largest m at which
+//!   some set of m failed parts still leaves three independent axes. Exact (a
+//!   rational function of u) for an exact array, with the f64 value beside it;
+//!   the two must agree (exit 1 otherwise).
+//! * **Reliability**: part p survives to t with probability e^{−λ_p t}. With
+//!   w(T) = 1 when the sensors of the surviving parts T span three axes,
+//!   P(t) = Σ_T c_T e^{−λ_T t}, λ_T = Σ_{p∈T} λ_p, with the Möbius coefficients
+//!   c_T = Σ_{U⊆T} (−1)^{|T∖U|} w(U), and MTTF = Σ_{T≠∅} c_T/λ_T. When every part
+//!   has the rate λ, P = Σ_T w(T) R^{|T|}(1 − R)^{K−|T|} in R = e^{−λt}, and the
+//!   MTTF is computed a second time from it; when every λ_p is an integer,
+//!   P = Σ_T c_T R^{λ_T} in R = e^{−t/t0}.
+//! * **Detection and isolation of one failed part** (a failed part adds an
+//!   arbitrary bias vector b to its sensors' outputs; the parity vector moves by
+//!   V_P b, V_P the columns of the parity matrix V for the part's sensors):
+//!   - P is *detected* `yes` when every nonzero b moves the parity vector,
+//!     i.e. rank V_P = |P|; `no` when V_P = 0 (no bias is seen); else
+//!     `conditional` (the biases in ker V_P, a lower-dimensional set, are unseen).
+//!   - P and Q are *confused* through the parity vectors both can produce,
+//!     col V_P ∩ col V_Q, of dimension d = rank V_P + rank V_Q − rank [V_P V_Q]:
+//!     `yes` (isolated) when d = 0, `no` when one column space holds the other
+//!     (every seen bias of that part looks like a bias of the other), else
+//!     `conditional`. A part that is not detected is not isolated either: the
+//!     isolation of the array is the worst of its detection and of every pair.
+//!
+//!   Exact (over the tower) for an exact array that does not depend on α, else in
+//!   f64 (V by SVD, ranks with the absolute tolerance
+//!   [`crate::numeric::parity::COLUMN_RANK_TOL`]).
+
+use super::accuracy::{as_rational_function, GramRing};
+use super::accuracy_report::{constant_value, weighted_gram_parts, Weights};
+use super::fdi::Ability;
+use super::reliability_poly::{from_working_sizes, mttf};
+use crate::algebra::{linear, sym3, Alpha, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
+use crate::array::failure_sets::combinations;
+use crate::array::file::UserArray;
+use crate::array::parts::{kept_sensors, Part};
+use crate::error::{Error, Result};
+use crate::numeric::parity::column_rank;
+use crate::numeric::{parity_basis, DEFAULT_RANK_RTOL};
+
+/// Most parts (reliability enumerates all 2^K sets of surviving parts).
+pub const MAX_PARTS: usize = 16;
+
+/// Highest degree of P in R = e^{−t/t0} written out (the sum of the part rates).
+pub const MAX_T0_DEGREE: usize = 1000;
+
+/// One m: the sets of m failed parts.
+#[derive(Clone, Debug)]
+pub struct PartRow {
+    /// Failed parts.
+    pub m: usize,
+    /// C(K, m).
+    pub sets: usize,
+    /// E_R² exactly (a function of u for a parametric array), when no set is singular.
+    pub er2: Option<String>,
+    /// E_R in f64, when no set is singular.
+    pub er_f64: Option<f64>,
+    /// The worst E_T (f64) and its failed parts.
+    pub worst: Option<(Vec<usize>, f64)>,
+    /// Its E_T² exactly (exact arrays that do not depend on α).
+    pub worst_et2: Option<String>,
+    /// The sets of failed parts after which three axes are not spanned.
+    pub singular: Vec<Vec<usize>>,
+}
+
+/// Reliability over part failures.
+#[derive(Clone, Debug)]
+pub struct PartReliability {
+    /// P in R = e^{−λt} when every part has the rate λ (`lambda`).
+    pub polynomial: Option<Poly<Q>>,
+    /// That common λ.
+    pub lambda: Option<Q>,
+    /// P in R = e^{−t/t0} when every rate is an integer.
+    pub polynomial_t0: Option<Poly<Q>>,
+    /// The MTTF in units of t0.
+    pub mttf: Q,
+    /// Sets of surviving parts that span three axes, of 2^K.
+    pub working: usize,
+    /// How the rank was decided.
+    pub method: String,
+}
+
+/// Detection and isolation of one failed part.
+#[derive(Clone, Debug)]
+pub struct PartFdi {
+    /// Whether every part's failure is detected.
+    pub detected: Ability,
+    /// Whether every part's failure is isolated.
+    pub isolated: Ability,
+    /// rank V_P of each part, beside |P|.
+    pub ranks: Vec<usize>,
+    /// Parts not detected for every bias: (part, `no` or `conditional`).
+    pub unseen: Vec<(usize, Ability)>,
+    /// Pairs of parts that share parity vectors: (p, q, d = dim of the meet, ability).
+    pub confused: Vec<(usize, usize, usize, Ability)>,
+    /// How it was decided.
+    pub method: String,
+}
+
+/// The part-failure report.
+#[derive(Clone, Debug)]
+pub struct PartReport {
+    /// The parts.
+    pub parts: Vec<Part>,
+    /// One row per m = 0 … the last tolerable m.
+    pub rows: Vec<PartRow>,
+    /// Reliability.
+    pub reliability: PartReliability,
+    /// Detection and isolation of one failed part, or why not computed.
+    pub fdi: std::result::Result<PartFdi, String>,
+}
+
+/// The part-failure analysis of `arr`, with its float figures at `unit` (the unit
+/// axes at the α of the report, `alpha_deg`); `Ok(Err(why))` when there are more
+/// than [`MAX_PARTS`] parts.
+pub fn analyze_parts(
+    arr: &UserArray,
+    unit: &[[f64; 3]],
+    alpha_deg: Option<f64>,
+) -> Result<std::result::Result<PartReport, String>> {
+    let parts = arr.parts();
+    let k = parts.len();
+    if k > MAX_PARTS {
+        return Ok(Err(format!(
+            "not computed: {k} parts (groups and sensors outside any group), at most {MAX_PARTS}"
+        )));
+    }
+    let n = arr.n();
+    // w(T) for every mask T of surviving parts.
+    let full = 1usize << k;
+    let works: Vec<bool> = (0..full)
+        .map(|mask| {
+            let failed: Vec<usize> = (0..k).filter(|p| mask >> p & 1 == 0).collect();
+            arr.kept_spans(&kept_sensors(&parts, n, &failed))
+        })
+        .collect();
+    let mmax = (0..=k)
+        .rev()
+        .find(|&m| (0..full).any(|t| works[t] && (k - t.count_ones() as usize) == m))
+        .unwrap_or(0);
+    let mut rows = Vec::with_capacity(mmax + 1);
+    for m in 0..=mmax {
+        rows.push(row(arr, &parts, unit, alpha_deg, m)?);
+    }
+    let reliability = reliability(arr, &parts, &works)?;
+    let fdi = fdi(arr, &parts, unit);
+    Ok(Ok(PartReport {
+        parts,
+        rows,
+        reliability,
+        fdi,
+    }))
+}
+
+fn row(
+    arr: &UserArray,
+    parts: &[Part],
+    unit: &[[f64; 3]],
+    alpha_deg: Option<f64>,
+    m: usize,
+) -> Result<PartRow> {
+    let n = arr.n();
+    let w = arr.weights_f64();
+    let mut sets = 0;
+    let mut sum = 0.0;
+    let mut singular = Vec::new();
+    let mut worst: Option<(Vec<usize>, f64)> = None;
+    let mut exact_sum: Alpha<Surd> = Alpha::zero();
+    let exact_weights = arr.exact.as_ref().map(|e| {
+        let unit_w = e.weights.iter().all(|x| x == &Surd::one());
+        (!unit_w).then_some(Weights {
+            gram: &e.weights,
+            sigma_f64: &arr.sigma_f64,
+        })
+    });
+    let mut exact_singular = false;
+    for failed in combinations(parts.len(), m) {
+        sets += 1;
+        let keep = kept_sensors(parts, n, &failed);
+        let g = keep
+            .iter()
+            .fold([0.0; 6], |g, &j| sym3::add(&g, &sym3::outer(&unit[j], w[j])));
+        if let (Some(e), Some(wt)) = (&arr.exact, exact_weights) {
+            let (det, adj) = weighted_gram_parts(&e.array, &keep, wt);
+            if det.is_zero() {
+                exact_singular = true;
+            } else {
+                exact_sum = exact_sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
+            }
+        }
+        match sym3::inv_trace(&g) {
+            Some((t, _)) => {
+                sum += t;
+                if worst.as_ref().is_none_or(|(_, x)| t > *x) {
+                    worst = Some((failed.clone(), t));
+                }
+            }
+            None => singular.push(failed),
+        }
+    }
+    let er_f64 = singular.is_empty().then(|| (sum / sets as f64).sqrt());
+    let mut er2 = None;
+    if arr.exact.is_some() && !exact_singular {
+        let mean = exact_sum.div(&Alpha::from_int(sets as i64))?;
+        let f = as_rational_function(&mean, &format!("E_R over {m} failed part(s)"))?;
+        let x = match (constant_value(&f), alpha_deg) {
+            (Some(q), _) => Some(q.to_f64()),
+            (None, Some(d)) => Some(f.eval_f64(d.to_radians().sin().powi(2))),
+            (None, None) => None,
+        };
+        if let (Some(x), Some(y)) = (x, er_f64) {
+            if (x - y * y).abs() > 1e-8 * x.abs().max(1.0) {
+                return Err(Error::Inconsistency(format!(
+                    "E_R² over {m} failed part(s): exact {x} and f64 {} differ",
+                    y * y
+                )));
+            }
+        }
+        er2 = Some(f.fmt_var("u"));
+    }
+    let worst_et2 = match (&arr.exact, &worst, arr.parametric) {
+        (Some(e), Some((failed, _)), false) => {
+            let keep = kept_sensors(parts, n, failed);
+            let (det, adj) = weighted_gram_parts(&e.array, &keep, exact_weights.flatten());
+            let c = |x: &crate::algebra::AlphaPoly<Surd>| x.parts()[0].coeff(0);
+            c(&adj.trace()).div(&c(&det)).ok().map(|v| v.to_string())
+        }
+        _ => None,
+    };
+    Ok(PartRow {
+        m,
+        sets,
+        er2,
+        er_f64,
+        worst,
+        worst_et2,
+        singular,
+    })
+}
+
+fn reliability(arr: &UserArray, parts: &[Part], works: &[bool]) -> Result<PartReliability> {
+    let k = parts.len();
+    let mut c: Vec<i64> = works.iter().map(|&w| w as i64).collect();
+    for p in 0..k {
+        for mask in 0..c.len() {
+            if mask >> p & 1 == 1 {
+                c[mask] -= c[mask ^ (1 << p)];
+            }
+        }
+    }
+    let rate_of = |mask: usize| -> Q {
+        (0..k)
+            .filter(|p| mask >> p & 1 == 1)
+            .fold(Q::zero(), |a, p| a + &parts[p].rate)
+    };
+    let mut total = Q::zero();
+    for (mask, &ct) in c.iter().enumerate().skip(1) {
+        if ct != 0 {
+            total = total + &Q::from_int(ct).div(&rate_of(mask))?;
+        }
+    }
+    let equal = parts.iter().all(|p| p.rate == parts[0].rate);
+    let (polynomial, lambda) = if equal {
+        let lambda = parts[0].rate.clone();
+        let sizes = (0..works.len())
+            .filter(|&t| works[t])
+            .map(|t| t.count_ones() as usize);
+        let p = from_working_sizes(k, sizes);
+        let second = mttf(&p)?.div(&lambda)?;
+        if second != total {
+            return Err(Error::Inconsistency(format!(
+                "MTTF over part failures: {total} from the Möbius sum, {second} from P(R)"
+            )));
+        }
+        (Some(p), Some(lambda))
+    } else {
+        (None, None)
+    };
+    // Degrees λ_T up to the sum of all rates; a polynomial of modest degree only.
+    let integer = parts.iter().all(|p| p.rate.denom() == &1.into())
+        && rate_of(c.len() - 1) <= Q::int(MAX_T0_DEGREE as i64);
+    let polynomial_t0 = integer.then(|| {
+        c.iter()
+            .enumerate()
+            .filter(|(_, &ct)| ct != 0)
+            .fold(Poly::zero(), |acc, (mask, &ct)| {
+                let d = u32::try_from(rate_of(mask).numer()).unwrap_or(0) as usize;
+                acc + &Poly::monomial(Q::int(ct), d)
+            })
+    });
+    Ok(PartReliability {
+        polynomial,
+        lambda,
+        polynomial_t0,
+        mttf: total,
+        working: works.iter().filter(|&&w| w).count(),
+        method: if arr.exact.is_some() {
+            format!(
+                "exact rank of the sensors of every set of surviving parts{}",
+                if arr.parametric { " (at generic α)" } else { "" }
+            )
+        } else {
+            format!(
+                "float rank of the sensors of every set of surviving parts (det G_S > {:e}·(tr G_S/3)³)",
+                sym3::DET_RTOL
+            )
+        },
+    })
+}
+
+/// Ranks of column sets of V, exact or f64.
+enum ParityColumns {
+    Exact(Vec<Vec<Surd>>),
+    Float(Vec<Vec<f64>>),
+}
+
+impl ParityColumns {
+    fn rank(&self, cols: &[usize]) -> std::result::Result<usize, String> {
+        match self {
+            ParityColumns::Exact(v) => {
+                if v.is_empty() || cols.is_empty() {
+                    return Ok(0);
+                }
+                let rows: Vec<Vec<Surd>> = v
+                    .iter()
+                    .map(|r| cols.iter().map(|&j| r[j].clone()).collect())
+                    .collect();
+                Ok(linear::rank(&Matrix::from_rows(rows)))
+            }
+            ParityColumns::Float(v) => column_rank(v, cols).map_err(|e| e.to_string()),
+        }
+    }
+}
+
+fn fdi(arr: &UserArray, parts: &[Part], unit: &[[f64; 3]]) -> std::result::Result<PartFdi, String> {
+    let (v, method) = match (&arr.exact, arr.parametric) {
+        (Some(e), false) => {
+            let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
+            (
+                ParityColumns::Exact(linear::nullspace(&h.transpose())),
+                "exact ranks of the parity columns".to_string(),
+            )
+        }
+        _ => {
+            if arr.n() > super::analyze::MAX_PARITY_SENSORS {
+                return Err(format!(
+                    "not computed: n > {}",
+                    super::analyze::MAX_PARITY_SENSORS
+                ));
+            }
+            let pb = parity_basis(unit, DEFAULT_RANK_RTOL).map_err(|e| e.to_string())?;
+            (
+                ParityColumns::Float(pb.v),
+                format!(
+                    "f64 ranks of the parity columns (V by SVD, singular values > {:e})",
+                    crate::numeric::parity::COLUMN_RANK_TOL
+                ),
+            )
+        }
+    };
+    let mut detected = Ability::Yes;
+    let mut ranks = Vec::with_capacity(parts.len());
+    let mut unseen = Vec::new();
+    for (i, p) in parts.iter().enumerate() {
+        let r = v.rank(&p.sensors)?;
+        ranks.push(r);
+        let a = if r == p.sensors.len() {
+            Ability::Yes
+        } else if r == 0 {
+            Ability::No
+        } else {
+            Ability::Conditional
+        };
+        if a != Ability::Yes {
+            unseen.push((i, a));
+        }
+        detected = detected.worst(a);
+    }
+    let mut isolated = detected;
+    let mut confused = Vec::new();
+    for a in 0..parts.len() {
+        for b in a + 1..parts.len() {
+            let mut both = parts[a].sensors.clone();
+            both.extend(&parts[b].sensors);
+            let d = ranks[a] + ranks[b] - v.rank(&both)?;
+            if d == 0 {
+                continue;
+            }
+            let ab = if d == ranks[a] || d == ranks[b] {
+                Ability::No
+            } else {
+                Ability::Conditional
+            };
+            isolated = isolated.worst(ab);
+            confused.push((a, b, d, ab));
+        }
+    }
+    Ok(PartFdi {
+        detected,
+        isolated,
+        ranks,
+        unseen,
+        confused,
+        method,
+    })
+}
