@@ -185,9 +185,9 @@ fn row(
     for failed in combinations(parts.len(), m) {
         sets += 1;
         let keep = kept_sensors(parts, n, &failed);
-        let g = keep
-            .iter()
-            .fold([0.0; 6], |g, &j| sym3::add(&g, &sym3::outer(&unit[j], w[j])));
+        let g = keep.iter().fold([0.0; 6], |g, &j| {
+            sym3::add(&g, &sym3::outer(&unit[j], w[j]))
+        });
         if let (Some(e), Some(wt)) = (&arr.exact, exact_weights) {
             let (det, adj) = weighted_gram_parts(&e.array, &keep, wt);
             if det.is_zero() {
@@ -305,7 +305,11 @@ fn reliability(arr: &UserArray, parts: &[Part], works: &[bool]) -> Result<PartRe
         method: if arr.exact.is_some() {
             format!(
                 "exact rank of the sensors of every set of surviving parts{}",
-                if arr.parametric { " (at generic α)" } else { "" }
+                if arr.parametric {
+                    " (at generic α)"
+                } else {
+                    ""
+                }
             )
         } else {
             format!(

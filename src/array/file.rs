@@ -31,7 +31,11 @@
 //! rotation = …               # optional, applied to every axis (R·a)
 //! ```
 //!
-//! Generators take `sigma` and `failure_rate` too, for all their sensors.
+//! Generators take `sigma`, `failure_rate` and `group` too, for all their sensors.
+//! `group = "NAME"` puts sensors into a part that fails as one
+//! ([`super::parts`]): the rates within a group must agree, a group name is not
+//! empty nor the name of a sensor outside any group, and some part's failure
+//! must leave three independent axes.
 //!
 //! **Exactness.** The array is exact when every axis entry is exact (a string or
 //! an integer); one plain float makes it a float array, analysed in f64. `sigma`

@@ -224,19 +224,33 @@ failure groups: {} part{} ({}{})",
         }
         if !b.singular.is_empty() {
             let l: Vec<String> = b.singular.iter().map(|x| part_joined(p, x)).collect();
-            let _ = writeln!(s, "    fewer than three axes left after losing: {}", l.join("; "));
+            let _ = writeln!(
+                s,
+                "    fewer than three axes left after losing: {}",
+                l.join("; ")
+            );
         }
     }
     let rel = &p.reliability;
+    let unit_rate = rel.lambda.as_ref() == Some(&crate::algebra::Q::int(1));
     if let (Some(q), Some(l)) = (&rel.polynomial, &rel.lambda) {
+        let r = if unit_rate {
+            "exp(−t/t0)".to_string()
+        } else {
+            format!("exp(−{l}·t/t0)")
+        };
         let _ = writeln!(
             s,
-            "  reliability over parts P(R) = {}   (R = exp(−{l}·t/t0), each part)",
+            "  reliability over parts P(R) = {}   (R = {r}, the survival of one part)",
             q.fmt_var("R")
         );
     }
-    if let Some(q) = &rel.polynomial_t0 {
-        let _ = writeln!(s, "  in R = exp(−t/t0): P = {}", q.fmt_var("R"));
+    if let (Some(q), false) = (&rel.polynomial_t0, unit_rate) {
+        let _ = writeln!(
+            s,
+            "  in R = exp(−t/t0) (the part rates are integers): P = {}",
+            q.fmt_var("R")
+        );
     }
     let _ = writeln!(
         s,

@@ -87,11 +87,21 @@ pub enum Command {
         #[arg(long, value_name = "FILE", default_value = "docs/errata.md")]
         errata: PathBuf,
     },
-    /// Write the figures.
+    /// Write the figures: the paper's, or with FILE those of your array.
     Plot {
-        /// Where (default `docs/figures/`).
-        #[arg(long, value_name = "DIR", default_value = "docs/figures")]
-        out: PathBuf,
+        /// An array file (`docs/input.md`): its E_R against α, P against t/t0 and,
+        /// with --simulate, its detection/isolation curves.
+        file: Option<PathBuf>,
+        /// Where (default `docs/figures/`; with FILE, the current directory).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// With FILE: a system drawn beside the array in the reliability figure
+        /// (repeatable; the orthogonal triad 3S is always drawn).
+        #[arg(long, value_name = "SYSTEM")]
+        baseline: Vec<String>,
+        /// With FILE: also the seeded detection/isolation study.
+        #[arg(long)]
+        simulate: bool,
     },
 }
 
@@ -183,8 +193,36 @@ pub fn run(cli: Cli) -> Result<String> {
                 .map(|p| format!("{}\n", p.display()))
                 .collect())
         }
-        Command::Plot { out } => {
-            let paths = super::figures::write_all(&out)?;
+        Command::Plot {
+            file,
+            out,
+            baseline,
+            simulate,
+        } => {
+            let paths = match file {
+                None => {
+                    if !baseline.is_empty() || simulate {
+                        return Err(Error::Usage(
+                            "--baseline and --simulate draw the figures of a FILE".into(),
+                        ));
+                    }
+                    super::figures::write_all(&out.unwrap_or_else(|| "docs/figures".into()))?
+                }
+                Some(f) => {
+                    for b in &baseline {
+                        system(b)?;
+                    }
+                    let arr = crate::array::file::read(&f)?;
+                    let figs = super::file_figures::figures(&f, &arr, &baseline, simulate)?;
+                    for why in &figs.skipped {
+                        eprintln!("redimu: not drawn: {why}");
+                    }
+                    super::figures::write_figures(
+                        &out.unwrap_or_else(|| ".".into()),
+                        &figs.figures,
+                    )?
+                }
+            };
             Ok(paths
                 .iter()
                 .map(|p| format!("wrote {}\n", p.display()))

@@ -91,7 +91,12 @@ pub fn all() -> Result<Vec<Figure>> {
 /// each to a temporary file first, then all renamed into place, so an error
 /// leaves no figure half-written. Returns the paths written.
 pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>> {
-    let figures = all()?;
+    write_figures(dir, &all()?)
+}
+
+/// Writes `figures` into `dir` (created if missing) as [`write_all`] does: all to
+/// temporary files, then all renamed into place.
+pub fn write_figures(dir: &Path, figures: &[Figure]) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir)?;
     let tmp: Vec<(PathBuf, PathBuf)> = figures
         .iter()

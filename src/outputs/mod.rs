@@ -6,6 +6,7 @@ pub mod cli;
 pub mod derive;
 pub mod exact_text;
 pub mod figures;
+pub mod file_figures;
 pub mod json_text;
 pub mod optimal_arrays;
 pub mod optimize;

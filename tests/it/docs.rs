@@ -99,6 +99,17 @@ const STEPS: &[Step] = &[
         args: &["analyze", "tests/data/tetra_triad.toml"],
     },
     Step {
+        heading: "Sensors that fail together: `group = \"NAME\"`",
+        prose: "A `group` on a sensor or a generator makes its sensors one part that fails as one \
+                (a whole IMU, a chip), at the failure rate its sensors give. The report adds the \
+                analysis over failures of whole parts: E_R over m failed parts, the reliability \
+                over part failures (which replaces the sensor one), and whether one failed part is \
+                detected (rank of its parity columns = its size) and isolated (no two parts share \
+                a parity direction). The paper's O6-2, two IMUs failing at 3λ each, gives P6 = \
+                R³(2 − R³).",
+        args: &["analyze", "tests/data/O6-2.toml"],
+    },
+    Step {
         heading: "Better arrays: `redimu optimize --n N --objective EXPR`",
         prose: "A seeded multi-start search over the sphere (L-BFGS from random unit axes) for the \
                 n axes that minimise an objective: `er(m)` (E_R(n,m)), `worst(K)` (the worst \
@@ -136,6 +147,14 @@ const STEPS: &[Step] = &[
         prose: "Figs. 13–18 of the paper recomputed, and the 6S detection study, as SVG; by \
                 default into `docs/figures/`.",
         args: &["plot", "--out", "target/guide/figures"],
+    },
+    Step {
+        heading: "The figures of your array: `redimu plot FILE [--out DIR] [--baseline SYSTEM] [--simulate]`",
+        prose: "For a file whose exact axes depend on α, E_R(n,m) against α with the exact \
+                minimisers marked; P against t/t0 beside the orthogonal triad and every \
+                `--baseline` system; with `--simulate`, the seeded detection/isolation study. \
+                `docs/figures/files/` holds these for `tests/data/5S.toml --baseline 6S`.",
+        args: &["plot", "tests/data/5S.toml", "--baseline", "6S", "--out", "target/guide/files"],
     },
     Step {
         heading: "Bad input",

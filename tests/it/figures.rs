@@ -97,3 +97,87 @@ fn er_curves_have_gaps_at_poles_and_marks_at_the_minimisers() {
     let labels: Vec<&str> = c.markers.iter().map(|m| m.label.as_str()).collect();
     assert_eq!(labels, ["31.72°", "58.28°", "31.72°", "58.28°"]);
 }
+
+/// The figures of a user's file (`redimu plot tests/data/5S.toml --baseline 6S`),
+/// committed in `docs/figures/files/`, are what the command builds now.
+#[test]
+fn committed_file_figures_are_up_to_date() {
+    use redimu::outputs::figures::write_figures;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/5S.toml");
+    let arr = redimu::array::file::read(&path).unwrap();
+    let figs = redimu::outputs::file_figures::figures(&path, &arr, &["6S".to_string()], false)
+        .expect("building the figures of 5S.toml");
+    let names: Vec<&str> = figs.figures.iter().map(|f| f.file.as_str()).collect();
+    assert_eq!(names, ["5S_er.svg", "5S_reliability.svg"]);
+    let dir = committed_dir().join("files");
+    if std::env::var("UPDATE_FIGURES").is_ok_and(|v| v == "1") {
+        write_figures(&dir, &figs.figures).expect("writing the figures");
+        return;
+    }
+    for f in &figs.figures {
+        let old = std::fs::read_to_string(dir.join(&f.file)).unwrap_or_default();
+        assert!(
+            old == f.svg,
+            "docs/figures/files/{} is out of date; rerun with UPDATE_FIGURES=1: {}",
+            f.file,
+            first_difference(&old, &f.svg)
+        );
+    }
+}
+
+fn redimu(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// `plot FILE`: the E_R figure with the exact minimisers of the family marked, the
+/// reliability figure beside 3S and the baselines, the simulation on request; a fixed
+/// array says why it has no E_R figure; bad usage is exit 2 with nothing written.
+#[test]
+fn plot_file_writes_the_figures_of_the_array() {
+    let dir = std::env::temp_dir().join(format!("redimu-plot-file-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let d = dir.to_str().unwrap();
+    let data = |f: &str| format!("{}/tests/data/{f}", env!("CARGO_MANIFEST_DIR"));
+    let out = redimu(&[
+        "plot",
+        &data("5S.toml"),
+        "--out",
+        d,
+        "--simulate",
+        "--baseline",
+        "O5",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    for f in ["5S_er.svg", "5S_reliability.svg", "5S_fdi.svg"] {
+        let s = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(
+            s.starts_with("<svg") && s.trim_end().ends_with("</svg>"),
+            "{f}"
+        );
+    }
+    let rel = std::fs::read_to_string(dir.join("5S_reliability.svg")).unwrap();
+    assert!(rel.contains("3S (orthogonal triad), R^3") && rel.contains("\nO5\n"));
+    // the minimiser of E_R(5,0) and E_R(5,1), 54.74° (u = 2/3), is marked
+    let er = std::fs::read_to_string(dir.join("5S_er.svg")).unwrap();
+    assert!(er.contains("54.74°"));
+    let out = redimu(&["plot", &data("O6-2.toml"), "--out", d]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("O6-2_er.svg: the axes do not depend on α")
+    );
+    assert!(dir.join("O6-2_reliability.svg").exists());
+    for bad in [
+        vec!["plot", "--simulate", "--out", d],
+        vec!["plot", &data("5S.toml"), "--baseline", "7S", "--out", d],
+        vec!["plot", &data("bad/duplicate.toml"), "--out", d],
+    ] {
+        let before = std::fs::read_dir(&dir).unwrap().count();
+        let out = redimu(&bad);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), before, "{bad:?}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -85,8 +85,7 @@ fn four_imus_er_over_part_failures_matches_svd_route() {
     let unit = arr.unit_axes.clone().unwrap();
     assert_eq!(p.rows.len(), 4, "m = 0 … 3 failed IMUs");
     for row in &p.rows {
-        let sets: Vec<Vec<usize>> =
-            redimu::array::failure_sets::combinations(4, row.m).collect();
+        let sets: Vec<Vec<usize>> = redimu::array::failure_sets::combinations(4, row.m).collect();
         let mut sum = 0.0;
         for f in &sets {
             let keep = kept_sensors(&p.parts, 12, f);
@@ -136,7 +135,13 @@ fn pair_group_detection_is_conditional() {
 /// for every m, the same MTTF, and detection/isolation equal to the sensor-level k = 1.
 #[test]
 fn one_sensor_groups_are_the_ungrouped_analysis() {
-    for name in ["6S.toml", "5S.toml", "plain.toml", "tetra_triad.toml", "cone7.toml"] {
+    for name in [
+        "6S.toml",
+        "5S.toml",
+        "plain.toml",
+        "tetra_triad.toml",
+        "cone7.toml",
+    ] {
         let mut arr = file::read(&data(name)).unwrap();
         let plain = analyze(&arr, &Options::default()).unwrap();
         arr.groups = (0..arr.n()).map(|j| Some(format!("g{j}"))).collect();
@@ -168,7 +173,11 @@ fn one_sensor_groups_are_the_ungrouped_analysis() {
 fn ungrouped_files_have_no_parts() {
     let (text, v) = analyze_cli("imu4.toml");
     assert!(v["parts"].is_null());
-    assert!(v["array"].as_array().unwrap().iter().all(|e| e.get("group").is_none()));
+    assert!(v["array"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|e| e.get("group").is_none()));
     assert!(!text.contains("failure groups"));
 }
 
