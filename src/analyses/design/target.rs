@@ -19,7 +19,7 @@ pub enum Target {
     /// One of the paper's ten systems.
     System(SensorArray),
     /// An array file.
-    File(UserArray),
+    File(Box<UserArray>),
 }
 
 impl Target {
@@ -37,7 +37,7 @@ impl Target {
                 SYSTEM_NAMES.join(" ")
             )));
         }
-        Ok(Target::File(crate::array::file::read(path)?))
+        Ok(Target::File(Box::new(crate::array::file::read(path)?)))
     }
 
     /// Its name.
