@@ -231,7 +231,13 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         Some(Ok(p)) => Ok(Reliability {
             polynomial: p.reliability.polynomial.clone(),
             mttf: p.reliability.mttf.clone(),
-            method: format!("over part failures: {}", p.reliability.method),
+            method: match &p.reliability.lambda {
+                Some(l) => format!(
+                    "over part failures, R = exp(−{l}·t/t0) the survival of one part: {}",
+                    p.reliability.method
+                ),
+                None => format!("over part failures: {}", p.reliability.method),
+            },
         }),
         Some(Err(why)) => Err(why.clone()),
         None => reliability_part(arr, &rows, &reliability_report, mmax, &unit),
