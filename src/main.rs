@@ -6,8 +6,8 @@ use std::io::Write;
 
 fn main() {
     let cli = redimu::outputs::cli::Cli::parse();
-    match redimu::outputs::cli::run(cli) {
-        Ok(text) => {
+    match redimu::outputs::cli::run_status(cli) {
+        Ok((text, status)) => {
             let mut out = std::io::stdout().lock();
             if out
                 .write_all(text.as_bytes())
@@ -15,6 +15,9 @@ fn main() {
                 .is_err()
             {
                 std::process::exit(1);
+            }
+            if status != 0 {
+                std::process::exit(status);
             }
         }
         Err(e) => {

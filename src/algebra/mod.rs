@@ -36,6 +36,7 @@ pub mod roots;
 pub mod sym3;
 pub mod tower;
 pub mod tower_roots;
+pub mod unit_sign;
 
 pub use algebraic::RealAlg;
 pub use alpha::{Alpha, AlphaOver, AlphaPoly, UVar};

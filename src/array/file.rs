@@ -88,9 +88,10 @@ impl<'de> Deserialize<'de> for Value {
     }
 }
 
+/// The keys of an array file, as read (also embedded in a claims file's `[array.inline]`).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct FileDoc {
+pub(crate) struct FileDoc {
     name: Option<String>,
     alpha_deg: Option<Spanned<f64>>,
     #[serde(default)]
@@ -255,6 +256,16 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
         Some(sp) => cx.at(sp, e.message().trim_end()),
         None => cx.file(e.message().trim_end()),
     })?;
+    parse_doc(doc, src, path)
+}
+
+/// An array from keys already read out of `src` (their spans are offsets into `src`,
+/// so messages name the line and column of `src`); `path` names it in messages.
+pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray> {
+    let cx = Ctx {
+        path: path.to_string(),
+        src,
+    };
     let alpha_deg = match &doc.alpha_deg {
         Some(a) => {
             let d = *a.get_ref();

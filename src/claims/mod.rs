@@ -11,4 +11,5 @@ pub mod ledger;
 pub mod registry;
 pub mod rel;
 pub mod support;
+pub mod user;
 pub mod verdict;

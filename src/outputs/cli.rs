@@ -78,6 +78,18 @@ pub enum Command {
     /// Arrays that minimise an objective: exactly over a one-parameter family, or by a
     /// seeded multi-start search over the sphere.
     Optimize(super::optimize::Args),
+    /// Decide every claim of a claims file (`docs/claims.md`); exit status 3 when some
+    /// claim does not hold.
+    Check {
+        /// The claims file.
+        file: PathBuf,
+        /// One JSON document on standard output.
+        #[arg(long)]
+        json: bool,
+        /// Also write the derivation document DIR/<file stem>.md.
+        #[arg(long, value_name = "DIR")]
+        derive: Option<PathBuf>,
+    },
     /// Write the derivation documents (and the errata).
     Derive {
         /// Where the derivation documents go.
@@ -103,6 +115,33 @@ pub fn print_json(v: &serde_json::Value) -> Result<String> {
 
 fn system(name: &str) -> Result<crate::array::SensorArray> {
     crate::array::system(name).map_err(|e| Error::Usage(e.to_string()))
+}
+
+/// Runs a parsed command: what it prints on standard output and its exit status
+/// (0, or 3 from `check` when some claim does not hold).
+pub fn run_status(cli: Cli) -> Result<(String, i32)> {
+    if let Some(Command::Check { file, json, derive }) = &cli.command {
+        let c = crate::claims::user::check_path(file)?;
+        let mut text = if *json {
+            print_json(&super::check::json(&c))?
+        } else {
+            super::check::human(&c)
+        };
+        if let Some(dir) = derive {
+            let path = dir.join(super::check::document_name(&c));
+            super::write_atomically(&path, &super::check::document(&c))?;
+            if !*json {
+                text.push_str(&format!("wrote {}\n", path.display()));
+            }
+        }
+        let status = if c.all_hold() {
+            0
+        } else {
+            crate::claims::user::EXIT_NOT_ALL_HOLD
+        };
+        return Ok((text, status));
+    }
+    Ok((run(cli)?, 0))
 }
 
 /// Runs a parsed command and returns what it prints on standard output.
@@ -176,6 +215,7 @@ pub fn run(cli: Cli) -> Result<String> {
             }
             super::optimize::run(&args)
         }
+        Command::Check { .. } => run_status(Cli { command: Some(cmd) }).map(|(t, _)| t),
         Command::Derive { out, errata } => {
             let written = super::derive::write(&out, &errata)?;
             Ok(written

@@ -2,6 +2,7 @@
 
 pub mod accuracy;
 pub mod analyze;
+pub mod check;
 pub mod cli;
 pub mod derive;
 pub mod exact_text;

@@ -1,0 +1,86 @@
+//! `redimu check FILE`: the report of a claims file (the rows of `verify`), its JSON,
+//! and its derivation document (`--derive DIR`, written through [`super::derive`]).
+
+use super::derive::{cert, Doc};
+use crate::claims::user::spec::ArraySpec;
+use crate::claims::user::Checked;
+use crate::claims::verdict::Verdict;
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+/// The human report: the file's title, then one row a claim as `verify` prints them.
+pub fn human(c: &Checked) -> String {
+    let mut out = format!("{} ({})\n", c.file.title, c.file.path);
+    out.push_str(&super::verify::human(&c.results));
+    if !c.all_hold() {
+        let _ = writeln!(
+            out,
+            "not every claim holds: exit status {}",
+            crate::claims::user::EXIT_NOT_ALL_HOLD
+        );
+    }
+    out
+}
+
+/// `--json`: a list of {id, verdict, summary, method, evidence}, as `verify --json`.
+pub fn json(c: &Checked) -> Value {
+    Value::Array(c.results.iter().map(|r| r.to_json()).collect())
+}
+
+/// The file name of the derivation document of a claims file: its stem + `.md`.
+pub fn document_name(c: &Checked) -> String {
+    let stem = std::path::Path::new(&c.file.path)
+        .file_stem()
+        .map_or("claims".into(), |s| s.to_string_lossy().into_owned());
+    format!("{stem}.md")
+}
+
+fn array_section(d: &mut Doc, a: &ArraySpec) {
+    d.h(3, &format!("Array `{}`", a.id));
+    let at =
+        a.u.as_ref()
+            .map(|u| {
+                format!(
+                    ", at $u = \\sin^2\\alpha = {u}$ ($\\alpha \\approx {:.4}°$)",
+                    crate::analyses::minimize::alpha_deg(u)
+                )
+            })
+            .unwrap_or_default();
+    d.p(&format!(
+        "{} sensors ({}), from {}{at}; rows normalised to unit length. Certificates: `unit` (every row has squared length 1) and `gram` (G = HᵀH with its adjugate and determinant).",
+        a.array.n(),
+        a.array.sensors.join(", "),
+        a.origin
+    ));
+    d.cert(&json!({"kind": "unit", "system": a.id, "H": cert::rows(&a.array.h)}));
+    let (g, _, _, _) = cert::gram(&a.id, "", &a.array.h);
+    d.cert(&g);
+}
+
+/// The derivation document: the arrays with their certificates, then each claim with
+/// its statement, source, verdict and exact evidence.
+pub fn document(c: &Checked) -> String {
+    let count = |v: Verdict| c.results.iter().filter(|r| r.verdict == v).count();
+    let mut d = Doc::new(
+        &c.file.title,
+        &format!(
+            "Written by `redimu check {} --derive DIR` (and `redimu derive`); do not edit. {} claims: {} holds, {} fails, {} conditional. The vocabulary, the lemmas and the reading of each verdict are in `docs/claims.md`.",
+            c.file.path,
+            c.results.len(),
+            count(Verdict::Holds),
+            count(Verdict::Fails),
+            count(Verdict::Conditional)
+        ),
+    );
+    d.h(2, "Arrays");
+    for a in &c.file.arrays {
+        array_section(&mut d, a);
+    }
+    d.h(2, "Claims");
+    for (spec, r) in c.file.claims.iter().zip(&c.results) {
+        d.h(3, &format!("`{}`", spec.id));
+        d.p(&format!("> {}\n>\n> — {}", spec.statement, spec.source));
+        d.verdict(r);
+    }
+    d.finish()
+}
