@@ -4,6 +4,7 @@ mod algebra;
 mod analyze;
 mod bin;
 mod certificates;
+mod claims_files;
 mod cli;
 mod docs;
 mod figures;

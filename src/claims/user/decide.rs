@@ -6,8 +6,8 @@
 use super::spec::{Ability, ArraySpec, ClaimSpec, ClaimsFile, Kind, Op, Place, Quantity};
 use crate::algebra::unit_sign::{pieces, Piece};
 use crate::algebra::{
-    expr::eval_poly_q, linear, parse, parse_real_alg, parse_surd, Alpha, Field, Matrix,
-    OrderedField, RatFunc, RealAlg, Ring, Surd, Q,
+    expr::eval_poly_q, linear, parse, parse_real_alg, parse_surd, Alpha, Matrix, OrderedField,
+    RatFunc, RealAlg, Ring, Surd, Q,
 };
 use crate::analyses::accuracy::{as_rational_function, er2, set_errors};
 use crate::analyses::accuracy_report::{accuracy, AccuracyReport};
@@ -509,13 +509,27 @@ impl<'a> Decider<'a> {
             ev.insert("claimed_mttf".into(), Value::String(claimed.to_string()));
             ev.insert("mttf_equal".into(), Value::Bool(same));
         }
+        // A family's polynomial is that of generic α; at a rank exception it is another.
+        let v = match (ok, r.geometric.exceptions.is_empty()) {
+            (false, _) => Verdict::Fails,
+            (true, true) => Verdict::Holds,
+            (true, false) => Verdict::Conditional,
+        };
         Ok(Outcome::new(
-            Verdict::from_bool(ok),
+            v,
             Method::Exact,
             format!(
-                "P(R) = {}, MTTF = {} t0 (exact rank of every set of kept sensors)",
+                "P(R) = {}, MTTF = {} t0 (exact rank of every set of kept sensors){}",
                 r.polynomial.fmt_var("R"),
-                r.mttf
+                r.mttf,
+                if r.geometric.exceptions.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        "; not at {} angle(s) where a tolerated set loses rank",
+                        r.geometric.exceptions.len()
+                    )
+                }
             ),
             Value::Object(ev),
         ))

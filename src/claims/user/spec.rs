@@ -869,12 +869,14 @@ fn claim(
                 "sherman-morrison" => Lemma::ShermanMorrison,
                 "spanning" => Lemma::Spanning,
                 "six-double" => Lemma::SixDouble,
-                x => return Err(at(
-                    d.lemma.as_ref().expect("given").span(),
-                    format!(
+                x => {
+                    return Err(at(
+                        d.lemma.as_ref().expect("given").span(),
+                        format!(
                         "unknown lemma '{x}' (trace-bound, sherman-morrison, spanning, six-double)"
                     ),
-                )),
+                    ))
+                }
             };
             if idx.is_empty() {
                 return Err(at(

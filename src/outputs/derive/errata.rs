@@ -71,8 +71,9 @@ fn facts(v: &Value, out: &mut Vec<String>) {
     }
 }
 
-/// The document.
-pub fn document(run: &Run) -> Result<String> {
+/// The document: the ledger's claims that are not `holds`, then the section
+/// "Later literature" (the statements of `proofs/literature.toml` that are not `holds`).
+pub fn document(run: &Run, lit: &crate::claims::user::Checked) -> Result<String> {
     let mut d = Doc::new(
         "Errata of NAL TM-296",
         "Every claim of the ledger whose exact verdict is not `holds`: `fails` (false; the evidence gives the counter-result) or `conditional` (true only under a further condition the paper does not state). Written by `redimu derive` from the verdicts of `redimu verify`; the derivations are in [`proofs/`](../proofs/README.md).",
@@ -121,5 +122,36 @@ pub fn document(run: &Run) -> Result<String> {
         "{count} of {} claims are not `holds`.",
         CLAIMS.len()
     ));
+    literature(&mut d, lit);
     Ok(d.finish())
+}
+
+/// "Later literature": every statement of `proofs/literature.toml` whose verdict is not
+/// `holds`, with its source and evidence (derivations in `proofs/literature.md`).
+fn literature(d: &mut Doc, lit: &crate::claims::user::Checked) {
+    d.h(2, "Later literature");
+    d.p("Statements of later papers, transcribed into [`proofs/literature.toml`](../proofs/literature.toml) and decided by `redimu check proofs/literature.toml` (derivations in [`proofs/literature.md`](../proofs/literature.md); the vocabulary and the lemmas in `docs/claims.md`). Those whose verdict is not `holds`:");
+    let mut count = 0;
+    for (c, r) in lit.file.claims.iter().zip(&lit.results) {
+        if r.verdict == Verdict::Holds {
+            continue;
+        }
+        count += 1;
+        d.h(3, &format!("`{}` — {}", c.id, r.verdict));
+        d.p(&format!(
+            "**Source:** {}  \n**Statement:** {}",
+            c.source, c.statement
+        ));
+        d.p(&format!(
+            "{} ({}).",
+            r.summary.trim_end_matches('.'),
+            r.method.as_str()
+        ));
+        let ev = crate::outputs::json_text::to_string_fitted(&r.evidence);
+        d.details("Exact evidence", &format!("```json\n{ev}\n```"));
+    }
+    d.p(&format!(
+        "{count} of {} statements are not `holds`.",
+        lit.results.len()
+    ));
 }

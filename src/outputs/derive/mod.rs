@@ -256,21 +256,39 @@ fn readme(run: &Run) -> String {
     d.finish()
 }
 
+/// The claims file of the later literature, as committed (`proofs/literature.toml`).
+pub const LITERATURE_TOML: &str = include_str!("../../../proofs/literature.toml");
+
+/// The later literature decided (`proofs/literature.toml`, read from the binary).
+pub fn literature() -> Result<crate::claims::user::Checked> {
+    crate::claims::user::check_str(
+        LITERATURE_TOML,
+        "proofs/literature.toml",
+        Path::new("proofs"),
+    )
+}
+
 /// The derivation documents and the errata, all built before anything is
-/// written: (path, text).
+/// written: (path, text). `literature.md` is the document of `proofs/literature.toml`,
+/// as `redimu check proofs/literature.toml --derive proofs` writes it.
 pub fn outputs(out: &Path, errata_path: &Path) -> Result<Vec<(PathBuf, String)>> {
     let run = Run::new()?;
+    let lit = literature()?;
     let mut files: Vec<(PathBuf, String)> = documents_of(&run)?
         .into_iter()
         .map(|(name, text)| (out.join(name), text))
         .collect();
-    files.push((errata_path.to_path_buf(), errata::document(&run)?));
+    files.push((
+        out.join(crate::outputs::check::document_name(&lit)),
+        crate::outputs::check::document(&lit),
+    ));
+    files.push((errata_path.to_path_buf(), errata::document(&run, &lit)?));
     Ok(files)
 }
 
 /// The errata alone.
 pub fn errata_text() -> Result<String> {
-    errata::document(&Run::new()?)
+    errata::document(&Run::new()?, &literature()?)
 }
 
 /// Builds every document, then writes them; returns the paths written.
