@@ -25,7 +25,7 @@
 //!   one parity vector).
 
 use super::decide::{
-    combine, fdi_ability, fixed_h, is_tight, one_failure_values, Decider, Outcome,
+    fdi_ability, fixed_h, is_tight, one_failure_values, Decider, Outcome,
 };
 use super::spec::{ClaimSpec, Lemma};
 use crate::algebra::unit_sign::{pieces, Piece};
@@ -72,7 +72,7 @@ fn spans(a: &SensorArray, set: &[usize]) -> bool {
 
 /// Every `size`-subset spans R³.
 fn all_span(a: &SensorArray, size: usize) -> bool {
-    size >= 3 && size <= a.n() && combinations(a.n(), size).all(|s| spans(a, &s))
+    (3..=a.n()).contains(&size) && combinations(a.n(), size).all(|s| spans(a, &s))
 }
 
 /// The claim decided: `holds` by the lemma, each instance computed.
@@ -194,9 +194,8 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
         };
         instances.push(inst);
     }
-    let v = combine(&[Verdict::Holds]);
     Ok(Outcome::new(
-        v,
+        Verdict::Holds,
         Method::Exact,
         format!("proved (lemma {}, docs/claims.md); its instances on {} array(s), computed exactly, agree", name(l), instances.len()),
         json!({"lemma": name(l), "statement": statement(l), "proof": "docs/claims.md, Lemmas", "instances": Value::Array(instances)}),

@@ -517,6 +517,12 @@ fn claim(
     for a in d.arrays.iter().flatten() {
         idx.push(lookup(a)?);
     }
+    if !KINDS.split(", ").any(|k| k == kind_name) {
+        return Err(at(
+            kspan,
+            format!("unknown kind '{kind_name}' (one of {KINDS})"),
+        ));
+    }
     let array_free = matches!(kind_name, "lower_bound" | "all");
     if idx.is_empty() && !array_free && kind_name != "lemma" {
         return Err(at(
