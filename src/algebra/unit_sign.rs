@@ -74,7 +74,7 @@ pub fn pieces(f: &RatFunc<Q>) -> Result<Vec<Piece>> {
         for e in ends.iter_mut() {
             e.0.refine(&w);
         }
-        w = w / BigRational::from_integer(2.into());
+        w /= BigRational::from_integer(2.into());
     }
     let sign_at = |x: &BigRational| -> Result<i32> {
         let v = f.eval(&Q(x.clone()))?;

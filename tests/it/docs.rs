@@ -132,6 +132,14 @@ const STEPS: &[Step] = &[
         args: &["derive", "--out", "target/guide/proofs", "--errata", "target/guide/errata.md"],
     },
     Step {
+        heading: "Your own claims: `redimu check FILE [--json] [--derive DIR]`",
+        prose: "Decides every claim of a claims file (`docs/claims.md`): here the claims of \
+                TM-296 that the vocabulary states, with the ledger's ids. The rows are those of \
+                `verify`; the exit status is 3 when some claim is not `holds` (0 when all are), \
+                for another project's CI. `--derive DIR` also writes the derivation document.",
+        args: &["check", "proofs/tm296.toml"],
+    },
+    Step {
         heading: "The figures: `redimu plot [--out DIR]`",
         prose: "Figs. 13–18 of the paper recomputed, and the 6S detection study, as SVG; by \
                 default into `docs/figures/`.",

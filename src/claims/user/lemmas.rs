@@ -24,9 +24,7 @@
 //!   of 2 to 4 entries, and any such support gives two pairs with nonzero faults and
 //!   one parity vector).
 
-use super::decide::{
-    fdi_ability, fixed_h, is_tight, one_failure_values, Decider, Outcome,
-};
+use super::decide::{fdi_ability, fixed_h, is_tight, one_failure_values, Decider, Outcome};
 use super::spec::{ClaimSpec, Lemma};
 use crate::algebra::unit_sign::{pieces, Piece};
 use crate::algebra::{OrderedField, RatFunc, Ring, Surd, Q};
