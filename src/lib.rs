@@ -5,6 +5,30 @@
 //! [`algebra`] (exact fields, polynomials, rational functions, the α-ring,
 //! matrices, real algebraic numbers) → `array` → `analyses` → `numeric`
 //! (the float cross-check, the only user of faer) → `claims` → `outputs`.
+//!
+//! # Example
+//!
+//! Build the paper's five-sensor cone 5S from its defining equations and get
+//! E_R(5,0)², the mean square error with no sensor failed, as an exact rational
+//! function of u = sin²α; it equals the closed form (4 − 3u)/(5u(1 − u)) exactly
+//! (rational functions are kept in lowest terms with a monic denominator, so equal
+//! functions are equal structurally).
+//!
+//! ```
+//! use redimu::algebra::{Poly, RatFunc, Q};
+//! use redimu::analyses::accuracy_report::accuracy;
+//!
+//! let five = redimu::array::system("5S")?;
+//! let report = accuracy(&five)?;
+//! let er2 = report.by_failures[0].er2.as_ref().expect("no set is singular");
+//! let closed = RatFunc::new(
+//!     Poly::new(vec![Q::int(4), Q::int(-3)]),             // 4 − 3u
+//!     Poly::new(vec![Q::int(0), Q::int(5), Q::int(-5)]),  // 5u − 5u²
+//! )?;
+//! assert_eq!(er2, &closed);
+//! assert_eq!(er2.fmt_var("u"), "(3/5*u - 4/5)/(u^2 - u)");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod algebra;
 pub mod analyses;

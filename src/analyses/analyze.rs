@@ -7,6 +7,10 @@
 //! efficiency bound/E; the reliability polynomial and MTTF; the parity
 //! dimension, detection and isolation, and the column index.
 
+use super::at_angle::{eval, At};
+use super::mission::Mission;
+use super::parity_float::{simulate_axes, SimOptions};
+use crate::numeric::SimReport;
 use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
 use super::fdi::{fdi, Ability};
 use super::minimize::alpha_deg;
@@ -20,12 +24,18 @@ use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepOptions};
 use crate::numeric::{column_separation, parity_basis, ColumnSeparation, DEFAULT_RANK_RTOL};
 
 /// Options of [`analyze`].
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct Options {
     /// Only m ≤ this.
     pub max_failures: Option<usize>,
     /// The float sweep's exhaustive limit and seed.
     pub sweep: SweepOptions,
+    /// `--alpha`/`--u`: a parametric array at this angle (instead of the file's).
+    pub at: Option<At>,
+    /// `--t`: P(t) at these times (units of t0).
+    pub times: Vec<f64>,
+    /// `--simulate`: the Monte Carlo study of detection and isolation.
+    pub simulate: Option<SimOptions>,
 }
 
 /// Most sensors for the parity/FDI part (a full n × n SVD).
@@ -46,6 +56,9 @@ pub struct Row {
     pub er2: Option<String>,
     /// E_T² of the worst set exactly (exact non-parametric arrays).
     pub worst_et2: Option<String>,
+    /// E_R(n,m)² exactly at the angle of `--u`/`--alpha` (exact parametric arrays; `None`
+    /// where E_R is undefined there).
+    pub er2_at: Option<Surd>,
 }
 
 impl Row {
@@ -80,6 +93,10 @@ pub struct Reliability {
     pub mttf: Q,
     /// How the working sets were found.
     pub method: String,
+    /// P(t) = Σ c_k e^(−r_k t), exactly.
+    pub mission: Mission,
+    /// The number of sets of kept sensors that span.
+    pub working_sets: u64,
 }
 
 /// Detection/isolation of k failures.
@@ -127,6 +144,33 @@ pub struct AnalyzeReport {
     pub parity: std::result::Result<Parity, String>,
     /// The options used.
     pub options: Options,
+    /// The unit axes âⱼ at the α evaluated (rows of H as the float parts use them).
+    pub unit_axes: Vec<[f64; 3]>,
+    /// The columns of M = (HᵀWH)⁻¹HᵀW of the full set (one [f64; 3] per sensor), `None`
+    /// when H has rank < 3 at the α evaluated.
+    pub m_columns: Option<Vec<[f64; 3]>>,
+    /// (t, P(t), a bound on its absolute error) at the times of `--t`.
+    pub p_at: Vec<(f64, f64, f64)>,
+    /// The Monte Carlo study of `--simulate`.
+    pub simulation: Option<SimReport>,
+}
+
+/// M = (HᵀWH)⁻¹HᵀW of unit axes âⱼ with weights wⱼ = 1/σⱼ² (W = diag wⱼ), the weighted
+/// least-squares estimator x̂ = M y; its column j is wⱼ G⁻¹âⱼ with G = Σⱼ wⱼ âⱼâⱼᵀ.
+/// `None` when G is singular (by [`crate::algebra::sym3::inverse`]'s test).
+pub fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {
+    use crate::algebra::sym3::{add, inverse, mul_vec, outer};
+    let g = unit
+        .iter()
+        .zip(w)
+        .fold([0.0; 6], |g, (a, &x)| add(&g, &outer(a, x)));
+    let gi = inverse(&g)?;
+    Some(
+        unit.iter()
+            .zip(w)
+            .map(|(a, &x)| mul_vec(&gi, a).map(|v| v * x))
+            .collect(),
+    )
 }
 
 /// The exact accuracy report of an array with exact axes (weighted when σ differ),
@@ -151,7 +195,20 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         accuracy = exact_accuracy(arr)?;
         reliability_report = Some(report_for_array(&e.array)?);
     }
-    let (alpha, alpha_source) = if arr.parametric {
+    if opts.at.is_some() && !arr.parametric {
+        return Err(Error::Usage(format!(
+            "--alpha/--u: the array '{}' does not depend on α",
+            arr.name
+        )));
+    }
+    let (alpha, alpha_source) = if let Some(at) = &opts.at {
+        let src = if at.exact {
+            format!("--u {}", at.u)
+        } else {
+            "--alpha".to_string()
+        };
+        (Some(at.alpha_deg), src)
+    } else if arr.parametric {
         match (arr.alpha_deg, &accuracy) {
             (Some(d), _) => (Some(d), "alpha_deg of the file".to_string()),
             (None, Some(acc)) => match acc.by_failures.iter().find_map(|b| {
@@ -185,10 +242,14 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
             sweep: sw,
             er2: None,
             worst_et2: None,
+            er2_at: None,
         };
         if let (Some(acc), Some(e)) = (&accuracy, &arr.exact) {
             let b = &acc.by_failures[m];
             row.er2 = b.er2.as_ref().map(|f| f.fmt_var("u"));
+            if let (Some(f), Some(at)) = (&b.er2, &opts.at) {
+                row.er2_at = eval(f, &at.u);
+            }
             if let (Some(f), false) = (&b.er2, arr.parametric) {
                 let exact = super::accuracy_report::constant_value(f).map(|q| q.to_f64());
                 if let (Some(x), Some(y)) = (exact, row.sweep.mean_et2()) {
@@ -221,7 +282,29 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
     }
     let reliability = reliability_part(arr, &rows, &reliability_report, mmax, &unit);
     let parity = parity_part(arr, &unit);
+    let p_at = match &reliability {
+        Ok(rel) => opts
+            .times
+            .iter()
+            .map(|&t| {
+                let (p, e) = rel.mission.at(t);
+                (t, p, e)
+            })
+            .collect(),
+        Err(_) => Vec::new(),
+    };
+    let simulation = match &opts.simulate {
+        Some(o) => Some(
+            simulate_axes(&unit, &[], o)
+                .map_err(|e| Error::Usage(format!("--simulate on '{}': {e}", arr.name)))?,
+        ),
+        None => None,
+    };
     Ok(AnalyzeReport {
+        m_columns: m_columns(&unit, &w),
+        unit_axes: unit,
+        p_at,
+        simulation,
         array: arr.clone(),
         alpha_deg: alpha,
         alpha_source,
@@ -230,7 +313,7 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         reliability_report,
         reliability,
         parity,
-        options: *opts,
+        options: opts.clone(),
     })
 }
 
@@ -252,6 +335,8 @@ fn reliability_part(
                 polynomial: Some(r.polynomial.clone()),
                 mttf: scale(r.mttf.clone())?,
                 method: "exact rank of every set of kept sensors (geometric route)".into(),
+                mission: Mission::from_polynomial(&r.polynomial, &lambda),
+                working_sets: r.geometric.sets.iter().filter(|s| s.spans).count() as u64,
             });
         }
         if mmax < n - 3 {
@@ -273,6 +358,8 @@ fn reliability_part(
         let p = from_working_sizes(n, sizes);
         let t = mttf(&p).map_err(|e| e.to_string())?;
         return Ok(Reliability {
+            mission: Mission::from_polynomial(&p, &lambda),
+            working_sets: rows.iter().map(|r| r.sweep.spanning).sum(),
             polynomial: Some(p),
             mttf: scale(t)?,
             method: format!(
@@ -307,6 +394,7 @@ fn reliability_part(
             }
         }
     }
+    let working_sets = f.iter().filter(|&&x| x == 1).count() as u64;
     // Möbius transform: c_T = Σ_{S⊆T} (−1)^{|T∖S|} f(S).
     for j in 0..n {
         for mask in 0..full {
@@ -315,28 +403,26 @@ fn reliability_part(
             }
         }
     }
-    // P(t) = Σ_T c_T e^{−λ(T) t}; MTTF = Σ_{T≠∅} c_T / λ(T).
-    let mut total = Q::zero();
-    for (mask, &c) in f.iter().enumerate().skip(1) {
-        if c == 0 {
-            continue;
-        }
-        let mut l = Q::zero();
-        for (j, r) in rates.iter().enumerate() {
-            if mask >> j & 1 == 1 {
-                l = l + r;
-            }
-        }
-        total = total + &Q::from_int(c).div(&l).map_err(|e| e.to_string())?;
-    }
+    // P(t) = Σ_T c_T e^{−λ(T) t}; MTTF = Σ_{T≠∅} c_T / λ(T) (super::mission).
+    let terms = f.iter().enumerate().filter(|(_, c)| **c != 0).map(|(mask, &c)| {
+        let l = rates
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| mask >> j & 1 == 1)
+            .fold(Q::zero(), |l, (_, r)| l + r);
+        (Q::from_int(c), l)
+    });
+    let mission = Mission::from_terms(terms);
     Ok(Reliability {
         polynomial: None,
-        mttf: total,
+        mttf: mission.mttf().map_err(|e| e.to_string())?,
         method: format!(
-            "unequal failure rates: P(t) = Σ_T c_T exp(−λ_T t) over the {} working sets ({} rank)",
-            f.len(),
+            "unequal failure rates: P(t) = Σ_T c_T exp(−λ_T t) from the {} sets of kept sensors that span ({} rank)",
+            working_sets,
             if exact.is_some() { "exact" } else { "float" }
         ),
+        mission,
+        working_sets,
     })
 }
 

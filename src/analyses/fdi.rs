@@ -9,11 +9,15 @@
 //!   nonzero proper subspace with such a vector: the unseen faults are
 //!   exactly those in ker V_S, a lower-dimensional set.
 //! * S and S' ≠ S are *confused* by the faults (f, f') in
-//!   K = ker [V_S | −V_S'] with all 2k entries nonzero. A subspace holds a
-//!   vector with every coordinate nonzero iff no coordinate vanishes on all
-//!   of it. The faults on S so confused are dense in A = π_S(K): `no` when
-//!   dim A = k (almost every fault on S is confused), else `conditional`
-//!   with the exceptional set A.
+//!   K = ker [V_S | −V_S'] with all 2k entries nonzero and a parity vector
+//!   V_S f = V_S' f' ≠ 0. A subspace holds a vector with every coordinate
+//!   nonzero iff no coordinate vanishes on all of it. K always holds
+//!   ker V_S × ker V_S', the pairs of faults that neither set shows (those are
+//!   undetected, not confused); there is a confusion iff K has full support and
+//!   is larger (dim K > dim ker V_S + dim ker V_S'), since the full-support
+//!   vectors of K are then not all in that proper subspace. The faults on S so
+//!   confused are dense in A = π_S(K): `no` when dim A = k and V_S ≠ 0 (almost
+//!   every fault on S is confused), else `conditional` with the exceptional set A.
 //!
 //! A size k is `yes` when every k-set is, `no` when some k-set is `no`,
 //! else `conditional`.
@@ -124,6 +128,8 @@ fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
     let sets: Vec<Vec<usize>> = combinations(n, k).collect();
     let mut detected = Ability::Yes;
     let mut unseen = Vec::new();
+    // dim ker V_S per set
+    let mut kernel_dim = Vec::with_capacity(sets.len());
     for s in &sets {
         let vs = columns(v, s, 1);
         let ker = if vs.is_empty() {
@@ -133,6 +139,7 @@ fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
         } else {
             linear::nullspace(&Matrix::from_rows(vs))
         };
+        kernel_dim.push(ker.len());
         if linear::span_has_full_support(&ker, k) {
             let all = ker.len() == k;
             detected = detected.worst(Ability::failing(all));
@@ -146,7 +153,7 @@ fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
     let mut isolated = Ability::Yes;
     let mut confused = Vec::new();
     for (a, s) in sets.iter().enumerate() {
-        for t in &sets[a + 1..] {
+        for (b, t) in sets.iter().enumerate().skip(a + 1) {
             let mut m = columns(v, s, 1);
             for (row, extra) in m.iter_mut().zip(columns(v, t, -1)) {
                 row.extend(extra);
@@ -156,14 +163,16 @@ fn fdi_k<F: Field>(v: &[Vec<F>], n: usize, k: usize) -> FdiRow {
             } else {
                 linear::nullspace(&Matrix::from_rows(m))
             };
-            if !linear::span_has_full_support(&kern, 2 * k) {
+            if kern.len() == kernel_dim[a] + kernel_dim[b]
+                || !linear::span_has_full_support(&kern, 2 * k)
+            {
                 continue;
             }
             let proj = |lo: usize| -> usize {
                 let rows: Vec<Vec<F>> = kern.iter().map(|x| x[lo..lo + k].to_vec()).collect();
                 linear::rank(&Matrix::from_rows(rows))
             };
-            let all = proj(0) == k || proj(k) == k;
+            let all = (proj(0) == k && kernel_dim[a] < k) || (proj(k) == k && kernel_dim[b] < k);
             isolated = isolated.worst(Ability::failing(all));
             confused.push(Confusion {
                 set: s.clone(),

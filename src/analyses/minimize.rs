@@ -151,3 +151,39 @@ pub fn minimize_unit(f: &RatFunc<Q>) -> Result<Minimum> {
 pub fn alpha_deg(u: &RealAlg) -> f64 {
     u.to_f64().clamp(0.0, 1.0).sqrt().asin().to_degrees()
 }
+
+/// What it costs to take E_R at u₀ instead of at its minimiser u*, in the paper's terms:
+/// E_R(u₀) = √f(u₀) and E_R* = √f(u*) exactly, the penalty E_R(u₀)/E_R* − 1 and the
+/// angle distance |α₀ − α*|, for f = E_R² and f's minimum `m`.
+#[derive(Clone, Debug)]
+pub struct Cost {
+    /// E_R at u₀, exactly.
+    pub er_at: RealAlg,
+    /// The minimum E_R*, exactly.
+    pub er_min: RealAlg,
+    /// 100 (E_R(u₀)/E_R* − 1), from the exact values (each rounded to f64 once).
+    pub percent: f64,
+    /// |α₀ − α*| in degrees, to the nearest minimiser.
+    pub alpha_distance_deg: f64,
+}
+
+/// The [`Cost`] of u₀ for f with minimum `m` (`None` when f has no attained minimum).
+pub fn cost_of(f: &RatFunc<Q>, m: &Minimum, u0: &RealAlg) -> crate::algebra::Result<Option<Cost>> {
+    let (Some(v), Some(_)) = (&m.min_value, m.minimizers.first()) else {
+        return Ok(None);
+    };
+    let er_at = u0.eval_ratfunc(f)?.sqrt()?;
+    let er_min = v.sqrt()?;
+    let a0 = alpha_deg(u0);
+    let alpha_distance_deg = m
+        .minimizers
+        .iter()
+        .map(|u| (alpha_deg(u) - a0).abs())
+        .fold(f64::INFINITY, f64::min);
+    Ok(Some(Cost {
+        percent: 100.0 * (er_at.to_f64() / er_min.to_f64() - 1.0),
+        er_at,
+        er_min,
+        alpha_distance_deg,
+    }))
+}

@@ -10,10 +10,12 @@
 pub mod accuracy;
 pub mod accuracy_report;
 pub mod analyze;
+pub mod at_angle;
 pub mod blocks;
 pub mod design;
 pub mod fdi;
 pub mod minimize;
+pub mod mission;
 pub mod parity;
 pub mod parity_beta;
 pub mod parity_float;

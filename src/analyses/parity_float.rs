@@ -181,17 +181,27 @@ pub struct SimOptions {
     pub p_fa: f64,
     /// Number of faulty sensors, drawn at random in each trial.
     pub k: usize,
+    /// Noise σ of every sensor (the bias b is in units of it).
+    pub sigma: f64,
 }
 
+/// The defaults of [`SimOptions`], as `--help` shows them.
+pub const DEFAULT_TRIALS: u64 = 100_000;
+/// The seed of `parity --simulate`.
+pub const DEFAULT_SEED: u64 = 296;
+/// The false-alarm probability of the χ² test.
+pub const DEFAULT_P_FA: f64 = 1e-3;
+
 impl Default for SimOptions {
-    /// b = 0, 1, …, 10; 10⁵ trials; seed 296; P_fa = 10⁻³; one fault.
+    /// b = 0, 1, …, 10; 10⁵ trials; seed 296; P_fa = 10⁻³; one fault; σ = 1.
     fn default() -> Self {
         SimOptions {
             biases: (0..=10).map(f64::from).collect(),
-            trials: 100_000,
-            seed: 296,
-            p_fa: 1e-3,
+            trials: DEFAULT_TRIALS,
+            seed: DEFAULT_SEED,
+            p_fa: DEFAULT_P_FA,
             k: 1,
+            sigma: 1.0,
         }
     }
 }
@@ -220,15 +230,8 @@ pub fn simulate_at(
     let (s, c) = deg.to_radians().sin_cos();
     let h = h_f64(arr, s, c);
     let rel = relations_f64(arr, relations, s, c);
-    let mut cfg = SimConfig::new(&h, opts.seed);
-    cfg.biases = opts.biases.clone();
-    cfg.trials = opts.trials;
-    cfg.p_fa = opts.p_fa;
-    cfg.faults = numeric::FaultSpec::Random { k: opts.k };
-    if !rel.is_empty() {
-        cfg.relations = Some(rel.iter().map(|(_, v)| v.clone()).collect());
-    }
-    let report = numeric::simulate(&cfg).map_err(|e| AlgebraError::Domain {
+    let vectors: Vec<Vec<f64>> = rel.iter().map(|(_, v)| v.clone()).collect();
+    let report = simulate_axes(&h, &vectors, opts).map_err(|e| AlgebraError::Domain {
         message: format!("simulation of {}: {e}", arr.name),
     })?;
     Ok(SimStudy {
@@ -237,4 +240,23 @@ pub fn simulate_at(
         relations: rel.into_iter().map(|(n, _)| n).collect(),
         report,
     })
+}
+
+/// Runs [`numeric::simulate`] on f64 axes with the options of a study, and with the
+/// relations (each of length n) as the isolation pattern when there are any.
+pub fn simulate_axes(
+    axes: &[[f64; 3]],
+    relations: &[Vec<f64>],
+    opts: &SimOptions,
+) -> std::result::Result<SimReport, numeric::NumericError> {
+    let mut cfg = SimConfig::new(axes, opts.seed);
+    cfg.biases = opts.biases.clone();
+    cfg.trials = opts.trials;
+    cfg.p_fa = opts.p_fa;
+    cfg.sigma = opts.sigma;
+    cfg.faults = numeric::FaultSpec::Random { k: opts.k };
+    if !relations.is_empty() {
+        cfg.relations = Some(relations.to_vec());
+    }
+    numeric::simulate(&cfg)
 }

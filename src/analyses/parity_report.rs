@@ -78,7 +78,12 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
         .map(|v| clear_denominators(v))
         .collect();
     let float = float_check(&arr, &generic, &relations)?;
-    let span = span_checks(&arr, &relations)?;
+    // A system the paper gives no relations for (the orthogonal ones) has no span to check.
+    let span = if relations.is_empty() {
+        Vec::new()
+    } else {
+        span_checks(&arr, &relations)?
+    };
     let eq3 = (name == "4S-1").then(eq3_check).transpose()?;
     let moved = moved_relations(&arr, &relations);
     let kmax = generic.len();

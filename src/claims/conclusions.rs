@@ -7,7 +7,7 @@ use super::support::{angle_in, at, contains, minimizers, paper_number, u_json};
 use super::verdict::{CheckResult, ClaimResult, Method, Verdict};
 use crate::algebra::{parse_real_alg, RealAlg, Ring, Surd};
 use crate::analyses::accuracy::all_set_errors;
-use crate::analyses::minimize::alpha_deg;
+use crate::analyses::minimize::{alpha_deg, cost_of};
 use crate::array::systems::SKEWED_NAMES;
 use crate::outputs::exact_text::sqrt_text;
 use crate::paper::formulas::{IMPROVEMENTS, TABLE3};
@@ -122,9 +122,25 @@ fn alpha_independent(ctx: &Ctx) -> CheckResult {
         let same = sets
             .iter()
             .all(|(_, v)| v.len() == first.len() && v.iter().all(|u| contains(&first, u)));
+        // the size of the finding: each E_R(n,m) at the first m's optimum against its own
+        let mut costs = Vec::new();
+        if let (false, Some(u0)) = (same, first.first()) {
+            for (m, v) in &sets {
+                if v.len() == first.len() && v.iter().all(|u| contains(&first, u)) {
+                    continue;
+                }
+                let b = ctx.by_failures(id, name, *m)?;
+                if let (Some(f), Some(mm)) = (&b.er2, &b.minimum) {
+                    if let Some(c) = cost_of(f, mm, u0).map_err(|e| err(id, e))? {
+                        costs.push((*m, c));
+                    }
+                }
+            }
+        }
         if !same {
+            let m0 = sets.first().map_or(0, |s| s.0);
             bad.push(format!(
-                "{name}: {}",
+                "{name}: {}{}",
                 sets.iter()
                     .map(|(m, v)| format!(
                         "m = {m} at α = {}",
@@ -134,10 +150,26 @@ fn alpha_independent(ctx: &Ctx) -> CheckResult {
                             .join("/")
                     ))
                     .collect::<Vec<_>>()
-                    .join(", ")
+                    .join(", "),
+                costs
+                    .iter()
+                    .map(|(m, c)| format!(
+                        "; at the m = {m0} optimum E_R({},{m}) = {:.6} against {:.6} (+{:.2} %, {:.4}° away)",
+                        arr.n(),
+                        c.er_at.to_f64(),
+                        c.er_min.to_f64(),
+                        c.percent,
+                        c.alpha_distance_deg
+                    ))
+                    .collect::<String>()
             ));
         }
-        rows.push(json!({"system": name, "by_m": sets.iter().map(|(m, v)| json!({"m": m, "minimizers": u_json(v)})).collect::<Vec<_>>(), "same": same}));
+        rows.push(json!({"system": name, "by_m": sets.iter().map(|(m, v)| json!({"m": m, "minimizers": u_json(v)})).collect::<Vec<_>>(), "same": same,
+            "cost": costs.iter().map(|(m, c)| json!({
+                "m": m, "er_at_first_optimum": c.er_at.to_string(), "er_at_first_optimum_f64": c.er_at.to_f64(),
+                "er_min": c.er_min.to_string(), "er_min_f64": c.er_min.to_f64(),
+                "penalty_percent": c.percent, "alpha_distance_deg": c.alpha_distance_deg,
+            })).collect::<Vec<_>>()}));
     }
     Ok(ClaimResult::new(
         id,

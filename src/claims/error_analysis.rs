@@ -6,7 +6,7 @@ use super::support::{angle_in, contains, minimizers, paper_function, paper_numbe
 use super::verdict::{CheckResult, ClaimResult, Method, Verdict};
 use crate::algebra::{Ring, Surd};
 use crate::analyses::accuracy::all_set_errors;
-use crate::analyses::minimize::alpha_deg;
+use crate::analyses::minimize::{alpha_deg, cost_of};
 use crate::array::systems::SKEWED_NAMES;
 use crate::paper::formulas::{
     ErFormula, Selection, EQ57_ES_SQUARED, ER_FORMULAS, OPTIMAL_SOLIDS, SELECTIONS, TABLE3,
@@ -370,9 +370,14 @@ fn select(ctx: &Ctx, s: &Selection) -> CheckResult {
             ),
         };
         ok &= good;
+        // the size of the finding: E_R at the criterion's angle against the true minimum
+        let cost = match (good, crit_min.as_ref().and_then(|c| c.first()), &b.er2, &b.minimum) {
+            (false, Some(u0), Some(f), Some(mm)) => cost_of(f, mm, u0).map_err(|e| err(&id, e))?,
+            _ => None,
+        };
         if !good {
             failures.push(format!(
-                "E_R({},{}) is minimised at {}",
+                "E_R({},{}) is minimised at {}{}",
                 n,
                 m,
                 mins.as_ref()
@@ -381,10 +386,22 @@ fn select(ctx: &Ctx, s: &Selection) -> CheckResult {
                         .map(|u| format!("u = {u} (α = {:.4}°)", alpha_deg(u)))
                         .collect::<Vec<_>>()
                         .join(", "))
-                    .unwrap_or_default()
+                    .unwrap_or_default(),
+                cost.as_ref().map_or(String::new(), |c| format!(
+                    "; at the criterion's α, E_R({n},{m}) = {:.6} against the optimum {:.6} (+{:.2} %, {:.4}° away)",
+                    c.er_at.to_f64(),
+                    c.er_min.to_f64(),
+                    c.percent,
+                    c.alpha_distance_deg
+                ))
             ));
         }
-        rows.push(json!({"m": m, "constant": mins.is_none(), "minimizers": mins.as_ref().map(|v| u_json(v)), "minimised_by_criterion": good}));
+        rows.push(json!({"m": m, "constant": mins.is_none(), "minimizers": mins.as_ref().map(|v| u_json(v)), "minimised_by_criterion": good,
+            "cost": cost.as_ref().map(|c| json!({
+                "er_at_criterion": c.er_at.to_string(), "er_at_criterion_f64": c.er_at.to_f64(),
+                "er_min": c.er_min.to_string(), "er_min_f64": c.er_min.to_f64(),
+                "penalty_percent": c.percent, "alpha_distance_deg": c.alpha_distance_deg,
+            }))}));
     }
     let crit_text = crit_min
         .as_ref()

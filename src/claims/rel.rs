@@ -3,7 +3,7 @@
 //! and [`crate::analyses::blocks`] when it runs.
 
 use super::verdict::{fail_check, CheckResult, ClaimResult, Method, Verdict};
-use crate::algebra::{Poly, Result, Q};
+use crate::algebra::{Poly, Result, ToF64, Q};
 use crate::analyses::blocks::{eq27, Block};
 use crate::analyses::reliability::{report, table1_poly, ReliabilityReport};
 use crate::analyses::reliability_poly::{compare, from_working_sizes, Comparison};
@@ -123,13 +123,30 @@ fn table1_claim(id: &str, name: &str) -> CheckResult {
             .iter()
             .filter(|e| e.polynomial != printed)
             .map(|e| {
-                json!({"u": e.u.to_string(), "alpha_deg": e.alpha_deg,
+                let there = crate::analyses::reliability_poly::mttf(&e.polynomial)?;
+                Ok(json!({"u": e.u.to_string(), "alpha_deg": e.alpha_deg,
                   "singular_sets": e.singular.iter().map(|k| r.names(k)).collect::<Vec<_>>(),
-                  "reliability_there": poly_json(&e.polynomial)})
+                  "reliability_there": poly_json(&e.polynomial),
+                  "mttf_there": there.to_string(), "mttf_there_f64": there.to_f64(),
+                  "mttf_generic": r.geometric_mttf.to_string(),
+                  "mttf_change_percent": 100.0 * (there.to_f64() / r.geometric_mttf.to_f64() - 1.0)}))
             })
-            .collect();
+            .collect::<Result<Vec<Value>>>()
+            .map_err(fail_check(id))?;
         if !exc.is_empty() {
-            excluded.push(format!("{sys} at {}", alpha_list(&r)));
+            // the size of the finding: the MTTF at the exceptional angle against generic α
+            let sizes: Vec<String> = exc
+                .iter()
+                .map(|e| {
+                    format!(
+                        "MTTF there {} t0 against {} t0 ({:+.1} %)",
+                        e["mttf_there"].as_str().unwrap_or(""),
+                        e["mttf_generic"].as_str().unwrap_or(""),
+                        e["mttf_change_percent"].as_f64().unwrap_or(f64::NAN)
+                    )
+                })
+                .collect();
+            excluded.push(format!("{sys} at {} ({})", alpha_list(&r), sizes.join("; ")));
         }
         per_system.push(json!({
             "system": sys,

@@ -6,7 +6,8 @@
 //!
 //! E_T(F)² = tr G_F⁻¹ = tr adj G_F / det G_F,
 //!
-//! both in closed form for a symmetric 3×3 matrix. Sets are enumerated in
+//! both in closed form for a symmetric 3×3 matrix; the error of body axis i alone is
+//! E_xi(F)² = (G_F⁻¹)ᵢᵢ = (adj G_F)ᵢᵢ / det G_F, so E_T² = E_x1² + E_x2² + E_x3². Sets are enumerated in
 //! lexicographic order with a stack of partial downdates, so moving to the
 //! next set costs one 6-entry subtraction per changed position. This is the
 //! normal-equations route; [`super::failures`] (thin SVD of H_F) is the
@@ -40,6 +41,8 @@ use rand_pcg::Pcg64Mcg;
 pub const SWEEP_DET_RTOL: f64 = crate::algebra::sym3::DET_RTOL;
 /// Default number of failure sets past which one m is sampled.
 pub const EXHAUSTIVE_LIMIT: u64 = 200_000;
+/// Default seed of the sampler (1592600928; printed in decimal).
+pub const DEFAULT_SEED: u64 = 0x5eed_2960;
 /// How many singular sets are listed (all are counted).
 pub const SINGULAR_LISTED: usize = 200;
 
@@ -56,7 +59,7 @@ impl Default for SweepOptions {
     fn default() -> Self {
         SweepOptions {
             limit: EXHAUSTIVE_LIMIT,
-            seed: 0x5eed_2960,
+            seed: DEFAULT_SEED,
         }
     }
 }
@@ -74,6 +77,10 @@ pub struct Sweep {
     pub spanning: u64,
     /// Σ E_T² over the spanning sets.
     pub sum_et2: f64,
+    /// Σ E_xi² (i = 1, 2, 3) over the spanning sets.
+    pub sum_ex2: [f64; 3],
+    /// The largest E_xi² over the spanning sets, per axis (each from its own set).
+    pub worst_ex2: [f64; 3],
     /// Σ 9 / tr G_F over the spanning sets (the Pejsa bound E_T² ≥ 9 / tr G_F).
     pub sum_bound2: f64,
     /// The largest E_T² and its failure set (first in enumeration order on ties).
@@ -91,6 +98,16 @@ impl Sweep {
     pub fn mean_et2(&self) -> Option<f64> {
         (self.singular_count == 0 && self.sets > 0).then(|| self.sum_et2 / self.sets as f64)
     }
+    /// (RMS E_x1, E_x2, E_x3) = √(mean (G_F⁻¹)ᵢᵢ) over all sets, `None` when some set
+    /// is singular.
+    pub fn ex_rms(&self) -> Option<[f64; 3]> {
+        (self.singular_count == 0 && self.sets > 0)
+            .then(|| self.sum_ex2.map(|x| (x / self.sets as f64).sqrt()))
+    }
+    /// (worst E_x1, E_x2, E_x3) = √(max (G_F⁻¹)ᵢᵢ) over the spanning sets.
+    pub fn ex_worst(&self) -> Option<[f64; 3]> {
+        (self.spanning > 0).then(|| self.worst_ex2.map(f64::sqrt))
+    }
     /// Mean E_T² over the spanning sets only.
     pub fn mean_et2_spanning(&self) -> Option<f64> {
         (self.spanning > 0).then(|| self.sum_et2 / self.spanning as f64)
@@ -101,7 +118,7 @@ impl Sweep {
     }
 }
 
-use crate::algebra::sym3::{inv_trace, outer, sub, Sym3 as G6};
+use crate::algebra::sym3::{adj_det, outer, spans, sub, trace, Sym3 as G6};
 
 /// C(n, m) saturating at u64::MAX.
 pub use crate::array::failure_sets::binomial_u64 as binomial_sat;
@@ -114,32 +131,38 @@ impl Acc {
     #[inline(always)]
     fn add(&mut self, g: &G6, set: &[usize]) {
         self.out.sets += 1;
-        match inv_trace(g) {
-            Some((t, b)) => {
-                self.out.spanning += 1;
-                self.out.sum_et2 += t;
-                self.out.sum_bound2 += b;
-                let better = match &self.out.worst {
-                    None => true,
-                    Some((_, w)) => t > *w,
-                };
-                if better {
-                    match &mut self.out.worst {
-                        Some((s, w)) => {
-                            s.clear();
-                            s.extend_from_slice(set);
-                            *w = t;
-                        }
-                        None => self.out.worst = Some((set.to_vec(), t)),
-                    }
-                    self.out.worst_bound2 = b;
-                }
+        let (adj, det) = adj_det(g);
+        if spans(g, det) {
+            // as sym3::inv_trace, with the diagonal of G⁻¹ kept
+            let t = (adj[0] + adj[3] + adj[5]) / det;
+            let b = 9.0 / trace(g);
+            for (i, k) in [0, 3, 5].into_iter().enumerate() {
+                let x = adj[k] / det;
+                self.out.sum_ex2[i] += x;
+                self.out.worst_ex2[i] = self.out.worst_ex2[i].max(x);
             }
-            None => {
-                self.out.singular_count += 1;
-                if self.out.singular.len() < SINGULAR_LISTED {
-                    self.out.singular.push(set.to_vec());
+            self.out.spanning += 1;
+            self.out.sum_et2 += t;
+            self.out.sum_bound2 += b;
+            let better = match &self.out.worst {
+                None => true,
+                Some((_, w)) => t > *w,
+            };
+            if better {
+                match &mut self.out.worst {
+                    Some((s, w)) => {
+                        s.clear();
+                        s.extend_from_slice(set);
+                        *w = t;
+                    }
+                    None => self.out.worst = Some((set.to_vec(), t)),
                 }
+                self.out.worst_bound2 = b;
+            }
+        } else {
+            self.out.singular_count += 1;
+            if self.out.singular.len() < SINGULAR_LISTED {
+                self.out.singular.push(set.to_vec());
             }
         }
     }
@@ -164,6 +187,8 @@ pub fn sweep(unit: &[[f64; 3]], w: &[f64], m: usize, opts: &SweepOptions) -> Swe
             exhaustive: total <= opts.limit,
             spanning: 0,
             sum_et2: 0.0,
+            sum_ex2: [0.0; 3],
+            worst_ex2: [0.0; 3],
             sum_bound2: 0.0,
             worst: None,
             worst_bound2: 0.0,

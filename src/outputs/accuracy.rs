@@ -1,7 +1,10 @@
 //! `redimu accuracy SYSTEM`: the report as text and as JSON.
 
+use super::words::count;
 use super::exact_text::{dec, sqrt_text};
 use crate::analyses::accuracy_report::{AccuracyReport, ByFailures};
+use crate::algebra::{Surd, ToF64};
+use crate::analyses::at_angle::{er2_at, near_exception, sqrt_f64, At};
 use crate::analyses::minimize::{alpha_deg, Limit};
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -92,14 +95,23 @@ pub fn human(r: &AccuracyReport) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "{}: {} sensors ({}), u = sin²α{}",
+        "{}: {} sensors ({}), {}",
         r.system,
         n,
         r.sensors.join(" "),
-        if r.parametric { "" } else { " (fixed array)" }
+        if r.parametric {
+            "E_R as a function of u = sin²α"
+        } else {
+            "a fixed array (no angle α)"
+        }
     );
     for b in &r.by_failures {
-        let _ = writeln!(out, "\nm = {} failed ({} failure sets)", b.m, b.sets);
+        let _ = writeln!(
+            out,
+            "\nm = {} failed ({})",
+            b.m,
+            count(b.sets, "failure set", "failure sets")
+        );
         match &b.er2 {
             None => {
                 let sets: Vec<String> = b
@@ -158,10 +170,101 @@ pub fn human(r: &AccuracyReport) -> String {
         if let Some(fc) = &b.float {
             let _ = writeln!(
                 out,
-                "  float check  {} angles, largest relative difference {:.1e} (tolerance {:.0e})",
-                fc.points, fc.max_rel_diff, fc.tolerance
+                "  float check  {}, largest relative difference {:.1e} (tolerance {:.0e})",
+                count(fc.points as u64, "angle", "angles"),
+                fc.max_rel_diff, fc.tolerance
             );
         }
     }
     out
+}
+
+/// The value of E_R(n,m)² at the angle as text: exact with `--u`, else the f64 of the
+/// exact value at the f64 u, each with the relative error of the rounding.
+fn at_value(x: &Surd, at: &At) -> String {
+    let e = x.f64_rel_error_bound();
+    let (er, ee) = sqrt_f64(x);
+    if at.exact {
+        format!(
+            "E_R² = {x} ≈ {:.12}, E_R ≈ {er:.12} (relative error ≤ {:.0e})",
+            x.to_f64(),
+            e.max(ee)
+        )
+    } else {
+        format!(
+            "E_R² ≈ {:.12}, E_R ≈ {er:.12} (exact at this u, rounded: relative error ≤ {:.0e})",
+            x.to_f64(),
+            e.max(ee)
+        )
+    }
+}
+
+/// The angle's place in text: `α = 30° (u = sin²α = 1/4)`.
+fn place(at: &At) -> String {
+    if at.exact {
+        format!("α = {:.6}° (u = sin²α = {})", at.alpha_deg, at.u)
+    } else {
+        format!(
+            "α = {}° (u = sin²α rounded to f64 = {:e}, taken exactly)",
+            at.alpha_deg,
+            at.u_f64()
+        )
+    }
+}
+
+/// The lines `accuracy --alpha/--u` adds: E_R(n,m) at that angle for every m.
+pub fn at_angle_human(r: &AccuracyReport, at: &At) -> String {
+    let n = r.sensors.len();
+    let mut out = format!("\nat {}:\n", place(at));
+    let singular: Vec<(String, f64)> = r
+        .by_failures
+        .iter()
+        .flat_map(|b| b.singular.iter().map(|s| (s.u.to_string(), s.alpha_deg)))
+        .collect();
+    for (b, v) in r.by_failures.iter().zip(er2_at(r, at)) {
+        let _ = match v {
+            Some(x) => writeln!(out, "  m = {}: {}", b.m, at_value(&x, at)),
+            None => writeln!(
+                out,
+                "  m = {}: E_R({n},{}) undefined here (a failure set loses rank)",
+                b.m, b.m
+            ),
+        };
+    }
+    if !at.exact {
+        if let Some((u, a)) = near_exception(at.alpha_deg, &singular) {
+            let _ = writeln!(
+                out,
+                "  note: α is within 1e-9° of the singular angle {a:.9}° (u = {u}); --u gives it exactly"
+            );
+        }
+    }
+    out
+}
+
+/// Adds `alpha_deg`, `u`, `u_f64`, `u_exact` at the top level and `at_angle` (`er2`
+/// exact with `--u`, `er2_f64`, `er_f64`, `rel_error_bound`; null where E_R is
+/// undefined there) to each `by_failures` row.
+pub fn add_at_angle_json(r: &AccuracyReport, at: &At, v: &mut Value) {
+    v["alpha_deg"] = json!(at.alpha_deg);
+    v["u"] = json!(at.u.to_string());
+    v["u_f64"] = json!(at.u_f64());
+    v["u_exact"] = json!(at.exact);
+    let values = er2_at(r, at);
+    if let Some(rows) = v["by_failures"].as_array_mut() {
+        for (row, x) in rows.iter_mut().zip(values) {
+            row["at_angle"] = match x {
+                Some(x) => {
+                    let (er, ee) = sqrt_f64(&x);
+                    json!({
+                        "er2": at.exact.then(|| x.to_string()),
+                        "er2_f64": x.to_f64(),
+                        "er_f64": er,
+                        "rel_error_bound": x.f64_rel_error_bound().max(ee),
+                    })
+                }
+                None => Value::Null,
+            };
+        }
+    }
 }

@@ -1,5 +1,8 @@
 //! `redimu analyze FILE`: the report as text and as JSON.
 
+use super::csv::{field, num, table};
+use super::words::count;
+use crate::algebra::ToF64;
 use crate::analyses::analyze::AnalyzeReport;
 use crate::numeric::sweep::SWEEP_DET_RTOL;
 use serde_json::{json, Value};
@@ -37,6 +40,10 @@ pub fn json(r: &AnalyzeReport) -> Value {
                 "bound_f64": b.bound(),
                 "efficiency": b.efficiency(),
                 "worst_efficiency": b.worst_efficiency(),
+                "ex_rms_f64": b.sweep.ex_rms(),
+                "ex_worst_f64": b.sweep.ex_worst(),
+                "er2_at": r.options.at.as_ref().filter(|a| a.exact).and(b.er2_at.as_ref()).map(|x| x.to_string()),
+                "er_at_f64": b.er2_at.as_ref().map(|x| x.to_f64().sqrt()),
                 "singular_count": b.sweep.singular_count,
                 "singular_sets": b.sweep.singular.iter().map(|s| names(r, s)).collect::<Vec<_>>(),
             })
@@ -48,6 +55,8 @@ pub fn json(r: &AnalyzeReport) -> Value {
             "mttf": rel.mttf.to_string(),
             "mttf_f64": crate::algebra::ToF64::to_f64(&rel.mttf),
             "method": rel.method,
+            "p_t": rel.mission.to_string(),
+            "working_sets": rel.working_sets,
         }),
         Err(why) => json!({ "not_computed": why }),
     };
@@ -73,6 +82,11 @@ pub fn json(r: &AnalyzeReport) -> Value {
         "parametric": r.array.parametric,
         "sensors": r.array.sensors,
         "alpha_deg": r.alpha_deg,
+        "u": r.options.at.as_ref().map(|a| a.u.to_string()),
+        "array": array_json(r),
+        "m_matrix": r.m_columns.as_ref().map(|c| (0..3).map(|i| c.iter().map(|col| col[i]).collect::<Vec<_>>()).collect::<Vec<_>>()),
+        "p_at": r.p_at.iter().map(|&(t, p, e)| json!({"t": t, "p_f64": p, "p_error_bound": e})).collect::<Vec<_>>(),
+        "simulation": r.simulation.as_ref().map(super::parity::sim_report_json),
         "alpha_source": if r.alpha_deg.is_some() { Some(&r.alpha_source) } else { None },
         "sweep": {
             "exhaustive_limit": r.options.sweep.limit,
@@ -85,6 +99,102 @@ pub fn json(r: &AnalyzeReport) -> Value {
         "accuracy": r.accuracy.as_ref().map(super::accuracy::json),
         "reliability_report": r.reliability_report.as_ref().map(super::reliability::json),
     })
+}
+
+/// The `array` of the JSON: each sensor as built (unit axis at the α evaluated, σ, λ).
+fn array_json(r: &AnalyzeReport) -> Value {
+    let a = &r.array;
+    Value::Array(
+        (0..a.n())
+            .map(|j| {
+                json!({
+                    "name": a.sensors[j],
+                    "axis": r.unit_axes[j],
+                    "sigma": a.sigma_f64[j],
+                    "failure_rate": a.failure_rates[j].to_f64(),
+                })
+            })
+            .collect(),
+    )
+}
+
+/// The CSV tables of `analyze --csv DIR`: `array.csv` (each sensor: unit axis, σ, λ and
+/// its column of M), `m_matrix.csv` (M, one row per body axis), `by_failures.csv` (per
+/// m: E_R, worst E_T, the bound, RMS and worst E_x1…E_x3, E_R² exactly) and, with
+/// `--t`, `p_at.csv`.
+pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
+    let a = &r.array;
+    let col = |j: usize, i: usize| num(r.m_columns.as_ref().map(|c| c[j][i]));
+    let sensors: Vec<Vec<String>> = (0..a.n())
+        .map(|j| {
+            let mut row = vec![field(&a.sensors[j])];
+            row.extend(r.unit_axes[j].iter().map(|x| num(Some(*x))));
+            row.push(num(Some(a.sigma_f64[j])));
+            row.push(num(Some(a.failure_rates[j].to_f64())));
+            row.extend((0..3).map(|i| col(j, i)));
+            row
+        })
+        .collect();
+    let mut out = vec![(
+        "array.csv",
+        table(
+            &["name", "h1", "h2", "h3", "sigma", "failure_rate", "m1", "m2", "m3"],
+            &sensors,
+        ),
+    )];
+    let mut header = vec!["row".to_string()];
+    header.extend(a.sensors.iter().cloned());
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    let m_rows: Vec<Vec<String>> = (0..3)
+        .map(|i| {
+            let mut row = vec![format!("x{}", i + 1)];
+            row.extend((0..a.n()).map(|j| col(j, i)));
+            row
+        })
+        .collect();
+    out.push(("m_matrix.csv", table(&header, &m_rows)));
+    let ex = |x: Option<[f64; 3]>, i: usize| num(x.map(|v| v[i]));
+    let rows: Vec<Vec<String>> = r
+        .rows
+        .iter()
+        .map(|b| {
+            let mut row = vec![
+                b.m.to_string(),
+                b.total.to_string(),
+                b.sweep.sets.to_string(),
+                b.sweep.exhaustive.to_string(),
+                num(b.er_f64()),
+                num(b.worst_et_f64()),
+                num(b.bound()),
+                num(b.efficiency()),
+            ];
+            row.extend((0..3).map(|i| ex(b.sweep.ex_rms(), i)));
+            row.extend((0..3).map(|i| ex(b.sweep.ex_worst(), i)));
+            row.push(b.sweep.singular_count.to_string());
+            row.push(field(b.er2.as_deref().unwrap_or("")));
+            row
+        })
+        .collect();
+    out.push((
+        "by_failures.csv",
+        table(
+            &[
+                "m", "sets", "examined", "exhaustive", "er", "worst_et", "bound", "efficiency",
+                "ex1_rms", "ex2_rms", "ex3_rms", "ex1_worst", "ex2_worst", "ex3_worst",
+                "singular_count", "er2",
+            ],
+            &rows,
+        ),
+    ));
+    if !r.p_at.is_empty() {
+        let rows: Vec<Vec<String>> = r
+            .p_at
+            .iter()
+            .map(|&(t, p, e)| vec![num(Some(t)), num(Some(p)), num(Some(e))])
+            .collect();
+        out.push(("p_at.csv", table(&["t", "p", "p_error_bound"], &rows)));
+    }
+    out
 }
 
 fn opt(x: Option<f64>) -> String {
@@ -110,17 +220,30 @@ pub fn human(r: &AnalyzeReport) -> String {
     if let Some(d) = r.alpha_deg {
         let _ = writeln!(s, "float figures at α = {d:.6}° ({})", r.alpha_source);
     }
+    sensors_table(r, &mut s);
     let _ = writeln!(
         s,
-        "failure sets: exhaustive up to {} per m, else {} sampled (seed {:#x}); rank test det G_S > {:e}·(tr G_S/3)³",
+        "failure sets: exhaustive up to {} per m, else {} sampled (seed {}); rank test det G_S > {:e}·(tr G_S/3)³",
         r.options.sweep.limit, r.options.sweep.limit, r.options.sweep.seed, SWEEP_DET_RTOL
+    );
+    let unit_sigma = a.sigma_f64.iter().all(|&x| x == 1.0);
+    let bound_label = if unit_sigma {
+        "bound 3/√(n−m)"
+    } else {
+        "bound √(mean 9/tr G_S)"
+    };
+    let _ = writeln!(
+        s,
+        "{bound_label}: the least E_R any n − m axes of these σ can have (E_T(S)² ≥ 9/tr G_S, \
+         equality iff G_S is a multiple of I; 9/tr G_S = 9/(n − m) for unit σ); \
+         efficiency = bound/E_R; E_x1…E_x3 = √(G_S⁻¹)ᵢᵢ, the error of each body axis"
     );
     for b in &r.rows {
         let _ = writeln!(
             s,
-            "\nm = {}: {} set(s){}",
+            "\nm = {}: {}{}",
             b.m,
-            b.total,
+            count(b.total, "set", "sets"),
             if b.sweep.exhaustive {
                 String::new()
             } else {
@@ -130,13 +253,52 @@ pub fn human(r: &AnalyzeReport) -> String {
         if let Some(e) = &b.er2 {
             let _ = writeln!(s, "  E_R² = {e}");
         }
+        if let Some(at) = &r.options.at {
+            match &b.er2_at {
+                Some(x) if at.exact => {
+                    let _ = writeln!(s, "  at this α: E_R² = {x} = {}", crate::outputs::exact_text::dec(x.to_f64()));
+                }
+                Some(x) => {
+                    let _ = writeln!(
+                        s,
+                        "  at this α: E_R² = {:.12} (exact at the f64 u, rounded: relative error ≤ {:.0e})",
+                        x.to_f64(),
+                        x.f64_rel_error_bound()
+                    );
+                }
+                None if b.er2.is_some() => {
+                    let _ = writeln!(s, "  at this α: E_R undefined (a failure set loses rank here)");
+                }
+                None => {}
+            }
+        }
         let _ = writeln!(
             s,
-            "  E_R = {}   bound 3/√k-type = {}   efficiency = {}",
+            "  E_R = {}   {bound_label} = {}   efficiency = {}",
             opt(b.er_f64()),
             opt(b.bound()),
             opt(b.efficiency())
         );
+        if let (Some(rms), Some(worst)) = (b.sweep.ex_rms(), b.sweep.ex_worst()) {
+            let _ = writeln!(
+                s,
+                "  E_x1, E_x2, E_x3: RMS {}, {}, {}   worst {}, {}, {}",
+                opt(Some(rms[0])),
+                opt(Some(rms[1])),
+                opt(Some(rms[2])),
+                opt(Some(worst[0])),
+                opt(Some(worst[1])),
+                opt(Some(worst[2]))
+            );
+        } else if let Some(worst) = b.sweep.ex_worst() {
+            let _ = writeln!(
+                s,
+                "  E_x1, E_x2, E_x3: worst over the spanning sets {}, {}, {}",
+                opt(Some(worst[0])),
+                opt(Some(worst[1])),
+                opt(Some(worst[2]))
+            );
+        }
         if let Some((set, _)) = &b.sweep.worst {
             let _ = writeln!(
                 s,
@@ -154,7 +316,7 @@ pub fn human(r: &AnalyzeReport) -> String {
             let _ = writeln!(
                 s,
                 "  singular failure sets ({}): {}{}",
-                b.sweep.singular_count,
+                count(b.sweep.singular_count, "set", "sets"),
                 list.join("; "),
                 if (b.sweep.singular.len() as u64) < b.sweep.singular_count {
                     " …"
@@ -177,6 +339,12 @@ pub fn human(r: &AnalyzeReport) -> String {
                 crate::algebra::ToF64::to_f64(&rel.mttf),
                 rel.method
             );
+            if !r.p_at.is_empty() {
+                let _ = writeln!(s, "P(t) = {}   (t in units of t0)", rel.mission);
+                for &(t, p, e) in &r.p_at {
+                    let _ = writeln!(s, "  P({t}) = {p:.12} (± {e:.1e})");
+                }
+            }
         }
         Err(why) => {
             let _ = writeln!(s, "reliability: {why}");
@@ -188,8 +356,8 @@ pub fn human(r: &AnalyzeReport) -> String {
             for f in &p.fdi {
                 let _ = writeln!(
                     s,
-                    "  {} failure(s): detected {}, isolated {}",
-                    f.k,
+                    "  {}: detected {}, isolated {}",
+                    count(f.k as u64, "failure", "failures"),
                     f.detected.as_str(),
                     f.isolated.as_str()
                 );
@@ -216,5 +384,44 @@ pub fn human(r: &AnalyzeReport) -> String {
             let _ = writeln!(s, "parity: {why}");
         }
     }
+    if let Some(sim) = &r.simulation {
+        let _ = writeln!(s, "\nsimulation at the α evaluated, every sensor with noise σ = {}{}:", sim.sigma,
+            if a.sigma_f64.iter().all(|&x| x == 1.0) { "" } else { " (the file's σ are not used here)" });
+        s.push_str(&super::parity::sim_table(sim));
+    }
     s
+}
+
+/// The sensors as built: unit axis (at the α evaluated), σ, λ and the column of M.
+fn sensors_table(r: &AnalyzeReport, s: &mut String) {
+    let a = &r.array;
+    let w = a.sensors.iter().map(|x| x.chars().count()).max().unwrap_or(4).max(4);
+    let _ = writeln!(
+        s,
+        "H as built (unit axes), σ, λ (1/t0), and M = (HᵀWH)⁻¹HᵀW with W = diag(1/σ²), x̂ = M y{}:",
+        if r.m_columns.is_none() { " (H has rank < 3 here: no M)" } else { "" }
+    );
+    let _ = writeln!(
+        s,
+        "  {:<w$} {:>12} {:>12} {:>12} {:>8} {:>8}   {:>12} {:>12} {:>12}",
+        "name", "h1", "h2", "h3", "σ", "λ", "M 1j", "M 2j", "M 3j"
+    );
+    for j in 0..a.n() {
+        let h = r.unit_axes[j];
+        let m = r.m_columns.as_ref().map(|c| c[j]);
+        let mc = |i: usize| m.map_or("—".to_string(), |c| format!("{:.9}", c[i]));
+        let _ = writeln!(
+            s,
+            "  {:<w$} {:>12.9} {:>12.9} {:>12.9} {:>8} {:>8}   {:>12} {:>12} {:>12}",
+            a.sensors[j],
+            h[0],
+            h[1],
+            h[2],
+            a.sigma_f64[j],
+            a.failure_rates[j].to_string(),
+            mc(0),
+            mc(1),
+            mc(2)
+        );
+    }
 }

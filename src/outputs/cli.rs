@@ -1,5 +1,6 @@
 //! The command line of the contract (`../docs/guide.md` shows every command).
 
+use super::options::{AngleArgs, SimArgs, TimeArgs};
 use crate::error::{Error, Result};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -27,23 +28,29 @@ pub enum Command {
     },
     /// E_R(n,m)² exactly for every m, its minimisers and singular angles.
     Accuracy {
-        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2
+        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2 (any case)
         system: String,
         /// One JSON document on standard output.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        angle: AngleArgs,
     },
     /// The reliability polynomial, how it was derived, and the MTTF.
     Reliability {
-        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2
+        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2 (any case)
         system: String,
         /// One JSON document on standard output.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        angle: AngleArgs,
+        #[command(flatten)]
+        times: TimeArgs,
     },
     /// The parity space, the paper's relations and failure detection/isolation.
     Parity {
-        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2
+        /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2 (any case)
         system: String,
         /// At one angle in degrees (checked in f64).
         #[arg(long, value_name = "DEG", conflicts_with = "u")]
@@ -51,9 +58,15 @@ pub enum Command {
         /// At one angle given exactly by u = sin²α.
         #[arg(long, value_name = "EXPR")]
         u: Option<String>,
-        /// Also run the Monte Carlo study of detection and isolation.
+        /// Also run the Monte Carlo study of detection and isolation (at --alpha, else at
+        /// the paper's optimum α).
         #[arg(long)]
         simulate: bool,
+        /// Simulation: seed of the generator (decimal, as the output prints it).
+        #[arg(long, value_name = "SEED", default_value_t = crate::analyses::parity_float::DEFAULT_SEED, requires = "simulate")]
+        seed: u64,
+        #[command(flatten)]
+        sim: SimArgs,
         /// One JSON document on standard output.
         #[arg(long)]
         json: bool,
@@ -71,9 +84,22 @@ pub enum Command {
         /// Past this many failure sets for one m, sample this many instead.
         #[arg(long, value_name = "N", default_value_t = crate::numeric::sweep::EXHAUSTIVE_LIMIT)]
         limit: u64,
-        /// Seed of the failure-set sampler.
-        #[arg(long, value_name = "SEED", default_value_t = 0x5eed_2960)]
+        /// Seed of the failure-set sampler and of --simulate (decimal, as the output prints it).
+        #[arg(long, value_name = "SEED", default_value_t = crate::numeric::sweep::DEFAULT_SEED)]
         seed: u64,
+        #[command(flatten)]
+        angle: AngleArgs,
+        #[command(flatten)]
+        times: TimeArgs,
+        /// Also write the tables as CSV files (array.csv, m_matrix.csv, by_failures.csv,
+        /// p_at.csv with --t) into DIR.
+        #[arg(long, value_name = "DIR")]
+        csv: Option<PathBuf>,
+        /// Also run the Monte Carlo study of detection and isolation at the α evaluated.
+        #[arg(long)]
+        simulate: bool,
+        #[command(flatten)]
+        sim: SimArgs,
     },
     /// Arrays that minimise an objective: exactly over a one-parameter family, or by a
     /// seeded multi-start search over the sphere.
@@ -89,7 +115,7 @@ pub enum Command {
     },
     /// Write the figures.
     Plot {
-        /// Where (default `docs/figures/`).
+        /// Where the figures go.
         #[arg(long, value_name = "DIR", default_value = "docs/figures")]
         out: PathBuf,
     },
@@ -103,6 +129,33 @@ pub fn print_json(v: &serde_json::Value) -> Result<String> {
 
 fn system(name: &str) -> Result<crate::array::SensorArray> {
     crate::array::system(name).map_err(|e| Error::Usage(e.to_string()))
+}
+
+/// The paper's spelling of a system name given in any case (`4s-1` → `4S-1`); an
+/// unknown name is left as given, for [`system`] to refuse.
+pub fn system_name(name: &str) -> String {
+    crate::array::systems::SYSTEM_NAMES
+        .iter()
+        .find(|s| s.eq_ignore_ascii_case(name))
+        .map_or_else(|| name.to_string(), |s| s.to_string())
+}
+
+/// Resolves `--alpha`/`--u` for a system, refusing a fixed array.
+fn angle_for(
+    arr: &crate::array::SensorArray,
+    angle: &AngleArgs,
+) -> Result<Option<crate::analyses::at_angle::At>> {
+    let Some(arg) = angle.arg() else {
+        return Ok(None);
+    };
+    if !arr.is_parametric() {
+        return Err(Error::Usage(format!(
+            "--alpha/--u: {} is a fixed array (no angle α)",
+            arr.name
+        )));
+    }
+    let mut tower = crate::algebra::Tower::new();
+    Ok(Some(crate::analyses::at_angle::resolve(&arg, &mut tower)?))
 }
 
 /// Runs a parsed command and returns what it prints on standard output.
@@ -122,21 +175,46 @@ pub fn run(cli: Cli) -> Result<String> {
                 Ok(super::verify::human(&results))
             }
         }
-        Command::Accuracy { system: s, json } => {
-            let r = crate::analyses::accuracy_report::accuracy(&system(&s)?)?;
+        Command::Accuracy {
+            system: s,
+            json,
+            angle,
+        } => {
+            let arr = system(&system_name(&s))?;
+            let at = angle_for(&arr, &angle)?;
+            let r = crate::analyses::accuracy_report::accuracy(&arr)?;
             if json {
-                print_json(&super::accuracy::json(&r))
+                let mut v = super::accuracy::json(&r);
+                if let Some(at) = &at {
+                    super::accuracy::add_at_angle_json(&r, at, &mut v);
+                }
+                print_json(&v)
             } else {
-                Ok(super::accuracy::human(&r))
+                let mut text = super::accuracy::human(&r);
+                if let Some(at) = &at {
+                    text.push_str(&super::accuracy::at_angle_human(&r, at));
+                }
+                Ok(text)
             }
         }
-        Command::Reliability { system: s, json } => {
-            system(&s)?;
+        Command::Reliability {
+            system: s,
+            json,
+            angle,
+            times,
+        } => {
+            let s = system_name(&s);
+            let arr = system(&s)?;
+            let at = angle_for(&arr, &angle)?;
+            let times = times.checked()?;
             let r = crate::analyses::reliability::report(&s)?;
+            let extra = super::reliability::Extra::new(&r, at.as_ref(), &times)?;
             if json {
-                print_json(&super::reliability::json(&r))
+                let mut v = super::reliability::json(&r);
+                extra.add_json(&mut v);
+                print_json(&v)
             } else {
-                Ok(super::reliability::human(&r))
+                Ok(super::reliability::human(&r) + &extra.human())
             }
         }
         Command::Parity {
@@ -144,28 +222,64 @@ pub fn run(cli: Cli) -> Result<String> {
             alpha,
             u,
             simulate,
+            seed,
+            sim,
             json,
-        } => parity(&s, alpha, u, simulate, json),
+        } => {
+            let opts = if simulate {
+                Some(sim.options(seed)?)
+            } else {
+                None
+            };
+            parity(&system_name(&s), alpha, u, opts, json)
+        }
         Command::Analyze {
             file,
             json,
             max_failures,
             limit,
             seed,
+            angle,
+            times,
+            csv,
+            simulate,
+            sim,
         } => {
             if limit == 0 {
                 return Err(Error::Usage("--limit must be at least 1".into()));
             }
+            let times = times.checked()?;
+            let simulate = if simulate {
+                Some(sim.options(seed)?)
+            } else {
+                None
+            };
+            let mut tower = crate::algebra::Tower::new();
+            let at = match angle.arg() {
+                Some(a) => Some(crate::analyses::at_angle::resolve(&a, &mut tower)?),
+                None => None,
+            };
             let arr = crate::array::file::read(&file)?;
             let opts = crate::analyses::analyze::Options {
                 max_failures,
                 sweep: crate::numeric::sweep::SweepOptions { limit, seed },
+                at,
+                times,
+                simulate,
             };
             let r = crate::analyses::analyze::analyze(&arr, &opts)?;
+            let written = match &csv {
+                Some(dir) => super::csv::write_tables(dir, &super::analyze::csv_tables(&r))?,
+                None => Vec::new(),
+            };
             if json {
                 print_json(&super::analyze::json(&r))
             } else {
-                Ok(super::analyze::human(&r))
+                let mut text = super::analyze::human(&r);
+                for p in written {
+                    text.push_str(&format!("wrote {}\n", p.display()));
+                }
+                Ok(text)
             }
         }
         Command::Optimize(args) => {
@@ -197,11 +311,11 @@ fn parity(
     s: &str,
     alpha: Option<f64>,
     u: Option<String>,
-    simulate: bool,
+    simulate: Option<crate::analyses::parity_float::SimOptions>,
     json: bool,
 ) -> Result<String> {
     use crate::analyses::parity::{is_internal, At};
-    use crate::analyses::parity_float::{simulate_at, SimOptions};
+    use crate::analyses::parity_float::simulate_at;
     let arr = system(s)?;
     if let Some(d) = alpha {
         if !(d.is_finite() && d > 0.0 && d < 90.0) {
@@ -225,16 +339,12 @@ fn parity(
             Error::Algebra(e)
         }
     })?;
-    let sim = if simulate {
-        let deg = alpha.or(r.alpha_deg).unwrap_or_else(|| optimum_deg(s));
-        Some(simulate_at(
-            &arr,
-            &r.relations,
-            deg,
-            &SimOptions::default(),
-        )?)
-    } else {
-        None
+    let sim = match &simulate {
+        Some(opts) => {
+            let deg = alpha.or(r.alpha_deg).unwrap_or_else(|| optimum_deg(s));
+            Some(simulate_at(&arr, &r.relations, deg, opts)?)
+        }
+        None => None,
     };
     if json {
         let mut v = super::parity::json(&r);

@@ -271,6 +271,7 @@ pub fn fdi_6s_study() -> Result<crate::analyses::parity_float::SimStudy> {
         seed: FDI_SEED,
         p_fa: 1e-3,
         k: 1,
+        sigma: 1.0,
     };
     Ok(simulate_at(&arr, &relations, deg, &opts)?)
 }

@@ -3,16 +3,19 @@
 pub mod accuracy;
 pub mod analyze;
 pub mod cli;
+pub mod csv;
 pub mod derive;
 pub mod exact_text;
 pub mod figures;
 pub mod json_text;
 pub mod optimal_arrays;
 pub mod optimize;
+pub mod options;
 pub mod parity;
 pub mod plot;
 pub mod reliability;
 pub mod verify;
+pub mod words;
 
 /// Writes `text` to `path` through a temporary file beside it and a rename, so that an
 /// error leaves nothing half-written.

@@ -4,7 +4,9 @@ use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};
 use crate::analyses::parity::ParityReport;
 use crate::analyses::parity_float::SimStudy;
+use crate::numeric::SimReport;
 use serde_json::{json, Value};
+use super::words::count;
 use std::fmt::Write;
 
 /// `identically`, `at` or `never`.
@@ -155,7 +157,9 @@ pub fn human(r: &ParityReport) -> String {
     for (i, v) in r.basis.iter().enumerate() {
         let _ = writeln!(o, "  basis {}: ({})", i + 1, v.join(", "));
     }
-    if !r.relations.is_empty() {
+    if r.relations.is_empty() {
+        let _ = writeln!(o, "paper relations (Appendix 2): none for {}", r.system);
+    } else {
         let _ = writeln!(o, "paper relations (Appendix 2):");
     }
     for c in &r.relations {
@@ -166,9 +170,24 @@ pub fn human(r: &ParityReport) -> String {
         let holds = c.holds_at_alpha.map_or(String::new(), |h| {
             format!("; at this α: {}", if h { "holds" } else { "fails" })
         });
+        // 5S: the same relation with the azimuth step β free (eqs 13–18 with β in place of 72°)
+        let beta = r.beta.iter().find(|b| b.name == c.name).map_or(String::new(), |b| {
+            let at: Vec<String> = angles(&b.validity)
+                .iter()
+                .map(|a| format!("β = {:.6}° (sin²(β/2) = {})", 2.0 * a.degrees, fmt_u(&a.u)))
+                .collect();
+            format!(
+                "; with the azimuth step β free, valid for every α {}",
+                match &b.validity {
+                    Vanishing::Identically => "at every β".to_string(),
+                    Vanishing::Never => "at no β".to_string(),
+                    Vanishing::At(_) => format!("only at {}", at.join(", ")),
+                }
+            )
+        });
         let _ = writeln!(
             o,
-            "  {:<4} {}{}{}",
+            "  {:<4} {}{}{}{}",
             c.name,
             validity_word(&c.validity),
             if at.is_empty() {
@@ -176,20 +195,8 @@ pub fn human(r: &ParityReport) -> String {
             } else {
                 format!(" {}", at.join(", "))
             },
-            holds
-        );
-    }
-    for b in &r.beta {
-        let at: Vec<String> = angles(&b.validity)
-            .iter()
-            .map(|a| format!("β = {:.6}° (sin²(β/2) = {})", 2.0 * a.degrees, fmt_u(&a.u)))
-            .collect();
-        let _ = writeln!(
-            o,
-            "  {:<4} for every α needs: {} {}",
-            b.name,
-            validity_word(&b.validity),
-            at.join(", ")
+            holds,
+            beta
         );
     }
     for s in &r.span {
@@ -238,13 +245,21 @@ pub fn human(r: &ParityReport) -> String {
             let _ = writeln!(o, "      undetected: {}", unseen_text(r, u));
         }
         if row.unseen.len() > 6 {
-            let _ = writeln!(o, "      … {} more undetected sets", row.unseen.len() - 6);
+            let _ = writeln!(
+                o,
+                "      … {} more",
+                count((row.unseen.len() - 6) as u64, "undetected set", "undetected sets")
+            );
         }
         for c in row.confused.iter().take(6) {
             let _ = writeln!(o, "      confused: {}", confusion_text(r, c));
         }
         if row.confused.len() > 6 {
-            let _ = writeln!(o, "      … {} more confused pairs", row.confused.len() - 6);
+            let _ = writeln!(
+                o,
+                "      … {} more",
+                count((row.confused.len() - 6) as u64, "confused pair", "confused pairs")
+            );
         }
     }
     if r.moved.iter().any(|(_, m)| !m.is_empty()) {
@@ -269,10 +284,10 @@ pub fn human(r: &ParityReport) -> String {
     let f = &r.float_check;
     let _ = writeln!(
         o,
-        "float cross-check: {} angles, max principal angle {:.1e}; {} residuals, max {:.1e}",
-        f.angles_deg.len(),
+        "float cross-check: {}, max principal angle {:.1e}; {}, max {:.1e}",
+        count(f.angles_deg.len() as u64, "angle", "angles"),
         f.max_principal_angle,
-        f.residuals,
+        count(f.residuals as u64, "residual", "residuals"),
         f.max_residual
     );
     o
@@ -289,20 +304,78 @@ pub fn simulation_human(s: &SimStudy) -> String {
         } else {
             s.relations.join(" ")
         },
-        s.report
+        sim_table(&s.report)
     )
+}
+
+/// A simulation's table with its legend; each rate with its Wilson score interval.
+pub fn sim_table(r: &SimReport) -> String {
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "seed {}  trials {} per b  noise σ {}  χ² test with {} degrees of freedom, P_FA {}, threshold {:.6}",
+        r.seed, r.trials, r.sigma, r.dof, r.p_fa, r.threshold
+    );
+    let _ = writeln!(
+        o,
+        "legend: b = fault size, a bias of b·σ on one sensor drawn at random in each trial (b = 0: no fault);\n\
+         \x20 detect = the χ² test alarms (at b = 0 the false-alarm rate); missed = 1 − detect;\n\
+         \x20 correct / wrong = detected and the generalised likelihood test names the faulty / another sensor;\n\
+         \x20 pattern = detected and the pattern of the paper's relations names the faulty sensor;\n\
+         \x20 [lo, hi] = {} interval at {} % (rates are fractions of all trials)",
+        r.ci_method,
+        r.ci_level * 100.0
+    );
+    let _ = writeln!(
+        o,
+        "{:>6}  {:<29} {:>9}  {:<29} {:>9}  {:<29}",
+        "b", "detect [lo, hi]", "missed", "correct [lo, hi]", "wrong", "pattern [lo, hi]"
+    );
+    let ci = |rate: f64| -> String {
+        let k = (rate * r.trials as f64).round() as u64;
+        match crate::numeric::wilson_interval(k, r.trials, r.ci_level) {
+            Ok((lo, hi)) => format!("{rate:.6} [{lo:.6}, {hi:.6}]"),
+            Err(_) => format!("{rate:.6}"),
+        }
+    };
+    let opt = |x: Option<f64>, with_ci: bool| {
+        x.map_or("-".to_string(), |v| if with_ci { ci(v) } else { format!("{v:.6}") })
+    };
+    for b in &r.rows {
+        let _ = writeln!(
+            o,
+            "{:>6}  {:<29} {:>9}  {:<29} {:>9}  {:<29}",
+            b.b,
+            format!(
+                "{:.6} [{:.6}, {:.6}]",
+                b.detection_rate, b.detection_ci.0, b.detection_ci.1
+            ),
+            opt(b.missed_detection_rate, false),
+            opt(b.isolation.map(|i| i.correct), true),
+            opt(b.isolation.map(|i| i.wrong), false),
+            opt(b.pattern_isolation.map(|i| i.correct), true),
+        );
+    }
+    o
 }
 
 /// The JSON of `parity --simulate --json`.
 pub fn simulation_json(s: &SimStudy) -> Value {
-    let r = &s.report;
+    let mut v = sim_report_json(&s.report);
+    if let Some(o) = v.as_object_mut() {
+        o.insert("system".into(), json!(s.system));
+        o.insert("alpha_deg".into(), json!(s.alpha_deg));
+        o.insert("pattern_relations".into(), json!(s.relations));
+    }
+    v
+}
+
+/// The JSON of a simulation's table (seed, trials, σ, the test, one row per b).
+pub fn sim_report_json(r: &SimReport) -> Value {
     let rates = |x: Option<crate::numeric::IsolationRates>| {
         x.map(|i| json!({"correct": i.correct, "wrong": i.wrong, "ambiguous": i.ambiguous}))
     };
     json!({
-        "system": s.system,
-        "alpha_deg": s.alpha_deg,
-        "pattern_relations": s.relations,
         "seed": r.seed,
         "trials": r.trials,
         "sigma": r.sigma,

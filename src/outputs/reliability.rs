@@ -225,3 +225,115 @@ pub fn fig13_series() -> Vec<(String, Vec<(f64, f64)>)> {
         })
         .collect()
 }
+
+/// What `reliability --alpha/--u` and `--t` add: the polynomial and MTTF at one angle,
+/// and P(t) at mission times.
+pub struct Extra<'a> {
+    at: Option<(&'a crate::analyses::at_angle::At, &'a crate::algebra::Poly<crate::algebra::Q>, bool)>,
+    mission: crate::analyses::mission::Mission,
+    mttf_at: Option<crate::algebra::Q>,
+    p_at: Vec<(f64, f64, f64)>,
+    near: Option<(String, f64)>,
+}
+
+impl<'a> Extra<'a> {
+    /// Computes them: P(R) at the angle (a rank exception's where u is its u exactly),
+    /// then P(t) = P(e^(−t)) (unit failure rates) by [`crate::analyses::mission`].
+    pub fn new(
+        r: &'a ReliabilityReport,
+        at: Option<&'a crate::analyses::at_angle::At>,
+        times: &[f64],
+    ) -> crate::error::Result<Extra<'a>> {
+        use crate::analyses::at_angle::{near_exception, reliability_at};
+        let (poly, at) = match at {
+            Some(a) => {
+                let (p, exc) = reliability_at(r, a)?;
+                (p, Some((a, p, exc.is_some())))
+            }
+            None => (&r.polynomial, None),
+        };
+        let mission = crate::analyses::mission::Mission::from_polynomial(poly, &crate::algebra::Q::int(1));
+        let near = at.filter(|a| !a.0.exact).and_then(|a| {
+            let exc: Vec<(String, f64)> = r
+                .geometric
+                .exceptions
+                .iter()
+                .map(|e| (e.u.to_string(), e.alpha_deg))
+                .collect();
+            near_exception(a.0.alpha_deg, &exc)
+        });
+        Ok(Extra {
+            mttf_at: at
+                .map(|_| crate::analyses::reliability_poly::mttf(poly))
+                .transpose()?,
+            p_at: times
+                .iter()
+                .map(|&t| {
+                    let (p, e) = mission.at(t);
+                    (t, p, e)
+                })
+                .collect(),
+            at,
+            mission,
+            near,
+        })
+    }
+
+    /// The lines added to the text report.
+    pub fn human(&self) -> String {
+        let mut o = String::new();
+        if let (Some((a, p, exc)), Some(m)) = (&self.at, &self.mttf_at) {
+            let _ = writeln!(
+                o,
+                "at α = {}° (u = sin²α = {}{}): P(R) = {}{}",
+                a.alpha_deg,
+                if a.exact { a.u.to_string() } else { format!("{:e}", a.u_f64()) },
+                if a.exact { "" } else { " in f64, taken exactly" },
+                factored(p),
+                if *exc { " (a rank exception: more sets lose rank here)" } else { " (as at generic α)" }
+            );
+            let _ = writeln!(o, "  MTTF there = {m} t0 ≈ {:.6} t0", m.to_f64());
+            if let Some((u, d)) = &self.near {
+                let _ = writeln!(
+                    o,
+                    "  note: α is within 1e-9° of the exceptional angle {d:.9}° (u = {u}); --u gives it exactly"
+                );
+            }
+        }
+        if !self.p_at.is_empty() {
+            let _ = writeln!(
+                o,
+                "  P(t) = {}   (each sensor works with probability e^(-t), t in units of t0)",
+                self.mission
+            );
+            for &(t, p, e) in &self.p_at {
+                let _ = writeln!(o, "    P({t}) = {p:.12} (± {e:.1e})");
+            }
+        }
+        o
+    }
+
+    /// Adds `alpha_deg`, `u`, `at_angle`, `p_t` and `p_at` to the JSON document.
+    pub fn add_json(&self, v: &mut Value) {
+        if let (Some((a, p, exc)), Some(m)) = (&self.at, &self.mttf_at) {
+            v["alpha_deg"] = json!(a.alpha_deg);
+            v["u"] = json!(a.u.to_string());
+            v["u_exact"] = json!(a.exact);
+            v["at_angle"] = json!({
+                "polynomial": p.fmt_var("R"),
+                "factored": factored(p),
+                "rank_exception": exc,
+                "mttf": m.to_string(),
+                "mttf_f64": m.to_f64(),
+            });
+        }
+        if !self.p_at.is_empty() {
+            v["p_t"] = json!(self.mission.to_string());
+            v["p_at"] = json!(self
+                .p_at
+                .iter()
+                .map(|&(t, p, e)| json!({"t": t, "p_f64": p, "p_error_bound": e}))
+                .collect::<Vec<_>>());
+        }
+    }
+}

@@ -74,11 +74,28 @@ const STEPS: &[Step] = &[
         args: &["accuracy", "4S-1", "--json"],
     },
     Step {
+        heading: "A family at one angle: `redimu accuracy SYSTEM --u EXPR` (or `--alpha DEG`)",
+        prose: "E_R(n,m) for every m at one angle: with `--u` exactly (u = sin²α in the \
+                expression syntax), with `--alpha` at the f64 sin²α taken as the rational it is, \
+                then rounded with its error bound. `reliability` and `analyze` take the same \
+                options; the JSON gains `alpha_deg` and `u` at its top level. System names may be \
+                given in any case.",
+        args: &["accuracy", "5s", "--alpha", "45"],
+    },
+    Step {
         heading: "Reliability: `redimu reliability SYSTEM`",
         prose: "The reliability polynomial from the geometry (the exact rank of every set of \
                 surviving sensors) and from the block models of §4, compared with Table 1; the \
                 exact MTTF in units of t0.",
         args: &["reliability", "6S"],
+    },
+    Step {
+        heading: "Mission reliability: `redimu reliability SYSTEM --t T[,T…]`",
+        prose: "P(t), the probability that the array still determines the three body axes at \
+                time t (units of t0, each sensor working with probability e^(−t)): the exact sum \
+                of exponentials and its value with an error bound at each time. `analyze FILE \
+                --t …` does the same for any failure rates; the JSON has `p_at`: [{t, p_f64}].",
+        args: &["reliability", "5S", "--t", "0.1,0.5,1"],
     },
     Step {
         heading: "Parity relations and failure detection: `redimu parity SYSTEM`",
@@ -97,6 +114,24 @@ const STEPS: &[Step] = &[
                 efficiency against it; the reliability polynomial and MTTF; the parity space and \
                 the detection/isolation table.",
         args: &["analyze", "tests/data/tetra_triad.toml"],
+    },
+    Step {
+        heading: "Simulation: `redimu parity SYSTEM --simulate [--trials N] [--pfa P] [--bias B,…] [--sigma S] [--seed S]`",
+        prose: "A seeded Monte Carlo study of detection (χ² test on the parity vector) and \
+                isolation (generalised likelihood test, and the pattern of the paper's relations) \
+                at the angle given or the paper's optimum; defaults 100000 trials, P_FA = 0.001, \
+                b = 0, 1, …, 10, σ = 1, seed 296 (`--help` shows them). Each rate with its Wilson \
+                score interval; the same seed gives the same table. `analyze FILE --simulate` \
+                runs the same study on a user's array.",
+        args: &["parity", "5S", "--simulate", "--trials", "20000", "--bias", "0,4,8", "--seed", "7"],
+    },
+    Step {
+        heading: "Your array at one angle, P(t), CSV: `redimu analyze FILE --alpha DEG --t T --csv DIR`",
+        prose: "The table of sensors shows H as built (unit axes at the α evaluated), σ, λ and \
+                the column of M = (HᵀWH)⁻¹HᵀW of the full set; each m adds the RMS and worst \
+                E_x1, E_x2, E_x3. `--csv DIR` writes array.csv, m_matrix.csv, by_failures.csv \
+                and (with `--t`) p_at.csv, plain CSV with a header row.",
+        args: &["analyze", "tests/data/5S.toml", "--alpha", "50", "--t", "0.5", "--csv", "target/guide/csv"],
     },
     Step {
         heading: "Better arrays: `redimu optimize --n N --objective EXPR`",

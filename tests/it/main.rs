@@ -14,3 +14,4 @@ mod parity;
 mod proofs;
 mod reliability;
 mod verdicts;
+mod workbench;

@@ -1,0 +1,13 @@
+//! Counted nouns in reports: `count(1, "set", "sets")` is "1 set", `count(4, …)` "4 sets".
+
+/// `n` and the noun in the number `n` asks for.
+///
+/// ```
+/// use redimu::outputs::words::count;
+/// assert_eq!(count(1, "failure set", "failure sets"), "1 failure set");
+/// assert_eq!(count(0, "axis", "axes"), "0 axes");
+/// ```
+pub fn count(n: impl Into<u128>, one: &str, many: &str) -> String {
+    let n = n.into();
+    format!("{n} {}", if n == 1 { one } else { many })
+}
