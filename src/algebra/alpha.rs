@@ -1,7 +1,7 @@
 //! The α-ring: expressions in s = sin α and c = cos α over a ring C of
 //! functions of u = sin²α, with s² = u and c² = 1 − u.
 //!
-//! An element is a₀ + a₁·s + a₂·c + a₃·s·c with aᵢ ∈ C. With C = K[u]
+//! An element is a₀ + a₁·s + a₂·c + a₃·s·c with aᵢ ∈ C. With C = K\[u]
 //! ([`AlphaPoly`]) it is a ring, enough for H, HᵀH and its adjugate; with
 //! C = K(u) ([`Alpha`]) it is a field, K(u)(√u, √(1−u)), since neither u nor
 //! 1 − u nor u(1 − u) is a square in K(u). The product table, written once:
@@ -55,7 +55,7 @@ pub struct AlphaOver<C> {
     a: [C; 4],
 }
 
-/// The α-ring with polynomial coefficients K[u].
+/// The α-ring with polynomial coefficients K\[u].
 pub type AlphaPoly<F> = AlphaOver<Poly<F>>;
 /// The α-field with rational-function coefficients K(u).
 pub type Alpha<F> = AlphaOver<RatFunc<F>>;
@@ -106,7 +106,7 @@ impl<C: UVar> AlphaOver<C> {
         let [a0, a1, a2, a3] = self.a.clone();
         AlphaOver::new(a0, a1, -a2, -a3)
     }
-    /// Every coefficient mapped (for instance K[u] → K(u)).
+    /// Every coefficient mapped (for instance K\[u] → K(u)).
     pub fn map<D: UVar>(&self, f: impl Fn(&C) -> D) -> AlphaOver<D> {
         AlphaOver {
             a: [f(&self.a[0]), f(&self.a[1]), f(&self.a[2]), f(&self.a[3])],

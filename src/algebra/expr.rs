@@ -506,7 +506,7 @@ pub fn parse_real_alg(text: &str) -> Result<RealAlg> {
 }
 
 /// A tower element as a real algebraic number (any depth; depth ≤ 1 by
-/// its quadratic, deeper by [`nested_to_real_alg`]).
+/// its quadratic, deeper by `nested_to_real_alg`).
 pub fn surd_to_real_alg(v: &Surd, _t: &Tower) -> Result<RealAlg> {
     match v {
         Surd::Rat(q) => Ok(RealAlg::from_rational(q)),

@@ -4,7 +4,7 @@
 //! Gauss–Jordan elimination with the first nonzero entry of a column as
 //! pivot (exact zero tests, so no pivoting strategy is needed). The null
 //! space of an r × n matrix A of rank ρ has the basis {x_f : f free}, one
-//! vector per non-pivot column f: x_f[f] = 1, x_f[p_i] = −R[i][f] for the
+//! vector per non-pivot column f: x_f\[f] = 1, x_f\[p_i] = −R\[i]\[f] for the
 //! pivot column p_i of row i of the reduced form R, and 0 elsewhere.
 //!
 //! # Examples

@@ -7,13 +7,12 @@
 //! efficiency bound/E; the reliability polynomial and MTTF; the parity
 //! dimension, detection and isolation, and the column index.
 
-use super::at_angle::{eval, At};
-use super::mission::Mission;
-use super::parity_float::{simulate_axes, SimOptions};
-use crate::numeric::SimReport;
 use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
+use super::at_angle::{eval, At};
 use super::fdi::{fdi, Ability};
 use super::minimize::alpha_deg;
+use super::mission::Mission;
+use super::parity_float::{simulate_axes, SimOptions};
 use super::reliability::{report_for_array, ReliabilityReport};
 use super::reliability_poly::{from_working_sizes, mttf};
 use crate::algebra::{linear, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
@@ -21,6 +20,7 @@ use crate::array::failure_sets::survivors;
 use crate::array::file::UserArray;
 use crate::error::{Error, Result};
 use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepOptions};
+use crate::numeric::SimReport;
 use crate::numeric::{column_separation, parity_basis, ColumnSeparation, DEFAULT_RANK_RTOL};
 
 /// Options of [`analyze`].
@@ -404,14 +404,18 @@ fn reliability_part(
         }
     }
     // P(t) = Σ_T c_T e^{−λ(T) t}; MTTF = Σ_{T≠∅} c_T / λ(T) (super::mission).
-    let terms = f.iter().enumerate().filter(|(_, c)| **c != 0).map(|(mask, &c)| {
-        let l = rates
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| mask >> j & 1 == 1)
-            .fold(Q::zero(), |l, (_, r)| l + r);
-        (Q::from_int(c), l)
-    });
+    let terms = f
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| **c != 0)
+        .map(|(mask, &c)| {
+            let l = rates
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| mask >> j & 1 == 1)
+                .fold(Q::zero(), |l, (_, r)| l + r);
+            (Q::from_int(c), l)
+        });
     let mission = Mission::from_terms(terms);
     Ok(Reliability {
         polynomial: None,

@@ -71,7 +71,8 @@ pub fn resolve(arg: &AngleArg, tower: &mut Tower) -> Result<At> {
                     "--u {e}: u = sin²α = {u} is not in (0, 1)"
                 )));
             }
-            let a = AngleValue::from_u(&u, tower).map_err(|x| Error::Input(format!("--u {e}: {x}")))?;
+            let a =
+                AngleValue::from_u(&u, tower).map_err(|x| Error::Input(format!("--u {e}: {x}")))?;
             Ok(At {
                 alpha_deg: a.degrees,
                 u,

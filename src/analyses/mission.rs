@@ -21,8 +21,8 @@
 //! assert!((p1 - (10.0 * (-3f64).exp() - 15.0 * (-4f64).exp() + 6.0 * (-5f64).exp())).abs() <= err);
 //! ```
 
-use crate::algebra::{Field, OrderedField, Ring, ToF64, Q};
 use crate::algebra::Poly;
+use crate::algebra::{Field, OrderedField, Ring, ToF64, Q};
 use std::fmt;
 
 /// P(t) = Σ_k c_k e^(−r_k t), rates distinct and increasing, no zero coefficient.
@@ -98,7 +98,11 @@ impl fmt::Display for Mission {
                 (_, false) => " + ",
                 (_, true) => " - ",
             };
-            let coef = if a == Q::one() { String::new() } else { format!("{a}*") };
+            let coef = if a == Q::one() {
+                String::new()
+            } else {
+                format!("{a}*")
+            };
             if r.is_zero() {
                 write!(f, "{sep}{a}")?;
             } else {

@@ -1,5 +1,5 @@
 //! The float cross-check of the exact parity analysis, and the glue that
-//! runs the Monte Carlo study of [`crate::numeric::simulate`] for a system.
+//! runs the Monte Carlo study of [`crate::numeric::simulate()`] for a system.
 //!
 //! Cross-check: at α = 3°, 7°, …, 87° (22 angles) the exact basis,
 //! evaluated in f64, and [`crate::numeric::parity_basis`] (SVD of H) must
@@ -220,7 +220,7 @@ pub struct SimStudy {
     pub report: SimReport,
 }
 
-/// Runs [`numeric::simulate`] for `arr` at sin α = s (degrees `deg`).
+/// Runs [`numeric::simulate()`] for `arr` at sin α = s (degrees `deg`).
 pub fn simulate_at(
     arr: &SensorArray,
     relations: &[RelationCheck],
@@ -242,7 +242,7 @@ pub fn simulate_at(
     })
 }
 
-/// Runs [`numeric::simulate`] on f64 axes with the options of a study, and with the
+/// Runs [`numeric::simulate()`] on f64 axes with the options of a study, and with the
 /// relations (each of length n) as the isolation pattern when there are any.
 pub fn simulate_axes(
     axes: &[[f64; 3]],

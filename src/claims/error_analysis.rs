@@ -371,7 +371,12 @@ fn select(ctx: &Ctx, s: &Selection) -> CheckResult {
         };
         ok &= good;
         // the size of the finding: E_R at the criterion's angle against the true minimum
-        let cost = match (good, crit_min.as_ref().and_then(|c| c.first()), &b.er2, &b.minimum) {
+        let cost = match (
+            good,
+            crit_min.as_ref().and_then(|c| c.first()),
+            &b.er2,
+            &b.minimum,
+        ) {
             (false, Some(u0), Some(f), Some(mm)) => cost_of(f, mm, u0).map_err(|e| err(&id, e))?,
             _ => None,
         };

@@ -139,14 +139,14 @@ fn table1_claim(id: &str, name: &str) -> CheckResult {
                 .iter()
                 .map(|e| {
                     format!(
-                        "MTTF there {} t0 against {} t0 ({:+.1} %)",
+                        "there the MTTF is {} t0 against {} t0 ({:+.1} %)",
                         e["mttf_there"].as_str().unwrap_or(""),
                         e["mttf_generic"].as_str().unwrap_or(""),
                         e["mttf_change_percent"].as_f64().unwrap_or(f64::NAN)
                     )
                 })
                 .collect();
-            excluded.push(format!("{sys} at {} ({})", alpha_list(&r), sizes.join("; ")));
+            excluded.push(format!("{sys} at {}; {}", alpha_list(&r), sizes.join("; ")));
         }
         per_system.push(json!({
             "system": sys,

@@ -49,7 +49,7 @@ pub struct SimConfig<'a> {
 }
 
 impl<'a> SimConfig<'a> {
-    /// Defaults: σ = 1, biases [0], one random faulty sensor, P_fa = 1e-3,
+    /// Defaults: σ = 1, biases \[0], one random faulty sensor, P_fa = 1e-3,
     /// 10⁵ trials, no relations, 99.9 % intervals.
     pub fn new(axes: &'a [[f64; 3]], seed: u64) -> Self {
         SimConfig {

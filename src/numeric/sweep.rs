@@ -10,7 +10,7 @@
 //! E_xi(F)² = (G_F⁻¹)ᵢᵢ = (adj G_F)ᵢᵢ / det G_F, so E_T² = E_x1² + E_x2² + E_x3². Sets are enumerated in
 //! lexicographic order with a stack of partial downdates, so moving to the
 //! next set costs one 6-entry subtraction per changed position. This is the
-//! normal-equations route; [`super::failures`] (thin SVD of H_F) is the
+//! normal-equations route; [`super::failures`](mod@super::failures) (thin SVD of H_F) is the
 //! independent one and the tests compare the two.
 //!
 //! Rank test: G_F is singular when det G_F ≤ [`SWEEP_DET_RTOL`] · (tr G_F / 3)³ (the

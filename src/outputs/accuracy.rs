@@ -1,9 +1,9 @@
 //! `redimu accuracy SYSTEM`: the report as text and as JSON.
 
-use super::words::count;
 use super::exact_text::{dec, sqrt_text};
-use crate::analyses::accuracy_report::{AccuracyReport, ByFailures};
+use super::words::count;
 use crate::algebra::{Surd, ToF64};
+use crate::analyses::accuracy_report::{AccuracyReport, ByFailures};
 use crate::analyses::at_angle::{er2_at, near_exception, sqrt_f64, At};
 use crate::analyses::minimize::{alpha_deg, Limit};
 use serde_json::{json, Value};
@@ -172,7 +172,8 @@ pub fn human(r: &AccuracyReport) -> String {
                 out,
                 "  float check  {}, largest relative difference {:.1e} (tolerance {:.0e})",
                 count(fc.points as u64, "angle", "angles"),
-                fc.max_rel_diff, fc.tolerance
+                fc.max_rel_diff,
+                fc.tolerance
             );
         }
     }
@@ -205,7 +206,7 @@ fn place(at: &At) -> String {
         format!("α = {:.6}° (u = sin²α = {})", at.alpha_deg, at.u)
     } else {
         format!(
-            "α = {}° (u = sin²α rounded to f64 = {:e}, taken exactly)",
+            "α = {}° (u = sin²α rounded to f64 = {}, taken exactly)",
             at.alpha_deg,
             at.u_f64()
         )

@@ -138,7 +138,17 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
     let mut out = vec![(
         "array.csv",
         table(
-            &["name", "h1", "h2", "h3", "sigma", "failure_rate", "m1", "m2", "m3"],
+            &[
+                "name",
+                "h1",
+                "h2",
+                "h3",
+                "sigma",
+                "failure_rate",
+                "m1",
+                "m2",
+                "m3",
+            ],
             &sensors,
         ),
     )];
@@ -179,9 +189,22 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
         "by_failures.csv",
         table(
             &[
-                "m", "sets", "examined", "exhaustive", "er", "worst_et", "bound", "efficiency",
-                "ex1_rms", "ex2_rms", "ex3_rms", "ex1_worst", "ex2_worst", "ex3_worst",
-                "singular_count", "er2",
+                "m",
+                "sets",
+                "examined",
+                "exhaustive",
+                "er",
+                "worst_et",
+                "bound",
+                "efficiency",
+                "ex1_rms",
+                "ex2_rms",
+                "ex3_rms",
+                "ex1_worst",
+                "ex2_worst",
+                "ex3_worst",
+                "singular_count",
+                "er2",
             ],
             &rows,
         ),
@@ -256,7 +279,11 @@ pub fn human(r: &AnalyzeReport) -> String {
         if let Some(at) = &r.options.at {
             match &b.er2_at {
                 Some(x) if at.exact => {
-                    let _ = writeln!(s, "  at this α: E_R² = {x} = {}", crate::outputs::exact_text::dec(x.to_f64()));
+                    let _ = writeln!(
+                        s,
+                        "  at this α: E_R² = {x} = {}",
+                        crate::outputs::exact_text::dec(x.to_f64())
+                    );
                 }
                 Some(x) => {
                     let _ = writeln!(
@@ -267,7 +294,10 @@ pub fn human(r: &AnalyzeReport) -> String {
                     );
                 }
                 None if b.er2.is_some() => {
-                    let _ = writeln!(s, "  at this α: E_R undefined (a failure set loses rank here)");
+                    let _ = writeln!(
+                        s,
+                        "  at this α: E_R undefined (a failure set loses rank here)"
+                    );
                 }
                 None => {}
             }
@@ -385,8 +415,16 @@ pub fn human(r: &AnalyzeReport) -> String {
         }
     }
     if let Some(sim) = &r.simulation {
-        let _ = writeln!(s, "\nsimulation at the α evaluated, every sensor with noise σ = {}{}:", sim.sigma,
-            if a.sigma_f64.iter().all(|&x| x == 1.0) { "" } else { " (the file's σ are not used here)" });
+        let _ = writeln!(
+            s,
+            "\nsimulation at the α evaluated, every sensor with noise σ = {}{}:",
+            sim.sigma,
+            if a.sigma_f64.iter().all(|&x| x == 1.0) {
+                ""
+            } else {
+                " (the file's σ are not used here)"
+            }
+        );
         s.push_str(&super::parity::sim_table(sim));
     }
     s
@@ -395,8 +433,15 @@ pub fn human(r: &AnalyzeReport) -> String {
 /// The sensors as built: unit axis (at the α evaluated), σ, λ and the column of M.
 fn sensors_table(r: &AnalyzeReport, s: &mut String) {
     let a = &r.array;
-    let w = a.sensors.iter().map(|x| x.chars().count()).max().unwrap_or(4).max(4);
-    let _ = writeln!(
+    let w = a
+        .sensors
+        .iter()
+        .map(|x| x.chars().count())
+        .max()
+        .unwrap_or(4)
+        .max(4);
+    let _ =
+        writeln!(
         s,
         "H as built (unit axes), σ, λ (1/t0), and M = (HᵀWH)⁻¹HᵀW with W = diag(1/σ²), x̂ = M y{}:",
         if r.m_columns.is_none() { " (H has rank < 3 here: no M)" } else { "" }

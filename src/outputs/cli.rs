@@ -132,7 +132,7 @@ fn system(name: &str) -> Result<crate::array::SensorArray> {
 }
 
 /// The paper's spelling of a system name given in any case (`4s-1` → `4S-1`); an
-/// unknown name is left as given, for [`system`] to refuse.
+/// unknown name is left as given, for `system` to refuse.
 pub fn system_name(name: &str) -> String {
     crate::array::systems::SYSTEM_NAMES
         .iter()

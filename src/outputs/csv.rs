@@ -20,7 +20,11 @@ pub fn num(x: Option<f64>) -> String {
 
 /// The table: the header row, then the rows, each line ended by `\n`.
 pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
-    let mut out = header.iter().map(|h| field(h)).collect::<Vec<_>>().join(",");
+    let mut out = header
+        .iter()
+        .map(|h| field(h))
+        .collect::<Vec<_>>()
+        .join(",");
     out.push('\n');
     for r in rows {
         out.push_str(&r.join(","));
@@ -33,7 +37,10 @@ pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
 /// [`super::write_atomically`]; every text is built before the first is written.
 pub fn write_tables(dir: &Path, tables: &[(&str, String)]) -> crate::error::Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| {
-        crate::error::Error::Usage(format!("--csv {}: cannot create the directory: {e}", dir.display()))
+        crate::error::Error::Usage(format!(
+            "--csv {}: cannot create the directory: {e}",
+            dir.display()
+        ))
     })?;
     let mut written = Vec::new();
     for (name, text) in tables {

@@ -134,9 +134,9 @@ pub fn human(r: &DesignReport) -> String {
     );
     let _ = writeln!(
         s,
-        "{} of {} starts reached the best value (within a relative 1e-6); the best is from start {}",
+        "{} of {} reached the best value (within a relative 1e-6); the best is from start {}",
         res.hits(),
-        res.starts.len(),
+        super::words::count(res.starts.len() as u64, "start", "starts"),
         res.start + 1
     );
     let _ = writeln!(

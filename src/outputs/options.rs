@@ -15,7 +15,12 @@ pub const MAX_VALUES: usize = 1000;
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct AngleArgs {
     /// Evaluate the family at α in degrees (u = sin²α rounded to f64, then used exactly).
-    #[arg(long, value_name = "DEG", conflicts_with = "u", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        conflicts_with = "u",
+        allow_negative_numbers = true
+    )]
     pub alpha: Option<f64>,
     /// Evaluate the family at u = sin²α, exactly (the expression syntax, e.g. `1/3`).
     #[arg(long, value_name = "EXPR")]
@@ -38,7 +43,12 @@ impl AngleArgs {
 pub struct TimeArgs {
     /// P(t), the probability that the array still works, at these times t (units of t0),
     /// comma-separated.
-    #[arg(long = "t", value_name = "T[,T…]", value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(
+        long = "t",
+        value_name = "T[,T…]",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
     pub t: Vec<f64>,
 }
 
@@ -82,7 +92,12 @@ pub struct SimArgs {
     )]
     pub bias: Vec<f64>,
     /// Simulation: noise σ of every sensor.
-    #[arg(long, value_name = "SIGMA", default_value_t = 1.0, requires = "simulate")]
+    #[arg(
+        long,
+        value_name = "SIGMA",
+        default_value_t = 1.0,
+        requires = "simulate"
+    )]
     pub sigma: f64,
 }
 

@@ -1,12 +1,12 @@
 //! The `parity` command's output: readable text and the JSON of the contract.
 
+use super::words::count;
 use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};
 use crate::analyses::parity::ParityReport;
 use crate::analyses::parity_float::SimStudy;
 use crate::numeric::SimReport;
 use serde_json::{json, Value};
-use super::words::count;
 use std::fmt::Write;
 
 /// `identically`, `at` or `never`.
@@ -171,20 +171,24 @@ pub fn human(r: &ParityReport) -> String {
             format!("; at this α: {}", if h { "holds" } else { "fails" })
         });
         // 5S: the same relation with the azimuth step β free (eqs 13–18 with β in place of 72°)
-        let beta = r.beta.iter().find(|b| b.name == c.name).map_or(String::new(), |b| {
-            let at: Vec<String> = angles(&b.validity)
-                .iter()
-                .map(|a| format!("β = {:.6}° (sin²(β/2) = {})", 2.0 * a.degrees, fmt_u(&a.u)))
-                .collect();
-            format!(
-                "; with the azimuth step β free, valid for every α {}",
-                match &b.validity {
-                    Vanishing::Identically => "at every β".to_string(),
-                    Vanishing::Never => "at no β".to_string(),
-                    Vanishing::At(_) => format!("only at {}", at.join(", ")),
-                }
-            )
-        });
+        let beta = r
+            .beta
+            .iter()
+            .find(|b| b.name == c.name)
+            .map_or(String::new(), |b| {
+                let at: Vec<String> = angles(&b.validity)
+                    .iter()
+                    .map(|a| format!("β = {:.6}° (sin²(β/2) = {})", 2.0 * a.degrees, fmt_u(&a.u)))
+                    .collect();
+                format!(
+                    "; with the azimuth step β free, valid for every α {}",
+                    match &b.validity {
+                        Vanishing::Identically => "at every β".to_string(),
+                        Vanishing::Never => "at no β".to_string(),
+                        Vanishing::At(_) => format!("only at {}", at.join(", ")),
+                    }
+                )
+            });
         let _ = writeln!(
             o,
             "  {:<4} {}{}{}{}",
@@ -248,7 +252,11 @@ pub fn human(r: &ParityReport) -> String {
             let _ = writeln!(
                 o,
                 "      … {} more",
-                count((row.unseen.len() - 6) as u64, "undetected set", "undetected sets")
+                count(
+                    (row.unseen.len() - 6) as u64,
+                    "undetected set",
+                    "undetected sets"
+                )
             );
         }
         for c in row.confused.iter().take(6) {
@@ -258,7 +266,11 @@ pub fn human(r: &ParityReport) -> String {
             let _ = writeln!(
                 o,
                 "      … {} more",
-                count((row.confused.len() - 6) as u64, "confused pair", "confused pairs")
+                count(
+                    (row.confused.len() - 6) as u64,
+                    "confused pair",
+                    "confused pairs"
+                )
             );
         }
     }
@@ -339,7 +351,13 @@ pub fn sim_table(r: &SimReport) -> String {
         }
     };
     let opt = |x: Option<f64>, with_ci: bool| {
-        x.map_or("-".to_string(), |v| if with_ci { ci(v) } else { format!("{v:.6}") })
+        x.map_or("-".to_string(), |v| {
+            if with_ci {
+                ci(v)
+            } else {
+                format!("{v:.6}")
+            }
+        })
     };
     for b in &r.rows {
         let _ = writeln!(

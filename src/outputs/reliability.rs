@@ -229,7 +229,11 @@ pub fn fig13_series() -> Vec<(String, Vec<(f64, f64)>)> {
 /// What `reliability --alpha/--u` and `--t` add: the polynomial and MTTF at one angle,
 /// and P(t) at mission times.
 pub struct Extra<'a> {
-    at: Option<(&'a crate::analyses::at_angle::At, &'a crate::algebra::Poly<crate::algebra::Q>, bool)>,
+    at: Option<(
+        &'a crate::analyses::at_angle::At,
+        &'a crate::algebra::Poly<crate::algebra::Q>,
+        bool,
+    )>,
     mission: crate::analyses::mission::Mission,
     mttf_at: Option<crate::algebra::Q>,
     p_at: Vec<(f64, f64, f64)>,
@@ -252,7 +256,8 @@ impl<'a> Extra<'a> {
             }
             None => (&r.polynomial, None),
         };
-        let mission = crate::analyses::mission::Mission::from_polynomial(poly, &crate::algebra::Q::int(1));
+        let mission =
+            crate::analyses::mission::Mission::from_polynomial(poly, &crate::algebra::Q::int(1));
         let near = at.filter(|a| !a.0.exact).and_then(|a| {
             let exc: Vec<(String, f64)> = r
                 .geometric
@@ -285,12 +290,28 @@ impl<'a> Extra<'a> {
         if let (Some((a, p, exc)), Some(m)) = (&self.at, &self.mttf_at) {
             let _ = writeln!(
                 o,
-                "at α = {}° (u = sin²α = {}{}): P(R) = {}{}",
-                a.alpha_deg,
-                if a.exact { a.u.to_string() } else { format!("{:e}", a.u_f64()) },
-                if a.exact { "" } else { " in f64, taken exactly" },
+                "at α = {} (u = sin²α = {}{}): P(R) = {}{}",
+                if a.exact {
+                    format!("{:.6}°", a.alpha_deg)
+                } else {
+                    format!("{}°", a.alpha_deg)
+                },
+                if a.exact {
+                    a.u.to_string()
+                } else {
+                    a.u_f64().to_string()
+                },
+                if a.exact {
+                    ""
+                } else {
+                    " in f64, taken exactly"
+                },
                 factored(p),
-                if *exc { " (a rank exception: more sets lose rank here)" } else { " (as at generic α)" }
+                if *exc {
+                    " (a rank exception: more sets lose rank here)"
+                } else {
+                    " (as at generic α)"
+                }
             );
             let _ = writeln!(o, "  MTTF there = {m} t0 ≈ {:.6} t0", m.to_f64());
             if let Some((u, d)) = &self.near {

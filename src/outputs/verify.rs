@@ -26,8 +26,8 @@ pub fn human(results: &[ClaimResult]) -> String {
     let count = |v: Verdict| results.iter().filter(|r| r.verdict == v).count();
     let _ = writeln!(
         out,
-        "\n{} claims: {} holds, {} fails, {} conditional",
-        results.len(),
+        "\n{}: {} holds, {} fails, {} conditional",
+        super::words::count(results.len() as u64, "claim", "claims"),
         count(Verdict::Holds),
         count(Verdict::Fails),
         count(Verdict::Conditional)

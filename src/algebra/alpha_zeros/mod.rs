@@ -1,10 +1,10 @@
 //! Where α-ring elements vanish, and their sign, for α ∈ (0°, 90°), exactly.
 //!
-//! An element x = A + B·s + C·c + D·sc (A…D ∈ K[u] or K(u) over a tower K,
+//! An element x = A + B·s + C·c + D·sc (A…D ∈ K\[u] or K(u) over a tower K,
 //! s = sin α, c = cos α, u = sin²α) has the conjugates x(±s, ±c), and its
 //! norm ([`AlphaOver::norm`](crate::algebra::AlphaOver::norm))
 //!
-//! N(x) = x(s, c)·x(s, −c)·x(−s, c)·x(−s, −c) ∈ K[u] (or K(u))
+//! N(x) = x(s, c)·x(s, −c)·x(−s, c)·x(−s, −c) ∈ K\[u] (or K(u))
 //!
 //! vanishes wherever x does. So every zero of x with s, c > 0 is a root
 //! u₀ ∈ (0, 1) of N(x), and such a root is a zero of x unless only other
@@ -22,7 +22,7 @@
 //!   ≤ 2: u₀ = (−b ± √(b² − 4ac))/2a). Then s₀ = √u₀ and c₀ = √(1 − u₀) are
 //!   adjoined and every xᵢ(s₀, c₀) is tested for 0: an exact zero test.
 //! * [`sign_at_u`] (x ∈ Q[u][s, c] at an algebraic u): with r = c and
-//!   x = a + b·r (a, b ∈ Q[u][s]), or r = s and a, b ∈ Q[u] when x has no
+//!   x = a + b·r (a, b ∈ Q\[u]\[s]), or r = s and a, b ∈ Q\[u] when x has no
 //!   c, the sign rule for r = √d > 0 (`d` = 1 − u or u)
 //!
 //!   sign(a + b·r) = sign a when sign a = sign b or b = 0, sign b when a = 0,

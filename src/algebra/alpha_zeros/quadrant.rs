@@ -25,7 +25,7 @@ fn other_conjugates(x: &AlphaPoly<Surd>) -> Vec<AlphaPoly<Surd>> {
 }
 
 /// A rigorous rational enclosure of a tower element:
-/// a + b·√d ∈ [a] + [b]·√[d], recursively down to rationals.
+/// a + b·√d ∈ \[a] + \[b]·√\[d], recursively down to rationals.
 pub fn enclose_surd(x: &Surd) -> Interval {
     match x {
         Surd::Rat(q) => Interval::point(q.clone()),
@@ -38,7 +38,7 @@ pub fn enclose_surd(x: &Surd) -> Interval {
 }
 
 /// A rigorous enclosure of x = A + B·s + C·c + D·sc over u ∈ `u` ⊂ [0, 1],
-/// with s = √u ∈ √[u] and c = √(1 − u) ∈ √[1 − u], both ≥ 0.
+/// with s = √u ∈ √\[u] and c = √(1 − u) ∈ √\[1 − u], both ≥ 0.
 pub fn enclose_alpha(x: &AlphaPoly<Surd>, u: &Interval) -> Interval {
     let one = BigRational::one();
     let s = enclose_sqrt(u);

@@ -4,7 +4,7 @@
 //! | --- | --- |
 //! | [`objective`] | the objectives (E_R(n,m), the worst efficiency over m, the parity-column index, weighted sums), their syntax, values and gradients |
 //! | [`failure_table`] | the failure sets an objective visits, enumerated once |
-//! | [`search`] | the seeded multi-start L-BFGS search |
+//! | [`search`](mod@search) | the seeded multi-start L-BFGS search |
 //! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
 //! | [`frame`] | the canonical frame an array is shown in |
 //! | [`report`] | one search and what is said of its result, cross-checked by SVD |

@@ -5,7 +5,7 @@
 //!
 //! Checks, each an inconsistency (exit 1) when it fails:
 //! * every E_R(n,m) the objective uses, by its Gram matrices, agrees with the float
-//!   path's independent route (thin SVD of H_F, [`crate::numeric::failures`]) to a
+//!   path's independent route (thin SVD of H_F, [`crate::numeric::failures`](mod@crate::numeric::failures)) to a
 //!   relative 10⁻⁹ — for every such m with at most [`ROW_SET_LIMIT`] sets; the report
 //!   lists the m it checked;
 //! * the parity-column index agrees with the one of the SVD parity basis

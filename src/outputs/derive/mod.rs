@@ -5,7 +5,7 @@
 //! [`documents`] builds everything in memory: `proofs/README.md` (the index),
 //! `s3-geometry.md`, `s4-reliability.md`, `s5-transformation.md`,
 //! `s6-error-analysis.md`, `s7-conclusions.md`, `appendix1.md`,
-//! `appendix2.md`, and the errata `docs/errata.md`. [`write`] writes them
+//! `appendix2.md`, and the errata `docs/errata.md`. [`write()`] writes them
 //! only once all are built: the proofs under `--out DIR` (default `proofs/`, so
 //! that DIR holds exactly what `proofs/` holds), the errata at `--errata FILE`
 //! (default `docs/errata.md`).
