@@ -86,12 +86,22 @@ fn values(ctx: &Ctx, id: &str, equations: &[u32]) -> CheckResult {
             "paper_squared": v.squared, "derived_squared": d.to_string(), "equal": same,
         }));
     }
+    let eqs = format!(
+        "{} {}",
+        if equations.len() == 1 { "eq" } else { "eqs" },
+        equations
+            .iter()
+            .map(|e| format!("({e})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     let summary = if ok {
-        format!("every value of Appendix 1 eq(s) {equations:?} equals the derived one exactly (as squares, identically in α)")
+        format!("every value of Appendix 1 {eqs} equals the derived one exactly (as squares, identically in α)")
     } else {
+        let bad = rows.iter().filter(|r| r["equal"] == false).count() as u64;
         format!(
-            "{} values of eq(s) {equations:?} differ from the derivation",
-            rows.iter().filter(|r| r["equal"] == false).count()
+            "{} of {eqs} differ from the derivation",
+            crate::outputs::words::count(bad, "value", "values")
         )
     };
     Ok(ClaimResult::new(

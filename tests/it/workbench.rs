@@ -393,7 +393,8 @@ fn no_wrong_plurals_in_any_text_output() {
     ));
     for (what, text) in &texts {
         let words: Vec<&str> = text
-            .split(|c: char| !(c.is_alphanumeric() || c == '.' || c == '(' || c == ')'))
+            .split_whitespace()
+            .map(|w| w.trim_matches(|c: char| !c.is_alphanumeric()))
             .collect();
         for w in words.windows(2) {
             let noun = w[1];
