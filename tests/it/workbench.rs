@@ -394,7 +394,14 @@ fn no_wrong_plurals_in_any_text_output() {
     for (what, text) in &texts {
         let words: Vec<&str> = text
             .split_whitespace()
-            .map(|w| w.trim_matches(|c: char| !c.is_alphanumeric()))
+            // "(1" is a count, "(spans)" after a count is not its noun
+            .map(|w| {
+                if w.starts_with('(') && w.ends_with(')') {
+                    "(…)"
+                } else {
+                    w.trim_matches(|c: char| !c.is_alphanumeric())
+                }
+            })
             .collect();
         for w in words.windows(2) {
             let noun = w[1];
