@@ -4,8 +4,8 @@
 ///
 /// ```
 /// use redimu::outputs::words::count;
-/// assert_eq!(count(1, "failure set", "failure sets"), "1 failure set");
-/// assert_eq!(count(0, "axis", "axes"), "0 axes");
+/// assert_eq!(count(1u32, "failure set", "failure sets"), "1 failure set");
+/// assert_eq!(count(0u64, "axis", "axes"), "0 axes");
 /// ```
 pub fn count(n: impl Into<u128>, one: &str, many: &str) -> String {
     let n = n.into();
