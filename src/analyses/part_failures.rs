@@ -37,6 +37,7 @@
 use super::accuracy::{as_rational_function, GramRing};
 use super::accuracy_report::{constant_value, weighted_gram_parts, Weights};
 use super::fdi::Ability;
+use super::mission::Mission;
 use super::reliability_poly::{from_working_sizes, mttf};
 use crate::algebra::{linear, sym3, Alpha, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
 use crate::array::failure_sets::combinations;
@@ -82,6 +83,8 @@ pub struct PartReliability {
     pub polynomial_t0: Option<Poly<Q>>,
     /// The MTTF in units of t0.
     pub mttf: Q,
+    /// P(t) = Σ_T c_T e^{−λ(T) t}, exactly.
+    pub mission: Mission,
     /// Sets of surviving parts that span three axes, of 2^K.
     pub working: usize,
     /// How the rank was decided.
@@ -261,12 +264,14 @@ fn reliability(arr: &UserArray, parts: &[Part], works: &[bool]) -> Result<PartRe
             .filter(|p| mask >> p & 1 == 1)
             .fold(Q::zero(), |a, p| a + &parts[p].rate)
     };
-    let mut total = Q::zero();
-    for (mask, &ct) in c.iter().enumerate().skip(1) {
-        if ct != 0 {
-            total = total + &Q::from_int(ct).div(&rate_of(mask))?;
-        }
-    }
+    // P(t) = Σ_T c_T e^{−λ(T) t} over the sets T of surviving parts, MTTF = Σ c_T/λ(T).
+    let mission = Mission::from_terms(
+        c.iter()
+            .enumerate()
+            .filter(|(_, &ct)| ct != 0)
+            .map(|(mask, &ct)| (Q::from_int(ct), rate_of(mask))),
+    );
+    let total = mission.mttf()?;
     let equal = parts.iter().all(|p| p.rate == parts[0].rate);
     let (polynomial, lambda) = if equal {
         let lambda = parts[0].rate.clone();
@@ -301,6 +306,7 @@ fn reliability(arr: &UserArray, parts: &[Part], works: &[bool]) -> Result<PartRe
         lambda,
         polynomial_t0,
         mttf: total,
+        mission,
         working: works.iter().filter(|&&w| w).count(),
         method: if arr.exact.is_some() {
             format!(

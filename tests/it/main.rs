@@ -17,3 +17,4 @@ mod parity;
 mod proofs;
 mod reliability;
 mod verdicts;
+mod workbench;
