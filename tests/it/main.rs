@@ -3,7 +3,6 @@ mod accuracy;
 mod algebra;
 mod analyze;
 mod bin;
-mod certificates;
 mod cli;
 mod docs;
 mod figures;

@@ -40,12 +40,17 @@ pub fn document(run: &Run) -> Result<String> {
                 m(&format!("r^\\mathsf{{T}}H = {}", vector(&c.residual, true))),
                 where_
             ));
+            let valid = match &c.validity {
+                Vanishing::Identically => "identically",
+                Vanishing::Never => "never",
+                Vanishing::At(_) => "at",
+            };
             d.cert(&cert::residual(
                 name,
                 &c.name,
-                &arr.h,
                 &c.coefficients,
                 &c.residual,
+                valid,
                 at.as_deref(),
             ));
         }

@@ -1,19 +1,28 @@
-//! Certificates: machine-readable facts beside the algebraic steps that are
-//! cheaper to check than to find, written in ```` ```certificate ```` blocks
-//! and re-verified by `tests/it/certificates.rs` with code that did not
-//! produce them. Every value is a string of the expression syntax.
+//! Certificates: machine-readable facts beside the algebraic steps, written
+//! in ```` ```certificate ```` blocks and re-checked by the independent checker
+//! `proofs/checker` (`redimu-check`), which shares no code with the engine.
 //!
-//! | kind | fields | what the checker recomputes |
-//! |---|---|---|
-//! | `gram` | H, G, adj, det | Hᵀ·H = G and G·adj = adj·G = det·I |
-//! | `er2` | sets (failed, det, trace_adj), count, closed_form | (1/count)·Σ trace_adj/det = closed_form |
-//! | `gcd` | a, b, g, s, t | s·a + t·b = g, and g divides a and b |
-//! | `derivative` | f, numerator, denominator | f′ = numerator/denominator |
-//! | `sturm` | p, lo, hi, v_lo, v_hi, roots (lo, hi, v_lo, v_hi) | the sign changes of a fresh Sturm chain |
-//! | `value` | f, u, value | f(u) = value in the tower |
-//! | `residual` | H, r, residual, at_u | rᵀH = residual, and = 0 at u when given |
-//! | `reliability` | n, working, polynomial | Σ over working sets of R^(n−k)(1−R)^k |
-//! | `unit` | H | every row has squared length 1 |
+//! Every certificate has an `id` and `rests_on`, the ids of the certificates
+//! it uses; the checker accepts one only when everything it rests on was
+//! accepted. The roots are the paper's transcriptions: `axes` (the input axes
+//! of an array, from its defining equations) and `printed` (a formula or
+//! number as the paper prints it). Everything else is re-derived from them:
+//!
+//! | kind | id | rests on | fields | what the checker does |
+//! |---|---|---|---|---|
+//! | `axes` | `axes:SYS` | — | sensors, rows | parses H |
+//! | `printed` | `paper:KEY` | — | expr | parses the paper's expression |
+//! | `unit` | `unit:SYS` | axes | — | every row of H has squared length 1 |
+//! | `gram` | `gram:SYS:SET` | axes | failed, G, adj, det | recomputes G = HᵀH, adj, det of the rows left |
+//! | `er2` | `er2:SYS:m` | axes | m, sets (failed, det, trace_adj), closed_form | enumerates the sets, recomputes det, tr adj, and Σ tr adj/det = C(n,m)·closed_form |
+//! | `gcd` | `gcd:SYS:m` | er2 | a, b, g, s, t | a, b are the closed form's parts; s·a + t·b = g, g constant |
+//! | `derivative` | `derivative:SYS:m` | er2 | numerator, denominator | recomputes f′ and compares |
+//! | `sturm` | `sturm:SYS:m` | derivative | p, lo, hi, roots | a fresh Sturm chain: every root of p in (lo, hi] isolated |
+//! | `value` | `value:SYS:m:k` | er2, sturm | u, value | p(u) = 0, u in a root interval, f(u) = value |
+//! | `minimum` | `minimum:SYS:m` | er2, sturm, values | minimizers, value | every critical point valued, the least one, the limits at the ends |
+//! | `residual` | `residual:SYS:REL` | axes | r, residual, valid, at_u | recomputes rᵀH; zero identically or at u |
+//! | `reliability` | `reliability:SYS` | axes | working, polynomial | recomputes which sets span and Σ R^(n−k)(1−R)^k |
+//! | `verdict` | `claim:ID` | facts | claim, rule, verdict | decides the claim by its rule from the facts |
 
 use crate::algebra::alpha::Alpha;
 use crate::algebra::{AlphaPoly, Matrix, Poly, RatFunc, Surd, Q};
@@ -37,6 +46,35 @@ pub fn rows(m: &Matrix<AlphaPoly<Surd>>) -> Value {
     )
 }
 
+/// The id of a system's axes (the root of its chain).
+pub fn axes_id(system: &str) -> String {
+    format!("axes:{system}")
+}
+
+/// `axes`: the root of a system, its input axes as the defining equations give them.
+pub fn axes(system: &str, sensors: &[String], h: &Matrix<AlphaPoly<Surd>>) -> Value {
+    json!({"kind": "axes", "id": axes_id(system), "rests_on": [], "system": system,
+           "sensors": sensors, "rows": rows(h)})
+}
+
+/// `printed`: a root, a formula or number as the paper prints it, and the
+/// derived fact it is about (`about`: SYS:m, the scope of that fact's id).
+pub fn printed(key: &str, what: &str, expr: &str, about: &str) -> Value {
+    json!({"kind": "printed", "id": format!("paper:{key}"), "rests_on": [], "what": what,
+           "expr": expr, "about": about})
+}
+
+/// `unit`: every axis of the system has length 1.
+pub fn unit(system: &str) -> Value {
+    json!({"kind": "unit", "id": format!("unit:{system}"), "rests_on": [axes_id(system)], "system": system})
+}
+
+/// `verdict`: a claim decided by `rule` from the certificates it rests on.
+pub fn verdict(claim: &str, rule: &str, verdict: &str, rests_on: &[String]) -> Value {
+    json!({"kind": "verdict", "id": format!("claim:{claim}"), "rests_on": rests_on,
+           "claim": claim, "rule": rule, "verdict": verdict})
+}
+
 /// A `gram` certificate with G, adj G and det G.
 pub type Gram = (
     Value,
@@ -45,24 +83,46 @@ pub type Gram = (
     AlphaPoly<Surd>,
 );
 
-/// `gram`: H, G = HᵀH, adj G and det G.
-pub fn gram(system: &str, failed: &str, h: &Matrix<AlphaPoly<Surd>>) -> Gram {
-    let g = h.gram();
+/// `gram`: G = HᵀH of the rows of H left after `failed` (sensor names), adj G and det G.
+pub fn gram(
+    system: &str,
+    sensors: &[String],
+    failed: &[usize],
+    h: &Matrix<AlphaPoly<Surd>>,
+) -> Gram {
+    let kept: Vec<usize> = (0..sensors.len()).filter(|i| !failed.contains(i)).collect();
+    let g = h.select_rows(&kept).gram();
     let adj = g.adjugate();
     let det = g.det();
+    let names: Vec<&str> = failed.iter().map(|&i| sensors[i].as_str()).collect();
     let v = json!({
-        "kind": "gram", "system": system, "failed": failed,
-        "H": rows(h), "G": rows(&g), "adj": rows(&adj), "det": det.fmt_u(),
+        "kind": "gram", "id": format!("gram:{system}:{}", set_key(&names)),
+        "rests_on": [axes_id(system)], "system": system, "failed": names,
+        "G": rows(&g), "adj": rows(&adj), "det": det.fmt_u(),
     });
     (v, g, adj, det)
 }
 
-/// `gcd`: Bézout cofactors of a and b.
-pub fn gcd(what: &str, a: &Poly<Q>, b: &Poly<Q>) -> (Value, Poly<Q>) {
+/// The key of a failure set in ids: the names joined by `+`, `none` when empty.
+pub fn set_key(names: &[&str]) -> String {
+    if names.is_empty() {
+        "none".into()
+    } else {
+        names.join("+")
+    }
+}
+
+/// The id of a per-(system, m) certificate.
+pub fn mid(kind: &str, system: &str, m: usize) -> String {
+    format!("{kind}:{system}:{m}")
+}
+
+/// `gcd`: Bézout cofactors of the closed form's numerator a and denominator b.
+pub fn gcd(system: &str, m: usize, a: &Poly<Q>, b: &Poly<Q>) -> (Value, Poly<Q>) {
     let (g, s, t) = a.xgcd(b);
     let v = json!({
-        "kind": "gcd", "what": what, "var": "u",
-        "a": a.fmt_var("u"), "b": b.fmt_var("u"), "g": g.fmt_var("u"),
+        "kind": "gcd", "id": mid("gcd", system, m), "rests_on": [mid("er2", system, m)],
+        "var": "u", "a": a.fmt_var("u"), "b": b.fmt_var("u"), "g": g.fmt_var("u"),
         "s": s.fmt_var("u"), "t": t.fmt_var("u"),
     });
     (v, g)
@@ -82,7 +142,8 @@ pub fn sign_changes(chain: &[Poly<Q>], x: &BigRational) -> usize {
 /// changes of p's Sturm chain at every end. The intervals are those of the
 /// square-free part, refined to lie in (lo, hi).
 pub fn sturm(
-    what: &str,
+    system: &str,
+    m: usize,
     p: &Poly<Q>,
     lo: &BigRational,
     hi: &BigRational,
@@ -124,7 +185,8 @@ pub fn sturm(
         }
     }
     let v = json!({
-        "kind": "sturm", "what": what, "var": "u", "p": p.fmt_var("u"),
+        "kind": "sturm", "id": mid("sturm", system, m), "rests_on": [mid("derivative", system, m)],
+        "var": "u", "p": p.fmt_var("u"),
         "lo": lo.to_string(), "hi": hi.to_string(),
         "v_lo": sign_changes(&chain, lo), "v_hi": sign_changes(&chain, hi),
         "roots": roots,
@@ -132,34 +194,53 @@ pub fn sturm(
     Ok((v, list))
 }
 
-/// `derivative`: f′ = numerator/denominator.
-pub fn derivative(f: &RatFunc<Q>) -> (Value, RatFunc<Q>) {
+/// `derivative`: f′ = numerator/denominator of the closed form of `er2:SYS:m`.
+pub fn derivative(system: &str, m: usize, f: &RatFunc<Q>) -> (Value, RatFunc<Q>) {
     let d = f.derivative();
     let v = json!({
-        "kind": "derivative", "var": "u", "f": f.to_string(),
-        "numerator": d.numer().fmt_var("u"), "denominator": d.denom().fmt_var("u"),
+        "kind": "derivative", "id": mid("derivative", system, m), "rests_on": [mid("er2", system, m)],
+        "var": "u", "numerator": d.numer().fmt_var("u"), "denominator": d.denom().fmt_var("u"),
     });
     (v, d)
 }
 
-/// `value`: f(u) = value.
-pub fn value(f: &RatFunc<Q>, u: &str, val: &str) -> Value {
-    json!({"kind": "value", "var": "u", "f": f.to_string(), "u": u, "value": val})
+/// `value`: the closed form at the k-th critical point u.
+pub fn value(system: &str, m: usize, k: usize, u: &str, val: &str) -> Value {
+    json!({"kind": "value", "id": format!("value:{system}:{m}:{k}"),
+           "rests_on": [mid("er2", system, m), mid("sturm", system, m)],
+           "var": "u", "u": u, "value": val})
 }
 
-/// `residual`: rᵀH and, optionally, the angle where it must vanish.
+/// `minimum`: the global minimisers over 0 < u < 1 and the least value,
+/// from the values at every critical point.
+pub fn minimum(
+    system: &str,
+    m: usize,
+    values: &[String],
+    minimizers: &[String],
+    val: &str,
+) -> Value {
+    let mut on = vec![mid("er2", system, m), mid("sturm", system, m)];
+    on.extend(values.iter().cloned());
+    json!({"kind": "minimum", "id": mid("minimum", system, m), "rests_on": on,
+           "minimizers": minimizers, "value": val})
+}
+
+/// `residual`: rᵀH of a relation, and where it vanishes: `identically`, `at`
+/// (then `at_u`, one angle where all components are 0) or `never`.
 pub fn residual(
     system: &str,
     relation: &str,
-    h: &Matrix<AlphaPoly<Surd>>,
     r: &[Alpha<Surd>],
     res: &[Alpha<Surd>],
+    valid: &str,
     at_u: Option<&str>,
 ) -> Value {
     json!({
-        "kind": "residual", "system": system, "relation": relation, "H": rows(h),
+        "kind": "residual", "id": format!("residual:{system}:{relation}"),
+        "rests_on": [axes_id(system)], "system": system, "relation": relation,
         "r": r.iter().map(|x| x.to_string()).collect::<Vec<_>>(),
         "residual": res.iter().map(|x| x.to_string()).collect::<Vec<_>>(),
-        "at_u": at_u,
+        "valid": valid, "at_u": at_u,
     })
 }

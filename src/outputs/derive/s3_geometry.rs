@@ -10,7 +10,6 @@ use crate::array::failure_sets::{combinations, survivors};
 use crate::array::systems::{table2_differences, SKEWED_NAMES, SYSTEM_NAMES};
 use crate::claims::ledger::CLAIMS;
 use crate::error::Result;
-use serde_json::json;
 
 fn tolerance_table(d: &mut Doc, run: &Run, name: &str, max_m: usize) -> Result<()> {
     let arr = run.array(name)?;
@@ -51,7 +50,7 @@ fn tolerance_table(d: &mut Doc, run: &Run, name: &str, max_m: usize) -> Result<(
 pub fn document(run: &Run) -> Result<String> {
     let mut d = Doc::new(
         "§3 Geometry of the arrays",
-        "Each skewed array is built from the dot products of its defining equations (eqs 1–22), each missing component fixed by unit length; the orthogonal arrays are the body axes. Entries are polynomials in $s = \\sin\\alpha$, $c = \\cos\\alpha$ (5S also uses the constants of $\\beta = 72°$). Each array is followed by a `unit` certificate (every row has squared length 1).",
+        "Each skewed array is built from the dot products of its defining equations (eqs 1–22), each missing component fixed by unit length; the orthogonal arrays are the body axes. Entries are polynomials in $s = \\sin\\alpha$, $c = \\cos\\alpha$ (5S also uses the constants of $\\beta = 72°$). Each array is followed by its `axes` certificate (the root of every chain of certificates about it) and a `unit` certificate (every row has squared length 1).",
     );
     d.h(2, "The ten arrays");
     for name in SYSTEM_NAMES {
@@ -63,7 +62,8 @@ pub fn document(run: &Run) -> Result<String> {
             matrix(&arr.h),
             lens.iter().map(|x| x.tex()).collect::<Vec<_>>().join(", ")
         ));
-        d.cert(&json!({"kind": "unit", "system": name, "H": cert::rows(&arr.h)}));
+        d.cert(&cert::axes(name, &arr.sensors, &arr.h));
+        d.cert(&cert::unit(name));
     }
     d.h(2, "The claims");
     for c in CLAIMS.iter().filter(|c| c.id.starts_with("geom.")) {
@@ -89,6 +89,13 @@ pub fn document(run: &Run) -> Result<String> {
             }
         } else if c.id == "geom.unit" {
             d.p("The squared lengths are listed beside each array above and checked by its `unit` certificate.");
+            let on: Vec<String> = SYSTEM_NAMES.iter().map(|s| format!("unit:{s}")).collect();
+            d.cert(&cert::verdict(
+                c.id,
+                "all-unit",
+                run.result(c.id)?.verdict.as_str(),
+                &on,
+            ));
         } else if let Some(name) = c.id.strip_prefix("geom.tolerance.") {
             if SKEWED_NAMES.contains(&name) {
                 let arr = run.array(name)?;

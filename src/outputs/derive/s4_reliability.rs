@@ -48,8 +48,9 @@ pub fn document(run: &Run) -> Result<String> {
             poly_in(&r.geometric.polynomial, "R")
         ));
         d.cert(&json!({
-            "kind": "reliability", "system": name, "n": n, "var": "R",
-            "working": working.iter().map(|s| set_name(&arr.sensors, &s.failed)).collect::<Vec<_>>(),
+            "kind": "reliability", "id": format!("reliability:{name}"), "rests_on": [super::cert::axes_id(name)],
+            "system": name, "n": n, "var": "R",
+            "working": working.iter().map(|s| s.failed.iter().map(|&i| arr.sensors[i].as_str()).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "polynomial": r.geometric.polynomial.fmt_var("R"),
         }));
         if let Some(b) = &r.block {

@@ -4,7 +4,7 @@ use super::cert;
 use super::latex::{matrix, set_name, Tex};
 use super::{Doc, Run};
 use crate::algebra::Ring;
-use crate::array::failure_sets::{binomial, combinations, survivors};
+use crate::array::failure_sets::{binomial, combinations};
 use crate::array::systems::SYSTEM_NAMES;
 use crate::error::Result;
 use crate::paper::formulas::EQ37_COUNTS;
@@ -20,7 +20,7 @@ pub fn document(run: &Run) -> Result<String> {
         let arr = run.array(name)?;
         let n = arr.n();
         d.h(2, &format!("Array {name}"));
-        let (c, g, adj, det) = cert::gram(name, "none", &arr.h);
+        let (c, g, adj, det) = cert::gram(name, &arr.sensors, &[], &arr.h);
         d.math(&format!("G = {}", matrix(&g)));
         d.math(&format!(
             "\\det G = {}, \\qquad \\operatorname{{adj}} G = {}",
@@ -33,8 +33,7 @@ pub fn document(run: &Run) -> Result<String> {
         let mut count = 0;
         for k in 1..=n - 3 {
             for failed in combinations(n, k) {
-                let h = arr.h.select_rows(&survivors(n, &failed));
-                let (c, _, _, det) = cert::gram(name, &set_name(&arr.sensors, &failed), &h);
+                let (c, _, _, det) = cert::gram(name, &arr.sensors, &failed, &arr.h);
                 if det.is_zero() {
                     continue;
                 }

@@ -12,10 +12,10 @@ use crate::array::systems::SKEWED_NAMES;
 use crate::claims::ledger::CLAIMS;
 use crate::claims::support::paper_function;
 use crate::error::{Error, Result};
-use crate::paper::formulas::{ER_FORMULAS, TABLE3};
+use crate::paper::formulas::{EQ57_ES_SQUARED, ER_FORMULAS, TABLE3, TABLE3_6S_BOTH_U};
 use num_rational::BigRational;
 use num_traits::{One, Zero};
-use serde_json::json;
+use serde_json::{json, Value};
 
 /// The anchor of a system's section.
 pub fn anchor(system: &str) -> String {
@@ -69,7 +69,8 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                 m(&tr.tex()),
                 m(&et2_tex(&et2)),
             ]);
-            sets.push(json!({"failed": set_name(&arr.sensors, &failed), "det": det.fmt_u(), "trace_adj": tr.fmt_u()}));
+            let names: Vec<&str> = failed.iter().map(|&i| arr.sensors[i].as_str()).collect();
+            sets.push(json!({"failed": names, "det": det.fmt_u(), "trace_adj": tr.fmt_u()}));
         }
         let k = binomial(n, mm);
         let sets_text = if mm == 0 {
@@ -106,12 +107,9 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
             },
             f.tex()
         ));
-        d.cert(&json!({"kind": "er2", "system": name, "n": n, "m": mm, "count": k, "sets": sets, "closed_form": f.to_string()}));
-        let (gc, g) = cert::gcd(
-            &format!("{name} E_R({n},{mm})² in lowest terms"),
-            f.numer(),
-            f.denom(),
-        );
+        d.cert(&json!({"kind": "er2", "id": cert::mid("er2", name, mm), "rests_on": [cert::axes_id(name)],
+            "system": name, "n": n, "m": mm, "count": k, "sets": sets, "closed_form": f.to_string()}));
+        let (gc, g) = cert::gcd(name, mm, f.numer(), f.denom());
         if !g.is_constant() {
             return Err(Error::Inconsistency(format!(
                 "{name}: E_R² not in lowest terms"
@@ -135,7 +133,7 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
             ));
             continue;
         }
-        let (dc, fp) = cert::derivative(&f);
+        let (dc, fp) = cert::derivative(name, mm, &f);
         if fp.numer() != &min.derivative_numerator {
             return Err(Error::Inconsistency(format!(
                 "{name}: derivative numerator differs"
@@ -148,18 +146,15 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
         d.math(&format!("N(u) = {}", fp.numer().tex()));
         d.cert(&dc);
         let (zero, one) = (BigRational::zero(), BigRational::one());
-        let (sc, ivs) = cert::sturm(
-            &format!("{name} m = {mm}: critical points"),
-            fp.numer(),
-            &zero,
-            &one,
-        )?;
+        let (sc, ivs) = cert::sturm(name, mm, fp.numer(), &zero, &one)?;
         d.p(&format!(
             "Its roots in $0 < u < 1$, isolated by Sturm's theorem ({} of them; sign changes of the Sturm chain at each end in the certificate):",
             ivs.len()
         ));
         d.cert(&sc);
         let mut crit = Vec::new();
+        let mut values = Vec::new();
+        let mut value_certs = Vec::new();
         for (u, v) in &min.critical {
             let iv = u.interval();
             let is_min = min.minimizers.iter().any(|x| x == u);
@@ -179,8 +174,13 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                 },
             ]);
             if u.degree() <= 2 && v.degree() <= 2 {
-                d.cert(&cert::value(&f, &u.to_string(), &v.to_string()));
+                let c = cert::value(name, mm, values.len(), &u.to_string(), &v.to_string());
+                values.push(c["id"].as_str().unwrap_or_default().to_string());
+                value_certs.push(c);
             }
+        }
+        for c in &value_certs {
+            d.cert(c);
         }
         d.table(
             &["critical $u$", "interval", "$\\alpha$", "$E_R^2$", ""],
@@ -203,6 +203,10 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                 )
             }
         ));
+        if let (Some(v), true) = (&min.min_value, values.len() == min.critical.len()) {
+            let mins: Vec<String> = min.minimizers.iter().map(|u| u.to_string()).collect();
+            d.cert(&cert::minimum(name, mm, &values, &mins, &v.to_string()));
+        }
         match (&min.min_value, &b.min_er) {
             (Some(v), Some(e)) => d.p(&format!(
                 "So the global minimum over $0° < \\alpha < 90°$ is $E_R({n},{mm})^2 = {}$, $E_R = {}$, at {}.",
@@ -239,9 +243,46 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
     Ok(())
 }
 
+/// The root (the paper's text) and the verdict certificate of a claim whose
+/// rule compares a derived fact with a printed one.
+fn claim_certs(
+    run: &Run,
+    id: &str,
+    rule: &str,
+    on: &[String],
+    printed: &[Value],
+) -> Result<String> {
+    let mut out: String = printed.iter().map(cert::block).collect();
+    let mut rests: Vec<String> = on.to_vec();
+    rests.extend(
+        printed
+            .iter()
+            .filter_map(|p| p["id"].as_str().map(String::from)),
+    );
+    out.push_str(&cert::block(&cert::verdict(
+        id,
+        rule,
+        run.result(id)?.verdict.as_str(),
+        &rests,
+    )));
+    Ok(out)
+}
+
 fn claim_body(run: &Run, id: &str) -> Result<String> {
     if id == "err.eq57" {
-        return Ok(format!("See [System 3S]({}): the conventional array is the identity, $G = I$, so $E_S^2 = \\operatorname{{tr}} I = 3$.", anchor("3S")));
+        let certs = claim_certs(
+            run,
+            id,
+            "er2-equals",
+            &[cert::mid("er2", "3S", 0)],
+            &[cert::printed(
+                "eq57",
+                "E_S² (eq 57)",
+                EQ57_ES_SQUARED,
+                "3S:0",
+            )],
+        )?;
+        return Ok(format!("See [System 3S]({}): the conventional array is the identity, $G = I$, so $E_S^2 = \\operatorname{{tr}} I = 3$.\n\n{certs}", anchor("3S")));
     }
     for f in ER_FORMULAS {
         if id == format!("err.eq{}", f.equation) {
@@ -255,8 +296,20 @@ fn claim_body(run: &Run, id: &str) -> Result<String> {
                 .and_then(|b| b.er2.clone())
                 .ok_or_else(|| Error::Inconsistency(format!("{id}: no E_R")))?;
             let diff: RatFunc<Q> = derived.clone() - &paper;
+            let certs = claim_certs(
+                run,
+                id,
+                "er2-equals",
+                &[cert::mid("er2", f.system, f.m)],
+                &[cert::printed(
+                    &format!("eq{}", f.equation),
+                    &format!("{}² (eq {})", f.q_name, f.equation),
+                    f.er_squared,
+                    &format!("{}:{}", f.system, f.m),
+                )],
+            )?;
             return Ok(format!(
-                "The paper prints\n\n$$\n{}\n$$\n\nwhose square, read as a rational function of $u$ ($s^2 = u$, $c^2 = 1 - u$) and reduced, is\n\n$$\n{}^2 = {}\n$$\n\nThe derivation ([System {}]({})) gives $E_R({},{})^2 = {}$; the difference is ${}$.",
+                "The paper prints\n\n$$\n{}\n$$\n\nwhose square, read as a rational function of $u$ ($s^2 = u$, $c^2 = 1 - u$) and reduced, is\n\n$$\n{}^2 = {}\n$$\n\nThe derivation ([System {}]({})) gives $E_R({},{})^2 = {}$; the difference is ${}$.\n\n{certs}",
                 f.latex,
                 f.q_name,
                 paper.tex(),
@@ -271,11 +324,55 @@ fn claim_body(run: &Run, id: &str) -> Result<String> {
     }
     for t in TABLE3 {
         if id == format!("err.table3.{}", t.system) {
+            let m = ER_FORMULAS
+                .iter()
+                .find(|f| f.q_name == t.q_name && f.system == t.system)
+                .map(|f| f.m)
+                .ok_or_else(|| Error::Inconsistency(format!("{id}: no formula")))?;
+            let key = format!("table3.{}", t.system);
+            let certs = claim_certs(
+                run,
+                id,
+                "minimiser",
+                &[cert::mid("minimum", t.system, m)],
+                &[
+                    cert::printed(
+                        &format!("{key}.u"),
+                        "sin²α (Table 3)",
+                        t.u,
+                        &format!("{}:{m}", t.system),
+                    ),
+                    cert::printed(
+                        &format!("{key}.deg"),
+                        "α in degrees (Table 3)",
+                        t.alpha_deg,
+                        &format!("{}:{m}", t.system),
+                    ),
+                ],
+            )?;
             return Ok(format!(
-                "The paper's Table 3 gives $\\sin^2\\alpha = {}$ ($\\alpha = {}°$) for {}. The critical points, their values and the global minimiser are computed in [System {}]({}).",
+                "The paper's Table 3 gives $\\sin^2\\alpha = {}$ ($\\alpha = {}°$) for {}. The critical points, their values and the global minimiser are computed in [System {}]({}).\n\n{certs}",
                 t.u, t.alpha_deg, t.q_name, t.system, anchor(t.system)
             ));
         }
+    }
+    if id == "err.table3.6S-two" {
+        let printed: Vec<Value> = TABLE3_6S_BOTH_U
+            .iter()
+            .enumerate()
+            .map(|(k, u)| cert::printed(&format!("6S-two.u{}", k + 1), "sin²α (§6 p10)", u, "6S:3"))
+            .collect();
+        let certs = claim_certs(
+            run,
+            id,
+            "two-minimisers",
+            &[cert::mid("minimum", "6S", 3)],
+            &printed,
+        )?;
+        return Ok(format!(
+            "The minimisers of $E_R(6,3)$ are computed in [System 6S]({}); the claim compares them with the paper's two values and their sum with 1.\n\n{certs}",
+            anchor("6S")
+        ));
     }
     if let Some(sys) = id.strip_prefix("err.select.") {
         return Ok(format!(

@@ -1,0 +1,237 @@
+//! The tamper harness (not part of the trusted base): seeded mutations of the
+//! certificates, each one a change of the mathematics, every one of which the
+//! checker must reject. `redimu-check DIR --tamper N [--seed S]` prints
+//! "N tampers, K rejected" and the survivors.
+//!
+//! Mutations: a digit of a value changed (only when the value parsed before
+//! and after differs), a value's sign flipped, a JSON count changed by one, a
+//! listed set or root dropped or duplicated, a root interval moved, a link of
+//! `rests_on` redirected to another certificate of the same kind, a root input
+//! (`axes`, `printed`) changed, a verdict changed.
+
+use crate::check::Checker;
+use crate::expr;
+use crate::read::Cert;
+use serde_json::Value;
+use std::collections::HashMap;
+
+/// A small seeded generator (xorshift64*), enough to pick mutations.
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+    /// The next number below n (n > 0).
+    pub fn below(&mut self, n: usize) -> usize {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 33) as usize % n
+    }
+}
+
+const LABELS: &[&str] = &[
+    "kind", "id", "system", "what", "claim", "rule", "var", "relation", "valid", "verdict",
+    "about", "failed", "sensors", "working", "rests_on",
+];
+
+/// Paths (keys and indices) to the string leaves that hold mathematics.
+fn math_leaves(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
+    match v {
+        Value::String(_) => out.push(path.clone()),
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                path.push(Value::from(i));
+                math_leaves(x, path, out);
+                path.pop();
+            }
+        }
+        Value::Object(o) => {
+            for (k, x) in o {
+                if LABELS.contains(&k.as_str()) {
+                    continue;
+                }
+                path.push(Value::from(k.clone()));
+                math_leaves(x, path, out);
+                path.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+fn at<'v>(v: &'v mut Value, path: &[Value]) -> &'v mut Value {
+    path.iter().fold(v, |acc, p| match p {
+        Value::String(k) => &mut acc[k.as_str()],
+        Value::Number(i) => &mut acc[i.as_u64().unwrap_or(0) as usize],
+        _ => acc,
+    })
+}
+
+/// Whether two value strings differ as mathematics (a text that does not parse differs).
+fn differs(a: &str, b: &str) -> bool {
+    match (expr::frac(a), expr::frac(b)) {
+        (Ok(x), Ok(y)) => !x.same(&y).unwrap_or(false),
+        _ => a != b,
+    }
+}
+
+/// One mutation of certificate `i`; None when the chosen one does not apply.
+fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
+    let mut v = certs[i].v.clone();
+    let kind = v["kind"].as_str().unwrap_or("").to_string();
+    match rng.below(8) {
+        0 | 1 => {
+            let mut leaves = Vec::new();
+            math_leaves(&v, &mut Vec::new(), &mut leaves);
+            if leaves.is_empty() {
+                return None;
+            }
+            let path = &leaves[rng.below(leaves.len())];
+            let old = at(&mut v, path).as_str()?.to_string();
+            let new = if rng.below(2) == 0 {
+                let digits: Vec<usize> = old
+                    .char_indices()
+                    .filter(|(_, c)| c.is_ascii_digit())
+                    .map(|(k, _)| k)
+                    .collect();
+                if digits.is_empty() {
+                    return None;
+                }
+                let k = digits[rng.below(digits.len())];
+                let d = old.as_bytes()[k] - b'0';
+                let nd = (d + 1 + rng.below(9) as u8) % 10;
+                format!("{}{}{}", &old[..k], nd, &old[k + 1..])
+            } else {
+                format!("-({old})")
+            };
+            if !differs(&old, &new) {
+                return None;
+            }
+            *at(&mut v, path) = Value::String(new);
+            Some((format!("{kind}: value {path:?} changed"), v))
+        }
+        2 => {
+            let key = ["v_lo", "v_hi", "m", "n", "count"]
+                .into_iter()
+                .find(|k| v[*k].is_u64())?;
+            let x = v[key].as_u64()?;
+            v[key] = Value::from(if x == 0 { 1 } else { x - 1 });
+            Some((format!("{kind}: {key} changed"), v))
+        }
+        3 | 4 => {
+            let key = ["sets", "working", "roots", "failed", "minimizers", "r"]
+                .into_iter()
+                .find(|k| v[*k].as_array().is_some_and(|a| !a.is_empty()))?;
+            let a = v[key].as_array_mut()?;
+            let k = rng.below(a.len());
+            if rng.below(2) == 0 {
+                a.remove(k);
+                Some((format!("{kind}: an element of {key} dropped"), v))
+            } else {
+                let x = a[k].clone();
+                a.insert(k, x);
+                Some((format!("{kind}: an element of {key} duplicated"), v))
+            }
+        }
+        5 => {
+            let roots = v["roots"].as_array_mut()?;
+            if roots.is_empty() {
+                return None;
+            }
+            let k = rng.below(roots.len());
+            for end in ["lo", "hi"] {
+                let old = roots[k][end].as_str()?.to_string();
+                roots[k][end] = Value::String(format!("({old}) + 1/7"));
+            }
+            Some(("sturm: a root interval moved".into(), v))
+        }
+        6 => {
+            let deps = v["rests_on"].as_array()?.clone();
+            if deps.is_empty() {
+                return None;
+            }
+            let k = rng.below(deps.len());
+            let old = deps[k].as_str()?;
+            let dk = certs.iter().find(|c| c.v["id"] == old)?.v["kind"].clone();
+            let others: Vec<&str> = certs
+                .iter()
+                .filter(|c| c.v["kind"] == dk && c.v["id"] != old)
+                .filter_map(|c| c.v["id"].as_str())
+                .filter(|id| !deps.iter().any(|d| d == id))
+                .collect();
+            if others.is_empty() {
+                return None;
+            }
+            v["rests_on"][k] = Value::from(others[rng.below(others.len())]);
+            Some((format!("{kind}: a link redirected"), v))
+        }
+        _ => {
+            if kind == "verdict" {
+                let old = v["verdict"].as_str()?.to_string();
+                v["verdict"] = Value::from(if old == "holds" { "fails" } else { "holds" });
+                return Some(("verdict changed".into(), v));
+            }
+            None
+        }
+    }
+}
+
+/// Whether the checker rejects the certificates with `certs[i]` replaced by
+/// `v`: the mutated one, what it rests on, and everything that rests on it
+/// (transitively) are checked; the rest is untouched and checked before.
+fn rejected(certs: &[Cert], dependents: &HashMap<String, Vec<usize>>, i: usize, v: Value) -> bool {
+    let mut all = certs.to_vec();
+    all[i].v = v;
+    let Ok(mut c) = Checker::new(&all) else {
+        return true;
+    };
+    let mut todo = vec![i];
+    let mut seen = vec![false; all.len()];
+    while let Some(k) = todo.pop() {
+        if seen[k] {
+            continue;
+        }
+        seen[k] = true;
+        if c.accept_index(k).is_err() {
+            return true;
+        }
+        let id = certs[k].v["id"].as_str().unwrap_or("");
+        todo.extend(dependents.get(id).into_iter().flatten());
+    }
+    false
+}
+
+/// Runs `n` seeded mutations; returns (tampers, rejected, the survivors' descriptions).
+pub fn run(certs: &[Cert], n: usize, seed: u64) -> (usize, usize, Vec<String>) {
+    let mut dependents: HashMap<String, Vec<usize>> = HashMap::new();
+    for (k, c) in certs.iter().enumerate() {
+        for d in c.v["rests_on"].as_array().into_iter().flatten() {
+            if let Some(d) = d.as_str() {
+                dependents.entry(d.to_string()).or_default().push(k);
+            }
+        }
+    }
+    let mut rng = Rng::new(seed);
+    let (mut tampers, mut rej, mut survivors) = (0, 0, Vec::new());
+    let mut tries = 0;
+    while tampers < n && tries < 100 * n {
+        tries += 1;
+        let i = rng.below(certs.len());
+        let Some((what, v)) = mutate(certs, i, &mut rng) else {
+            continue;
+        };
+        tampers += 1;
+        if rejected(certs, &dependents, i, v) {
+            rej += 1;
+        } else {
+            survivors.push(format!(
+                "{}:{}: {}: {what}",
+                certs[i].file, certs[i].line, certs[i].v["id"]
+            ));
+        }
+    }
+    (tampers, rej, survivors)
+}
