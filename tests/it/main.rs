@@ -3,6 +3,7 @@ mod accuracy;
 mod algebra;
 mod analyze;
 mod bin;
+mod checker;
 mod cli;
 mod docs;
 mod figures;

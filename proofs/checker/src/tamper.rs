@@ -11,7 +11,10 @@
 
 use crate::check::Checker;
 use crate::expr;
+use crate::poly::{sign_changes, sturm_chain, QPoly};
 use crate::read::Cert;
+use num_rational::BigRational as Q;
+use num_traits::{One, Zero};
 use serde_json::Value;
 use std::collections::HashMap;
 
@@ -78,6 +81,55 @@ fn differs(a: &str, b: &str) -> bool {
     }
 }
 
+/// Whether the mutated row of an `axes` root is the old row reversed (a sensor
+/// turned round): G = HᵀH, every det, the spanning sets and unit lengths are
+/// unchanged by it, so it is no change of what is certified.
+fn reversed_row(old: &Value, new: &Value, path: &[Value]) -> bool {
+    let k = path.get(1).and_then(|x| x.as_u64()).unwrap_or(0) as usize;
+    let (a, b) = (&old["rows"][k], &new["rows"][k]);
+    (0..3).all(|j| match (a[j].as_str(), b[j].as_str()) {
+        (Some(x), Some(y)) => !differs(&format!("-({x})"), y),
+        _ => false,
+    })
+}
+
+/// Roots of p in the closed interval [lo, hi].
+fn roots_closed(p: &QPoly, lo: &Q, hi: &Q) -> usize {
+    if lo > hi {
+        return 0;
+    }
+    let ch = sturm_chain(p);
+    sign_changes(&ch, lo) - sign_changes(&ch, hi) + usize::from(p.eval(lo).is_zero())
+}
+
+/// Whether every root interval of a mutated `sturm` certificate still
+/// isolates the same root as before (a valid certificate of the same fact).
+fn same_roots(old: &Value, new: &Value) -> bool {
+    let Ok(p) = expr::qpoly(old["p"].as_str().unwrap_or("")) else {
+        return false;
+    };
+    let iv = |r: &Value| -> Option<(Q, Q)> {
+        Some((
+            expr::rat(r["lo"].as_str()?).ok()?,
+            expr::rat(r["hi"].as_str()?).ok()?,
+        ))
+    };
+    let (Some(a), Some(b)) = (old["roots"].as_array(), new["roots"].as_array()) else {
+        return false;
+    };
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| match (iv(x), iv(y)) {
+            (Some((a0, a1)), Some((b0, b1))) => {
+                let (lo, hi) = (a0.clone().max(b0.clone()), a1.clone().min(b1.clone()));
+                b0 >= Q::zero()
+                    && b1 <= Q::one()
+                    && roots_closed(&p, &b0, &b1) == 1
+                    && roots_closed(&p, &lo, &hi) == 1
+            }
+            _ => false,
+        })
+}
+
 /// One mutation of certificate `i`; None when the chosen one does not apply.
 fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
     let mut v = certs[i].v.clone();
@@ -111,6 +163,12 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
                 return None;
             }
             *at(&mut v, path) = Value::String(new);
+            if kind == "axes" && reversed_row(&certs[i].v, &v, path) {
+                return None;
+            }
+            if kind == "sturm" && same_roots(&certs[i].v, &v) {
+                return None;
+            }
             Some((format!("{kind}: value {path:?} changed"), v))
         }
         2 => {
@@ -145,6 +203,9 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
             for end in ["lo", "hi"] {
                 let old = roots[k][end].as_str()?.to_string();
                 roots[k][end] = Value::String(format!("({old}) + 1/7"));
+            }
+            if same_roots(&certs[i].v, &v) {
+                return None;
             }
             Some(("sturm: a root interval moved".into(), v))
         }

@@ -1,0 +1,115 @@
+//! The independent checker `redimu-check` (proofs/checker): it accepts every
+//! certificate of the committed `proofs/` and of the documents `redimu derive`
+//! writes now, its verdicts equal the ledger's, it shares no code with the
+//! engine, and a seeded harness of tampered certificates is all rejected.
+
+use redimu::claims::registry::verify;
+use std::collections::HashMap;
+use std::path::Path;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn the_committed_proofs_check_and_agree_with_the_ledger() {
+    let verdicts =
+        redimu_check::check_dir(&root().join("proofs")).unwrap_or_else(|e| panic!("{e}"));
+    let ledger: HashMap<String, String> = verify(None)
+        .unwrap()
+        .into_iter()
+        .map(|r| (r.id.clone(), r.verdict.as_str().to_string()))
+        .collect();
+    assert!(
+        verdicts.len() >= 13,
+        "only {} claims covered",
+        verdicts.len()
+    );
+    for v in &verdicts {
+        assert!(v.certified);
+        assert_eq!(
+            ledger.get(&v.id).map(String::as_str),
+            Some(v.verdict.as_str()),
+            "the checker decides {} differently from the ledger",
+            v.id
+        );
+    }
+}
+
+#[test]
+fn the_documents_derived_now_check() {
+    let mut certs = Vec::new();
+    for (name, text) in redimu::outputs::derive::documents().unwrap() {
+        certs.extend(redimu_check::parse_text(&name, &text).unwrap());
+    }
+    assert!(certs.len() > 250, "only {} certificates", certs.len());
+    redimu_check::check_certs(&certs).unwrap_or_else(|f| panic!("{f}"));
+}
+
+#[test]
+fn the_checker_uses_no_code_of_the_engine() {
+    let dir = root().join("proofs/checker");
+    let mut files = vec![dir.join("Cargo.toml")];
+    for e in std::fs::read_dir(dir.join("src")).unwrap() {
+        files.push(e.unwrap().path());
+    }
+    assert!(files.len() >= 7);
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        for bad in [
+            "redimu::",
+            "use redimu",
+            "extern crate redimu",
+            "path = \"../",
+            "path = \"../..",
+        ] {
+            assert!(
+                !text.contains(bad),
+                "{} mentions the engine: {bad}",
+                f.display()
+            );
+        }
+    }
+    let manifest = std::fs::read_to_string(root().join("proofs/checker/Cargo.toml")).unwrap();
+    let deps = manifest.split("[dependencies]").nth(1).unwrap();
+    for line in deps.lines().filter(|l| l.contains('=')) {
+        let name = line.split('=').next().unwrap().trim();
+        assert!(
+            [
+                "num-bigint",
+                "num-rational",
+                "num-integer",
+                "num-traits",
+                "serde_json"
+            ]
+            .contains(&name),
+            "unexpected dependency {name}"
+        );
+    }
+}
+
+#[test]
+fn a_first_failure_names_file_line_and_id() {
+    let text = "x\n```certificate\n{\"kind\":\"axes\",\"id\":\"axes:T\",\"rests_on\":[],\"system\":\"T\",\"sensors\":[\"a\",\"b\",\"c\"],\"rows\":[[\"1\",\"0\",\"0\"],[\"0\",\"1\",\"0\"],[\"0\",\"0\",\"2\"]]}\n```\n\n```certificate\n{\"kind\":\"unit\",\"id\":\"unit:T\",\"rests_on\":[\"axes:T\"],\"system\":\"T\"}\n```\n";
+    let certs = redimu_check::parse_text("t.md", text).unwrap();
+    let f = redimu_check::check_certs(&certs).unwrap_err();
+    assert_eq!(
+        (f.file.as_str(), f.line, f.id.as_str()),
+        ("t.md", 6, "unit:T")
+    );
+    assert!(f.what.contains("axis 3"), "{}", f.what);
+    // a link to nothing is rejected
+    let text2 = text.replace("\"rests_on\":[\"axes:T\"]", "\"rests_on\":[\"axes:U\"]");
+    let f =
+        redimu_check::check_certs(&redimu_check::parse_text("t.md", &text2).unwrap()).unwrap_err();
+    assert!(f.what.contains("not certified"), "{}", f.what);
+}
+
+#[test]
+fn every_tamper_of_the_seeded_harness_is_rejected() {
+    let certs = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let (n, rejected, survivors) = redimu_check::tamper::run(&certs, 400, 11);
+    println!("{n} tampers, {rejected} rejected");
+    assert_eq!(n, 400);
+    assert!(survivors.is_empty(), "accepted: {survivors:?}");
+}
