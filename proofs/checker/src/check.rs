@@ -54,7 +54,14 @@ enum Fact {
     Printed {
         text: String,
         value: Option<Frac>,
+        list: Vec<Alpha>,
         about: Option<String>,
+    },
+    Residual {
+        r: Vec<Alpha>,
+        res: Vec<Alpha>,
+        zero: bool,
+        at: bool,
     },
     Er2 {
         n: QPoly,
@@ -327,10 +334,19 @@ impl<'a> Checker<'a> {
         match s(v, "kind")? {
             "axes" => check_axes(v),
             "printed" => {
-                let text = s(v, "expr")?.to_string();
+                let text = v["expr"].as_str().unwrap_or("").to_string();
                 let value = expr::frac(&text).ok();
+                let list = match v.get("list") {
+                    Some(l) => strs(l)?.iter().map(|x| expr::alpha(x)).collect::<R<_>>()?,
+                    None => Vec::new(),
+                };
                 let about = v["about"].as_str().map(String::from);
-                Ok(Fact::Printed { text, value, about })
+                Ok(Fact::Printed {
+                    text,
+                    value,
+                    list,
+                    about,
+                })
             }
             "unit" => {
                 let (_, h) = self.axes(deps)?;
@@ -596,7 +612,13 @@ impl<'a> Checker<'a> {
             "never" => ensure(!zero, "rᵀH is identically 0")?,
             k => return Err(format!("unknown validity '{k}'")),
         }
-        Ok(Fact::Done)
+        let at = s(v, "valid")? == "at";
+        Ok(Fact::Residual {
+            r,
+            res: fresh,
+            zero,
+            at,
+        })
     }
 
     fn check_reliability(&self, v: &Value, deps: &[String]) -> R<Fact> {
@@ -668,7 +690,7 @@ impl<'a> Checker<'a> {
                     .ok_or("a printed root says not what it is about")?;
                 for d in &facts {
                     ensure(
-                        scope(d) == a,
+                        scope(d) == a || scope(d).starts_with(&format!("{a}:")),
                         format!("'{d}' is not the fact the paper's text is about ({a})"),
                     )?;
                 }
@@ -695,7 +717,7 @@ impl<'a> Checker<'a> {
                 .and_then(|a| a.as_num())
                 .ok_or_else(|| "a printed number expected".to_string())
         };
-        let holds = match s(v, "rule")? {
+        let verdict: &str = match s(v, "rule")? {
             "er2-equals" => {
                 self.about(deps, "er2")?;
                 let (n, d) = self.er2(deps)?;
@@ -708,7 +730,7 @@ impl<'a> Checker<'a> {
                     n: Alpha::num(Num::default()).add(&poly_alpha(&n)),
                     d: poly_alpha(&d),
                 };
-                derived.same(&p)?
+                word(derived.same(&p)?)
             }
             "minimiser" => {
                 self.about(deps, "minimum")?;
@@ -721,7 +743,7 @@ impl<'a> Checker<'a> {
                     is_min |= cmp(m, &u)? == 0;
                 }
                 let got = u.to_f64()?.sqrt().asin().to_degrees();
-                is_min && (got - deg).abs() < 5e-5
+                word(is_min && (got - deg).abs() < 5e-5)
             }
             "two-minimisers" => {
                 self.about(deps, "minimum")?;
@@ -736,18 +758,62 @@ impl<'a> Checker<'a> {
                     }
                     both &= f;
                 }
-                both && cmp(&mins[0].add(&mins[1]), &Num::int(1))? == 0
+                word(both && cmp(&mins[0].add(&mins[1]), &Num::int(1))? == 0)
+            }
+            "relation" => {
+                self.about(deps, "residual")?;
+                let (r, res, zero, at_some) = match self.one(deps, "residual")? {
+                    Fact::Residual { r, res, zero, at } => (r.clone(), res.clone(), *zero, *at),
+                    _ => return Err("not a residual".into()),
+                };
+                let lists: Vec<Vec<Alpha>> = self
+                    .deps_of(deps, "printed")
+                    .into_iter()
+                    .filter_map(|(_, f)| match f {
+                        Fact::Printed { list, .. } if !list.is_empty() => Some(list.clone()),
+                        _ => None,
+                    })
+                    .collect();
+                ensure(lists.len() == 1, "one printed relation expected")?;
+                ensure(
+                    lists[0].len() == r.len(),
+                    "the printed relation has another length",
+                )?;
+                for (a, b) in lists[0].iter().zip(&r) {
+                    ensure(same_alpha(a, b)?, "r is not the paper's relation")?;
+                }
+                let stated: Vec<Num> = printed
+                    .iter()
+                    .filter_map(|p| p.1.as_ref()?.whole()?.as_num())
+                    .collect();
+                if zero {
+                    "holds"
+                } else if let Some(u) = stated.first() {
+                    let (sn, cs) = (sqrt(u)?, sqrt(&Num::int(1).sub(u))?);
+                    let mut at = true;
+                    for x in &res {
+                        at &= x.at(u, &sn, &cs).is_zero()?;
+                    }
+                    if at {
+                        "holds"
+                    } else {
+                        "fails"
+                    }
+                } else if at_some {
+                    "conditional"
+                } else {
+                    return Err("'never' cannot be decided by this checker".into());
+                }
             }
             "all-unit" => {
                 ensure(
                     !self.deps_of(deps, "unit").is_empty(),
                     "no unit certificate",
                 )?;
-                true
+                "holds"
             }
             r => return Err(format!("unknown rule '{r}'")),
         };
-        let verdict = if holds { "holds" } else { "fails" };
         ensure(
             s(v, "verdict")? == verdict,
             format!(
@@ -761,6 +827,15 @@ impl<'a> Checker<'a> {
             certified: true,
         });
         Ok(Fact::Verdict)
+    }
+}
+
+/// `holds` or `fails`.
+fn word(b: bool) -> &'static str {
+    if b {
+        "holds"
+    } else {
+        "fails"
     }
 }
 

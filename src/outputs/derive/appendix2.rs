@@ -7,6 +7,58 @@ use crate::algebra::alpha_zeros::Vanishing;
 use crate::analyses::parity::check_relations;
 use crate::claims::ledger::CLAIMS;
 use crate::error::Result;
+use crate::paper::parity::{RELATIONS, RELATION_CONDITIONS};
+
+/// The paper's relation (and the angle it is stated for) as roots, and the
+/// verdict of its claim by the rule `relation`, when the claim is this relation's.
+fn relation_verdict(d: &mut Doc, run: &Run, system: &str, rel: &str, valid: &str) -> Result<()> {
+    let id = if system.starts_with("4S") {
+        format!("app2.rel.{system}")
+    } else {
+        format!("app2.rel.{system}.{rel}")
+    };
+    let Some(printed) = RELATIONS
+        .iter()
+        .find(|r| r.system == system && r.name == rel)
+    else {
+        return Ok(());
+    };
+    let stated = RELATION_CONDITIONS
+        .iter()
+        .find(|c| c.system == system)
+        .and_then(|c| c.required_u);
+    if valid == "never" && stated.is_none() {
+        return Ok(());
+    }
+    let key = format!("app2.{system}.{rel}");
+    let root = cert::printed_list(
+        &key,
+        "relation coefficients (Appendix 2 table)",
+        printed.coefficients,
+        &format!("{system}:{rel}"),
+    );
+    d.cert(&root);
+    let mut on = vec![format!("residual:{system}:{rel}"), format!("paper:{key}")];
+    if let Some(u) = stated {
+        let ukey = format!("app2.{system}.u");
+        if rel == "v1" {
+            d.cert(&cert::printed(
+                &ukey,
+                "sin²α the relations are stated for",
+                u,
+                system,
+            ));
+        }
+        on.push(format!("paper:{ukey}"));
+    }
+    d.cert(&cert::verdict(
+        &id,
+        "relation",
+        run.result(&id)?.verdict.as_str(),
+        &on,
+    ));
+    Ok(())
+}
 
 /// The document.
 pub fn document(run: &Run) -> Result<String> {
@@ -53,6 +105,7 @@ pub fn document(run: &Run) -> Result<String> {
                 valid,
                 at.as_deref(),
             ));
+            relation_verdict(&mut d, run, name, &c.name, valid)?;
         }
     }
     d.h(2, "The claims");

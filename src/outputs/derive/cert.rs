@@ -64,6 +64,12 @@ pub fn printed(key: &str, what: &str, expr: &str, about: &str) -> Value {
            "expr": expr, "about": about})
 }
 
+/// `printed` of a list: the coefficients of a relation as the paper prints them.
+pub fn printed_list(key: &str, what: &str, list: &[&str], about: &str) -> Value {
+    json!({"kind": "printed", "id": format!("paper:{key}"), "rests_on": [], "what": what,
+           "list": list, "about": about})
+}
+
 /// `unit`: every axis of the system has length 1.
 pub fn unit(system: &str) -> Value {
     json!({"kind": "unit", "id": format!("unit:{system}"), "rests_on": [axes_id(system)], "system": system})
