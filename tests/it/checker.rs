@@ -113,3 +113,40 @@ fn every_tamper_of_the_seeded_harness_is_rejected() {
     assert_eq!(n, 400);
     assert!(survivors.is_empty(), "accepted: {survivors:?}");
 }
+
+#[test]
+fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
+    let src = root().join("proofs/checker/src");
+    let lines: usize = [
+        "tower", "poly", "ring", "expr", "read", "check", "lib", "main",
+    ]
+    .iter()
+    .map(|f| {
+        std::fs::read_to_string(src.join(format!("{f}.rs")))
+            .unwrap()
+            .lines()
+            .count()
+    })
+    .sum();
+    let readme = std::fs::read_to_string(root().join("proofs/checker/README.md")).unwrap();
+    assert!(
+        readme.contains(&format!("{lines} lines in all")),
+        "proofs/checker/README.md should state {lines} lines"
+    );
+}
+
+#[test]
+fn the_coverage_in_proofs_readme_is_what_the_checker_decides() {
+    let verdicts = redimu_check::check_dir(&root().join("proofs")).unwrap();
+    let readme = std::fs::read_to_string(root().join("proofs/README.md")).unwrap();
+    let marked: Vec<&str> = readme
+        .lines()
+        .filter(|l| l.contains("| yes |"))
+        .filter_map(|l| l.split('`').nth(1))
+        .collect();
+    let mut decided: Vec<&str> = verdicts.iter().map(|v| v.id.as_str()).collect();
+    decided.sort();
+    let mut marked_sorted = marked.clone();
+    marked_sorted.sort();
+    assert_eq!(decided, marked_sorted);
+}

@@ -126,7 +126,7 @@ const STEPS: &[Step] = &[
     Step {
         heading: "The derivations: `redimu derive [--out DIR] [--errata FILE]`",
         prose: "Writes one Markdown document per section of the paper, every step exact, with \
-                certificates that `tests/it/certificates.rs` re-checks; by default into `proofs/`, \
+                chained certificates that the independent checker `redimu-check` (proofs/checker) re-checks; by default into `proofs/`, \
                 with the errata in `docs/errata.md` (`--errata FILE` puts them elsewhere; DIR \
                 holds exactly what `proofs/` holds).",
         args: &["derive", "--out", "target/guide/proofs", "--errata", "target/guide/errata.md"],

@@ -196,7 +196,16 @@ fn documents_of(run: &Run) -> Result<Vec<(String, String)>> {
         appendix1::document(run)?,
         appendix2::document(run)?,
     ];
-    let mut out = vec![("README.md".to_string(), readme(run))];
+    let covered: Vec<&str> = CLAIMS
+        .iter()
+        .map(|c| c.id)
+        .filter(|id| {
+            bodies
+                .iter()
+                .any(|b| b.contains(&format!("\"id\":\"claim:{id}\"")))
+        })
+        .collect();
+    let mut out = vec![("README.md".to_string(), readme(run, &covered))];
     for ((file, _, prefix), body) in SECTION_FILES.iter().zip(bodies) {
         for c in CLAIMS.iter().filter(|c| c.id.starts_with(prefix)) {
             if !body.contains(&format!("### `{}`", c.id)) {
@@ -211,10 +220,12 @@ fn documents_of(run: &Run) -> Result<Vec<(String, String)>> {
     Ok(out)
 }
 
-fn readme(run: &Run) -> String {
+/// The index; `covered` are the claims with a `verdict` certificate, i.e. a
+/// chain from the paper's text to the verdict for `redimu-check`.
+fn readme(run: &Run, covered: &[&str]) -> String {
     let mut d = Doc::new(
         "Derivations of NAL TM-296",
-        "One document per section of the paper. Each claim of the ledger is a heading with its id and statement, followed by its derivation and, at the end, the verdict and summary of `redimu verify`. Notation: $s = \\sin\\alpha$, $c = \\cos\\alpha$, $u = \\sin^2\\alpha$; $H$ is the array's matrix of input axes, $G = H^\\mathsf{T}H$.\n\nBlocks marked `certificate` are machine-readable (JSON, values in the expression syntax of the CLI contract); `tests/it/certificates.rs` re-verifies every one of them with code independent of the code that produced it. The claims whose verdict is not `holds` are collected in the errata (`docs/errata.md`).",
+        "One document per section of the paper. Each claim of the ledger is a heading with its id and statement, followed by its derivation and, at the end, the verdict and summary of `redimu verify`. Notation: $s = \\sin\\alpha$, $c = \\cos\\alpha$, $u = \\sin^2\\alpha$; $H$ is the array's matrix of input axes, $G = H^\\mathsf{T}H$.\n\nBlocks marked `certificate` are machine-readable (JSON, values in the expression syntax of the CLI contract). Each has an `id` and the ids it `rests_on`; the roots are the paper's text as transcribed (`axes`, the input axes of the defining equations, and `printed`, a formula or number of the paper). The independent checker [`checker/`](checker/README.md) (`cargo run --release -p redimu-check -- proofs/`), which shares no code with the engine, re-derives every certificate from what it rests on and decides the claims that have a `verdict` certificate from those facts by the claim's rule; `tests/it/checker.rs` fails where its verdict differs from the ledger's. The claims whose verdict is not `holds` are collected in the errata (`docs/errata.md`).",
     );
     let mut rows = Vec::new();
     for (file, title, prefix) in SECTION_FILES {
@@ -224,16 +235,28 @@ fn readme(run: &Run) -> String {
             .filter_map(|c| run.results.get(c.id))
             .collect();
         let count = |v: &str| ids.iter().filter(|r| r.verdict.as_str() == v).count();
+        let checked = ids
+            .iter()
+            .filter(|r| covered.contains(&r.id.as_str()))
+            .count();
         rows.push(vec![
             format!("[{title}]({file})"),
             ids.len().to_string(),
             count("holds").to_string(),
             count("conditional").to_string(),
             count("fails").to_string(),
+            checked.to_string(),
         ]);
     }
     d.table(
-        &["document", "claims", "holds", "conditional", "fails"],
+        &[
+            "document",
+            "claims",
+            "holds",
+            "conditional",
+            "fails",
+            "verdict checked by redimu-check",
+        ],
         &rows,
     );
     let mut list = Vec::new();
@@ -247,12 +270,13 @@ fn readme(run: &Run) -> String {
             list.push(vec![
                 format!("[`{}`]({file})", c.id),
                 r.verdict.to_string(),
+                if covered.contains(&c.id) { "yes" } else { "no" }.to_string(),
                 c.paper_ref.to_string(),
             ]);
         }
     }
     d.h(2, "Every claim");
-    d.table(&["claim", "verdict", "paper"], &list);
+    d.table(&["claim", "verdict", "checked", "paper"], &list);
     d.finish()
 }
 
