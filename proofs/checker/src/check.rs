@@ -45,6 +45,8 @@ impl std::fmt::Display for Failure {
 }
 
 /// What an accepted certificate established.
+// A few hundred facts per run: their size does not matter, plain fields read best.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 enum Fact {
     Axes {
