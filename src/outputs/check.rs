@@ -5,7 +5,7 @@ use super::derive::{cert, Doc};
 use crate::claims::user::spec::ArraySpec;
 use crate::claims::user::Checked;
 use crate::claims::verdict::Verdict;
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::fmt::Write;
 
 /// The human report: the file's title, then one row a claim as `verify` prints them.
@@ -52,8 +52,9 @@ fn array_section(d: &mut Doc, a: &ArraySpec) {
         a.array.sensors.join(", "),
         a.origin
     ));
-    d.cert(&json!({"kind": "unit", "system": a.id, "H": cert::rows(&a.array.h)}));
-    let (g, _, _, _) = cert::gram(&a.id, "", &a.array.h);
+    d.cert(&cert::axes(&a.id, &a.array.sensors, &a.array.h));
+    d.cert(&cert::unit(&a.id));
+    let (g, _, _, _) = cert::gram(&a.id, &a.array.sensors, &[], &a.array.h);
     d.cert(&g);
 }
 

@@ -3,7 +3,7 @@ mod accuracy;
 mod algebra;
 mod analyze;
 mod bin;
-mod certificates;
+mod checker;
 mod claims_files;
 mod cli;
 mod docs;
