@@ -80,12 +80,12 @@ pub enum Command {
     Optimize(super::optimize::Args),
     /// Write the derivation documents (and the errata).
     Derive {
-        /// Where the derivation documents go.
-        #[arg(long, value_name = "DIR", default_value = "proofs")]
-        out: PathBuf,
-        /// Where the errata go.
-        #[arg(long, value_name = "FILE", default_value = "docs/errata.md")]
-        errata: PathBuf,
+        /// Where the derivation documents go [default: proofs].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Where the errata go [default: docs/errata.md; required with --out].
+        #[arg(long, value_name = "FILE")]
+        errata: Option<PathBuf>,
     },
     /// Write the figures.
     Plot {
@@ -170,13 +170,27 @@ pub fn run(cli: Cli) -> Result<String> {
         }
         Command::Optimize(args) => {
             if let Some(path) = &args.table {
+                super::files::check_targets(&[path])?;
                 let doc = super::optimal_arrays::document()?;
-                super::write_atomically(path, &doc)?;
+                super::files::write_file(path, &doc)?;
                 return Ok(format!("wrote {}\n", path.display()));
             }
             super::optimize::run(&args)
         }
         Command::Derive { out, errata } => {
+            let (out, errata) = match (out, errata) {
+                (Some(o), None) => {
+                    return Err(Error::Usage(format!(
+                        "derive --out {} needs --errata FILE: the errata are written only where \
+                         you say",
+                        o.display()
+                    )))
+                }
+                (o, e) => (
+                    o.unwrap_or_else(|| PathBuf::from("proofs")),
+                    e.unwrap_or_else(|| PathBuf::from("docs/errata.md")),
+                ),
+            };
             let written = super::derive::write(&out, &errata)?;
             Ok(written
                 .iter()

@@ -87,34 +87,16 @@ pub fn all() -> Result<Vec<Figure>> {
     Ok(out)
 }
 
-/// Builds every figure, then writes them into `dir` (created if missing):
-/// each to a temporary file first, then all renamed into place, so an error
-/// leaves no figure half-written. Returns the paths written.
+/// Checks the targets, builds every figure, then swaps them into `dir` (created
+/// if missing) as one set ([`super::files::write_files`]): an error leaves every
+/// old figure as it was. Returns the paths written.
 pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>> {
-    let figures = all()?;
-    std::fs::create_dir_all(dir)?;
-    let tmp: Vec<(PathBuf, PathBuf)> = figures
-        .iter()
-        .map(|f| (dir.join(format!(".{}.tmp", f.file)), dir.join(&f.file)))
+    super::files::check_set(dir, &file_names())?;
+    let files: Vec<(PathBuf, String)> = all()?
+        .into_iter()
+        .map(|f| (dir.join(&f.file), f.svg))
         .collect();
-    let cleanup = |tmp: &[(PathBuf, PathBuf)]| {
-        for (t, _) in tmp {
-            let _ = std::fs::remove_file(t);
-        }
-    };
-    for (f, (t, _)) in figures.iter().zip(&tmp) {
-        if let Err(e) = std::fs::write(t, &f.svg) {
-            cleanup(&tmp);
-            return Err(e.into());
-        }
-    }
-    for (t, p) in &tmp {
-        if let Err(e) = std::fs::rename(t, p) {
-            cleanup(&tmp);
-            return Err(e.into());
-        }
-    }
-    Ok(tmp.into_iter().map(|(_, p)| p).collect())
+    super::files::write_files(&files)
 }
 
 /// Fig. 13: P against t/t0 for every system of

@@ -400,21 +400,6 @@ impl Args {
     }
 }
 
-/// Refuses a `--write` path that cannot be written, before a long search.
-fn check_writable(path: &std::path::Path) -> crate::error::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    if path.is_dir() || !dir.is_dir() {
-        return Err(crate::error::Error::Usage(format!(
-            "--write {}: not a file in an existing folder",
-            path.display()
-        )));
-    }
-    Ok(())
-}
-
 /// Runs `redimu optimize` and returns what it prints.
 pub fn run(a: &Args) -> crate::error::Result<String> {
     use crate::analyses::design::report::{run as search, Request};
@@ -468,7 +453,7 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         }
     };
     if let Some(path) = &a.write {
-        check_writable(path)?;
+        super::files::check_targets(&[path])?;
     }
     let req = Request {
         objective: objective.clone(),
@@ -497,7 +482,7 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         human(&report)
     };
     if let Some(path) = &a.write {
-        super::write_atomically(path, &array_file(&report, &a.command(&objective))?)?;
+        super::files::write_file(path, &array_file(&report, &a.command(&objective))?)?;
     }
     Ok(text)
 }

@@ -273,18 +273,34 @@ pub fn errata_text() -> Result<String> {
     errata::document(&Run::new()?)
 }
 
-/// Builds every document, then writes them; returns the paths written.
+/// The file names `derive` writes into `--out DIR`: README first, then the sections.
+pub fn file_names() -> Vec<String> {
+    let mut v = vec!["README.md".to_string()];
+    v.extend(SECTION_FILES.iter().map(|(f, _, _)| f.to_string()));
+    v
+}
+
+/// Checks where `derive` will write before any work: the errata outside the
+/// folder of proofs, every target absent or a regular file in a writable folder.
+pub fn check_targets(out: &Path, errata_path: &Path) -> Result<()> {
+    use crate::outputs::files;
+    if files::resolved(errata_path).starts_with(files::resolved(out)) {
+        return Err(Error::Usage(format!(
+            "--errata {}: inside the folder of the derivations {}; put the errata elsewhere",
+            errata_path.display(),
+            out.display()
+        )));
+    }
+    files::check_set(out, &file_names())?;
+    files::check_targets(&[errata_path])
+}
+
+/// Checks the targets, builds every document, then swaps them all in at once
+/// ([`crate::outputs::files::write_files`]): a failure leaves every old file as it
+/// was, and files of `out` that `derive` does not write (a checker crate, claims
+/// files) are never touched. Returns the paths written.
 pub fn write(out: &Path, errata_path: &Path) -> Result<Vec<PathBuf>> {
+    check_targets(out, errata_path)?;
     let files = outputs(out, errata_path)?;
-    for (path, _) in &files {
-        if let Some(dir) = path.parent() {
-            if !dir.as_os_str().is_empty() {
-                std::fs::create_dir_all(dir)?;
-            }
-        }
-    }
-    for (path, text) in &files {
-        std::fs::write(path, text)?;
-    }
-    Ok(files.into_iter().map(|(p, _)| p).collect())
+    crate::outputs::files::write_files(&files)
 }
