@@ -9,12 +9,11 @@ fn main() {
     match redimu::outputs::cli::run(cli) {
         Ok(text) => {
             let mut out = std::io::stdout().lock();
-            if out
-                .write_all(text.as_bytes())
-                .and_then(|_| out.flush())
-                .is_err()
-            {
-                std::process::exit(1);
+            if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+                // A closed or full standard output cannot take the result: the
+                // user's environment, not a defect of redimu, so status 2.
+                eprintln!("redimu: cannot write the result to standard output: {e}");
+                std::process::exit(2);
             }
         }
         Err(e) => {

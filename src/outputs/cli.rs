@@ -239,6 +239,12 @@ fn parity(
             Error::Algebra(e)
         }
     })?;
+    if simulate && r.dimension == 0 {
+        return Err(Error::Usage(format!(
+            "parity {s} --simulate: {s} has no parity space (n = rank H), so there is no \
+             detection or isolation to simulate"
+        )));
+    }
     let sim = if simulate {
         let deg = alpha.or(r.alpha_deg).unwrap_or_else(|| optimum_deg(s));
         Some(simulate_at(
