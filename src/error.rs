@@ -54,5 +54,19 @@ impl From<std::io::Error> for Error {
     }
 }
 
+/// The longest user text a message quotes in full.
+pub const QUOTE_CHARS: usize = 60;
+
+/// The user's text for a message, in quotes, cut to [`QUOTE_CHARS`] characters.
+pub fn quote(t: &str) -> String {
+    let n = t.chars().count();
+    if n <= QUOTE_CHARS {
+        format!("'{t}'")
+    } else {
+        let head: String = t.chars().take(QUOTE_CHARS).collect();
+        format!("'{head}…' ({n} characters)")
+    }
+}
+
 /// Results of commands.
 pub type Result<T> = std::result::Result<T, Error>;

@@ -179,6 +179,23 @@ impl RealAlg {
             .collect())
     }
 
+    /// The isolating intervals of the square-free `sf`, and the indices of
+    /// those whose root lies in the open interval (lo, hi) (or is lo = hi).
+    pub fn roots_inside(
+        sf: &Poly<Q>,
+        lo: &BigRational,
+        hi: &BigRational,
+    ) -> Result<(Vec<RootInterval>, Vec<usize>)> {
+        let ivs = sf.isolate_real_roots()?;
+        let inside: Vec<usize> = (0..ivs.len())
+            .filter(|&i| {
+                let x = RealAlg::reduce_no(sf, &ivs[i]);
+                x.strictly_between(lo, hi) || (lo == hi && ivs[i].is_exact() && &ivs[i].lo == lo)
+            })
+            .collect();
+        Ok((ivs, inside))
+    }
+
     /// The only root of `p` in the open interval (lo, hi) (or lo itself when
     /// lo = hi): an error when there is not exactly one.
     pub fn from_interval(p: &Poly<Q>, lo: &BigRational, hi: &BigRational) -> Result<RealAlg> {
@@ -190,13 +207,7 @@ impl RealAlg {
             // Isolation need not land on a rational root exactly.
             return Ok(RealAlg::from_rational(lo));
         }
-        let ivs = sf.isolate_real_roots()?;
-        let inside: Vec<usize> = (0..ivs.len())
-            .filter(|&i| {
-                let x = RealAlg::reduce_no(&sf, &ivs[i]);
-                x.strictly_between(lo, hi) || (lo == hi && ivs[i].is_exact() && &ivs[i].lo == lo)
-            })
-            .collect();
+        let (ivs, inside) = Self::roots_inside(&sf, lo, hi)?;
         if inside.len() != 1 {
             return Err(AlgebraError::Domain {
                 message: format!(

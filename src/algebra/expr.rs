@@ -15,6 +15,7 @@
 
 use super::algebraic::RealAlg;
 use super::alpha::Alpha;
+use super::budget::{self, Size};
 use super::error::{AlgebraError, Result};
 use super::field::{Field, Ring};
 use super::poly::Poly;
@@ -46,18 +47,23 @@ pub enum Expr {
     Pow(Box<Expr>, i64),
     /// √x.
     Sqrt(Box<Expr>, usize),
-    /// The only root of a polynomial in x between two rationals.
-    Root(Box<Expr>, Box<Expr>, Box<Expr>, usize),
+    /// The only root of a polynomial in x between two rationals, with the
+    /// three arguments as written (for messages).
+    Root(Box<Expr>, Box<Expr>, Box<Expr>, usize, Box<[String; 3]>),
 }
 
 /// The deepest expression tree accepted: parsing, evaluating and dropping
 /// an [`Expr`] recurse on its depth, so a pathological input (a million
 /// parentheses, or `1+1+…+1` whose tree is a left-deep chain) would
 /// overflow the stack instead of being refused.
-pub const MAX_DEPTH: usize = 1000;
+pub const MAX_DEPTH: usize = budget::MAX_NESTING;
 
 struct Parser<'a> {
+    /// One byte a character: ASCII as itself, the minus sign `−` as `-`,
+    /// any other character as [`OTHER`]; so `i + 1` is a character column.
     s: &'a [u8],
+    /// The characters as written, for messages.
+    chars: &'a [char],
     i: usize,
     /// How many nested calls (parentheses, unary signs, sqrt, root) are open.
     nest: usize,
@@ -93,14 +99,18 @@ impl<'a> Parser<'a> {
             false
         }
     }
+    /// The character at byte `i`, as written, for a message.
+    fn shown(&self, i: usize) -> String {
+        shown_char(self.chars.get(i).copied().unwrap_or(' '))
+    }
     fn expect(&mut self, c: u8) -> Result<()> {
         if self.eat(c) {
             Ok(())
         } else {
             match self.peek() {
-                Some(x) => err(
+                Some(_) => err(
                     self.col(),
-                    format!("expected '{}', found '{}'", c as char, x as char),
+                    format!("expected '{}', found {}", c as char, self.shown(self.i)),
                 ),
                 None => err(self.col(), format!("expected '{}' at the end", c as char)),
             }
@@ -230,17 +240,23 @@ impl<'a> Parser<'a> {
                     "root" => {
                         self.expect(b'(')?;
                         self.enter()?;
-                        let p = self.expr()?;
+                        let (p, pt) = self.written(Self::expr)?;
                         let mut d = self.depth;
                         self.expect(b',')?;
-                        let lo = self.expr()?;
+                        let (lo, lot) = self.written(Self::expr)?;
                         d = d.max(self.depth);
                         self.expect(b',')?;
-                        let hi = self.expr()?;
+                        let (hi, hit) = self.written(Self::expr)?;
                         self.depth = 1 + d.max(self.depth);
                         self.nest -= 1;
                         self.expect(b')')?;
-                        Ok(Expr::Root(Box::new(p), Box::new(lo), Box::new(hi), col))
+                        Ok(Expr::Root(
+                            Box::new(p),
+                            Box::new(lo),
+                            Box::new(hi),
+                            col,
+                            Box::new([pt, lot, hit]),
+                        ))
                     }
                     _ => {
                         self.depth = 1;
@@ -248,8 +264,16 @@ impl<'a> Parser<'a> {
                     }
                 }
             }
-            Some(c) => err(col, format!("unexpected character '{}'", c as char)),
+            Some(_) => err(col, format!("unexpected character {}", self.shown(self.i))),
         }
+    }
+    /// Parses with `f` and returns the text it consumed, as written.
+    fn written(&mut self, f: fn(&mut Self) -> Result<Expr>) -> Result<(Expr, String)> {
+        self.ws();
+        let start = self.i;
+        let e = f(self)?;
+        let text: String = self.chars[start..self.i].iter().collect();
+        Ok((e, text.trim().to_string()))
     }
     fn number(&mut self) -> Result<Expr> {
         let start = self.i;
@@ -273,6 +297,13 @@ impl<'a> Parser<'a> {
         if int.is_empty() && frac.is_empty() {
             return err(start + 1, "a number needs digits");
         }
+        if int.len() + frac.len() > budget::MAX_LITERAL_DIGITS {
+            return budget::over(
+                start + 1,
+                &format!("a number of {} digits", int.len() + frac.len()),
+                &format!("{} digits", budget::MAX_LITERAL_DIGITS),
+            );
+        }
         let digits: BigInt = format!("{int}{frac}")
             .parse()
             .unwrap_or_else(|_| BigInt::zero());
@@ -282,10 +313,41 @@ impl<'a> Parser<'a> {
     }
 }
 
-/// Parses an expression string.
+/// The byte that stands for a character other than ASCII and `−` in the parser.
+const OTHER: u8 = 0x80;
+
+/// A character for a message: quoted, with its code point when it is not
+/// printable ASCII (`'é' (U+00E9)`).
+fn shown_char(c: char) -> String {
+    if c.is_ascii_graphic() {
+        format!("'{c}'")
+    } else {
+        format!("'{}' (U+{:04X})", c.escape_debug(), c as u32)
+    }
+}
+
+/// Parses an expression string. The minus sign `−` (U+2212) is read as `-`;
+/// columns count characters.
 pub fn parse(text: &str) -> Result<Expr> {
+    if text.len() > budget::MAX_EXPR_BYTES {
+        return budget::over(
+            1,
+            &format!("an expression of {} bytes", text.len()),
+            &format!("{} bytes", budget::MAX_EXPR_BYTES),
+        );
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let bytes: Vec<u8> = chars
+        .iter()
+        .map(|&c| match c {
+            '\u{2212}' => b'-',
+            c if c.is_ascii() => c as u8,
+            _ => OTHER,
+        })
+        .collect();
     let mut p = Parser {
-        s: text.as_bytes(),
+        s: &bytes,
+        chars: &chars,
         i: 0,
         nest: 0,
         depth: 0,
@@ -294,10 +356,10 @@ pub fn parse(text: &str) -> Result<Expr> {
         return err(1, "empty expression");
     }
     let e = p.expr()?;
-    if let Some(c) = p.peek() {
+    if p.peek().is_some() {
         return err(
             p.col(),
-            format!("unexpected '{}' after the expression", c as char),
+            format!("unexpected {} after the expression", p.shown(p.i)),
         );
     }
     Ok(e)
@@ -310,6 +372,8 @@ pub trait SurdAlgebra: Field {
     fn from_surd(x: Surd) -> Self;
     /// The value as a tower constant, when it is one.
     fn as_constant(&self) -> Option<Surd>;
+    /// Its size, for the budget ([`budget::Size`]).
+    fn size(&self) -> Size;
 }
 
 impl SurdAlgebra for Surd {
@@ -318,6 +382,9 @@ impl SurdAlgebra for Surd {
     }
     fn as_constant(&self) -> Option<Surd> {
         Some(self.clone())
+    }
+    fn size(&self) -> Size {
+        budget::surd_size(self)
     }
 }
 
@@ -328,6 +395,9 @@ impl SurdAlgebra for RatFunc<Surd> {
     fn as_constant(&self) -> Option<Surd> {
         (self.numer().is_constant() && self.denom().is_constant()).then(|| self.numer().coeff(0))
     }
+    fn size(&self) -> Size {
+        budget::ratfunc_size(self)
+    }
 }
 
 impl SurdAlgebra for Alpha<Surd> {
@@ -336,6 +406,11 @@ impl SurdAlgebra for Alpha<Surd> {
     }
     fn as_constant(&self) -> Option<Surd> {
         self.to_even().and_then(|f| f.as_constant())
+    }
+    fn size(&self) -> Size {
+        self.parts()
+            .iter()
+            .fold(Size::default(), |s, p| s.max(budget::ratfunc_size(p)))
     }
 }
 
@@ -360,8 +435,17 @@ impl<V: SurdAlgebra> Env<V> {
     pub fn bind(&mut self, name: &str, value: V) {
         self.vars.push((name.to_string(), value));
     }
-    /// Evaluates a parsed expression.
+    /// Evaluates a parsed expression, refusing any value over the budget
+    /// ([`budget`]): a power is estimated before it is computed, every other
+    /// result measured.
     pub fn eval(&mut self, e: &Expr) -> Result<V> {
+        let v = self.eval_step(e)?;
+        if !matches!(e, Expr::Num(_) | Expr::Var { .. }) {
+            v.size().check(column_of(e))?;
+        }
+        Ok(v)
+    }
+    fn eval_step(&mut self, e: &Expr) -> Result<V> {
         match e {
             Expr::Num(q) => Ok(V::from_rational(q)),
             Expr::Var { name, col } => self
@@ -387,6 +471,7 @@ impl<V: SurdAlgebra> Env<V> {
             }
             Expr::Pow(x, k) => {
                 let b = self.eval(x)?;
+                b.size().pow(k.unsigned_abs()).check(column_of(e))?;
                 if *k >= 0 {
                     Ok(b.pow(*k as u32))
                 } else {
@@ -403,15 +488,39 @@ impl<V: SurdAlgebra> Env<V> {
                     column: *col,
                     message: e.to_string(),
                 };
+                if let Some(r) = self.tower.sqrt_exact(&k) {
+                    return Ok(V::from_surd(r));
+                }
+                if self.tower.depth() >= budget::MAX_TOWER_DEPTH
+                    && super::field::OrderedField::signum(&k) > 0
+                {
+                    return budget::over(
+                        *col,
+                        &format!("a square root beyond {} adjoined", self.tower.depth()),
+                        &format!("{} square roots", budget::MAX_TOWER_DEPTH),
+                    );
+                }
                 Ok(V::from_surd(self.tower.sqrt(&k).map_err(at)?))
             }
-            Expr::Root(p, lo, hi, col) => {
-                let at = |e: AlgebraError| AlgebraError::Parse {
-                    column: *col,
-                    message: e.to_string(),
+            Expr::Root(p, lo, hi, col, written) => {
+                let at = |e: AlgebraError| match e {
+                    AlgebraError::Parse { .. } => e,
+                    e => AlgebraError::Parse {
+                        column: *col,
+                        message: e.to_string(),
+                    },
                 };
-                let r = eval_root(p, lo, hi).map_err(at)?;
-                Ok(V::from_surd(r.to_surd(&mut self.tower).map_err(at)?))
+                let r = eval_root(p, lo, hi, written).map_err(at)?;
+                let before = self.tower.depth();
+                let v = r.to_surd(&mut self.tower).map_err(at)?;
+                if self.tower.depth() > budget::MAX_TOWER_DEPTH.max(before) {
+                    return budget::over(
+                        *col,
+                        "a root(...) that adjoins square roots",
+                        &format!("{} square roots", budget::MAX_TOWER_DEPTH),
+                    );
+                }
+                Ok(V::from_surd(v))
             }
         }
     }
@@ -481,13 +590,46 @@ pub fn ratfunc_to_q(f: &RatFunc<Surd>) -> Result<RatFunc<Q>> {
     RatFunc::new(conv(f.numer())?, conv(f.denom())?)
 }
 
-fn eval_root(p: &Expr, lo: &Expr, hi: &Expr) -> Result<RealAlg> {
+/// The leftmost column recorded in an expression (1 when none is).
+fn column_of(e: &Expr) -> usize {
+    match e {
+        Expr::Num(_) => 1,
+        Expr::Var { col, .. } | Expr::Sqrt(_, col) | Expr::Root(_, _, _, col, _) => *col,
+        Expr::Neg(x) | Expr::Pow(x, _) => column_of(x),
+        Expr::Add(x, y) | Expr::Sub(x, y) | Expr::Mul(x, y) => {
+            let (a, b) = (column_of(x), column_of(y));
+            if a > 1 {
+                a
+            } else {
+                b
+            }
+        }
+        Expr::Div(x, _, col) => column_of(x).max(1).min(*col),
+    }
+}
+
+/// `root(POLY, LO, HI)`; `written` holds the three arguments as the user wrote
+/// them, and a message quotes them so.
+fn eval_root(p: &Expr, lo: &Expr, hi: &Expr, written: &[String; 3]) -> Result<RealAlg> {
     let poly = eval_poly_q(p, "x")?;
     let (lo, hi) = (eval_rational(lo)?, eval_rational(hi)?);
+    let [pt, lot, hit] = written;
     if lo > hi {
         return Err(AlgebraError::Domain {
-            message: "root(...) needs LO ≤ HI".into(),
+            message: format!("root({pt}, {lot}, {hit}): needs LO ≤ HI"),
         });
+    }
+    if !poly.is_constant() && lo != hi {
+        let (_, inside) = RealAlg::roots_inside(&poly.squarefree_part(), &lo, &hi)?;
+        if inside.len() != 1 {
+            return Err(AlgebraError::Domain {
+                message: format!(
+                    "root({pt}, {lot}, {hit}): the polynomial has {} roots between {lot} and \
+                     {hit}, not exactly one",
+                    inside.len()
+                ),
+            });
+        }
     }
     RealAlg::from_interval(&poly, &lo, &hi)
 }
@@ -495,8 +637,8 @@ fn eval_root(p: &Expr, lo: &Expr, hi: &Expr) -> Result<RealAlg> {
 /// A real algebraic number from `root(...)`, a rational or a square-root form.
 pub fn parse_real_alg(text: &str) -> Result<RealAlg> {
     let e = parse(text)?;
-    if let Expr::Root(p, lo, hi, _) = &e {
-        return eval_root(p, lo, hi);
+    if let Expr::Root(p, lo, hi, _, written) = &e {
+        return eval_root(p, lo, hi, written);
     }
     let mut t = Tower::new();
     let mut env: Env<Surd> = Env::new(t.clone());

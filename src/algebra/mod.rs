@@ -14,12 +14,14 @@
 //! * [`interval_sign`]: roots and sign of a polynomial on a closed interval;
 //! * [`interval`], [`resultant`]: rational interval arithmetic, resultants,
 //!   interpolation;
-//! * [`expr`]: the exact expression syntax, parsed and evaluated.
+//! * [`expr`]: the exact expression syntax, parsed and evaluated;
+//! * [`budget`]: the one budget on the size of exact values read from a user.
 
 pub mod algebraic;
 pub mod algebraic_eval;
 pub mod alpha;
 pub mod alpha_zeros;
+pub mod budget;
 pub mod error;
 pub mod expr;
 pub mod field;

@@ -46,8 +46,9 @@
 
 use super::generators::{self, Value};
 use super::sensor_array::{is_constant, parse_entry, SensorArray};
+use crate::algebra::budget;
 use crate::algebra::{parse_surd, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q};
-use crate::error::{Error, Result};
+use crate::error::{quote, Error, Result};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use serde::de::{self, Deserializer, Visitor};
@@ -235,13 +236,49 @@ struct Raw {
     spans: [std::ops::Range<usize>; 3],
     sigma: Option<Spanned<Value>>,
     rate: Option<Spanned<Value>>,
+    /// The generator that wrote the axis (`[[cone]]`, …), whose text is not the
+    /// user's and is never quoted.
+    generated: Option<&'static str>,
 }
 
 /// Reads and checks an array file. Every problem is an [`Error::Input`] naming
-/// the file and the line and column (or the sensor).
+/// the file and the line and column (or the sensor). Only a regular file (or a
+/// link to one) of at most [`budget::MAX_FILE_BYTES`] is read: its type is
+/// checked before it is opened, so a FIFO never blocks and a device is never read.
 pub fn read(path: &Path) -> Result<UserArray> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::Input(format!("{}: cannot read: {e}", path.display())))?;
+    use std::io::Read;
+    let fail = |m: String| Error::Input(format!("{}: {m}", path.display()));
+    let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() {
+            "a folder"
+        } else {
+            "not a regular file (a FIFO, a device or a socket)"
+        };
+        return Err(fail(format!(
+            "is {what}; an array file must be a regular file"
+        )));
+    }
+    let cap = budget::MAX_FILE_BYTES;
+    if meta.len() > cap {
+        return Err(fail(format!(
+            "{} bytes: an array file may have at most {cap} bytes",
+            meta.len()
+        )));
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(cap + 1).read_to_end(&mut bytes))
+        .map_err(|e| fail(format!("cannot read: {e}")))?;
+    if bytes.len() as u64 > cap {
+        return Err(fail(format!("an array file may have at most {cap} bytes")));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        fail(format!(
+            "not UTF-8 text (byte {} is not valid UTF-8)",
+            e.utf8_error().valid_up_to() + 1
+        ))
+    })?;
     parse_str(&text, &path.display().to_string())
 }
 
@@ -268,7 +305,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
     // A constant exact entry in f64 (generators mixing exact and plain numbers).
     let to_f64 = |t: &str| -> std::result::Result<f64, String> {
         let mut tw = Tower::new();
-        let x = parse_entry(t, &mut tw).map_err(|e| format!("'{t}': {e}"))?;
+        let x = parse_entry(t, &mut tw).map_err(|e| format!("{}: {e}", quote(t)))?;
         if !is_constant(&x) {
             match alpha_deg {
                 Some(d) => return Ok(x.eval_alpha_f64(d.to_radians())),
@@ -300,8 +337,18 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
             spans: [0, 1, 2].map(|k| ax[k].span()),
             sigma: s.sigma.clone(),
             rate: s.failure_rate.clone(),
+            generated: None,
         });
     }
+    // A generator's own expressions are checked where the user wrote them, so
+    // that a bad one is quoted as written, at its line.
+    let check_written = |v: &Value, span: std::ops::Range<usize>, what: &str| -> Result<()> {
+        if let Value::Exact(t) = v {
+            parse_entry(t, &mut Tower::new())
+                .map_err(|e| cx.at(span, format!("{what} {}: {e}", quote(t))))?;
+        }
+        Ok(())
+    };
     for (i, c) in doc.cone.iter().enumerate() {
         let n = *c.n.get_ref();
         if n < 1 || n as usize > MAX_GENERATED {
@@ -325,7 +372,11 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                     }
                 }
             }
-            (None, Some(co), Some(si)) => (co.get_ref().clone(), si.get_ref().clone()),
+            (None, Some(co), Some(si)) => {
+                check_written(co.get_ref(), co.span(), "cone: cos")?;
+                check_written(si.get_ref(), si.span(), "cone: sin")?;
+                (co.get_ref().clone(), si.get_ref().clone())
+            }
             _ => {
                 return Err(cx.at(
                     span,
@@ -347,6 +398,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 spans: [span.clone(), span.clone(), span.clone()],
                 sigma: c.sigma.clone(),
                 rate: c.failure_rate.clone(),
+                generated: Some("[[cone]]"),
             });
         }
     }
@@ -356,12 +408,14 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
         if m.len() != 3 || m.iter().any(|row| row.len() != 3) {
             return Err(cx.at(r.span(), "rotation must be a 3×3 array of rows"));
         }
-        for x in m.iter().flatten() {
+        for (k, x) in m.iter().flatten().enumerate() {
             if let Value::Num(v) = x {
                 if !v.is_finite() {
                     return Err(cx.at(r.span(), "rotation has a non-finite entry"));
                 }
             }
+            let what = format!("rotation row {} entry {}", k / 3 + 1, k % 3 + 1);
+            check_written(x, r.span(), &what)?;
         }
         let rm = [0, 1, 2].map(|i| [0, 1, 2].map(|j| m[i][j].clone()));
         // Orthogonality in f64 (exact parametric rotations are not checked).
@@ -402,6 +456,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 spans: [span.clone(), span.clone(), span.clone()],
                 sigma: t.sigma.clone(),
                 rate: t.failure_rate.clone(),
+                generated: t.rotation.as_ref().map(|_| "[[triad]]"),
             });
         }
     }
@@ -425,6 +480,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 spans: [span.clone(), span.clone(), span.clone()],
                 sigma: s.sigma.clone(),
                 rate: s.failure_rate.clone(),
+                generated: Some("[[solid]]"),
             });
         }
     }
@@ -491,12 +547,8 @@ fn build(
             let mut row = Vec::with_capacity(3);
             for (k, v) in r.axis.iter().enumerate() {
                 let Value::Exact(t) = v else { unreachable!() };
-                let x = parse_entry(t, &mut tower).map_err(|e| {
-                    cx.at(
-                        r.spans[k].clone(),
-                        format!("sensor '{}': axis entry {} '{t}': {e}", r.name, k + 1),
-                    )
-                })?;
+                let x = parse_entry(t, &mut tower)
+                    .map_err(|e| entry_error(cx, r, k, t, &e.to_string()))?;
                 row.push(x);
             }
             h.push(row);
@@ -575,12 +627,8 @@ fn build(
                 Value::Num(x) => *x,
                 Value::Exact(t) => {
                     let mut tw = tower.clone();
-                    let x = parse_entry(t, &mut tw).map_err(|e| {
-                        cx.at(
-                            r.spans[k].clone(),
-                            format!("sensor '{}': axis entry {} '{t}': {e}", r.name, k + 1),
-                        )
-                    })?;
+                    let x = parse_entry(t, &mut tw)
+                        .map_err(|e| entry_error(cx, r, k, t, &e.to_string()))?;
                     if !is_constant(&x) {
                         parametric = true;
                         let Some(d) = alpha_deg else {
@@ -598,6 +646,13 @@ fn build(
                     }
                 }
             };
+        }
+        // Scaled by its largest entry first, so that a finite axis such as
+        // [1e-170, 0, 0] or [1e200, 0, 0] is normalised, not lost to under-
+        // or overflow of its squared length.
+        let big = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if big.is_finite() && big > 0.0 {
+            a = a.map(|x| x / big);
         }
         let l2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
         if !(l2.is_finite() && l2 > 0.0) || a.iter().any(|x| !x.is_finite()) {
@@ -628,6 +683,43 @@ fn build(
     })
 }
 
+/// The error of an axis entry: the user's text quoted, or for a generated axis
+/// the generator named (its text is ours, not the user's).
+fn entry_error(cx: &Ctx, r: &Raw, k: usize, t: &str, e: &str) -> Error {
+    match r.generated {
+        None => cx.at(
+            r.spans[k].clone(),
+            format!(
+                "sensor '{}': axis entry {} {}: {e}",
+                r.name,
+                k + 1,
+                quote(t)
+            ),
+        ),
+        Some(g) => {
+            let e =
+                e.split_once(": ").map_or(
+                    e,
+                    |(head, rest)| {
+                        if head.starts_with("column ") {
+                            rest
+                        } else {
+                            e
+                        }
+                    },
+                );
+            cx.at(
+                r.spans[k].clone(),
+                format!(
+                    "sensor '{}' of the {g} here: axis entry {}: {e}",
+                    r.name,
+                    k + 1
+                ),
+            )
+        }
+    }
+}
+
 /// A positive constant: σ (default 1) or λ (default 1, rational when `rational`).
 fn positive(
     cx: &Ctx,
@@ -641,8 +733,12 @@ fn positive(
     let at = |m: String| cx.at(v.span(), format!("sensor '{sensor}': {what}: {m}"));
     let x = match v.get_ref() {
         Value::Num(x) => Surd::Rat(decimal(*x).ok_or_else(|| at(format!("{x} is not finite")))?),
-        Value::Exact(t) => parse_surd(t, tower).map_err(|e| at(format!("'{t}': {e}")))?,
+        Value::Exact(t) => parse_surd(t, tower).map_err(|e| at(format!("{}: {e}", quote(t))))?,
     };
+    budget::surd_size(&x).check(1).map_err(|e| match e {
+        crate::algebra::AlgebraError::Parse { message, .. } => at(message),
+        e => at(e.to_string()),
+    })?;
     if x.signum() <= 0 {
         return Err(at(format!("{x} must be positive")));
     }

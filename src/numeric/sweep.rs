@@ -40,6 +40,10 @@ use rand_pcg::Pcg64Mcg;
 pub const SWEEP_DET_RTOL: f64 = crate::algebra::sym3::DET_RTOL;
 /// Default number of failure sets past which one m is sampled.
 pub const EXHAUSTIVE_LIMIT: u64 = 200_000;
+
+/// The largest `--limit` accepted: the most failure sets one m may sweep
+/// (docs/robustness.md gives the time it takes at 40 sensors).
+pub const MAX_LIMIT: u64 = 1_000_000;
 /// How many singular sets are listed (all are counted).
 pub const SINGULAR_LISTED: usize = 200;
 

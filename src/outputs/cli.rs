@@ -153,8 +153,11 @@ pub fn run(cli: Cli) -> Result<String> {
             limit,
             seed,
         } => {
-            if limit == 0 {
-                return Err(Error::Usage("--limit must be at least 1".into()));
+            let max = crate::numeric::sweep::MAX_LIMIT;
+            if !(1..=max).contains(&limit) {
+                return Err(Error::Usage(format!(
+                    "--limit {limit}: must be between 1 and {max}"
+                )));
             }
             let arr = crate::array::file::read(&file)?;
             let opts = crate::analyses::analyze::Options {

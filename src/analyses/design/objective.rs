@@ -31,6 +31,10 @@ use std::fmt;
 /// The largest weight of a term.
 pub const MAX_WEIGHT: f64 = 1e12;
 
+/// The smallest weight of a term: below it a term is lost in the rounding of
+/// the others (and a subnormal weight makes the search meaningless).
+pub const MIN_WEIGHT: f64 = 1e-6;
+
 /// The most different terms of an objective (a repeated term adds its weights).
 pub const MAX_TERMS: usize = 16;
 
@@ -119,18 +123,27 @@ impl Objective {
         let mut terms: Vec<(f64, Term)> = Vec::new();
         for (k, part) in split_terms(text).into_iter().enumerate() {
             let part: String = part.chars().filter(|c| !c.is_whitespace()).collect();
-            let at = |msg: &str| format!("objective '{text}', term {}: {msg}", k + 1);
+            let at = |msg: &str| {
+                format!(
+                    "objective {}, term {}: {msg}",
+                    crate::error::quote(text),
+                    k + 1
+                )
+            };
             if part.is_empty() {
                 return Err(at("empty term"));
             }
             let (w, atom) = match part.split_once('*') {
                 Some((w, a)) => {
-                    let w: f64 = w
-                        .parse()
-                        .map_err(|_| at(&format!("weight '{w}' is not a number")))?;
-                    if !(w.is_finite() && w > 0.0 && w <= MAX_WEIGHT) {
+                    let w: f64 = w.parse().map_err(|_| {
+                        at(&format!(
+                            "weight {} is not a number",
+                            crate::error::quote(w)
+                        ))
+                    })?;
+                    if !(w.is_finite() && (MIN_WEIGHT..=MAX_WEIGHT).contains(&w)) {
                         return Err(at(&format!(
-                            "a weight must be positive and at most {MAX_WEIGHT:e}"
+                            "a weight must be between {MIN_WEIGHT:e} and {MAX_WEIGHT:e}"
                         )));
                     }
                     (w, a.to_string())
