@@ -24,7 +24,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 fn kind(m: &std::fs::Metadata) -> &'static str {
     use std::os::unix::fs::FileTypeExt;
     let t = m.file_type();
-    if t.is_dir() {
+    if t.is_file() {
+        "a regular file"
+    } else if t.is_dir() {
         "a folder"
     } else if t.is_symlink() {
         "a symbolic link"

@@ -7,7 +7,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-fn data(name: &str) -> PathBuf {
+pub(crate) fn data(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
         .join(name)
@@ -221,7 +221,7 @@ fn bad_inputs_exit_2_and_name_the_place() {
     assert_eq!(out.status.code(), Some(2));
 }
 
-const SEEDS: &[&str] = &[
+pub(crate) const SEEDS: &[&str] = &[
     "6S.toml",
     "5S.toml",
     "cone7.toml",
@@ -268,9 +268,22 @@ const PIECES: &[&str] = &[
     "alpha_deg = 95",
     "rotation = [[1,0],[0,1]]",
     "\"u^40\"",
+    // past the budget of exact values (docs/input.md)
+    "\"((2^1000)^1000)^1000\"",
+    "\"sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(2))))))\"",
+    "\"sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11)+sqrt(13)\"",
+    "\"root((x^1000)^1000-2,1,2)\"",
+    "\"0.0000000000000000000000000000000000000000000000000000000000000000001\"",
+    "\"123456789012345678901234567890123456789012345678901234567890\"",
+    "\"(1/3)^170\"",
+    "\"− 1\"",
+    "\"é\"",
+    "1e-170",
+    "1e200",
+    "sigma = 1e-300",
 ];
 
-fn mutate(g: &mut Gen, src: &str) -> String {
+pub(crate) fn mutate(g: &mut Gen, src: &str) -> String {
     let mut s: Vec<char> = src.chars().collect();
     let k = 1 + usize::arbitrary_in(g, 4);
     for _ in 0..k {
@@ -308,7 +321,7 @@ fn mutate(g: &mut Gen, src: &str) -> String {
     s.into_iter().collect()
 }
 
-trait Below {
+pub(crate) trait Below {
     fn arbitrary_in(g: &mut Gen, n: usize) -> usize;
 }
 impl Below for usize {

@@ -7,6 +7,7 @@ mod certificates;
 mod cli;
 mod docs;
 mod figures;
+mod hostile;
 mod json_text;
 mod numeric;
 mod optimize;

@@ -200,12 +200,15 @@ fn deep_and_long_expressions() {
         assert!(matches!(e, AlgebraError::Parse { .. }), "{e:?}");
         assert!(e.to_string().contains("nested deeper than"), "{e}");
     };
-    refused(&format!("{}1{}", "(".repeat(100_000), ")".repeat(100_000)));
-    refused(&format!("{}1", "-".repeat(100_000)));
-    refused(&format!("{}1", "+".repeat(100_000)));
-    refused(&vec!["1"; 100_000].join("+"));
-    refused(&vec!["2"; 100_000].join("*"));
-    refused(&format!("{}2{}", "sqrt(".repeat(5_000), ")".repeat(5_000)));
+    // Within the byte budget, the nesting limit refuses; past it, the length.
+    refused(&format!("{}1{}", "(".repeat(1500), ")".repeat(1500)));
+    refused(&format!("{}1", "-".repeat(1500)));
+    refused(&format!("{}1", "+".repeat(1500)));
+    refused(&vec!["1"; 1500].join("+"));
+    refused(&vec!["2"; 1500].join("*"));
+    let long = format!("{}2{}", "sqrt(".repeat(5_000), ")".repeat(5_000));
+    let e = parse(&long).unwrap_err().to_string();
+    assert!(e.contains("over the budget") && e.contains("bytes"), "{e}");
     // Up to the limit, parsing and evaluating (here into the α-field) work.
     let n = MAX_DEPTH - 2;
     let sum = vec!["s"; n].join(" + ");

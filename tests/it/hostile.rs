@@ -1,0 +1,299 @@
+//! Hostile input and the file system (issue 13): every input of the issue with
+//! its right outcome (one table: arguments, files, status, words of the
+//! message), the file-safety cases of the writing commands, and the seeded
+//! in-process fuzz of mutated array files under a time and memory bound.
+
+use super::analyze::{data, mutate, Below, SEEDS};
+use quickcheck::Gen;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+/// A fresh scratch folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("redimu-hostile-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs the binary in `dir` with a time bound; (output, seconds).
+fn run_in(dir: &Path, args: &[&str], bound: Duration) -> (Output, f64) {
+    let t = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(args)
+        .current_dir(dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if t.elapsed() > bound {
+            let _ = child.kill();
+            panic!("redimu {args:?} ran over {bound:?}");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    (child.wait_with_output().unwrap(), t.elapsed().as_secs_f64())
+}
+
+/// One case: the files to create, the arguments, the status, the words.
+struct Case {
+    files: &'static [(&'static str, &'static str)],
+    args: &'static [&'static str],
+    status: i32,
+    words: &'static [&'static str],
+}
+
+macro_rules! arr {
+    ($first:expr) => {
+        concat!("[[sensor]]\nname = \"a\"\naxis = [", $first, ", 0, 0]\n", "[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n")
+    };
+}
+
+const CASES: &[Case] = &[
+    // Resources: values past the budget are refused, quickly, naming what.
+    Case { files: &[("a.toml", arr!("\"((2^1000)^1000)^1000\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "over the budget", "bits"] },
+    Case { files: &[("a.toml", arr!("\"sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(2))))))))))\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "over the budget", "square roots"] },
+    Case { files: &[("a.toml", arr!("\"sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11)+sqrt(13)+sqrt(17)+sqrt(19)\""))], args: &["analyze", "a.toml"], status: 2, words: &["over the budget", "square roots"] },
+    Case { files: &[("a.toml", arr!("\"1234567890123456789012345678901234567890123456789012345678901234567890\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "70 digits", "over the budget"] },
+    Case { files: &[("a.toml", arr!("\"root((x^1000)^1000-2,1,2)\""))], args: &["analyze", "a.toml"], status: 2, words: &["over the budget"] },
+    Case { files: &[], args: &["parity", "6S", "--u", "(((1/2)^1000)^1000)^1000"], status: 2, words: &["--u", "over the budget"] },
+    Case { files: &[], args: &["parity", "6S", "--u", "1/99999999999999999999999999999999999999999999999999999999999999999999999999"], status: 2, words: &["--u", "digits"] },
+    Case { files: &[], args: &["analyze", "/dev/zero"], status: 2, words: &["/dev/zero", "not a regular file"] },
+    Case { files: &[], args: &["analyze", "."], status: 2, words: &["a folder"] },
+    Case { files: &[("a.toml", "[[cone]]\nn = 40\nhalf_angle_deg = 50.3\n")], args: &["analyze", "a.toml", "--limit", "18446744073709551615"], status: 2, words: &["--limit", "between 1 and"] },
+    // Exit statuses.
+    Case { files: &[], args: &["parity", "3S", "--simulate"], status: 2, words: &["no parity space"] },
+    // Messages: the user's text, their line, Unicode named or accepted.
+    Case { files: &[("a.toml", arr!("\"\u{2212}1\""))], args: &["analyze", "a.toml"], status: 0, words: &[] },
+    Case { files: &[("a.toml", arr!("\"1\u{e9}\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "U+00E9"] },
+    Case { files: &[], args: &["parity", "6S", "--u", "root(x^2-1/2, 0.25, 0.5)"], status: 2, words: &["root(x^2-1/2, 0.25, 0.5)", "between 0.25 and 0.5"] },
+    Case { files: &[("a.toml", "[[cone]]\nn = 5\ncos = \"c\"\nsin = \"sin(30)\"\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:4:", "'sin(30)'"] },
+    Case { files: &[("a.toml", "[[triad]]\nrotation = [[\"cos(1)\", 0, 0], [0, 1, 0], [0, 0, 1]]\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:2:", "'cos(1)'", "row 1 entry 1"] },
+    Case { files: &[("a.toml", arr!("\"1+(((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "characters)"] },
+    // Finite float axes are normalised; weights have a lower bound.
+    Case { files: &[("a.toml", arr!("1e-170"))], args: &["analyze", "a.toml"], status: 0, words: &[] },
+    Case { files: &[("a.toml", arr!("1e200"))], args: &["analyze", "a.toml"], status: 0, words: &[] },
+    Case { files: &[], args: &["optimize", "--n", "4", "--objective", "5e-324*er(1)", "--quiet"], status: 2, words: &["weight", "between"] },
+    // File safety: only regular files are replaced; set checks before work.
+    Case { files: &[("folder/x", "")], args: &["optimize", "--n", "4", "--starts", "2", "--quiet", "--write", "folder"], status: 2, words: &["folder", "a folder"] },
+    Case { files: &[], args: &["optimize", "--n", "4", "--starts", "2", "--quiet", "--write", "/dev/null"], status: 2, words: &["/dev/null", "a device"] },
+    Case { files: &[], args: &["optimize", "--table", "/dev/null"], status: 2, words: &["/dev/null", "a device"] },
+    Case { files: &[], args: &["derive", "--out", "x"], status: 2, words: &["--errata"] },
+    Case { files: &[], args: &["derive", "--out", "p", "--errata", "p/README.md"], status: 2, words: &["inside the folder"] },
+    Case { files: &[("p/s3-geometry.md/x", "")], args: &["derive", "--out", "p", "--errata", "e.md"], status: 2, words: &["p/s3-geometry.md", "a folder"] },
+    Case { files: &[("f/fig13.svg/x", "")], args: &["plot", "--out", "f"], status: 2, words: &["f/fig13.svg", "a folder"] },
+    Case { files: &[("r", "")], args: &["plot", "--out", "r"], status: 2, words: &["r: is", "not a folder"] },
+];
+
+#[test]
+fn every_hostile_input_has_its_outcome() {
+    for (i, c) in CASES.iter().enumerate() {
+        let dir = scratch(&format!("case{i}"));
+        for (name, text) in c.files {
+            let p = dir.join(name);
+            std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+            std::fs::write(&p, text).unwrap();
+        }
+        let (out, secs) = run_in(&dir, c.args, Duration::from_secs(60));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{:?} panicked: {err}", c.args);
+        assert_eq!(out.status.code(), Some(c.status), "{:?}: {err}", c.args);
+        for w in c.words {
+            assert!(err.contains(w), "{:?}: '{w}' not in: {err}", c.args);
+        }
+        if c.status == 2 {
+            assert!(out.stdout.is_empty(), "{:?} wrote to stdout", c.args);
+            assert!(secs < 10.0, "{:?} took {secs:.1} s to refuse", c.args);
+            assert!(
+                err.len() < 400,
+                "{:?}: a message of {} bytes",
+                c.args,
+                err.len()
+            );
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// A FIFO as input is refused without blocking; as a target it is left alone;
+/// a symbolic link is not followed over.
+#[test]
+fn fifos_and_links_are_refused() {
+    let dir = scratch("fifo");
+    let ok = Command::new("mkfifo").arg(dir.join("ff")).status();
+    if ok.is_ok_and(|s| s.success()) {
+        let (out, _) = run_in(&dir, &["analyze", "ff"], Duration::from_secs(10));
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("not a regular file"));
+        let (out, _) = run_in(
+            &dir,
+            &["optimize", "--table", "ff"],
+            Duration::from_secs(10),
+        );
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("a FIFO"));
+    }
+    std::fs::write(dir.join("kept"), "old").unwrap();
+    std::os::unix::fs::symlink(dir.join("kept"), dir.join("link")).unwrap();
+    let args = [
+        "optimize", "--n", "4", "--starts", "2", "--quiet", "--write", "link",
+    ];
+    let (out, _) = run_in(&dir, &args, Duration::from_secs(30));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("a symbolic link"));
+    assert_eq!(std::fs::read_to_string(dir.join("kept")).unwrap(), "old");
+    assert!(std::fs::symlink_metadata(dir.join("link"))
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `derive` replaces only the files it writes, leaves hand-written files and
+/// other folders of `--out` alone, and leaves no staging folder behind; a
+/// refused run changes nothing.
+#[test]
+fn derive_swaps_in_only_its_files() {
+    let dir = scratch("derive");
+    std::fs::create_dir_all(dir.join("p/checker/src")).unwrap();
+    std::fs::write(dir.join("p/checker/src/main.rs"), "fn main() {}\n").unwrap();
+    std::fs::write(dir.join("p/claims.toml"), "# mine\n").unwrap();
+    std::fs::write(dir.join("p/README.md"), "old\n").unwrap();
+    let (out, _) = run_in(
+        &dir,
+        &["derive", "--out", "p", "--errata", "p/e.md"],
+        Duration::from_secs(300),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("p/README.md")).unwrap(),
+        "old\n"
+    );
+    let (out, _) = run_in(
+        &dir,
+        &["derive", "--out", "p", "--errata", "docs/e.md"],
+        Duration::from_secs(300),
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("p/claims.toml")).unwrap(),
+        "# mine\n"
+    );
+    assert!(dir.join("p/checker/src/main.rs").is_file());
+    assert!(std::fs::read_to_string(dir.join("p/README.md"))
+        .unwrap()
+        .starts_with("# "));
+    assert!(dir.join("docs/e.md").is_file());
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["docs", "p"], "a staging folder was left behind");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A set of files is written whole or not at all.
+#[test]
+fn a_set_is_written_whole_or_not_at_all() {
+    use redimu::outputs::files::write_files;
+    let dir = scratch("set");
+    std::fs::write(dir.join("a"), "old a").unwrap();
+    std::fs::create_dir(dir.join("b")).unwrap();
+    let set = |names: &[&str]| -> Vec<(PathBuf, String)> {
+        names
+            .iter()
+            .map(|n| (dir.join(n), format!("new {n}")))
+            .collect()
+    };
+    assert!(write_files(&set(&["a", "b"])).is_err());
+    assert_eq!(std::fs::read_to_string(dir.join("a")).unwrap(), "old a");
+    assert!(dir.join("b").is_dir());
+    write_files(&set(&["a", "c"])).unwrap();
+    assert_eq!(std::fs::read_to_string(dir.join("a")).unwrap(), "new a");
+    assert_eq!(std::fs::read_to_string(dir.join("c")).unwrap(), "new c");
+    let n = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(n, 3, "a, b, c and no staging folder");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Peak resident memory of this process so far (VmHWM), in KiB.
+fn peak_kib() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// The time bound of one mutated file, read and analysed in process.
+const CASE_BOUND: Duration = Duration::from_secs(10);
+
+/// The memory bound of the whole in-process run (peak resident set).
+const PEAK_BOUND_KIB: u64 = 2 * 1024 * 1024;
+
+/// Seeded mutated files (seed 296; REDIMU_FUZZ_SEED, REDIMU_FUZZ_CASES
+/// override), read and analysed in process: no panic, no error that is a
+/// defect (exit status 1), no case over [`CASE_BOUND`], the process under
+/// [`PEAK_BOUND_KIB`]. Prints the figures of docs/robustness.md.
+#[test]
+fn fuzz_in_process_within_bounds() {
+    let seed: u64 = std::env::var("REDIMU_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(296);
+    let cases: u64 = std::env::var("REDIMU_FUZZ_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3000);
+    let sources: Vec<String> = SEEDS
+        .iter()
+        .map(|f| std::fs::read_to_string(data(f)).unwrap())
+        .collect();
+    let mut g = Gen::from_size_and_seed(64, seed);
+    let (mut refused, mut analysed, mut worst) = (0u64, 0u64, (0.0f64, String::new()));
+    let opts = redimu::analyses::analyze::Options {
+        max_failures: None,
+        sweep: redimu::numeric::sweep::SweepOptions {
+            limit: 2000,
+            seed: 1,
+        },
+    };
+    for _ in 0..cases {
+        let src = &sources[usize::arbitrary_in(&mut g, sources.len())];
+        let text = mutate(&mut g, src);
+        let t = Instant::now();
+        let r = std::panic::catch_unwind(|| {
+            let arr = redimu::array::file::parse_str(&text, "fuzz.toml")?;
+            redimu::analyses::analyze::analyze(&arr, &opts).map(|_| ())
+        });
+        let secs = t.elapsed().as_secs_f64();
+        match r {
+            Err(_) => panic!("panic on:\n{text}"),
+            Ok(Err(e)) if e.exit_code() != 2 => panic!("exit {} ({e}) on:\n{text}", e.exit_code()),
+            Ok(Err(_)) => refused += 1,
+            Ok(Ok(())) => analysed += 1,
+        }
+        assert!(t.elapsed() < CASE_BOUND, "{secs:.1} s on:\n{text}");
+        if secs > worst.0 {
+            worst = (secs, text.clone());
+        }
+    }
+    let peak = peak_kib();
+    eprintln!(
+        "fuzz_in_process_within_bounds: seed {seed}: {cases} inputs ({analysed} analysed, {refused} refused with status 2), 0 panics, 0 exit 1, max time {:.3} s, peak memory {} MiB",
+        worst.0,
+        peak.map_or("?".into(), |k| (k / 1024).to_string())
+    );
+    if let Some(k) = peak {
+        assert!(k < PEAK_BOUND_KIB, "peak resident memory {k} KiB");
+    }
+}
