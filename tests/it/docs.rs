@@ -127,8 +127,8 @@ const STEPS: &[Step] = &[
         heading: "The derivations: `redimu derive [--out DIR] [--errata FILE]`",
         prose: "Writes one Markdown document per section of the paper, every step exact, with \
                 certificates that `tests/it/certificates.rs` re-checks; by default into `proofs/`, \
-                with the errata in `docs/errata.md` (`--errata FILE` puts them elsewhere; DIR \
-                holds exactly what `proofs/` holds).",
+                with the errata in `docs/errata.md` (`--errata FILE` puts them elsewhere, and is \
+                required with `--out`; DIR holds exactly what `proofs/` holds).",
         args: &["derive", "--out", "target/guide/proofs", "--errata", "target/guide/errata.md"],
     },
     Step {
