@@ -173,7 +173,7 @@ pub fn run(cli: Cli) -> Result<String> {
         }
         Command::Optimize(args) => {
             if let Some(path) = &args.table {
-                super::files::check_targets(&[path])?;
+                super::files::check_file_in_folder(path)?;
                 let doc = super::optimal_arrays::document()?;
                 super::files::write_file(path, &doc)?;
                 return Ok(format!("wrote {}\n", path.display()));

@@ -131,6 +131,16 @@ pub fn check_targets(paths: &[&Path]) -> Result<()> {
     Ok(())
 }
 
+/// [`check_targets`] for one file whose folder must already exist (nothing is
+/// created for `optimize --write` and `--table`).
+pub fn check_file_in_folder(path: &Path) -> Result<()> {
+    let dir = folder_of(path);
+    if !dir.is_dir() {
+        return Err(refuse(path, "not a file in an existing folder"));
+    }
+    check_targets(&[path])
+}
+
 /// Checks a set of files `names` inside the folder `dir`: `dir` absent or a
 /// folder, each file absent or regular, and `dir` writable.
 pub fn check_set(dir: &Path, names: &[String]) -> Result<()> {

@@ -453,7 +453,7 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         }
     };
     if let Some(path) = &a.write {
-        super::files::check_targets(&[path])?;
+        super::files::check_file_in_folder(path)?;
     }
     let req = Request {
         objective: objective.clone(),
