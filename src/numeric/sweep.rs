@@ -43,6 +43,10 @@ pub const SWEEP_DET_RTOL: f64 = crate::algebra::sym3::DET_RTOL;
 pub const EXHAUSTIVE_LIMIT: u64 = 200_000;
 /// Default seed of the sampler (1592600928; printed in decimal).
 pub const DEFAULT_SEED: u64 = 0x5eed_2960;
+
+/// The largest `--limit` accepted: the most failure sets one m may sweep
+/// (docs/robustness.md gives the time it takes at 40 sensors).
+pub const MAX_LIMIT: u64 = 1_000_000;
 /// How many singular sets are listed (all are counted).
 pub const SINGULAR_LISTED: usize = 200;
 

@@ -118,12 +118,12 @@ pub enum Command {
     },
     /// Write the derivation documents (and the errata).
     Derive {
-        /// Where the derivation documents go.
-        #[arg(long, value_name = "DIR", default_value = "proofs")]
-        out: PathBuf,
-        /// Where the errata go.
-        #[arg(long, value_name = "FILE", default_value = "docs/errata.md")]
-        errata: PathBuf,
+        /// Where the derivation documents go [default: proofs].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Where the errata go [default: docs/errata.md; required with --out].
+        #[arg(long, value_name = "FILE")]
+        errata: Option<PathBuf>,
     },
     /// Write the figures: the paper's, or with FILE those of your array.
     Plot {
@@ -165,7 +165,7 @@ pub fn run_status(cli: Cli) -> Result<(String, i32)> {
         };
         if let Some(dir) = derive {
             let path = dir.join(super::check::document_name(&c));
-            super::write_atomically(&path, &super::check::document(&c))?;
+            super::files::write_file(&path, &super::check::document(&c))?;
             if !*json {
                 text.push_str(&format!("wrote {}\n", path.display()));
             }
@@ -294,8 +294,11 @@ pub fn run(cli: Cli) -> Result<String> {
             simulate,
             sim,
         } => {
-            if limit == 0 {
-                return Err(Error::Usage("--limit must be at least 1".into()));
+            let max = crate::numeric::sweep::MAX_LIMIT;
+            if !(1..=max).contains(&limit) {
+                return Err(Error::Usage(format!(
+                    "--limit {limit}: must be between 1 and {max}"
+                )));
             }
             let times = times.checked()?;
             let simulate = if simulate {
@@ -333,14 +336,28 @@ pub fn run(cli: Cli) -> Result<String> {
         }
         Command::Optimize(args) => {
             if let Some(path) = &args.table {
+                super::files::check_file_in_folder(path)?;
                 let doc = super::optimal_arrays::document()?;
-                super::write_atomically(path, &doc)?;
+                super::files::write_file(path, &doc)?;
                 return Ok(format!("wrote {}\n", path.display()));
             }
             super::optimize::run(&args)
         }
         Command::Check { .. } => run_status(Cli { command: Some(cmd) }).map(|(t, _)| t),
         Command::Derive { out, errata } => {
+            let (out, errata) = match (out, errata) {
+                (Some(o), None) => {
+                    return Err(Error::Usage(format!(
+                        "derive --out {} needs --errata FILE: the errata are written only where \
+                         you say",
+                        o.display()
+                    )))
+                }
+                (o, e) => (
+                    o.unwrap_or_else(|| PathBuf::from("proofs")),
+                    e.unwrap_or_else(|| PathBuf::from("docs/errata.md")),
+                ),
+            };
             let written = super::derive::write(&out, &errata)?;
             Ok(written
                 .iter()
@@ -417,6 +434,12 @@ fn parity(
             Error::Algebra(e)
         }
     })?;
+    if simulate.is_some() && r.dimension == 0 {
+        return Err(Error::Usage(format!(
+            "parity {s} --simulate: {s} has no parity space (n = rank H), so there is no \
+             detection or isolation to simulate"
+        )));
+    }
     let sim = match &simulate {
         Some(opts) => {
             let deg = alpha.or(r.alpha_deg).unwrap_or_else(|| optimum_deg(s));

@@ -33,20 +33,13 @@ pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
     out
 }
 
-/// Writes each `(file name, text)` into `dir` (created if missing) through
-/// [`super::write_atomically`]; every text is built before the first is written.
+/// Writes each `(file name, text)` into `dir` (created if missing) as one set
+/// through [`super::files::write_files`]: only regular files are replaced, and
+/// a failure leaves the old tables whole.
 pub fn write_tables(dir: &Path, tables: &[(&str, String)]) -> crate::error::Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|e| {
-        crate::error::Error::Usage(format!(
-            "--csv {}: cannot create the directory: {e}",
-            dir.display()
-        ))
-    })?;
-    let mut written = Vec::new();
-    for (name, text) in tables {
-        let p = dir.join(name);
-        super::write_atomically(&p, text)?;
-        written.push(p);
-    }
-    Ok(written)
+    let files: Vec<(PathBuf, String)> = tables
+        .iter()
+        .map(|(name, text)| (dir.join(name), text.clone()))
+        .collect();
+    super::files::write_files(&files)
 }

@@ -87,39 +87,25 @@ pub fn all() -> Result<Vec<Figure>> {
     Ok(out)
 }
 
-/// Builds every figure, then writes them into `dir` (created if missing):
-/// each to a temporary file first, then all renamed into place, so an error
-/// leaves no figure half-written. Returns the paths written.
+/// Checks the targets, builds every figure, then swaps them into `dir` (created
+/// if missing) as one set ([`super::files::write_files`]): an error leaves every
+/// old figure as it was. Returns the paths written.
 pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>> {
+    super::files::check_set(dir, &file_names())?;
     write_figures(dir, &all()?)
 }
 
-/// Writes `figures` into `dir` (created if missing) as [`write_all`] does: all to
-/// temporary files, then all renamed into place.
+/// Writes `figures` into `dir` as one set, as [`write_all`] does: the targets
+/// checked, then every file staged and swapped in whole
+/// ([`super::files::write_files`]).
 pub fn write_figures(dir: &Path, figures: &[Figure]) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir)?;
-    let tmp: Vec<(PathBuf, PathBuf)> = figures
+    let names: Vec<String> = figures.iter().map(|f| f.file.clone()).collect();
+    super::files::check_set(dir, &names)?;
+    let files: Vec<(PathBuf, String)> = figures
         .iter()
-        .map(|f| (dir.join(format!(".{}.tmp", f.file)), dir.join(&f.file)))
+        .map(|f| (dir.join(&f.file), f.svg.clone()))
         .collect();
-    let cleanup = |tmp: &[(PathBuf, PathBuf)]| {
-        for (t, _) in tmp {
-            let _ = std::fs::remove_file(t);
-        }
-    };
-    for (f, (t, _)) in figures.iter().zip(&tmp) {
-        if let Err(e) = std::fs::write(t, &f.svg) {
-            cleanup(&tmp);
-            return Err(e.into());
-        }
-    }
-    for (t, p) in &tmp {
-        if let Err(e) = std::fs::rename(t, p) {
-            cleanup(&tmp);
-            return Err(e.into());
-        }
-    }
-    Ok(tmp.into_iter().map(|(_, p)| p).collect())
+    super::files::write_files(&files)
 }
 
 /// Fig. 13: P against t/t0 for every system of

@@ -9,6 +9,7 @@ mod cli;
 mod docs;
 mod figures;
 mod groups;
+mod hostile;
 mod json_text;
 mod layers;
 mod numeric;
