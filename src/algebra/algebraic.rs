@@ -123,6 +123,21 @@ impl RealAlg {
         }
     }
 
+    /// The root of an irreducible `poly` in (lo, hi), which must isolate it;
+    /// for callers that know both (as √q for a rational non-square q, whose
+    /// x² − q is irreducible over Q), so that no factor search is needed.
+    pub(crate) fn from_minimal_isolated(
+        poly: Poly<Q>,
+        lo: BigRational,
+        hi: BigRational,
+    ) -> RealAlg {
+        RealAlg {
+            poly,
+            iv: RootInterval { lo, hi },
+            minimal: true,
+        }
+    }
+
     /// Every distinct real root of `p` strictly between `lo` and `hi`, in
     /// increasing order (only those are reduced to minimal polynomials).
     pub fn roots_between(p: &Poly<Q>, lo: &BigRational, hi: &BigRational) -> Result<Vec<RealAlg>> {

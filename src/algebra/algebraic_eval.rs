@@ -132,6 +132,13 @@ impl RealAlg {
             if let Some(r) = super::rational::rational_sqrt(&q) {
                 return Ok(RealAlg::from_rational(&r));
             }
+            // q is not a rational square: x² − q is irreducible, √q its only
+            // root in [√q⁻, √q⁺] once the lower end is positive.
+            let iv = enclose_sqrt(&Interval::new(q.clone(), q.clone()));
+            if iv.lo.is_positive() {
+                let p = Poly::new(vec![Q(-q.clone()), Q::zero(), Q::one()]);
+                return Ok(RealAlg::from_minimal_isolated(p, iv.lo, iv.hi));
+            }
         }
         // p(x²) has the roots ±√θ' for the roots θ' of p; √θ is its only root
         // in (√lo, √hi) once the interval of θ is positive.

@@ -2,7 +2,8 @@
 //! E_R(n,m)² as a reduced rational function of u, its global minimisers,
 //! the angles at which a failure set loses rank, and the float cross-check.
 
-use super::accuracy::{as_rational_function, gram_parts, GramRing};
+use super::accuracy::{gram_parts, GramRing};
+use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
@@ -34,6 +35,8 @@ pub struct FloatCheck {
     pub max_rel_diff: f64,
     /// The tolerance it had to meet.
     pub tolerance: f64,
+    /// Why some comparison was not made (values outside the f64 range).
+    pub skipped: Option<String>,
 }
 
 /// The accuracy for one m.
@@ -43,8 +46,13 @@ pub struct ByFailures {
     pub m: usize,
     /// C(n, m).
     pub sets: u128,
-    /// E_R(n,m)², or `None` when some failure set never spans three axes.
+    /// E_R(n,m)² with rational coefficients, or `None` when some failure set
+    /// never spans three axes or when its coefficients are not rational
+    /// (then [`Self::er2_tower`] holds it).
     pub er2: Option<RatFunc<Q>>,
+    /// E_R(n,m)² when some coefficient lies in the tower beyond Q, or when it
+    /// depends on the signs of s and c (every set spanning).
+    pub er2_tower: Option<TowerForm>,
     /// Failure sets that lose rank at every α.
     pub never_spanning: Vec<Vec<usize>>,
     /// Minimisers over α ∈ (0°, 90°) (for a parametric array).
@@ -55,6 +63,59 @@ pub struct ByFailures {
     pub singular: Vec<SingularAngle>,
     /// The float cross-check.
     pub float: Option<FloatCheck>,
+}
+
+/// E_R(n,m)² whose coefficients are not all rational.
+#[derive(Clone, Debug)]
+pub enum TowerForm {
+    /// A fixed array: a number of the tower.
+    Value(Surd),
+    /// A function of u with coefficients in the tower.
+    Even(RatFunc<Surd>),
+    /// An element a₀ + a₁s + a₂c + a₃sc of the α-field: it depends on the
+    /// signs of s = sin α and c = cos α, not on u alone.
+    Alpha(Alpha<Surd>),
+}
+
+impl TowerForm {
+    /// Classifies a mean E_R² of the α-field: rational coefficients give
+    /// `Ok`, anything else the tower form.
+    pub fn classify(x: Alpha<Surd>) -> std::result::Result<RatFunc<Q>, TowerForm> {
+        match x.to_even() {
+            None => Err(TowerForm::Alpha(x)),
+            Some(f) => match crate::algebra::expr::ratfunc_to_q(&f) {
+                Ok(q) => Ok(q),
+                Err(_) if f.numer().is_constant() && f.denom().is_constant() => {
+                    let v = f.numer().coeff(0).div(&f.denom().coeff(0));
+                    Err(TowerForm::Value(v.unwrap_or_else(|_| {
+                        unreachable!("a reduced rational function has a nonzero denominator")
+                    })))
+                }
+                Err(_) => Err(TowerForm::Even(f)),
+            },
+        }
+    }
+
+    /// The form printed in u (s, c where it depends on their signs).
+    pub fn fmt_u(&self) -> String {
+        match self {
+            TowerForm::Value(v) => v.to_string(),
+            TowerForm::Even(f) => f.fmt_var("u"),
+            TowerForm::Alpha(a) => a.to_string(),
+        }
+    }
+
+    /// The value at α (radians) in f64, for the float cross-check
+    /// (exactly at s, c and rounded once when they are rational).
+    pub fn eval_exact(&self, s: &Q, c: &Q) -> crate::algebra::Result<Surd> {
+        let (s, c) = (Surd::Rat(s.0.clone()), Surd::Rat(c.0.clone()));
+        let u = s.clone() * &s;
+        Ok(match self {
+            TowerForm::Value(v) => v.clone(),
+            TowerForm::Even(f) => f.eval(&u)?,
+            TowerForm::Alpha(a) => a.eval_at(&s, &c)?,
+        })
+    }
 }
 
 /// The accuracy report of an array.
@@ -104,8 +165,16 @@ fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<Acc
     let n = arr.n();
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
+    let fixed = ExactSweep::new(arr, w.map(|w| w.gram));
     for m in 0..=n.saturating_sub(3) {
-        by_failures.push(by_failures_of(arr, m, parametric, w, with_float)?);
+        by_failures.push(by_failures_of(
+            arr,
+            m,
+            parametric,
+            w,
+            with_float,
+            fixed.as_ref(),
+        )?);
     }
     Ok(AccuracyReport {
         system: arr.name.clone(),
@@ -148,47 +217,93 @@ fn by_failures_of(
     parametric: bool,
     w: Option<Weights>,
     with_float: bool,
+    fixed: Option<&ExactSweep>,
 ) -> Result<ByFailures> {
     let n = arr.n();
-    let mut sum: Alpha<Surd> = Alpha::zero();
     let mut never = Vec::new();
     let mut singular: Vec<SingularAngle> = Vec::new();
-    for failed in combinations(n, m) {
-        let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
-        if det.is_zero() {
-            never.push(failed);
-            continue;
-        }
-        if parametric {
-            add_singular(&mut singular, &det, &failed)?;
-        }
-        sum = sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
-    }
-    singular.sort_by(|a, b| a.u.cmp(&b.u));
     let k = binomial(n, m);
-    let er2 = if never.is_empty() {
-        let mean = sum.div(&Alpha::from_int(k as i64))?;
-        Some(as_rational_function(&mean, &format!("E_R({n},{m})²"))?)
-    } else {
-        None
+    let sum: Alpha<Surd> = match fixed {
+        // A fixed array: numbers of the tower, G_S downdated exactly.
+        Some(sw) => {
+            let mut sum = Surd::zero();
+            for failed in combinations(n, m) {
+                let (det, tr) = sw.parts_without(&failed);
+                if det.is_zero() {
+                    never.push(failed);
+                    continue;
+                }
+                sum = sum + &(tr * &det.inv()?);
+            }
+            Alpha::scalar(RatFunc::constant(sum))
+        }
+        None => {
+            let mut sum: Alpha<Surd> = Alpha::zero();
+            for failed in combinations(n, m) {
+                let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
+                if det.is_zero() {
+                    never.push(failed);
+                    continue;
+                }
+                if parametric {
+                    add_singular(&mut singular, &det, &failed)?;
+                }
+                sum = sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
+            }
+            sum
+        }
     };
-    let (minimum, min_er) = match &er2 {
-        None => (None, None),
-        Some(f) => {
+    singular.sort_by(|a, b| a.u.cmp(&b.u));
+    let (er2, er2_tower) = if never.is_empty() {
+        let mean = sum.div(&Alpha::from_int(k as i64))?;
+        match TowerForm::classify(mean) {
+            Ok(f) => (Some(f), None),
+            Err(t) => (None, Some(t)),
+        }
+    } else {
+        (None, None)
+    };
+    let (minimum, min_er) = match (&er2, &er2_tower) {
+        (Some(f), _) => {
             let mm = minimize_unit(f)?;
             let v = mm.constant.clone().or_else(|| mm.min_value.clone());
             let min_er = v.map(|v| v.sqrt()).transpose()?;
             (Some(mm), min_er)
         }
+        (None, Some(TowerForm::Value(v))) => {
+            let e = crate::algebra::expr::surd_to_real_alg(v, &arr.tower)?.sqrt()?;
+            (None, Some(e))
+        }
+        _ => (None, None),
     };
-    let float = match &er2 {
-        Some(f) if with_float => Some(float_check(arr, m, f, &singular, w.map(|w| w.sigma_f64))?),
+    let float = match (&er2, &er2_tower) {
+        (Some(f), _) if with_float => {
+            let exact = |s: &Q, _: &Q| f.eval(&(s.clone() * s)).map(|v| v.to_f64());
+            Some(float_check(
+                arr,
+                m,
+                &exact,
+                &singular,
+                w.map(|w| w.sigma_f64),
+            )?)
+        }
+        (None, Some(t)) if with_float => {
+            let exact = |s: &Q, c: &Q| t.eval_exact(s, c).map(|v| v.to_f64());
+            Some(float_check(
+                arr,
+                m,
+                &exact,
+                &singular,
+                w.map(|w| w.sigma_f64),
+            )?)
+        }
         _ => None,
     };
     Ok(ByFailures {
         m,
         sets: k,
         er2,
+        er2_tower,
         never_spanning: never,
         minimum: if parametric { minimum } else { None },
         min_er,
@@ -218,10 +333,18 @@ fn add_singular(
 /// Compares E_R(n,m)² with faer's least squares at [`FLOAT_POINTS`] angles
 /// from 2° to 88°, kept 2° away from the singular ones (where the float route loses digits
 /// as the condition number grows); a disagreement is an error.
+///
+/// Each angle is a rational point of the circle, s = 2t/(1 + t²),
+/// c = (1 − t²)/(1 + t²) with t a rational near tan(α/2), so that the exact
+/// form (`exact(s, c)`, in any tower, signs of s and c included) is evaluated
+/// exactly and rounded once. A fixed array is compared once, its rows scaled
+/// exactly into f64 range first ([`SensorArray::scaled_rows_f64`]); where the
+/// exact value itself lies outside the normal f64 range the comparison is
+/// skipped and the report says so.
 fn float_check(
     arr: &SensorArray,
     m: usize,
-    f: &RatFunc<Q>,
+    exact: &dyn Fn(&Q, &Q) -> crate::algebra::Result<f64>,
     singular: &[SingularAngle],
     sigma: Option<&[f64]>,
 ) -> Result<FloatCheck> {
@@ -231,7 +354,9 @@ fn float_check(
     };
     let mut points = 0;
     let mut worst = 0.0f64;
-    let count = if arr.is_parametric() { FLOAT_POINTS } else { 1 };
+    let mut skipped = None;
+    let fixed = arr.scaled_rows_f64();
+    let count = if fixed.is_none() { FLOAT_POINTS } else { 1 };
     for k in 0..count {
         // 2° to 88°: α = 0° and 90° are singular too (s or c vanishes).
         let deg = if count == 1 {
@@ -242,26 +367,42 @@ fn float_check(
         if singular.iter().any(|s| (s.alpha_deg - deg).abs() < 2.0) {
             continue;
         }
-        let alpha = deg.to_radians();
-        let fl = numeric::failures(&arr.h_f64(alpha), m, &opts)
+        // t = tan(α/2) to 2⁻⁴⁰, and the exact angle it stands for.
+        let t = Q(num_rational::BigRational::new(
+            num_bigint::BigInt::from(
+                ((deg.to_radians() / 2.0).tan() * 2f64.powi(40)).round() as i64
+            ),
+            (1i64 << 40).into(),
+        ));
+        let t2 = t.clone() * &t;
+        let d = Q::one() + &t2;
+        let s = (t.clone() * &Q::from_int(2)).div(&d)?;
+        let c = (Q::one() - &t2).div(&d)?;
+        let alpha = 2.0 * t.to_f64().atan();
+        let h = match &fixed {
+            Some(h) => h.clone(),
+            None => arr.h_f64(alpha),
+        };
+        let fl = numeric::failures(&h, m, &opts)
             .map_err(|e| Error::Inconsistency(format!("float path failed at α = {deg}°: {e}")))?;
         if !fl.singular.is_empty() {
             continue;
         }
         let Some(er) = fl.e_r else { continue };
-        // The exact function at the float point, evaluated exactly and rounded
-        // once (its expanded form is ill-conditioned near its poles in f64).
-        let u = alpha.sin().powi(2);
-        let exact = match num_rational::BigRational::from_float(u) {
-            Some(q) => f.eval(&Q(q)).map(|v| v.to_f64()).unwrap_or(f64::INFINITY),
-            None => f64::NAN,
-        };
-        let rel = (exact - er * er).abs() / (er * er).abs().max(f64::MIN_POSITIVE);
+        let x = exact(&s, &c).unwrap_or(f64::INFINITY);
+        if !x.is_normal() {
+            skipped = Some(format!(
+                "E_R({},{m})² = {x:e} in f64: the exact value lies outside the normal f64 range",
+                arr.n()
+            ));
+            continue;
+        }
+        let rel = (x - er * er).abs() / (er * er).abs().max(f64::MIN_POSITIVE);
         worst = worst.max(rel);
         points += 1;
         if rel > FLOAT_TOLERANCE {
             return Err(Error::Inconsistency(format!(
-                "{}: E_R({},{})² exact {exact} and float {} differ by {rel:e} (relative) at α = {deg}°",
+                "{}: E_R({},{})² exact {x} and float {} differ by {rel:e} (relative) at α = {deg}°",
                 arr.name,
                 arr.n(),
                 m,
@@ -273,6 +414,7 @@ fn float_check(
         points,
         max_rel_diff: worst,
         tolerance: FLOAT_TOLERANCE,
+        skipped,
     })
 }
 

@@ -7,7 +7,9 @@
 //! efficiency bound/E; the reliability polynomial and MTTF; the parity
 //! dimension, detection and isolation, and the column index.
 
-use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
+use super::accuracy_report::{
+    accuracy_weighted, weighted_gram_parts, AccuracyReport, TowerForm, Weights,
+};
 use super::fdi::{fdi, Ability};
 use super::minimize::alpha_deg;
 use super::reliability::{report_for_array, ReliabilityReport};
@@ -188,9 +190,19 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         };
         if let (Some(acc), Some(e)) = (&accuracy, &arr.exact) {
             let b = &acc.by_failures[m];
-            row.er2 = b.er2.as_ref().map(|f| f.fmt_var("u"));
-            if let (Some(f), false) = (&b.er2, arr.parametric) {
-                let exact = super::accuracy_report::constant_value(f).map(|q| q.to_f64());
+            row.er2 = match (&b.er2, &b.er2_tower) {
+                (Some(f), _) => Some(f.fmt_var("u")),
+                (None, Some(t)) => Some(t.fmt_u()),
+                _ => None,
+            };
+            if !arr.parametric {
+                let exact = match (&b.er2, &b.er2_tower) {
+                    (Some(f), _) => super::accuracy_report::constant_value(f).map(|q| q.to_f64()),
+                    (None, Some(TowerForm::Value(v))) => Some(v.to_f64()),
+                    _ => None,
+                };
+                // Outside the normal f64 range the sweep cannot hold the value.
+                let exact = exact.filter(|x| x.is_normal());
                 if let (Some(x), Some(y)) = (exact, row.sweep.mean_et2()) {
                     if (x - y).abs() > 1e-9 * x.abs().max(1.0) {
                         return Err(Error::Inconsistency(format!(

@@ -12,6 +12,7 @@ pub mod accuracy_report;
 pub mod analyze;
 pub mod blocks;
 pub mod design;
+pub mod exact_sweep;
 pub mod fdi;
 pub mod minimize;
 pub mod parity;

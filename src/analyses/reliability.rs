@@ -19,6 +19,7 @@
 //! which they disagree.
 
 use super::blocks::{paper_model, Block};
+use super::exact_sweep::ExactSweep;
 use super::reliability_poly::{factor, from_working_sizes, mttf, Factored};
 use crate::algebra::alpha_zeros::quadrant_zeros;
 use crate::algebra::{expr, AlgebraError, AlphaPoly, Poly, RealAlg, Result, Ring, Surd, Q};
@@ -88,10 +89,15 @@ pub fn geometric(arr: &SensorArray) -> Result<Geometric> {
     let n = arr.n();
     let mut sets = Vec::new();
     let mut unsupported = Vec::new();
+    // A fixed array: det G_S in the tower by exact downdates.
+    let fixed = ExactSweep::new(arr, None);
     for m in 0..=n.saturating_sub(3) {
         for failed in combinations(n, m) {
             let kept = survivors(n, &failed);
-            let gram_det = arr.h.select_rows(&kept).gram().det();
+            let gram_det = match &fixed {
+                Some(sw) => AlphaPoly::scalar(Poly::constant(sw.parts_without(&failed).0)),
+                None => arr.h.select_rows(&kept).gram().det(),
+            };
             let spans = !gram_det.is_zero();
             let singular_u = if spans && arr.is_parametric() {
                 singular_angles(&gram_det).unwrap_or_else(|why| {

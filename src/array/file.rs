@@ -545,7 +545,9 @@ fn build(
         let unit_axes = if parametric {
             alpha_deg.map(|d| crate::algebra::sym3::unit_rows(&array.h_f64(d.to_radians())))
         } else {
-            Some(crate::algebra::sym3::unit_rows(&array.h_f64(0.0)))
+            array
+                .scaled_rows_f64()
+                .map(|h| crate::algebra::sym3::unit_rows(&h))
         };
         if !parametric && alpha_deg.is_some() {
             // harmless: nothing depends on α

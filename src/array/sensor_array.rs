@@ -39,6 +39,38 @@ impl SensorArray {
             .map(|i| [0, 1, 2].map(|j| self.h.get(i, j).eval_alpha_f64(alpha)))
             .collect()
     }
+    /// The rows of a fixed array in f64, each divided exactly by its entry of
+    /// largest magnitude before it is rounded, so that f64 holds the direction
+    /// whatever the size of the entries (a 400-digit entry overflows f64;
+    /// its row scaled this way has entries in [−1, 1]). `None` for a
+    /// parametric array.
+    pub fn scaled_rows_f64(&self) -> Option<Vec<[f64; 3]>> {
+        use crate::algebra::{Field, OrderedField, ToF64};
+        if self.is_parametric() {
+            return None;
+        }
+        let mut out = Vec::with_capacity(self.n());
+        for i in 0..self.n() {
+            let row: [Surd; 3] = std::array::from_fn(|k| self.h.get(i, k).parts()[0].coeff(0));
+            let abs = |x: &Surd| {
+                if x.signum() < 0 {
+                    -x.clone()
+                } else {
+                    x.clone()
+                }
+            };
+            let big = row.iter().map(abs).fold(Surd::zero(), |m, x| {
+                if x.cmp_exact(&m) == std::cmp::Ordering::Greater {
+                    x
+                } else {
+                    m
+                }
+            });
+            let k = big.inv().ok()?;
+            out.push(row.map(|x| (x * &k).to_f64()));
+        }
+        Some(out)
+    }
     /// The squared length of each axis, hᵢ·hᵢ.
     pub fn squared_lengths(&self) -> Vec<AlphaPoly<Surd>> {
         (0..self.n())
