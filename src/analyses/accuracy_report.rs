@@ -211,6 +211,52 @@ pub fn weighted_gram_parts(
     (g.det(), g.adjugate())
 }
 
+/// Σ trⱼ/detⱼ accumulated over common denominators: the numerators of equal
+/// determinants are added first (a symmetric array has few distinct ones),
+/// and each distinct determinant is inverted once, so the fractions of the
+/// sum, whose exact size is what costs, are formed once per denominator.
+#[derive(Default)]
+struct SumsByDenominator {
+    /// f64 image of det (a hash key; equal elements give equal images) →
+    /// the (det, Σ tr) with that image.
+    groups: std::collections::HashMap<u64, Vec<(Surd, Surd)>>,
+}
+
+impl SumsByDenominator {
+    fn add(&mut self, det: Surd, tr: Surd) {
+        let bucket = self.groups.entry(det.to_f64().to_bits()).or_default();
+        match bucket.iter_mut().find(|(d, _)| d == &det) {
+            Some((_, t)) => *t = t.clone() + &tr,
+            None => bucket.push((det, tr)),
+        }
+    }
+
+    fn total(self) -> crate::algebra::Result<Surd> {
+        let mut terms: Vec<(Surd, Surd)> = self.groups.into_values().flatten().collect();
+        // A fixed order, so that the result does not depend on the hash.
+        terms.sort_by(|a, b| crate::algebra::OrderedField::cmp_exact(&a.0, &b.0));
+        let mut level = Vec::with_capacity(terms.len());
+        for (det, tr) in terms {
+            level.push(tr * &det.inv()?);
+        }
+        // Pairwise, so that each addition joins fractions of similar size:
+        // the gcds that reduce them cost the square of their length, and a
+        // running sum would pay for the whole length at every term.
+        while level.len() > 1 {
+            let mut next = Vec::with_capacity(level.len().div_ceil(2));
+            let mut it = level.into_iter();
+            while let Some(a) = it.next() {
+                next.push(match it.next() {
+                    Some(b) => a + &b,
+                    None => a,
+                });
+            }
+            level = next;
+        }
+        Ok(level.pop().unwrap_or_else(Surd::zero))
+    }
+}
+
 fn by_failures_of(
     arr: &SensorArray,
     m: usize,
@@ -226,16 +272,16 @@ fn by_failures_of(
     let sum: Alpha<Surd> = match fixed {
         // A fixed array: numbers of the tower, G_S downdated exactly.
         Some(sw) => {
-            let mut sum = Surd::zero();
+            let mut by_det = SumsByDenominator::default();
             for failed in combinations(n, m) {
                 let (det, tr) = sw.parts_without(&failed);
                 if det.is_zero() {
                     never.push(failed);
                     continue;
                 }
-                sum = sum + &(tr * &det.inv()?);
+                by_det.add(det, tr);
             }
-            Alpha::scalar(RatFunc::constant(sum))
+            Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
         None => {
             let mut sum: Alpha<Surd> = Alpha::zero();
