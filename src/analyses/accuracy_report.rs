@@ -52,7 +52,7 @@ pub struct ByFailures {
     pub er2: Option<RatFunc<Q>>,
     /// E_R(n,m)² when some coefficient lies in the tower beyond Q, or when it
     /// depends on the signs of s and c (every set spanning).
-    pub er2_tower: Option<TowerForm>,
+    pub er2_tower: Option<TowerEr2>,
     /// Failure sets that lose rank at every α.
     pub never_spanning: Vec<Vec<usize>>,
     /// Minimisers over α ∈ (0°, 90°) (for a parametric array).
@@ -63,6 +63,30 @@ pub struct ByFailures {
     pub singular: Vec<SingularAngle>,
     /// The float cross-check.
     pub float: Option<FloatCheck>,
+}
+
+/// What kind of [`TowerForm`] an E_R² is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TowerKind {
+    /// A number of the tower (a fixed array).
+    Value,
+    /// A function of u with tower coefficients.
+    Even,
+    /// An α-field element (depends on the signs of s and c).
+    Alpha,
+}
+
+/// A [`TowerForm`] as the report keeps it (tower elements share their tower
+/// by reference counting, and reports cross threads): its kind, its text in
+/// the expression syntax and, for a value, its f64 rounding.
+#[derive(Clone, Debug)]
+pub struct TowerEr2 {
+    /// The kind.
+    pub kind: TowerKind,
+    /// The closed form ([`TowerForm::fmt_u`]).
+    pub text: String,
+    /// The value rounded to f64 (a fixed array), `None` for a function of α.
+    pub value_f64: Option<f64>,
 }
 
 /// E_R(n,m)² whose coefficients are not all rational.
@@ -96,6 +120,20 @@ impl TowerForm {
         }
     }
 
+    /// What the report keeps.
+    pub fn keep(&self) -> TowerEr2 {
+        let (kind, value_f64) = match self {
+            TowerForm::Value(v) => (TowerKind::Value, Some(v.to_f64())),
+            TowerForm::Even(_) => (TowerKind::Even, None),
+            TowerForm::Alpha(_) => (TowerKind::Alpha, None),
+        };
+        TowerEr2 {
+            kind,
+            text: self.fmt_u(),
+            value_f64,
+        }
+    }
+
     /// The form printed in u (s, c where it depends on their signs).
     pub fn fmt_u(&self) -> String {
         match self {
@@ -105,8 +143,8 @@ impl TowerForm {
         }
     }
 
-    /// The value at α (radians) in f64, for the float cross-check
-    /// (exactly at s, c and rounded once when they are rational).
+    /// The exact value at a rational point (s, c) of the circle, for the
+    /// float cross-check.
     pub fn eval_exact(&self, s: &Q, c: &Q) -> crate::algebra::Result<Surd> {
         let (s, c) = (Surd::Rat(s.0.clone()), Surd::Rat(c.0.clone()));
         let u = s.clone() * &s;
@@ -349,7 +387,7 @@ fn by_failures_of(
         m,
         sets: k,
         er2,
-        er2_tower,
+        er2_tower: er2_tower.as_ref().map(TowerForm::keep),
         never_spanning: never,
         minimum: if parametric { minimum } else { None },
         min_er,

@@ -7,9 +7,7 @@
 //! efficiency bound/E; the reliability polynomial and MTTF; the parity
 //! dimension, detection and isolation, and the column index.
 
-use super::accuracy_report::{
-    accuracy_weighted, weighted_gram_parts, AccuracyReport, TowerForm, Weights,
-};
+use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
 use super::fdi::{fdi, Ability};
 use super::minimize::alpha_deg;
 use super::reliability::{report_for_array, ReliabilityReport};
@@ -192,13 +190,13 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
             let b = &acc.by_failures[m];
             row.er2 = match (&b.er2, &b.er2_tower) {
                 (Some(f), _) => Some(f.fmt_var("u")),
-                (None, Some(t)) => Some(t.fmt_u()),
+                (None, Some(t)) => Some(t.text.clone()),
                 _ => None,
             };
             if !arr.parametric {
                 let exact = match (&b.er2, &b.er2_tower) {
                     (Some(f), _) => super::accuracy_report::constant_value(f).map(|q| q.to_f64()),
-                    (None, Some(TowerForm::Value(v))) => Some(v.to_f64()),
+                    (None, Some(t)) => t.value_f64,
                     _ => None,
                 };
                 // Outside the normal f64 range the sweep cannot hold the value.

@@ -1,7 +1,7 @@
 //! `redimu accuracy SYSTEM`: the report as text and as JSON.
 
 use super::exact_text::{dec, sqrt_text};
-use crate::analyses::accuracy_report::{AccuracyReport, ByFailures};
+use crate::analyses::accuracy_report::{AccuracyReport, ByFailures, TowerKind};
 use crate::analyses::minimize::{alpha_deg, Limit};
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -25,6 +25,20 @@ fn is_constant(b: &ByFailures) -> bool {
     b.er2
         .as_ref()
         .is_some_and(|f| f.numer().is_constant() && f.denom().is_constant())
+        || b.er2_tower
+            .as_ref()
+            .is_some_and(|t| t.kind == TowerKind::Value)
+}
+
+/// Where the coefficients of a tower form live.
+pub fn tower_note(t: TowerKind) -> &'static str {
+    match t {
+        TowerKind::Value => "a number of the tower of the axes (not rational)",
+        TowerKind::Even => "in the tower of the axes (not all rational), a function of u",
+        TowerKind::Alpha => {
+            "depends on the signs of s = sin α and c = cos α: an element of the α-field over the tower"
+        }
+    }
 }
 
 /// The JSON document of the contract.
@@ -54,10 +68,11 @@ pub fn json(r: &AccuracyReport) -> Value {
                     json!({"attained": false, "limit_at_0deg": lim(&m.at_zero), "limit_at_90deg": lim(&m.at_one)})
                 })
             });
-            json!({
+            let mut row = json!({
                 "m": b.m,
                 "failure_sets": b.sets.to_string(),
-                "er2": b.er2.as_ref().map(|f| f.fmt_var("u")),
+                "er2": b.er2.as_ref().map(|f| f.fmt_var("u"))
+                    .or_else(|| b.er2_tower.as_ref().map(|t| t.text.clone())),
                 "constant": is_constant(b),
                 "minimizers": minimizers,
                 "infimum": infimum,
@@ -70,10 +85,20 @@ pub fn json(r: &AccuracyReport) -> Value {
                     "failure_sets": s.sets.iter().map(|x| names(r, x)).collect::<Vec<_>>(),
                 })).collect::<Vec<_>>(),
                 "never_spanning": b.never_spanning.iter().map(|x| names(r, x)).collect::<Vec<_>>(),
-                "float_check": b.float.as_ref().map(|f| json!({
-                    "points": f.points, "max_rel_diff": f.max_rel_diff, "tolerance": f.tolerance,
-                })),
-            })
+                "float_check": b.float.as_ref().map(|f| {
+                    let mut v = json!({
+                        "points": f.points, "max_rel_diff": f.max_rel_diff, "tolerance": f.tolerance,
+                    });
+                    if let Some(why) = &f.skipped {
+                        v["skipped"] = json!(why);
+                    }
+                    v
+                }),
+            });
+            if let Some(t) = &b.er2_tower {
+                row["er2_coefficients"] = json!(tower_note(t.kind));
+            }
+            row
         })
         .collect();
     json!({
@@ -100,8 +125,15 @@ pub fn human(r: &AccuracyReport) -> String {
     );
     for b in &r.by_failures {
         let _ = writeln!(out, "\nm = {} failed ({} failure sets)", b.m, b.sets);
-        match &b.er2 {
-            None => {
+        match (&b.er2, &b.er2_tower) {
+            (None, Some(t)) => {
+                let _ = writeln!(out, "  E_R({n},{})²  = {}", b.m, t.text);
+                let _ = writeln!(out, "  coefficients {}", tower_note(t.kind));
+                if let Some(x) = &b.min_er {
+                    let _ = writeln!(out, "  constant     E_R = {x} = {}", dec(x.to_f64()));
+                }
+            }
+            (None, None) => {
                 let sets: Vec<String> = b
                     .never_spanning
                     .iter()
@@ -114,7 +146,7 @@ pub fn human(r: &AccuracyReport) -> String {
                     sets.join(" or ")
                 );
             }
-            Some(f) => {
+            (Some(f), _) => {
                 let _ = writeln!(out, "  E_R({n},{})²  = {}", b.m, f.fmt_var("u"));
                 if is_constant(b) {
                     if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
@@ -161,6 +193,9 @@ pub fn human(r: &AccuracyReport) -> String {
                 "  float check  {} angles, largest relative difference {:.1e} (tolerance {:.0e})",
                 fc.points, fc.max_rel_diff, fc.tolerance
             );
+            if let Some(why) = &fc.skipped {
+                let _ = writeln!(out, "  float check  skipped where {why}");
+            }
         }
     }
     out

@@ -6,6 +6,7 @@ mod bin;
 mod certificates;
 mod cli;
 mod docs;
+mod exact_arrays;
 mod figures;
 mod json_text;
 mod numeric;

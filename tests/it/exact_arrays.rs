@@ -1,0 +1,146 @@
+//! Exact arrays of every kind the file allows (issue #12, item 4): axes and σ
+//! in a tower beyond Q, cones at multiples of 18°, entries past the f64 range.
+//! Each is analysed exactly (exit 0) and checked against an independent route:
+//! a derivation by hand, the f64 sweep, or the generic α-ring route.
+
+use redimu::algebra::{parse_real_alg, parse_surd, Matrix, Surd};
+use redimu::analyses::accuracy::er2;
+use redimu::analyses::analyze::exact_accuracy;
+use redimu::array::file::read;
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn data(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+fn analyze_json(file: &str) -> Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(["analyze", data(file).to_str().unwrap(), "--json"])
+        .output()
+        .expect("run redimu");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{file}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON document")
+}
+
+/// Every row's exact E_R² (where every set spans), read back as a real algebraic number, against the
+/// f64 sweep's E_R (an independent route: unit axes in f64, Gram downdates).
+fn rows_agree_with_the_sweep(file: &str, v: &Value) {
+    assert_eq!(v["exact"], Value::Bool(true), "{file}");
+    for r in v["by_failures"].as_array().unwrap() {
+        let Some(text) = r["er2"].as_str() else {
+            // No E_R² only where some set loses rank (the sweep names them).
+            assert!(
+                r["singular_count"].as_u64() > Some(0),
+                "{file}: no E_R² in {r}"
+            );
+            continue;
+        };
+        let exact = parse_real_alg(text).unwrap().to_f64();
+        let float = r["er_f64"].as_f64().unwrap().powi(2);
+        assert!(
+            (exact - float).abs() <= 1e-12 * exact,
+            "{file} m={}: {text} = {exact} against the sweep's {float}",
+            r["m"]
+        );
+    }
+}
+
+/// Data-driven: the file, the closed form at m = 0 where it was derived by
+/// hand, and whether it lies beyond Q.
+#[test]
+fn tower_coefficients_are_closed_forms() {
+    // cone36: three axes at θ = 36° and z. G = diag(3/2 sin²θ, 3/2 sin²θ, 3cos²θ + 1), so
+    // E_T² = 4/(3 sin²θ) + 1/(3 cos²θ + 1) with sin²36° = (5 − √5)/8, cos²36° = (3 + √5)/8:
+    // 8/3 + 8√5/15 + 34/61 − 6√5/61 = 590/183 + 398/915·√5.
+    for (file, m0, irrational) in [
+        ("cone36.toml", Some("590/183 + 398/915*sqrt(5)"), true),
+        ("surd_axis.toml", None, true),
+        ("sigma_surd.toml", None, true),
+        // √(2 + √3) in an axis: E_R² is rational here, the tower is Q(√3)(√(2 + √3)).
+        ("nested_surd.toml", None, false),
+    ] {
+        let v = analyze_json(file);
+        rows_agree_with_the_sweep(file, &v);
+        if let Some(m0) = m0 {
+            assert_eq!(v["by_failures"][0]["er2"], m0, "{file}");
+        }
+        let tower = v["accuracy"]["by_failures"][0]["er2_coefficients"].is_string();
+        assert_eq!(
+            tower, irrational,
+            "{file}: {}",
+            v["accuracy"]["by_failures"][0]
+        );
+    }
+}
+
+/// Every multiple of 18° for n = 3 … 6 (docs/input.md calls them exact) is analysed exactly.
+#[test]
+fn cones_at_multiples_of_18_degrees() {
+    let dir = std::env::temp_dir().join(format!("redimu-cones-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for n in 3..=6 {
+        for k in 1..5 {
+            let deg = 18 * k;
+            let f = dir.join(format!("cone{n}_{deg}.toml"));
+            std::fs::write(
+                &f,
+                format!("[[cone]]\nn = {n}\nhalf_angle_deg = {deg}\n[[sensor]]\nname = \"z\"\naxis = [0, 0, 1]\n"),
+            )
+            .unwrap();
+            let v = analyze_json(f.to_str().unwrap());
+            rows_agree_with_the_sweep(&format!("n = {n}, {deg}°"), &v);
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A 201-digit entry: the same directions as the file with that entry 1, so
+/// the same exact results, and no float failure.
+#[test]
+fn entries_past_the_f64_range() {
+    let big = analyze_json("big_entry.toml");
+    let small = analyze_json("big_entry_small.toml");
+    for key in ["er2", "worst_et2", "er_f64", "worst_et_f64"] {
+        for m in 0..=1 {
+            assert_eq!(
+                big["by_failures"][m][key], small["by_failures"][m][key],
+                "{key} m={m}"
+            );
+        }
+    }
+    assert_eq!(big["reliability"], small["reliability"]);
+}
+
+/// The fixed-array route (exact downdates in the tower) against the generic
+/// route over the tower (`accuracy::er2` on H as written, G = HᵀH) for arrays
+/// of unit axes.
+#[test]
+fn fixed_route_matches_the_generic_route() {
+    for file in ["cone36.toml", "ico_dodeca16.toml"] {
+        let arr = read(&data(file)).unwrap();
+        let e = arr.exact.as_ref().unwrap();
+        let unit = e.weights.iter().all(|w| w == &Surd::int(1));
+        let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
+        let rep = exact_accuracy(&arr).unwrap().unwrap();
+        for b in rep.by_failures.iter().take(if unit { 2 } else { 0 }) {
+            let g = er2(&h, b.m).unwrap();
+            let mine = match (&b.er2, &b.er2_tower) {
+                (Some(f), _) => {
+                    Surd::Rat(f.numer().coeff(0).0.clone() / f.denom().coeff(0).0.clone())
+                }
+                (None, Some(t)) => parse_surd(&t.text, &mut e.array.tower.clone()).unwrap(),
+                _ => panic!("{file} m={}: no value", b.m),
+            };
+            assert_eq!(mine, g, "{file} m={}", b.m);
+        }
+    }
+}
