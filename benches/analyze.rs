@@ -65,6 +65,16 @@ fn bench(c: &mut Criterion) {
     g.bench_function("exact analyze, 8 exact sensors (oct8.toml), every m", |b| {
         b.iter(|| redimu::analyses::analyze::analyze(black_box(&arr), &Default::default()).unwrap())
     });
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/ico_dodeca16.toml");
+    let arr16 = redimu::array::file::read(std::path::Path::new(path)).unwrap();
+    g.bench_function(
+        "exact analyze, 16 exact sensors (ico_dodeca16.toml), every m",
+        |b| {
+            b.iter(|| {
+                redimu::analyses::analyze::analyze(black_box(&arr16), &Default::default()).unwrap()
+            })
+        },
+    );
     g.finish();
 }
 
