@@ -98,7 +98,7 @@ pub enum TowerForm {
     Even(RatFunc<Surd>),
     /// An element a₀ + a₁s + a₂c + a₃sc of the α-field: it depends on the
     /// signs of s = sin α and c = cos α, not on u alone.
-    Alpha(Alpha<Surd>),
+    Alpha(Box<Alpha<Surd>>),
 }
 
 impl TowerForm {
@@ -106,7 +106,7 @@ impl TowerForm {
     /// `Ok`, anything else the tower form.
     pub fn classify(x: Alpha<Surd>) -> std::result::Result<RatFunc<Q>, TowerForm> {
         match x.to_even() {
-            None => Err(TowerForm::Alpha(x)),
+            None => Err(TowerForm::Alpha(Box::new(x))),
             Some(f) => match crate::algebra::expr::ratfunc_to_q(&f) {
                 Ok(q) => Ok(q),
                 Err(_) if f.numer().is_constant() && f.denom().is_constant() => {
