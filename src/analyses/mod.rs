@@ -13,6 +13,7 @@ pub mod analyze;
 pub mod at_angle;
 pub mod blocks;
 pub mod design;
+pub mod exact_sweep;
 pub mod fdi;
 pub mod minimize;
 pub mod mission;

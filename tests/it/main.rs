@@ -7,6 +7,7 @@ mod checker;
 mod claims_files;
 mod cli;
 mod docs;
+mod exact_arrays;
 mod figures;
 mod groups;
 mod hostile;
