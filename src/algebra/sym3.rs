@@ -76,9 +76,28 @@ pub fn adj_det(g: &Sym3) -> (Sym3, f64) {
 }
 
 /// Whether G has rank 3 by the relative test of [`DET_RTOL`].
+///
+/// **The rank rule of redimu** (one rule for every route): a set of kept sensors spans
+/// when the *unweighted* Gram matrix of its unit axes, G = Σ âⱼâⱼᵀ, has
+/// det G > [`DET_RTOL`] · (tr G / 3)³. σ never enters: it weights the estimate, not
+/// whether three axes span. The SVD routes apply the same rule to the singular values
+/// of the unit H ([`spans_singular_values`]: det G = Π σᵢ², tr G = Σ σᵢ²), and the
+/// exact fallback of the float path decides it in rationals on the input's decimals.
 #[inline(always)]
 pub fn spans(g: &Sym3, det: f64) -> bool {
     let t3 = (g[0] + g[3] + g[5]) / 3.0;
+    det.is_finite() && det > DET_RTOL * t3 * t3 * t3
+}
+
+/// The rank rule of [`spans`] on the singular values σ₁ ≥ σ₂ ≥ σ₃ of a unit-row H:
+/// Π σᵢ² > [`DET_RTOL`] · (Σ σᵢ² / 3)³. Fewer than three values: does not span.
+pub fn spans_singular_values(sv: &[f64]) -> bool {
+    if sv.len() < 3 {
+        return false;
+    }
+    let l: Vec<f64> = sv.iter().map(|s| s * s).collect();
+    let det: f64 = l.iter().take(3).product();
+    let t3 = l.iter().sum::<f64>() / 3.0;
     det.is_finite() && det > DET_RTOL * t3 * t3 * t3
 }
 

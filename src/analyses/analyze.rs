@@ -16,7 +16,8 @@ use crate::algebra::{linear, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
 use crate::array::failure_sets::survivors;
 use crate::array::file::UserArray;
 use crate::error::{Error, Result};
-use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepOptions};
+use crate::numeric::certify::ExactRows;
+use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepInput, SweepOptions};
 use crate::numeric::{column_separation, parity_basis, ColumnSeparation, DEFAULT_RANK_RTOL};
 
 /// Options of [`analyze`].
@@ -46,16 +47,27 @@ pub struct Row {
     pub er2: Option<String>,
     /// E_T² of the worst set exactly (exact non-parametric arrays).
     pub worst_et2: Option<String>,
+    /// A sampled E_R against the exact one: |E_R(sampled) − E_R(exact)| / SE.
+    pub exact_z: Option<f64>,
 }
 
 impl Row {
     /// E_R in f64 (None when a set is singular).
     pub fn er_f64(&self) -> Option<f64> {
-        self.sweep.mean_et2().map(f64::sqrt)
+        self.sweep.er().map(|x| x.0)
+    }
+    /// The certified absolute error bound of [`Row::er_f64`] (arithmetic; a sampled row
+    /// also has its standard error).
+    pub fn er_bound(&self) -> Option<f64> {
+        self.sweep.er().map(|x| x.1)
     }
     /// The worst E_T in f64.
     pub fn worst_et_f64(&self) -> Option<f64> {
-        self.sweep.worst.as_ref().map(|w| w.1.sqrt())
+        self.sweep.worst_et().map(|x| x.0)
+    }
+    /// The certified absolute error bound of [`Row::worst_et_f64`].
+    pub fn worst_et_bound(&self) -> Option<f64> {
+        self.sweep.worst_et().map(|x| x.1)
     }
     /// The bound √(mean 9/tr G_S) (= 3/√(n−m) for unit weights).
     pub fn bound(&self) -> Option<f64> {
@@ -175,29 +187,32 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         (None, String::new())
     };
     let unit = arr.unit_axes_at(alpha.unwrap_or(45.0));
-    let w = arr.weights_f64();
+    let exact_rows = arr
+        .decimals
+        .as_ref()
+        .and_then(|d| ExactRows::new(&d.axes, &d.sigma2));
+    let input = SweepInput {
+        unit: &unit,
+        sigma: &arr.sigma_f64,
+        exact: exact_rows.as_ref(),
+    };
     let mut rows = Vec::with_capacity(mmax + 1);
     for m in 0..=mmax {
-        let sw = sweep(&unit, &w, m, &opts.sweep);
+        let sw = sweep(&input, m, &opts.sweep);
         let mut row = Row {
             m,
             total: binomial_sat(n, m),
             sweep: sw,
             er2: None,
             worst_et2: None,
+            exact_z: None,
         };
         if let (Some(acc), Some(e)) = (&accuracy, &arr.exact) {
             let b = &acc.by_failures[m];
             row.er2 = b.er2.as_ref().map(|f| f.fmt_var("u"));
             if let (Some(f), false) = (&b.er2, arr.parametric) {
                 let exact = super::accuracy_report::constant_value(f).map(|q| q.to_f64());
-                if let (Some(x), Some(y)) = (exact, row.sweep.mean_et2()) {
-                    if (x - y).abs() > 1e-9 * x.abs().max(1.0) {
-                        return Err(Error::Inconsistency(format!(
-                            "E_R({n},{m})²: exact {x} and the float sweep {y} differ"
-                        )));
-                    }
-                }
+                compare_exact(&mut row, exact, n)?;
             }
             if !arr.parametric {
                 if let Some((set, _)) = &row.sweep.worst {
@@ -232,6 +247,27 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         parity,
         options: *opts,
     })
+}
+
+/// The float sweep's E_R against the exact E_R² `exact` (f64, within 2u): an
+/// exhaustive row must agree within its certified bound (else a defect, exit 1); a
+/// sampled row is an estimate and records its distance in standard errors.
+fn compare_exact(row: &mut Row, exact: Option<f64>, n: usize) -> Result<()> {
+    let (Some(x), Some((y, e))) = (exact, row.sweep.er()) else {
+        return Ok(());
+    };
+    let m = row.m;
+    let x = x.sqrt();
+    if !row.sweep.exhaustive {
+        row.exact_z = row.sweep.er_standard_error().map(|se| (x - y).abs() / se);
+        return Ok(());
+    }
+    if (x - y).abs() > e + 4.0 * crate::numeric::certify::U * x {
+        return Err(Error::Inconsistency(format!(
+            "E_R({n},{m}): exact {x} and the float sweep {y} ± {e:e} differ"
+        )));
+    }
+    Ok(())
 }
 
 fn reliability_part(

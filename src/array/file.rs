@@ -175,6 +175,20 @@ pub struct UserArray {
     pub sigma_f64: Vec<f64>,
     /// Failure rates λⱼ (units of 1/t0), exact.
     pub failure_rates: Vec<Q>,
+    /// A float array's entries as the exact decimals they are (`None` for an exact or
+    /// parametric array, or when an entry or σ² is not rational): the reference of the
+    /// certified float path.
+    pub decimals: Option<Decimals>,
+}
+
+/// The exact rationals a float array's file gives: each axis entry as the decimal it
+/// prints as ([`decimal`]), and σⱼ².
+#[derive(Clone, Debug)]
+pub struct Decimals {
+    /// The axes as written (not normalised).
+    pub axes: Vec<[BigRational; 3]>,
+    /// σⱼ².
+    pub sigma2: Vec<BigRational>,
 }
 
 impl UserArray {
@@ -563,6 +577,7 @@ fn build(
             unit_axes,
             sigma_f64,
             failure_rates: rates,
+            decimals: None,
         });
     }
     // The float array.
@@ -616,6 +631,29 @@ fn build(
             crate::algebra::sym3::DET_RTOL
         )));
     }
+    let decimals = (!parametric)
+        .then(|| {
+            let axes = raws
+                .iter()
+                .map(|r| {
+                    let e: Option<Vec<BigRational>> = r
+                        .axis
+                        .iter()
+                        .map(|v| match v {
+                            Value::Num(x) => decimal(*x),
+                            Value::Exact(t) => t.trim().parse::<BigRational>().ok(),
+                        })
+                        .collect();
+                    e.map(|e| [e[0].clone(), e[1].clone(), e[2].clone()])
+                })
+                .collect::<Option<Vec<_>>>()?;
+            let sigma2 = sigma
+                .iter()
+                .map(|x| x.as_rational().map(|q| q * q))
+                .collect::<Option<Vec<_>>>()?;
+            Some(Decimals { axes, sigma2 })
+        })
+        .flatten();
     Ok(UserArray {
         name,
         sensors,
@@ -625,6 +663,7 @@ fn build(
         unit_axes: Some(unit),
         sigma_f64,
         failure_rates: rates,
+        decimals,
     })
 }
 

@@ -117,11 +117,23 @@ pub(super) fn solve_rows(
     if k < 3 {
         return Err(NumericError::TooFewSensors { got: k, need: 3 });
     }
-    let hw = h_matrix(unit, |i| (rows[i], 1.0 / sigma[rows[i]]), k);
+    // The rank rule of redimu (`sym3::spans`) on the unweighted unit rows: σ weights
+    // the estimate, never whether the kept axes span.
+    let g = crate::algebra::sym3::gram(rows.iter().map(|&j| &unit[j]));
+    let (_, det) = crate::algebra::sym3::adj_det(&g);
+    // σ relative to the largest kept σ (the estimate does not change, E_x scales by it),
+    // so that neither 1/σ nor 1/σ² leaves the f64 range for any positive finite σ.
+    let scale = rows.iter().map(|&j| sigma[j]).fold(0.0, f64::max);
+    let hw = h_matrix(unit, |i| (rows[i], scale / sigma[rows[i]]), k);
     let svd = hw.thin_svd().map_err(|e| SvdFailure::new("H (lstsq)", e))?;
     let s = svd.S().column_vector();
     let sv = [s[0], s[1], s[2]];
-    let rank = numeric_rank(&sv, rank_rtol);
+    let spans = crate::algebra::sym3::spans(&g, det);
+    let rank = if spans && sv[2] > 0.0 {
+        3
+    } else {
+        numeric_rank(&sv, rank_rtol).min(2)
+    };
     if rank < 3 {
         return Err(NumericError::RankDeficient {
             rank,
@@ -135,7 +147,7 @@ pub(super) fn solve_rows(
     let mut e2 = [0.0f64; 3];
     for (i, (mi, e2i)) in m.iter_mut().zip(e2.iter_mut()).enumerate() {
         for (jj, mij) in mi.iter_mut().enumerate() {
-            let sig = sigma[rows[jj]];
+            let sig = sigma[rows[jj]] / scale;
             let mut acc = 0.0;
             for (l, &sl) in sv.iter().enumerate() {
                 acc += v[(i, l)] * u[(jj, l)] / sl;
@@ -144,8 +156,12 @@ pub(super) fn solve_rows(
             *e2i += *mij * *mij * sig * sig;
         }
     }
-    let e_x = [e2[0].sqrt(), e2[1].sqrt(), e2[2].sqrt()];
-    let e_t = (e2[0] + e2[1] + e2[2]).sqrt();
+    let e_x = [
+        scale * e2[0].sqrt(),
+        scale * e2[1].sqrt(),
+        scale * e2[2].sqrt(),
+    ];
+    let e_t = scale * (e2[0] + e2[1] + e2[2]).sqrt();
     Ok(Lstsq {
         m,
         e_x,

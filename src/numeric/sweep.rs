@@ -12,23 +12,35 @@
 //! normal-equations route; [`super::failures`] (thin SVD of H_F) is the
 //! independent one and the tests compare the two.
 //!
-//! Rank test: G_F is singular when det G_F ≤ [`SWEEP_DET_RTOL`] · (tr G_F / 3)³ (the
-//! ratio is described at [`crate::algebra::sym3::DET_RTOL`]).
+//! Rank test: the one rule of [`crate::algebra::sym3::spans`], on the *unweighted* Gram
+//! matrix of the kept unit axes (downdated beside the weighted one): singular when
+//! det ≤ [`SWEEP_DET_RTOL`] · (tr / 3)³. Where the f64 value lies within the rule's
+//! error band the rule is decided exactly on the input's decimals ([`ExactRows`]).
+//!
+//! Certified values: every E_T² carries the rigorous bound of
+//! [`super::certify::inv_trace_bound`]. A set whose downdated bound exceeds
+//! [`REL_TARGET`]·E_T² is recomputed from its kept rows (no cancellation against the
+//! failed ones), and, if still too wide, exactly in rationals on the input's decimals
+//! (at most [`EXACT_BUDGET`] sets per m). The weights are (σ_ref/σⱼ)² with σ_ref the
+//! median σ, so that no σ in the f64 range over- or underflows them.
 //!
 //! Past `limit` sets for one m, `limit` failure sets are drawn uniformly (with a
 //! seeded PCG generator, Floyd's algorithm) and the mean and worst are those of the
-//! sample.
+//! sample: estimates, with the standard error of [`Sweep::er_standard_error`].
 //!
 //! # Examples
 //! ```
-//! use redimu::numeric::sweep::{sweep, SweepOptions};
+//! use redimu::numeric::sweep::{sweep, SweepInput, SweepOptions};
 //! // Doubled orthogonal triad: losing both x sensors is singular; E_R(6,0)² = 3/2.
 //! let ax = [[1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
 //!           [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]];
-//! let w = [1.0; 6];
-//! let r0 = sweep(&ax, &w, 0, &SweepOptions::default());
+//! let sigma = [1.0; 6];
+//! let inp = SweepInput { unit: &ax, sigma: &sigma, exact: None };
+//! let r0 = sweep(&inp, 0, &SweepOptions::default());
 //! assert!((r0.mean_et2().unwrap() - 1.5).abs() < 1e-14);
-//! let r2 = sweep(&ax, &w, 2, &SweepOptions::default());
+//! let (er, bound) = r0.er().unwrap();
+//! assert!((er * er - 1.5).abs() <= 2.0 * er * bound && bound < 1e-13);
+//! let r2 = sweep(&inp, 2, &SweepOptions::default());
 //! assert_eq!(r2.singular_count, 3);
 //! assert_eq!(r2.singular[0], vec![0, 1]);
 //! ```
@@ -42,6 +54,12 @@ pub const SWEEP_DET_RTOL: f64 = crate::algebra::sym3::DET_RTOL;
 pub const EXHAUSTIVE_LIMIT: u64 = 200_000;
 /// How many singular sets are listed (all are counted).
 pub const SINGULAR_LISTED: usize = 200;
+
+/// Most sets of one m recomputed exactly in rationals when their f64 bound is too wide.
+pub const EXACT_BUDGET: u64 = 2_000;
+/// The relative accuracy a set's E_T² must reach in f64 before the sweep recomputes it
+/// (first from its kept rows, then exactly).
+pub const REL_TARGET: f64 = 1e-12;
 
 /// Options of [`sweep`].
 #[derive(Clone, Copy, Debug)]
@@ -61,7 +79,19 @@ impl Default for SweepOptions {
     }
 }
 
-/// What one sweep found.
+/// What the sweep reads: unit axes, σ, and (for float arrays whose entries are
+/// decimals) the exact rows for the fallback.
+#[derive(Clone, Copy, Debug)]
+pub struct SweepInput<'a> {
+    /// Unit axes in f64.
+    pub unit: &'a [[f64; 3]],
+    /// σⱼ (positive, finite).
+    pub sigma: &'a [f64],
+    /// The exact rows of the input's decimals, when there are.
+    pub exact: Option<&'a ExactRows>,
+}
+
+/// What one sweep found. E_T² figures are in units of `sigma_ref²`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
     /// Number of failed sensors.
@@ -70,131 +100,369 @@ pub struct Sweep {
     pub sets: u64,
     /// Whether every set was examined (else a seeded uniform sample).
     pub exhaustive: bool,
-    /// Sets with rank 3.
+    /// Sets with rank 3 (the rank rule of [`crate::algebra::sym3::spans`], unweighted).
     pub spanning: u64,
+    /// The unit of the E_T² figures: the median σ (1 for unit σ).
+    pub sigma_ref: f64,
     /// Σ E_T² over the spanning sets.
     pub sum_et2: f64,
+    /// Σ of the certified absolute error bounds of those E_T² (∞ if one is not certified).
+    pub sum_err: f64,
+    /// Σ (E_T²)², for the standard error of a sampled mean.
+    pub sum_sq: f64,
     /// Σ 9 / tr G_F over the spanning sets (the Pejsa bound E_T² ≥ 9 / tr G_F).
     pub sum_bound2: f64,
+    /// Σ of the absolute error bounds of those 9 / tr G_F.
+    pub sum_bound2_err: f64,
     /// The largest E_T² and its failure set (first in enumeration order on ties).
     pub worst: Option<(Vec<usize>, f64)>,
+    /// The certified error bound of the worst E_T².
+    pub worst_err: f64,
     /// The bound 9 / tr G_F of the worst set.
     pub worst_bound2: f64,
     /// Number of singular sets.
     pub singular_count: u64,
     /// The first [`SINGULAR_LISTED`] singular sets.
     pub singular: Vec<Vec<usize>>,
+    /// Sets whose downdated Gram matrix was too inaccurate and were recomputed from
+    /// their kept rows.
+    pub recomputed: u64,
+    /// Sets recomputed exactly in rationals on the input's decimals.
+    pub exact_sets: u64,
+    /// Spanning sets whose E_T² no route certified to [`REL_TARGET`] (their bound is
+    /// carried, possibly ∞).
+    pub loose: u64,
+    /// Sets whose rank the f64 test could not decide and no exact route was available
+    /// (decided by the f64 value of the rule).
+    pub rank_undecided: u64,
 }
 
 impl Sweep {
     /// E_R² = mean E_T² over all sets, `None` when some set is singular.
     pub fn mean_et2(&self) -> Option<f64> {
-        (self.singular_count == 0 && self.sets > 0).then(|| self.sum_et2 / self.sets as f64)
+        (self.singular_count == 0 && self.sets > 0)
+            .then(|| self.sigma_ref * self.sigma_ref * self.sum_et2 / self.sets as f64)
     }
     /// Mean E_T² over the spanning sets only.
     pub fn mean_et2_spanning(&self) -> Option<f64> {
-        (self.spanning > 0).then(|| self.sum_et2 / self.spanning as f64)
+        (self.spanning > 0)
+            .then(|| self.sigma_ref * self.sigma_ref * self.sum_et2 / self.spanning as f64)
     }
     /// Mean of the bound 9 / tr G_F over the spanning sets (9/(n − m) for unit weights).
     pub fn mean_bound2(&self) -> Option<f64> {
-        (self.spanning > 0).then(|| self.sum_bound2 / self.spanning as f64)
+        (self.spanning > 0)
+            .then(|| self.sigma_ref * self.sigma_ref * self.sum_bound2 / self.spanning as f64)
+    }
+    /// √(mean 9 / tr G_F) and its certified absolute error bound.
+    pub fn bound(&self) -> Option<(f64, f64)> {
+        (self.spanning > 0).then(|| {
+            let k = self.spanning as f64;
+            let mean = self.sum_bound2 / k;
+            let e = self.sum_bound2_err / k + gamma(k + 2.0) * mean;
+            let (r, er) = sqrt_bound(mean, e);
+            (self.sigma_ref * r, self.sigma_ref * er * (1.0 + 4.0 * U))
+        })
+    }
+    /// E_R = √(mean E_T²) and its certified absolute error bound (arithmetic only; a
+    /// sampled E_R also has the statistical error of [`Sweep::er_standard_error`]).
+    /// `None` when some set is singular.
+    pub fn er(&self) -> Option<(f64, f64)> {
+        if self.singular_count > 0 || self.sets == 0 {
+            return None;
+        }
+        let k = self.sets as f64;
+        let mean = self.sum_et2 / k;
+        // the sum's own rounding: (sets)·u·Σ.
+        let e = self.sum_err / k + gamma(k + 2.0) * mean;
+        let (r, er) = sqrt_bound(mean, e);
+        Some((self.sigma_ref * r, self.sigma_ref * er * (1.0 + 4.0 * U)))
+    }
+    /// The worst E_T and its certified bound.
+    pub fn worst_et(&self) -> Option<(f64, f64)> {
+        let (_, t) = self.worst.as_ref()?;
+        let (r, e) = sqrt_bound(*t, self.worst_err);
+        Some((self.sigma_ref * r, self.sigma_ref * e * (1.0 + 4.0 * U)))
+    }
+    /// The standard error of a sampled E_R, by the delta method:
+    /// SE(E_R) ≈ SE(mean E_T²) / (2 E_R), SE(mean) = s/√N. `None` when exhaustive.
+    pub fn er_standard_error(&self) -> Option<f64> {
+        if self.exhaustive || self.sets < 2 || self.singular_count > 0 {
+            return None;
+        }
+        let k = self.sets as f64;
+        let mean = self.sum_et2 / k;
+        let var = ((self.sum_sq - k * mean * mean) / (k - 1.0)).max(0.0);
+        let se_mean = (var / k).sqrt();
+        Some(self.sigma_ref * se_mean / (2.0 * mean.sqrt()))
+    }
+    /// The 95 % confidence interval of a sampled E_R², [mean ± 1.96 SE], in E_R.
+    pub fn er_interval95(&self) -> Option<(f64, f64)> {
+        let se = self.er_standard_error()?;
+        let (r, e) = self.er()?;
+        let half = 1.96 * se + e;
+        Some(((r - half).max(0.0), r + half))
     }
 }
 
-use crate::algebra::sym3::{inv_trace, outer, sub, Sym3 as G6};
+use super::certify::{gamma, gram_error, inv_trace_bound, rational_f64, sqrt_bound, ExactRows, U};
+use crate::algebra::sym3::{adj_det, outer, spans, sub, trace, Sym3 as G6, DET_RTOL};
 
 /// C(n, m) saturating at u64::MAX.
 pub use crate::array::failure_sets::binomial_u64 as binomial_sat;
 
-struct Acc {
+/// The weights (σ_ref/σⱼ)² with σ_ref the median σ, and which of them had to be
+/// clamped into [1e-150, 1e150] (sets that keep such a sensor are not certified in f64).
+pub fn scaled_weights(sigma: &[f64]) -> (f64, Vec<f64>, Vec<bool>) {
+    let mut s: Vec<f64> = sigma.to_vec();
+    s.sort_by(f64::total_cmp);
+    let sref = s.get(s.len() / 2).copied().unwrap_or(1.0);
+    let mut clamped = vec![false; sigma.len()];
+    let w = sigma
+        .iter()
+        .zip(clamped.iter_mut())
+        .map(|(x, c)| {
+            let r = sref / x;
+            let w = r * r;
+            if w.is_normal() && (1e-150..=1e150).contains(&w) {
+                w
+            } else {
+                *c = true;
+                w.clamp(1e-150, 1e150)
+            }
+        })
+        .collect();
+    (sref, w, clamped)
+}
+
+struct Acc<'a> {
     out: Sweep,
+    unit: &'a [[f64; 3]],
+    rows_w: Vec<G6>,
+    w: Vec<f64>,
+    w_sum: f64,
+    clamped: Vec<bool>,
+    any_clamped: bool,
+    exact: Option<&'a ExactRows>,
+    sref2_q: Option<num_rational::BigRational>,
+    mark: Vec<bool>,
+    kept: Vec<usize>,
 }
 
-impl Acc {
-    #[inline(always)]
-    fn add(&mut self, g: &G6, set: &[usize]) {
+impl Acc<'_> {
+    fn kept_of(&mut self, set: &[usize]) {
+        let n = self.unit.len();
+        self.mark.iter_mut().for_each(|x| *x = false);
+        for &j in set {
+            self.mark[j] = true;
+        }
+        self.kept.clear();
+        self.kept.extend((0..n).filter(|&j| !self.mark[j]));
+    }
+
+    /// The rank rule on the unweighted Gram `gu` (formed with `adds` row operations):
+    /// the f64 verdict when it is outside the rule's error band, else exact.
+    fn rank(&mut self, gu: &G6, adds: usize, set: &[usize]) -> bool {
+        let (_, det) = adj_det(gu);
+        let t = trace(gu);
+        let thr = DET_RTOL * (t / 3.0).powi(3);
+        let d = gram_error(adds, self.unit.len() as f64);
+        let margin = 4.0 * (3.0 * d + gamma(8.0) * t) * t * t;
+        if (det - thr).abs() > margin {
+            return spans(gu, det);
+        }
+        self.kept_of(set);
+        if let Some(x) = self.exact {
+            return x.spans(&self.kept);
+        }
+        self.out.rank_undecided += 1;
+        let g = crate::algebra::sym3::gram(self.kept.iter().map(|&j| &self.unit[j]));
+        spans(&g, adj_det(&g).1)
+    }
+
+    /// (E_T², its bound, 9/tr G, its bound): the downdate, else the kept rows, else exact.
+    fn value(&mut self, gw: &G6, adds: usize, set: &[usize]) -> [f64; 4] {
+        let pejsa = |g: &G6, delta: f64| {
+            let t = trace(g);
+            let b = 9.0 / t;
+            let rel = 3.0 * delta / t;
+            let e = if rel < 0.5 {
+                b * (2.0 * rel + 2.0 * U)
+            } else {
+                f64::INFINITY
+            };
+            (b, e)
+        };
+        let keeps_clamped = self.any_clamped && {
+            self.kept_of(set);
+            self.kept.iter().any(|&j| self.clamped[j])
+        };
+        let good = |r: Option<(f64, f64)>| r.filter(|&(t, e)| e <= REL_TARGET * t);
+        let mut best = None;
+        let mut direct_pejsa = (f64::NAN, f64::INFINITY);
+        if !keeps_clamped {
+            let d = gram_error(adds, self.w_sum);
+            best = inv_trace_bound(gw, d);
+            if let Some(x) = good(best) {
+                let (b, eb) = pejsa(gw, d);
+                if eb <= REL_TARGET * b {
+                    return [x.0, x.1, b, eb];
+                }
+            }
+            self.out.recomputed += 1;
+            self.kept_of(set);
+            let mut g = [0.0; 6];
+            let mut ws = 0.0;
+            for &j in &self.kept {
+                for k in 0..6 {
+                    g[k] += self.rows_w[j][k];
+                }
+                ws += self.w[j];
+            }
+            let d = gram_error(self.kept.len(), ws);
+            let direct = inv_trace_bound(&g, d);
+            direct_pejsa = pejsa(&g, d);
+            if let Some(x) = good(direct) {
+                return [x.0, x.1, direct_pejsa.0, direct_pejsa.1];
+            }
+            best = match (best, direct) {
+                (Some(a), Some(b)) => Some(if a.1 <= b.1 { a } else { b }),
+                (a, b) => a.or(b),
+            };
+        }
+        if let (Some(x), true) = (self.exact, self.out.exact_sets < EXACT_BUDGET) {
+            self.kept_of(set);
+            if let (Some(t), Some(s2)) = (x.inv_trace(&self.kept), &self.sref2_q) {
+                self.out.exact_sets += 1;
+                let (v, e) = rational_f64(&(t / s2));
+                return [v, e, direct_pejsa.0, direct_pejsa.1];
+            }
+        }
+        self.out.loose += 1;
+        let (t, e) = best.unwrap_or_else(|| {
+            let (adj, det) = adj_det(gw);
+            ((adj[0] + adj[3] + adj[5]) / det, f64::INFINITY)
+        });
+        [t, e, direct_pejsa.0, direct_pejsa.1]
+    }
+
+    fn add(&mut self, gw: &G6, gu: &G6, adds: usize, set: &[usize]) {
         self.out.sets += 1;
-        match inv_trace(g) {
-            Some((t, b)) => {
-                self.out.spanning += 1;
-                self.out.sum_et2 += t;
-                self.out.sum_bound2 += b;
-                let better = match &self.out.worst {
-                    None => true,
-                    Some((_, w)) => t > *w,
-                };
-                if better {
-                    match &mut self.out.worst {
-                        Some((s, w)) => {
-                            s.clear();
-                            s.extend_from_slice(set);
-                            *w = t;
-                        }
-                        None => self.out.worst = Some((set.to_vec(), t)),
-                    }
-                    self.out.worst_bound2 = b;
-                }
+        if !self.rank(gu, adds, set) {
+            self.out.singular_count += 1;
+            if self.out.singular.len() < SINGULAR_LISTED {
+                self.out.singular.push(set.to_vec());
             }
-            None => {
-                self.out.singular_count += 1;
-                if self.out.singular.len() < SINGULAR_LISTED {
-                    self.out.singular.push(set.to_vec());
+            return;
+        }
+        let [t, e, b, eb] = self.value(gw, adds, set);
+        self.out.sum_bound2_err += eb;
+        self.out.spanning += 1;
+        self.out.sum_et2 += t;
+        self.out.sum_err += e;
+        self.out.sum_sq += t * t;
+        self.out.sum_bound2 += b;
+        let better = match &self.out.worst {
+            None => true,
+            Some((_, w)) => t > *w,
+        };
+        if better {
+            match &mut self.out.worst {
+                Some((s, w)) => {
+                    s.clear();
+                    s.extend_from_slice(set);
+                    *w = t;
                 }
+                None => self.out.worst = Some((set.to_vec(), t)),
             }
+            self.out.worst_err = e;
+            self.out.worst_bound2 = b;
         }
     }
 }
 
-/// E_T² over the m-failure sets of the unit axes `unit` with weights `w` (= 1/σ²).
-/// `unit` must hold unit vectors and `w` positive finite weights of the same length.
-pub fn sweep(unit: &[[f64; 3]], w: &[f64], m: usize, opts: &SweepOptions) -> Sweep {
+/// E_T² over the m-failure sets, each with a certified bound (module docs).
+/// `input.unit` must hold unit vectors and `input.sigma` positive finite σ of the same
+/// length.
+pub fn sweep(input: &SweepInput, m: usize, opts: &SweepOptions) -> Sweep {
+    let unit = input.unit;
     let n = unit.len();
-    let rows: Vec<G6> = unit.iter().zip(w).map(|(a, &x)| outer(a, x)).collect();
-    let mut g = [0.0; 6];
-    for r in &rows {
-        for k in 0..6 {
-            g[k] += r[k];
+    let (sref, w, clamped) = scaled_weights(input.sigma);
+    let rows_w: Vec<G6> = unit.iter().zip(&w).map(|(a, &x)| outer(a, x)).collect();
+    let rows_u: Vec<G6> = unit.iter().map(|a| outer(a, 1.0)).collect();
+    let sum = |rows: &[G6]| {
+        let mut g = [0.0; 6];
+        for r in rows {
+            for k in 0..6 {
+                g[k] += r[k];
+            }
         }
-    }
+        g
+    };
+    let gw = sum(&rows_w);
+    let gu = sum(&rows_u);
     let total = binomial_sat(n, m);
+    let sref2_q = num_rational::BigRational::from_float(sref).map(|q| &q * &q);
     let mut acc = Acc {
         out: Sweep {
             m,
             sets: 0,
             exhaustive: total <= opts.limit,
             spanning: 0,
+            sigma_ref: sref,
             sum_et2: 0.0,
+            sum_err: 0.0,
+            sum_sq: 0.0,
             sum_bound2: 0.0,
+            sum_bound2_err: 0.0,
             worst: None,
+            worst_err: 0.0,
             worst_bound2: 0.0,
             singular_count: 0,
             singular: Vec::new(),
+            recomputed: 0,
+            exact_sets: 0,
+            loose: 0,
+            rank_undecided: 0,
         },
+        unit,
+        w_sum: w.iter().sum(),
+        any_clamped: clamped.iter().any(|&c| c),
+        w,
+        clamped,
+        rows_w,
+        exact: input.exact,
+        sref2_q,
+        mark: vec![false; n],
+        kept: Vec::with_capacity(n),
     };
     if m > n {
         return acc.out;
     }
     if total <= opts.limit {
-        exhaustive(&rows, &g, m, &mut acc);
+        exhaustive(&rows_u, &gw, &gu, m, &mut acc);
     } else {
-        sampled(&rows, &g, m, opts, &mut acc);
+        sampled(&rows_u, &gw, &gu, m, opts, &mut acc);
     }
     acc.out
 }
 
-fn exhaustive(rows: &[G6], g: &G6, m: usize, acc: &mut Acc) {
-    let n = rows.len();
+fn exhaustive(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, acc: &mut Acc) {
+    let n = rows_u.len();
+    let adds = n + m;
     if m == 0 {
-        acc.add(g, &[]);
+        acc.add(gw, gu, n, &[]);
         return;
     }
     let mut idx: Vec<usize> = (0..m).collect();
-    let mut part: Vec<G6> = vec![*g; m + 1];
+    let mut part: Vec<(G6, G6)> = vec![(*gw, *gu); m + 1];
+    let step =
+        |p: &(G6, G6), j: usize, acc: &Acc| (sub(&p.0, &acc.rows_w[j]), sub(&p.1, &rows_u[j]));
     for k in 0..m {
-        part[k + 1] = sub(&part[k], &rows[idx[k]]);
+        part[k + 1] = step(&part[k], idx[k], acc);
     }
     loop {
-        acc.add(&part[m], &idx);
+        let (a, b) = part[m];
+        acc.add(&a, &b, adds, &idx);
         let mut i = m;
         loop {
             if i == 0 {
@@ -210,13 +478,13 @@ fn exhaustive(rows: &[G6], g: &G6, m: usize, acc: &mut Acc) {
             idx[j] = idx[j - 1] + 1;
         }
         for k in i..m {
-            part[k + 1] = sub(&part[k], &rows[idx[k]]);
+            part[k + 1] = step(&part[k], idx[k], acc);
         }
     }
 }
 
-fn sampled(rows: &[G6], g: &G6, m: usize, opts: &SweepOptions, acc: &mut Acc) {
-    let n = rows.len();
+fn sampled(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, opts: &SweepOptions, acc: &mut Acc) {
+    let n = rows_u.len();
     let mut rng =
         Pcg64Mcg::seed_from_u64(opts.seed ^ (m as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
     let mut set: Vec<usize> = Vec::with_capacity(m);
@@ -231,23 +499,25 @@ fn sampled(rows: &[G6], g: &G6, m: usize, opts: &SweepOptions, acc: &mut Acc) {
             set.push(pick);
         }
         set.sort_unstable();
-        let gs = if 2 * m <= n {
-            set.iter().fold(*g, |acc, &j| sub(&acc, &rows[j]))
+        let (gs, us, adds) = if 2 * m <= n {
+            let a = set.iter().fold(*gw, |g, &j| sub(&g, &acc.rows_w[j]));
+            let b = set.iter().fold(*gu, |g, &j| sub(&g, &rows_u[j]));
+            (a, b, n + m)
         } else {
             let mut s = [0.0; 6];
-            for (j, r) in rows.iter().enumerate() {
-                if !mark[j] {
-                    for k in 0..6 {
-                        s[k] += r[k];
-                    }
+            let mut t = [0.0; 6];
+            for j in (0..n).filter(|&j| !mark[j]) {
+                for k in 0..6 {
+                    s[k] += acc.rows_w[j][k];
+                    t[k] += rows_u[j][k];
                 }
             }
-            s
+            (s, t, n - m)
         };
         for &j in &set {
             mark[j] = false;
         }
-        acc.add(&gs, &set);
+        acc.add(&gs, &us, adds, &set);
     }
 }
 
@@ -266,10 +536,14 @@ mod tests {
             })
             .collect();
         let w = vec![1.0; 12];
-        let e = sweep(&ax, &w, 4, &SweepOptions::default());
+        let inp = SweepInput {
+            unit: &ax,
+            sigma: &w,
+            exact: None,
+        };
+        let e = sweep(&inp, 4, &SweepOptions::default());
         let s = sweep(
-            &ax,
-            &w,
+            &inp,
             4,
             &SweepOptions {
                 limit: 100,

@@ -1,6 +1,7 @@
 //! `redimu analyze FILE`: the report as text and as JSON.
 
 use crate::analyses::analyze::AnalyzeReport;
+use crate::numeric::certify::fmt_certified;
 use crate::numeric::sweep::SWEEP_DET_RTOL;
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -29,6 +30,15 @@ pub fn json(r: &AnalyzeReport) -> Value {
                 "examined": b.sweep.sets,
                 "exhaustive": b.sweep.exhaustive,
                 "er_f64": b.er_f64(),
+                "er_bound": b.er_bound(),
+                "er_standard_error": b.sweep.er_standard_error(),
+                "er_ci95": b.sweep.er_interval95().map(|(l, h)| vec![l, h]),
+                "exact_z": b.exact_z,
+                "worst_et_bound": b.worst_et_bound(),
+                "recomputed_sets": b.sweep.recomputed,
+                "exact_sets": b.sweep.exact_sets,
+                "uncertified_sets": b.sweep.loose,
+                "rank_undecided_sets": b.sweep.rank_undecided,
                 "er_spanning_f64": b.sweep.mean_et2_spanning().map(f64::sqrt),
                 "er2": b.er2,
                 "worst_et_f64": b.worst_et_f64(),
@@ -78,6 +88,8 @@ pub fn json(r: &AnalyzeReport) -> Value {
             "exhaustive_limit": r.options.sweep.limit,
             "seed": r.options.sweep.seed,
             "det_rtol": SWEEP_DET_RTOL,
+            "rank_rule": RANK_RULE,
+            "bounds": "er_bound and worst_et_bound are rigorous absolute error bounds of er_f64 and worst_et_f64 against exact arithmetic on the input (docs/numeric.md); a sampled row (exhaustive false) is an estimate with er_standard_error and er_ci95",
         },
         "by_failures": rows,
         "reliability": reliability,
@@ -87,8 +99,57 @@ pub fn json(r: &AnalyzeReport) -> Value {
     })
 }
 
-fn opt(x: Option<f64>) -> String {
-    x.map_or("—".into(), |v| format!("{v:.9}"))
+/// The rank rule, as printed.
+pub const RANK_RULE: &str =
+    "a set spans when det G > 1e-10·(tr G/3)³ for the unweighted Gram G = Σ âⱼâⱼᵀ of its kept unit axes";
+
+/// a/b from two certified values (relative bounds add, plus the division's rounding).
+/// The worst set's own bound √(9/tr G) is printed only to the digits its E_T has.
+fn ratio(a: Option<(f64, f64)>, b: Option<(f64, f64)>) -> String {
+    match (a, b) {
+        (Some((x, ex)), Some((y, ey))) if y > ey => {
+            let r = x / y;
+            let rel = ex / x.abs().max(f64::MIN_POSITIVE) + ey / (y - ey) + 1e-15;
+            fmt_certified(r, r.abs() * rel * 1.01, 9)
+        }
+        _ => "—".into(),
+    }
+}
+
+/// A value with its certified bound: only certified digits.
+fn cert(x: Option<(f64, f64)>) -> String {
+    x.map_or("—".into(), |(v, e)| fmt_certified(v, e, 9))
+}
+
+fn er_text(b: &crate::analyses::analyze::Row) -> String {
+    match (b.sweep.er(), b.sweep.er_standard_error()) {
+        (Some((v, e)), Some(se)) => {
+            let (lo, hi) = b.sweep.er_interval95().unwrap_or((v, v));
+            format!(
+                "≈ {} ± {} (sampled: standard error {}, 95 % CI [{}, {}])",
+                fmt_certified(v, e, 6),
+                fmt_sig(1.96 * se),
+                fmt_sig(se),
+                fmt_sig(lo),
+                fmt_sig(hi)
+            )
+        }
+        (x, _) => cert(x),
+    }
+}
+
+/// Four significant digits (for statistical figures, which are estimates).
+fn fmt_sig(x: f64) -> String {
+    format!("{:.4}", x)
+        .parse::<f64>()
+        .map_or(format!("{x:.3e}"), |_| {
+            if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
+                format!("{x:.3e}")
+            } else {
+                let d = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+                format!("{x:.d$}")
+            }
+        })
 }
 
 /// The text report.
@@ -112,8 +173,12 @@ pub fn human(r: &AnalyzeReport) -> String {
     }
     let _ = writeln!(
         s,
-        "failure sets: exhaustive up to {} per m, else {} sampled (seed {:#x}); rank test det G_S > {:e}·(tr G_S/3)³",
-        r.options.sweep.limit, r.options.sweep.limit, r.options.sweep.seed, SWEEP_DET_RTOL
+        "failure sets: exhaustive up to {} per m, else {} sampled (seed {:#x}); rank rule: {}",
+        r.options.sweep.limit, r.options.sweep.limit, r.options.sweep.seed, RANK_RULE
+    );
+    let _ = writeln!(
+        s,
+        "every E_R and E_T digit printed is certified against exact arithmetic on the input (docs/numeric.md)"
     );
     for b in &r.rows {
         let _ = writeln!(
@@ -133,20 +198,23 @@ pub fn human(r: &AnalyzeReport) -> String {
         let _ = writeln!(
             s,
             "  E_R = {}   bound 3/√k-type = {}   efficiency = {}",
-            opt(b.er_f64()),
-            opt(b.bound()),
-            opt(b.efficiency())
+            er_text(b),
+            cert(b.sweep.bound()),
+            ratio(b.sweep.bound(), b.sweep.er())
         );
         if let Some((set, _)) = &b.sweep.worst {
             let _ = writeln!(
                 s,
                 "  worst E_T = {} (failed: {}){}   efficiency = {}",
-                opt(b.worst_et_f64()),
+                cert(b.sweep.worst_et()),
                 joined(r, set),
                 b.worst_et2
                     .as_ref()
                     .map_or(String::new(), |e| format!(", E_T² = {e}")),
-                opt(b.worst_efficiency())
+                ratio(
+                    Some((b.sweep.worst_bound2.sqrt() * b.sweep.sigma_ref, 0.0)),
+                    b.sweep.worst_et()
+                )
             );
         }
         if b.sweep.singular_count > 0 {

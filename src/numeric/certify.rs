@@ -1,0 +1,260 @@
+//! Certified float figures: a rigorous forward-error bound on tr G⁻¹ of a 3×3 Gram
+//! matrix computed in f64, the exact rational recomputation of the sets whose bound is
+//! too wide, and the printing of only the digits a bound certifies.
+//!
+//! **The bound** (docs/numeric.md states the model). Let Ĝ be the f64 Gram matrix and
+//! G the exact one of the input's decimals, with ‖G − Ĝ‖₂ ≤ δ (from [`gram_error`]).
+//! The closed form t̂ = fl(tr adj Ĝ / det Ĝ) is evaluated with running error bounds
+//! (each 2×2 minor and the determinant within γ₄ of the sum of the absolute values of
+//! their terms, γₖ = ku/(1 − ku), u = 2⁻⁵³), giving |t̂ − tr Ĝ⁻¹| ≤ e. Then
+//! λ_min(Ĝ) ≥ λ := 1/(t̂ + e) (as tr Ĝ⁻¹ ≥ 1/λ_min) and, when δ < λ,
+//!
+//! |tr G⁻¹ − tr Ĝ⁻¹| ≤ 3 ‖G⁻¹ − Ĝ⁻¹‖₂ ≤ 3 δ / (λ (λ − δ)),
+//!
+//! so |t̂ − tr G⁻¹| ≤ e + 3δ/(λ(λ − δ)), enlarged by 1 + 2⁻²⁰ for the rounding of the
+//! bound itself. Where δ ≥ λ the set is not certified in f64.
+//!
+//! # Examples
+//! ```
+//! use redimu::numeric::certify::{inv_trace_bound, fmt_certified};
+//! let g = [2.0, 0.0, 0.0, 1.0, 0.0, 1.0];
+//! let (t, e) = inv_trace_bound(&g, 0.0).unwrap();
+//! assert_eq!(t, 2.5);
+//! assert!(e < 1e-14);
+//! assert_eq!(fmt_certified(2.5, e, 9), "2.500000000");
+//! assert_eq!(fmt_certified(719.382717053, 3e-5, 9), "719.3827");
+//! ```
+
+use crate::algebra::sym3::{self, Sym3};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{Signed, Zero};
+
+/// The unit roundoff of f64, u = 2⁻⁵³.
+pub const U: f64 = f64::EPSILON / 2.0;
+
+/// Per-entry error of a unit axis read and normalised in f64, in units of u: the
+/// decimal's rounding (u), the squares, the sum, the square root and the division
+/// (about 5u), with room for exact entries evaluated in f64 (a few u each).
+pub const AXIS_ERR_U: f64 = 16.0;
+
+/// γₖ = ku/(1 − ku).
+#[inline(always)]
+pub fn gamma(k: f64) -> f64 {
+    k * U / (1.0 - k * U)
+}
+
+/// A bound on ‖Ĝ − G‖₂ for a Gram matrix Σ wⱼ âⱼâⱼᵀ formed in f64 by `adds` additions
+/// and subtractions of rows whose weights sum to `w_sum` (every row that entered, kept
+/// or downdated), the weights wⱼ each within 4u and the axes within [`AXIS_ERR_U`]·u per
+/// entry: each entry of a row is within (2·16 + 4 + 2)u·wⱼ (plus second order) and each
+/// addition adds u·(partial sum) ≤ u·w_sum; ‖·‖₂ ≤ ‖·‖_F ≤ 3 · max entry.
+#[inline(always)]
+pub fn gram_error(adds: usize, w_sum: f64) -> f64 {
+    3.0 * gamma(adds as f64 + 2.0 * AXIS_ERR_U + 8.0) * w_sum
+}
+
+/// (t̂, bound) with t̂ the f64 value of tr Ĝ⁻¹ by the closed form and |t̂ − tr G⁻¹| ≤
+/// bound for every G with ‖G − Ĝ‖₂ ≤ `delta`; `None` when that cannot be certified
+/// (Ĝ not certainly positive definite, or δ ≥ the lower bound of λ_min).
+#[inline(always)]
+pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
+    let [a, b, c, d, e, f] = *g;
+    let (adj, det) = sym3::adj_det(g);
+    // |terms| of each minor.
+    let abs = [
+        (d * f).abs() + (e * e).abs(),
+        (c * e).abs() + (b * f).abs(),
+        (b * e).abs() + (c * d).abs(),
+        (a * f).abs() + (c * c).abs(),
+        (b * c).abs() + (a * e).abs(),
+        (a * d).abs() + (b * b).abs(),
+    ];
+    let g4 = gamma(4.0);
+    let e_det = g4 * (a.abs() * abs[0] + b.abs() * abs[1] + c.abs() * abs[2]);
+    let tr_adj = adj[0] + adj[3] + adj[5];
+    let e_tr = g4 * (abs[0] + abs[3] + abs[5]);
+    if !(det.is_finite() && tr_adj.is_finite()) || det <= e_det {
+        return None;
+    }
+    let t = tr_adj / det;
+    let e_eval = (e_tr + t.abs() * e_det) / (det - e_det) + U * t.abs();
+    let lambda = 1.0 / (t + e_eval);
+    if !(delta < lambda) {
+        return None;
+    }
+    let e_pert = 3.0 * delta / (lambda * (lambda - delta));
+    let bound = (e_eval + e_pert) * (1.0 + 1.0 / 1048576.0);
+    (bound.is_finite() && t > 0.0).then_some((t, bound))
+}
+
+/// The exact Gram rows of a float array: for each sensor, the unit-weight row
+/// xxᵀ/|x|² and the weighted row xxᵀ/(σ²|x|²), over the decimals the input gives.
+#[derive(Clone, Debug)]
+pub struct ExactRows {
+    /// xⱼxⱼᵀ/|xⱼ|², packed like [`Sym3`].
+    pub unit: Vec<[BigRational; 6]>,
+    /// 1/σⱼ².
+    pub weight: Vec<BigRational>,
+}
+
+impl ExactRows {
+    /// From exact axes and exact σ² (each nonzero axis, each positive σ²).
+    pub fn new(axes: &[[BigRational; 3]], sigma2: &[BigRational]) -> Option<ExactRows> {
+        let mut unit = Vec::with_capacity(axes.len());
+        for x in axes {
+            let l2 = &x[0] * &x[0] + &x[1] * &x[1] + &x[2] * &x[2];
+            if l2.is_zero() {
+                return None;
+            }
+            let o = |i: usize, k: usize| &x[i] * &x[k] / &l2;
+            unit.push([o(0, 0), o(0, 1), o(0, 2), o(1, 1), o(1, 2), o(2, 2)]);
+        }
+        let weight = sigma2
+            .iter()
+            .map(|s| (!s.is_zero()).then(|| s.recip()))
+            .collect::<Option<Vec<_>>>()?;
+        Some(ExactRows { unit, weight })
+    }
+
+    fn gram(&self, kept: &[usize], weighted: bool) -> [BigRational; 6] {
+        let mut g: [BigRational; 6] = std::array::from_fn(|_| BigRational::zero());
+        for &j in kept {
+            for (k, x) in g.iter_mut().enumerate() {
+                if weighted {
+                    *x += &self.unit[j][k] * &self.weight[j];
+                } else {
+                    *x += &self.unit[j][k];
+                }
+            }
+        }
+        g
+    }
+
+    /// The rank rule of [`sym3::spans`], decided exactly on the decimals.
+    pub fn spans(&self, kept: &[usize]) -> bool {
+        let g = self.gram(kept, false);
+        let (_, det) = adj_det_q(&g);
+        let t3 = (&g[0] + &g[3] + &g[5]) / BigRational::from_integer(3.into());
+        let tol = BigRational::from_float(sym3::DET_RTOL).unwrap_or_default();
+        det > tol * &t3 * &t3 * &t3
+    }
+
+    /// tr G⁻¹ of the weighted Gram matrix of the kept sensors, exactly (`None` when
+    /// det G = 0).
+    pub fn inv_trace(&self, kept: &[usize]) -> Option<BigRational> {
+        let g = self.gram(kept, true);
+        let (adj, det) = adj_det_q(&g);
+        (!det.is_zero()).then(|| (&adj[0] + &adj[3] + &adj[5]) / det)
+    }
+}
+
+fn adj_det_q(g: &[BigRational; 6]) -> ([BigRational; 6], BigRational) {
+    let [a, b, c, d, e, f] = g;
+    let adj = [
+        d * f - e * e,
+        c * e - b * f,
+        b * e - c * d,
+        a * f - c * c,
+        b * c - a * e,
+        a * d - b * b,
+    ];
+    let det = a * &adj[0] + b * &adj[1] + c * &adj[2];
+    (adj, det)
+}
+
+/// A rational to f64 with its error bound (u·|x| for a normal result; the f64 range
+/// otherwise gives ∞ with an infinite bound).
+pub fn rational_f64(q: &BigRational) -> (f64, f64) {
+    let x = num_traits::ToPrimitive::to_f64(q).unwrap_or(f64::NAN);
+    if x.is_finite() && (x == 0.0 || x.abs() >= f64::MIN_POSITIVE) {
+        // num-rational rounds its quotient; allow 2u for the conversion.
+        (x, 2.0 * U * x.abs())
+    } else {
+        (x, f64::INFINITY)
+    }
+}
+
+/// √x with a bound from |x̂ − x| ≤ e: |√x̂ − √x| ≤ e/√x̂ (for x̂ > e), plus the rounding
+/// of the square root.
+pub fn sqrt_bound(x: f64, e: f64) -> (f64, f64) {
+    let r = x.sqrt();
+    if x <= 0.0 || e >= x {
+        return (r, e.sqrt().max(r));
+    }
+    (r, (e / (x - e).sqrt() + U * r) * (1.0 + 1.0 / 1048576.0))
+}
+
+/// `v` with at most `max_decimals` decimals, keeping only digits that the absolute
+/// error bound `err` certifies: d decimals are printed when the whole interval
+/// [v − err, v + err] rounds to the same d-decimal number, so that number is also the
+/// correct rounding of the exact value. Past that, `v ± err` in scientific notation.
+pub fn fmt_certified(v: f64, err: f64, max_decimals: usize) -> String {
+    if !v.is_finite() || !err.is_finite() {
+        return format!("{v:e} (not certified)");
+    }
+    for d in (0..=max_decimals).rev() {
+        let lo = format!("{:.*}", d, v - err);
+        let hi = format!("{:.*}", d, v + err);
+        if lo == hi {
+            return lo;
+        }
+    }
+    format!("{v:.6e} ± {err:.1e}")
+}
+
+/// `digits` significant digits of √q, each certified (the decimal is the exact
+/// truncation of √q), for values that f64 cannot hold.
+pub fn sqrt_decimal(q: &BigRational, digits: u32) -> String {
+    if !q.is_positive() {
+        return "0".into();
+    }
+    // √q = √(p/d) = √(p·d)/d; choose 10^(2k) so that the integer part has `digits` digits.
+    let (p, d) = (q.numer().clone(), q.denom().clone());
+    let mut k: i64 = 0;
+    let ten = BigInt::from(10);
+    let target = num_traits::pow(ten.clone(), digits as usize);
+    loop {
+        let scale = |k: i64| -> (BigInt, BigInt) {
+            if k >= 0 {
+                (&p * num_traits::pow(ten.clone(), 2 * k as usize), d.clone())
+            } else {
+                (
+                    p.clone(),
+                    &d * num_traits::pow(ten.clone(), (-2 * k) as usize),
+                )
+            }
+        };
+        let (pn, dn) = scale(k);
+        let r = (&pn * &dn).sqrt() / &dn;
+        if r >= target {
+            k -= 1;
+            continue;
+        }
+        if r * &ten < target {
+            k += 1;
+            continue;
+        }
+        let (pn, dn) = scale(k);
+        let r = (&pn * &dn).sqrt() / &dn;
+        // √q ≈ r · 10^(−k)
+        let s = r.to_string();
+        let exp = s.len() as i64 - 1 - k;
+        return format!("{}.{}e{}", &s[..1], &s[1..], exp);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats() {
+        assert_eq!(fmt_certified(1.0, 0.0, 3), "1.000");
+        assert_eq!(fmt_certified(0.9999999, 1e-6, 3), "1.000");
+        let s = sqrt_decimal(&BigRational::from_integer(2.into()), 6);
+        assert_eq!(s, "1.41421e0");
+        let big = BigRational::from_integer(num_traits::pow(BigInt::from(10), 600));
+        assert_eq!(sqrt_decimal(&big, 4), "1.000e300");
+    }
+}
