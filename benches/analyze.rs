@@ -2,7 +2,7 @@
 //! Run: `cargo bench --bench analyze` (figures in docs/performance.md).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use redimu::numeric::sweep::{sweep, SweepOptions};
+use redimu::numeric::sweep::{sweep, SweepInput, SweepOptions};
 use std::time::Duration;
 
 /// n axes spread over the sphere (a Fibonacci lattice on the upper half).
@@ -41,7 +41,10 @@ fn bench(c: &mut Criterion) {
         |b| {
             b.iter(|| {
                 (0..=13)
-                    .map(|m| sweep(black_box(&a16), &w16, m, &opts).sum_et2)
+                    .map(|m| {
+                        let inp = SweepInput { unit: black_box(&a16), sigma: &w16, exact: None };
+                        sweep(&inp, m, &opts).sum_et2
+                    })
                     .sum::<f64>()
             })
         },
@@ -53,7 +56,10 @@ fn bench(c: &mut Criterion) {
         |b| {
             b.iter(|| {
                 (0..=3)
-                    .map(|m| sweep(black_box(&a96), &w96, m, &opts).sum_et2)
+                    .map(|m| {
+                        let inp = SweepInput { unit: black_box(&a96), sigma: &w96, exact: None };
+                        sweep(&inp, m, &opts).sum_et2
+                    })
                     .sum::<f64>()
             })
         },

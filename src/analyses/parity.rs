@@ -27,7 +27,10 @@ pub enum At {
     Generic,
     /// At sin²α = u, an exact expression in the syntax of the contract.
     U(String),
-    /// At α in degrees: exact analysis at generic α, relations checked in f64 there.
+    /// At α in degrees, read at the precision typed (± half the last decimal): where an
+    /// exact angle of a relation lies in that interval, everything is done exactly
+    /// there; else relations by their f64 residual against its first-order size over
+    /// the interval, basis and FDI at generic α.
     Degrees(f64),
 }
 
@@ -109,6 +112,9 @@ pub struct RelationCheck {
     pub validity: Vanishing,
     /// Whether it holds at the report's exact α (`None` at generic α).
     pub holds_at_alpha: Option<bool>,
+    /// At a typed angle with no exact angle of a relation in its interval: the f64
+    /// relative residual ‖rᵀH‖/‖r‖ there and its first-order size over the interval.
+    pub residual_at_alpha: Option<(f64, f64)>,
 }
 
 /// Decides a paper relation against the array (which must be its system).
@@ -122,6 +128,7 @@ pub fn check_relation(arr: &mut SensorArray, rel: &ParityRelation) -> Result<Rel
         residual: res,
         validity,
         holds_at_alpha: None,
+        residual_at_alpha: None,
     })
 }
 

@@ -87,15 +87,35 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
             .map(|v| v.iter().map(|x| x.to_string()).collect())
             .collect()
     };
-    let (place, point, alpha_deg, dimension, basis, fdi_place, fdi_rows, column_index) = match &at {
-        At::U(text) => {
-            let p = angle(&mut arr, text)?;
+    // A typed angle stands for the interval of its last digit; an exact angle where a
+    // relation holds inside that interval is the angle meant.
+    let typed = match &at {
+        At::Degrees(d) => Some((*d, typed_half_width(*d))),
+        _ => None,
+    };
+    let special = typed.and_then(|(d, h)| special_within(&relations, d, h));
+    let exact_point = match &at {
+        At::U(text) => Some(angle(&mut arr, text)?),
+        At::Degrees(_) => special,
+        At::Generic => None,
+    };
+    let (place, point, alpha_deg, dimension, basis, fdi_place, fdi_rows, column_index) = match (
+        exact_point,
+        &at,
+    ) {
+        (Some(p), _) => {
             for r in relations.iter_mut() {
                 r.holds_at_alpha = Some(holds_at(r, &p)?);
             }
             let hp = h_at(&arr, &p.s, &p.c);
             let b = parity_basis(&hp);
-            let place = format!("sin²α = {} (α = {:.6}°)", p.u, p.degrees);
+            let exact_place = format!("sin²α = {} (α = {:.6}°)", p.u, p.degrees);
+            let place = match typed {
+                Some((d, h)) => format!(
+                    "α = {d}° ± {h:e}° (the typed precision), which holds the exact angle {exact_place}: relations, basis and FDI there"
+                ),
+                None => exact_place.clone(),
+            };
             let dim = arr.n() - linear::rank(&hp);
             let rows = fdi(&b, arr.n(), dim);
             let ci = column_index_surd(&hp)?;
@@ -103,20 +123,31 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
                 .iter()
                 .map(|v| v.iter().map(|x| x.to_string()).collect())
                 .collect();
-            let deg = p.degrees;
-            (place.clone(), Some(p), Some(deg), dim, bs, place, rows, ci)
+            let deg = typed.map_or(p.degrees, |t| t.0);
+            (place, Some(p), Some(deg), dim, bs, exact_place, rows, ci)
         }
-        At::Degrees(deg) => {
-            let (s, c) = deg.to_radians().sin_cos();
-            let hf = super::parity_float::h_f64(&arr, s, c);
-            for r in relations.iter_mut() {
+        (None, At::Degrees(deg)) => {
+            let h = typed_half_width(*deg);
+            let res_at = |d: f64, r: &super::parity::RelationCheck| {
+                let (s, c) = d.to_radians().sin_cos();
+                let hf = super::parity_float::h_f64(&arr, s, c);
                 let v: Vec<f64> = r.coefficients.iter().map(|x| alpha_f64(x, s, c)).collect();
-                let res = crate::numeric::relation_residual(&hf, &v).unwrap_or(f64::INFINITY);
-                r.holds_at_alpha = Some(res < super::parity_float::FLOAT_TOL);
+                crate::numeric::relation_residual(&hf, &v).unwrap_or(f64::INFINITY)
+            };
+            for r in relations.iter_mut() {
+                let res = res_at(*deg, r);
+                // first-order size of the residual over the typed interval
+                let first = ((res_at(deg + h, r) - res).abs()).max((res_at(deg - h, r) - res).abs());
+                let identically = matches!(r.validity, crate::algebra::alpha_zeros::Vanishing::Identically);
+                r.holds_at_alpha = Some(identically || res <= first + super::parity_float::FLOAT_TOL);
+                r.residual_at_alpha = Some((res, first));
             }
+            let (s, c) = deg.to_radians().sin_cos();
             let ci = column_index_alpha(&arr, Some((s, c)))?;
             (
-                format!("α = {deg}° (relations checked in f64; basis and FDI at generic α)"),
+                format!(
+                    "α = {deg}° ± {h:e}° (the typed precision; no angle where a relation holds lies in it: relations by their f64 residual against its first-order size there, basis and FDI at generic α)"
+                ),
                 None,
                 Some(*deg),
                 kmax,
@@ -126,7 +157,7 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
                 ci,
             )
         }
-        At::Generic => (
+        _ => (
             "generic α".to_string(),
             None,
             None,
@@ -155,6 +186,32 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
         column_index,
         float_check: float,
     })
+}
+
+/// Half the unit of the last decimal of `deg` as it prints (the shortest decimal that
+/// reads back as the same f64): 31.717474 → 5e-7.
+pub fn typed_half_width(deg: f64) -> f64 {
+    let t = format!("{deg}");
+    let decimals = t.split_once('.').map_or(0, |(_, f)| f.len());
+    0.5 * 10f64.powi(-(decimals as i32))
+}
+
+/// The exact angle nearest to `deg` within `h` degrees at which some relation holds.
+fn special_within(
+    relations: &[super::parity::RelationCheck],
+    deg: f64,
+    h: f64,
+) -> Option<crate::algebra::alpha_zeros::AngleValue> {
+    relations
+        .iter()
+        .filter_map(|r| match &r.validity {
+            crate::algebra::alpha_zeros::Vanishing::At(z) => Some(z.iter()),
+            _ => None,
+        })
+        .flatten()
+        .filter(|p| (p.degrees - deg).abs() <= h)
+        .min_by(|a, b| (a.degrees - deg).abs().total_cmp(&(b.degrees - deg).abs()))
+        .cloned()
 }
 
 fn column_index_surd(h: &crate::algebra::Matrix<crate::algebra::Surd>) -> Result<ColumnIndex> {

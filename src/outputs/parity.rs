@@ -91,6 +91,10 @@ pub fn json(r: &ParityReport) -> Value {
             if let Some(h) = c.holds_at_alpha {
                 o["holds_at_alpha"] = json!(h);
             }
+            if let Some((res, first)) = c.residual_at_alpha {
+                o["residual_at_alpha"] = json!(res);
+                o["residual_first_order"] = json!(first);
+            }
             o
         })
         .collect();
@@ -164,7 +168,13 @@ pub fn human(r: &ParityReport) -> String {
             .map(|a| format!("sin²α = {} (α = {:.6}°)", fmt_u(&a.u), a.degrees))
             .collect();
         let holds = c.holds_at_alpha.map_or(String::new(), |h| {
-            format!("; at this α: {}", if h { "holds" } else { "fails" })
+            format!(
+                "; at this α: {}{}",
+                if h { "holds" } else { "fails" },
+                c.residual_at_alpha.map_or(String::new(), |(r, f)| format!(
+                    " (residual ‖rᵀH‖/‖r‖ = {r:.2e}, first-order size over the typed interval {f:.2e})"
+                ))
+            )
         });
         let _ = writeln!(
             o,
