@@ -42,7 +42,11 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 (0..=13)
                     .map(|m| {
-                        let inp = SweepInput { unit: black_box(&a16), sigma: &w16, exact: None };
+                        let inp = SweepInput {
+                            unit: black_box(&a16),
+                            sigma: &w16,
+                            exact: None,
+                        };
                         sweep(&inp, m, &opts).sum_et2
                     })
                     .sum::<f64>()
@@ -57,7 +61,11 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 (0..=3)
                     .map(|m| {
-                        let inp = SweepInput { unit: black_box(&a96), sigma: &w96, exact: None };
+                        let inp = SweepInput {
+                            unit: black_box(&a96),
+                            sigma: &w96,
+                            exact: None,
+                        };
                         sweep(&inp, m, &opts).sum_et2
                     })
                     .sum::<f64>()

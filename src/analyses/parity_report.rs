@@ -137,9 +137,14 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
             for r in relations.iter_mut() {
                 let res = res_at(*deg, r);
                 // first-order size of the residual over the typed interval
-                let first = ((res_at(deg + h, r) - res).abs()).max((res_at(deg - h, r) - res).abs());
-                let identically = matches!(r.validity, crate::algebra::alpha_zeros::Vanishing::Identically);
-                r.holds_at_alpha = Some(identically || res <= first + super::parity_float::FLOAT_TOL);
+                let first =
+                    ((res_at(deg + h, r) - res).abs()).max((res_at(deg - h, r) - res).abs());
+                let identically = matches!(
+                    r.validity,
+                    crate::algebra::alpha_zeros::Vanishing::Identically
+                );
+                r.holds_at_alpha =
+                    Some(identically || res <= first + super::parity_float::FLOAT_TOL);
                 r.residual_at_alpha = Some((res, first));
             }
             let (s, c) = deg.to_radians().sin_cos();

@@ -140,12 +140,18 @@ impl ExactRows {
         det > tol * &t3 * &t3 * &t3
     }
 
-    /// tr G⁻¹ of the weighted Gram matrix of the kept sensors, exactly (`None` when
-    /// det G = 0).
-    pub fn inv_trace(&self, kept: &[usize]) -> Option<BigRational> {
+    /// (tr G⁻¹, 9/tr G) of the weighted Gram matrix of the kept sensors, exactly
+    /// (`None` when det G = 0).
+    pub fn inv_trace(&self, kept: &[usize]) -> Option<(BigRational, BigRational)> {
         let g = self.gram(kept, true);
         let (adj, det) = adj_det_q(&g);
-        (!det.is_zero()).then(|| (&adj[0] + &adj[3] + &adj[5]) / det)
+        let tr = &g[0] + &g[3] + &g[5];
+        (!det.is_zero()).then(|| {
+            (
+                (&adj[0] + &adj[3] + &adj[5]) / det,
+                BigRational::from_integer(9.into()) / tr,
+            )
+        })
     }
 }
 
@@ -167,7 +173,10 @@ fn adj_det_q(g: &[BigRational; 6]) -> ([BigRational; 6], BigRational) {
 /// otherwise gives ∞ with an infinite bound).
 pub fn rational_f64(q: &BigRational) -> (f64, f64) {
     let x = num_traits::ToPrimitive::to_f64(q).unwrap_or(f64::NAN);
-    if x.is_finite() && (x == 0.0 || x.abs() >= f64::MIN_POSITIVE) {
+    if x == 0.0 {
+        return (0.0, if q.is_zero() { 0.0 } else { f64::MIN_POSITIVE });
+    }
+    if x.is_finite() && x.abs() >= f64::MIN_POSITIVE {
         // num-rational rounds its quotient; allow 2u for the conversion.
         (x, 2.0 * U * x.abs())
     } else {
@@ -193,11 +202,22 @@ pub fn fmt_certified(v: f64, err: f64, max_decimals: usize) -> String {
     if !v.is_finite() || !err.is_finite() {
         return format!("{v:e} (not certified)");
     }
-    for d in (0..=max_decimals).rev() {
-        let lo = format!("{:.*}", d, v - err);
-        let hi = format!("{:.*}", d, v + err);
-        if lo == hi {
-            return lo;
+    if v.abs() < 1e15 {
+        for d in (0..=max_decimals).rev() {
+            let lo = format!("{:.*}", d, v - err);
+            let hi = format!("{:.*}", d, v + err);
+            if lo == hi {
+                return lo;
+            }
+        }
+    } else {
+        // large values: significant digits in scientific notation, same rule
+        for d in (0..=max_decimals).rev() {
+            let lo = format!("{:.*e}", d, v - err);
+            let hi = format!("{:.*e}", d, v + err);
+            if lo == hi {
+                return lo;
+            }
         }
     }
     format!("{v:.6e} ± {err:.1e}")

@@ -22,7 +22,7 @@
 //! [`REL_TARGET`]·E_T² is recomputed from its kept rows (no cancellation against the
 //! failed ones), and, if still too wide, exactly in rationals on the input's decimals
 //! (at most [`EXACT_BUDGET`] sets per m). The weights are (σ_ref/σⱼ)² with σ_ref the
-//! median σ, so that no σ in the f64 range over- or underflows them.
+//! largest σ, so that no E_T² in units of σ_ref² overflows.
 //!
 //! Past `limit` sets for one m, `limit` failure sets are drawn uniformly (with a
 //! seeded PCG generator, Floyd's algorithm) and the mean and worst are those of the
@@ -102,7 +102,7 @@ pub struct Sweep {
     pub exhaustive: bool,
     /// Sets with rank 3 (the rank rule of [`crate::algebra::sym3::spans`], unweighted).
     pub spanning: u64,
-    /// The unit of the E_T² figures: the median σ (1 for unit σ).
+    /// The unit of the E_T² figures: the largest σ (1 for unit σ).
     pub sigma_ref: f64,
     /// Σ E_T² over the spanning sets.
     pub sum_et2: f64,
@@ -210,12 +210,12 @@ use crate::algebra::sym3::{adj_det, outer, spans, sub, trace, Sym3 as G6, DET_RT
 /// C(n, m) saturating at u64::MAX.
 pub use crate::array::failure_sets::binomial_u64 as binomial_sat;
 
-/// The weights (σ_ref/σⱼ)² with σ_ref the median σ, and which of them had to be
-/// clamped into [1e-150, 1e150] (sets that keep such a sensor are not certified in f64).
+/// The weights (σ_ref/σⱼ)² ≥ 1 with σ_ref the largest σ (so that E_T²/σ_ref² is at most
+/// tr (Σ âⱼâⱼᵀ)⁻¹ and never overflows), and which of them had to be clamped to 1e150
+/// (sets that keep such a sensor are not certified in f64 and go to the exact route).
 pub fn scaled_weights(sigma: &[f64]) -> (f64, Vec<f64>, Vec<bool>) {
-    let mut s: Vec<f64> = sigma.to_vec();
-    s.sort_by(f64::total_cmp);
-    let sref = s.get(s.len() / 2).copied().unwrap_or(1.0);
+    let sref = sigma.iter().copied().fold(0.0, f64::max);
+    let sref = if sref > 0.0 { sref } else { 1.0 };
     let mut clamped = vec![false; sigma.len()];
     let w = sigma
         .iter()
@@ -223,11 +223,11 @@ pub fn scaled_weights(sigma: &[f64]) -> (f64, Vec<f64>, Vec<bool>) {
         .map(|(x, c)| {
             let r = sref / x;
             let w = r * r;
-            if w.is_normal() && (1e-150..=1e150).contains(&w) {
+            if w.is_finite() && w <= 1e150 {
                 w
             } else {
                 *c = true;
-                w.clamp(1e-150, 1e150)
+                1e150
             }
         })
         .collect();
@@ -331,10 +331,11 @@ impl Acc<'_> {
         }
         if let (Some(x), true) = (self.exact, self.out.exact_sets < EXACT_BUDGET) {
             self.kept_of(set);
-            if let (Some(t), Some(s2)) = (x.inv_trace(&self.kept), &self.sref2_q) {
+            if let (Some((t, p)), Some(s2)) = (x.inv_trace(&self.kept), &self.sref2_q) {
                 self.out.exact_sets += 1;
                 let (v, e) = rational_f64(&(t / s2));
-                return [v, e, direct_pejsa.0, direct_pejsa.1];
+                let (b, eb) = rational_f64(&(p / s2));
+                return [v, e, b, eb];
             }
         }
         self.out.loose += 1;

@@ -4,6 +4,7 @@ mod algebra;
 mod analyze;
 mod bin;
 mod certificates;
+mod certified;
 mod cli;
 mod docs;
 mod figures;

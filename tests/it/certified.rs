@@ -1,0 +1,422 @@
+//! Certified float output (issue 12): every E_R, worst E_T and Pejsa bound that
+//! `analyze` prints for a float array is compared with exact rational arithmetic on the
+//! same decimals, written here independently of the library (a 3×3 rational adjugate).
+//! The inputs of the issue each as a regression test with its right outcome.
+
+use num_bigint::BigInt;
+use num_rational::BigRational as Q;
+use num_traits::{Signed, Zero};
+use quickcheck::{Gen, QuickCheck, TestResult};
+use redimu::analyses::analyze::{analyze, Options};
+use redimu::array::file::{decimal, parse_str};
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(args)
+        .output()
+        .expect("run redimu")
+}
+
+fn q(x: f64) -> Q {
+    decimal(x).unwrap()
+}
+
+/// The reference: tr G⁻¹ of the weighted Gram of the kept sensors, exactly, and the
+/// rank rule det G_u > 1e-10 (tr G_u/3)³ on the unweighted one.
+struct Reference {
+    unit: Vec<[Q; 6]>,
+    w: Vec<Q>,
+}
+
+impl Reference {
+    fn new(axes: &[[f64; 3]], sigma: &[f64]) -> Reference {
+        let unit = axes
+            .iter()
+            .map(|a| {
+                let x = a.map(q);
+                let l2 = &x[0] * &x[0] + &x[1] * &x[1] + &x[2] * &x[2];
+                let o = |i: usize, k: usize| &x[i] * &x[k] / &l2;
+                [o(0, 0), o(0, 1), o(0, 2), o(1, 1), o(1, 2), o(2, 2)]
+            })
+            .collect();
+        let w = sigma.iter().map(|&s| (q(s) * q(s)).recip()).collect();
+        Reference { unit, w }
+    }
+    fn gram(&self, kept: &[usize], weighted: bool) -> [Q; 6] {
+        let mut g: [Q; 6] = std::array::from_fn(|_| Q::zero());
+        for &j in kept {
+            for k in 0..6 {
+                let x = if weighted {
+                    &self.unit[j][k] * &self.w[j]
+                } else {
+                    self.unit[j][k].clone()
+                };
+                g[k] = &g[k] + x;
+            }
+        }
+        g
+    }
+    /// (tr adj, det).
+    fn parts(g: &[Q; 6]) -> (Q, Q) {
+        let [a, b, c, d, e, f] = g;
+        let m0 = d * f - e * e;
+        let m1 = c * e - b * f;
+        let m2 = b * e - c * d;
+        let det = a * &m0 + b * &m1 + c * &m2;
+        (m0 + (a * f - c * c) + (a * d - b * b), det)
+    }
+    fn spans(&self, kept: &[usize]) -> bool {
+        let g = self.gram(kept, false);
+        let (_, det) = Self::parts(&g);
+        let t = (&g[0] + &g[3] + &g[5]) / Q::from_integer(3.into());
+        det > Q::from_float(1e-10).unwrap() * &t * &t * &t
+    }
+    fn et2(&self, kept: &[usize]) -> Q {
+        let (tr, det) = Self::parts(&self.gram(kept, true));
+        tr / det
+    }
+    fn pejsa2(&self, kept: &[usize]) -> Q {
+        let g = self.gram(kept, true);
+        Q::from_integer(9.into()) / (&g[0] + &g[3] + &g[5])
+    }
+}
+
+fn subsets(n: usize, m: usize) -> Vec<Vec<usize>> {
+    let mut out = Vec::new();
+    let mut idx: Vec<usize> = (0..m).collect();
+    loop {
+        out.push(idx.clone());
+        let mut i = m;
+        loop {
+            if i == 0 {
+                return out;
+            }
+            i -= 1;
+            if idx[i] < n - m + i {
+                break;
+            }
+        }
+        idx[i] += 1;
+        for j in i + 1..m {
+            idx[j] = idx[j - 1] + 1;
+        }
+    }
+}
+
+/// √x lies within b of v: (v − b)² ≤ x ≤ (v + b)², in rationals.
+fn sqrt_within(x: &Q, v: f64, b: f64) -> bool {
+    let lo = (v - b).max(0.0);
+    let (lo, hi) = (q(lo), Q::from_float(v + b).unwrap());
+    &(&lo * &lo) <= x && x <= &(&hi * &hi)
+}
+
+/// The printed decimal p (d decimals) is the correct rounding of √x:
+/// (p − ½·10⁻ᵈ)² ≤ x ≤ (p + ½·10⁻ᵈ)².
+fn printed_rounds(x: &Q, printed: &str) -> bool {
+    let d = printed.split_once('.').map_or(0, |(_, f)| f.len());
+    let Some(p) = parse_decimal(printed) else {
+        return false;
+    };
+    let half = Q::new(
+        1.into(),
+        BigInt::from(2) * num_traits::pow(BigInt::from(10), d),
+    );
+    let (lo, hi) = (&p - &half, &p + &half);
+    (!lo.is_positive() || &(&lo * &lo) <= x) && x <= &(&hi * &hi)
+}
+
+fn parse_decimal(s: &str) -> Option<Q> {
+    let (i, f) = s.split_once('.').unwrap_or((s, ""));
+    let digits: BigInt = format!("{i}{f}").parse().ok()?;
+    Some(Q::new(digits, num_traits::pow(BigInt::from(10), f.len())))
+}
+
+/// A random ill-conditioned array: nearly coplanar, nearly parallel or generic axes,
+/// σ over 12 decades.
+fn arbitrary_array(g: &mut Gen) -> (Vec<[f64; 3]>, Vec<f64>) {
+    let r = |g: &mut Gen| -> f64 {
+        (<u32 as quickcheck::Arbitrary>::arbitrary(g) as f64 + 0.5) / 4294967296.0
+    };
+    let n = 4 + (<u8 as quickcheck::Arbitrary>::arbitrary(g) % 5) as usize;
+    let kind = <u8 as quickcheck::Arbitrary>::arbitrary(g) % 3;
+    let eps = 10f64.powf(-2.0 - 6.0 * r(g));
+    let mut axes = Vec::with_capacity(n);
+    for j in 0..n {
+        let a = match kind {
+            // nearly coplanar (one axis off the plane so the whole array spans)
+            0 => {
+                let t = 6.283 * r(g);
+                let z = if j == 0 {
+                    0.5
+                } else {
+                    eps * (2.0 * r(g) - 1.0)
+                };
+                [t.cos(), t.sin(), z]
+            }
+            // nearly parallel pairs
+            1 => {
+                let base = [[1.0, 0.2, 0.1], [0.1, 1.0, -0.3], [-0.2, 0.3, 1.0]][j % 3];
+                [
+                    base[0] + eps * (2.0 * r(g) - 1.0),
+                    base[1] + eps * (2.0 * r(g) - 1.0),
+                    base[2] + eps * (2.0 * r(g) - 1.0),
+                ]
+            }
+            _ => [2.0 * r(g) - 1.0, 2.0 * r(g) - 1.0, 2.0 * r(g) - 1.0 + 0.01],
+        };
+        axes.push(a);
+    }
+    let sigma = (0..n).map(|_| 10f64.powf(12.0 * r(g) - 6.0)).collect();
+    (axes, sigma)
+}
+
+fn toml_of(axes: &[[f64; 3]], sigma: &[f64]) -> String {
+    let mut s = String::new();
+    for (j, (a, sg)) in axes.iter().zip(sigma).enumerate() {
+        s += &format!(
+            "[[sensor]]\nname = \"s{j}\"\naxis = [{:?}, {:?}, {:?}]\nsigma = {:?}\n",
+            a[0], a[1], a[2], sg
+        );
+    }
+    s
+}
+
+fn fmt9(v: f64, e: f64) -> String {
+    redimu::numeric::certify::fmt_certified(v, e, 9)
+}
+
+fn check_array(axes: &[[f64; 3]], sigma: &[f64]) -> Result<(), String> {
+    let text = toml_of(axes, sigma);
+    let Ok(arr) = parse_str(&text, "prop.toml") else {
+        return Ok(()); // the whole array does not span: refused, exit 2
+    };
+    let rep = analyze(&arr, &Options::default()).map_err(|e| format!("analyze: {e}"))?;
+    let refr = Reference::new(axes, sigma);
+    let n = axes.len();
+    for row in &rep.rows {
+        let m = row.m;
+        let mut sum = Q::zero();
+        let mut pej = Q::zero();
+        let mut singular = 0u64;
+        let mut spanning = 0u64;
+        let mut worst: Option<(Vec<usize>, Q)> = None;
+        for f in subsets(n, m) {
+            let kept: Vec<usize> = (0..n).filter(|j| !f.contains(j)).collect();
+            if !refr.spans(&kept) {
+                singular += 1;
+                continue;
+            }
+            spanning += 1;
+            let t = refr.et2(&kept);
+            pej += refr.pejsa2(&kept);
+            if row.sweep.worst.as_ref().is_some_and(|w| w.0 == f) {
+                worst = Some((f.clone(), t.clone()));
+            }
+            sum += t;
+        }
+        let sw = &row.sweep;
+        if sw.singular_count != singular {
+            return Err(format!(
+                "m = {m}: {} singular sets, exactly {singular}",
+                sw.singular_count
+            ));
+        }
+        if spanning == 0 {
+            continue;
+        }
+        let (bv, bb) = sw.bound().unwrap();
+        let pm = pej / Q::from_integer(spanning.into());
+        if !sqrt_within(&pm, bv, bb) || !printed_rounds(&pm, &fmt9(bv, bb)) {
+            return Err(format!(
+                "m = {m}: Pejsa bound {bv} ± {bb:e} against the exact one"
+            ));
+        }
+        if let Some((_, t)) = &worst {
+            let (v, b) = sw.worst_et().unwrap();
+            if b.is_finite() && (!sqrt_within(t, v, b) || !printed_rounds(t, &fmt9(v, b))) {
+                return Err(format!(
+                    "m = {m}: worst E_T {v} ± {b:e}, printed {}",
+                    fmt9(v, b)
+                ));
+            }
+        }
+        if singular == 0 {
+            let mean = sum / Q::from_integer(BigInt::from(spanning));
+            let (v, b) = sw.er().unwrap();
+            let printed = fmt9(v, b);
+            if b.is_finite() && (!sqrt_within(&mean, v, b) || !printed_rounds(&mean, &printed)) {
+                return Err(format!("m = {m}: E_R {v} ± {b:e}, printed {printed}"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The seeded property of issue 12: ill-conditioned float arrays (nearly coplanar,
+/// nearly parallel, σ over 12 decades); every E_R, worst E_T and Pejsa bound within its
+/// certified bound of the exact value on the same decimals, and every printed digit
+/// the correct rounding. REDIMU_CERT_SEED and REDIMU_CERT_CASES override.
+#[test]
+fn printed_figures_are_certified() {
+    let seed: u64 = std::env::var("REDIMU_CERT_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(296);
+    let cases: u64 = std::env::var("REDIMU_CERT_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60);
+    eprintln!("printed_figures_are_certified: seed {seed}, {cases} cases");
+    fn prop(case: u64) -> TestResult {
+        let mut g = Gen::new(8);
+        let mut g2 = Gen::from_size_and_seed(8, case);
+        let _ = &mut g;
+        let (axes, sigma) = arbitrary_array(&mut g2);
+        match check_array(&axes, &sigma) {
+            Ok(()) => TestResult::passed(),
+            Err(e) => {
+                eprintln!("case {case}: {e}\n{}", toml_of(&axes, &sigma));
+                TestResult::failed()
+            }
+        }
+    }
+    QuickCheck::new()
+        .rng(Gen::from_size_and_seed(100, seed))
+        .tests(cases)
+        .quickcheck(prop as fn(u64) -> TestResult);
+}
+
+fn data(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+fn tmp(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("redimu-cert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn analyze_ok(p: &std::path::Path, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec!["analyze", p.to_str().unwrap(), "--json"];
+    args.extend_from_slice(extra);
+    let out = run(&args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}: {}",
+        p.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// The issue's example: 12 random unit axes with full f64 digits, m = 8 and 9, against
+/// the exact rational E_R on the same decimals.
+#[test]
+fn twelve_random_axes_every_digit() {
+    let mut g = Gen::from_size_and_seed(8, 12);
+    let axes: Vec<[f64; 3]> = (0..12)
+        .map(|_| {
+            let mut r =
+                || (<u32 as quickcheck::Arbitrary>::arbitrary(&mut g) as f64) / 2147483648.0 - 1.0;
+            let a = [r(), r(), r()];
+            let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            [a[0] / l, a[1] / l, a[2] / l]
+        })
+        .collect();
+    check_array(&axes, &[1.0; 12]).unwrap();
+}
+
+/// x, y, z with σ = 0.001 and w = (1, 1, 1): σ does not decide rank. m = 0 spans, the
+/// float MTTF is the integer array's 7/12.
+#[test]
+fn weights_never_decide_rank() {
+    let float = "[[sensor]]\nname=\"x\"\naxis=[1.0,0,0]\nsigma=0.001\n[[sensor]]\nname=\"y\"\naxis=[0,1.0,0]\nsigma=0.001\n[[sensor]]\nname=\"z\"\naxis=[0,0,1.0]\nsigma=0.001\n[[sensor]]\nname=\"w\"\naxis=[1.0,1,1]\n";
+    let v = analyze_ok(&tmp("xyzw.toml", float), &[]);
+    assert_eq!(v["by_failures"][0]["singular_count"], 0);
+    assert!(v["by_failures"][0]["er_f64"].is_number());
+    assert_eq!(v["reliability"]["mttf"], "7/12");
+    let exact = float.replace("1.0", "1");
+    let e = analyze_ok(&tmp("xyzw_exact.toml", &exact), &[]);
+    assert_eq!(e["reliability"]["mttf"], "7/12");
+}
+
+/// σ = 1e300 on one sensor of a 3-axis array: P(R) = R³, E_T = √(1e600 + 2) ≈ 1e300;
+/// σ = 1e-320: no SVD error.
+#[test]
+fn extreme_sigma() {
+    for (s, er) in [("1e300", 1e300), ("1e-320", 2f64.sqrt())] {
+        let t = format!(
+            "[[sensor]]\nname=\"x\"\naxis=[1.0,0,0]\nsigma={s}\n[[sensor]]\nname=\"y\"\naxis=[0,1.0,0]\n[[sensor]]\nname=\"z\"\naxis=[0,0,1.0]\n"
+        );
+        let v = analyze_ok(&tmp("extreme.toml", &t), &[]);
+        assert_eq!(v["reliability"]["polynomial"], "R^3", "σ = {s}");
+        let got = v["by_failures"][0]["er_f64"].as_f64().unwrap();
+        assert!((got - er).abs() <= 1e-12 * er, "σ = {s}: E_R {got}");
+    }
+}
+
+/// The exact arrays with extreme σ that exited 1 ("exact and float differ"): the
+/// float sweep now agrees within its certified bound.
+#[test]
+fn exact_arrays_with_extreme_sigma_agree() {
+    let tt = std::fs::read_to_string(data("tetra_triad.toml")).unwrap();
+    for s in ["10000", "0.00001"] {
+        let t = tt.replace("sigma = 2", &format!("sigma = {s}"));
+        analyze_ok(&tmp("tt.toml", &t), &[]);
+    }
+    let six = std::fs::read_to_string(data("6S.toml")).unwrap();
+    let t = six.replacen("name = \"c\"", "name = \"c\"\nsigma = 0.001", 1);
+    assert_ne!(t, six);
+    analyze_ok(&tmp("6s.toml", &t), &[]);
+}
+
+/// A sampled E_R is an estimate: exit 0 with a standard error and a confidence
+/// interval, and the exact value's distance in standard errors.
+#[test]
+fn sampled_rows_are_estimates() {
+    let v = analyze_ok(&data("imu4.toml"), &["--limit", "100"]);
+    let rows = v["by_failures"].as_array().unwrap();
+    let sampled: Vec<_> = rows.iter().filter(|r| r["exhaustive"] == false).collect();
+    assert!(!sampled.is_empty());
+    for r in sampled {
+        if r["singular_count"] == 0 {
+            assert!(r["er_standard_error"].as_f64().unwrap() >= 0.0);
+            assert_eq!(r["er_ci95"].as_array().unwrap().len(), 2);
+        }
+    }
+    let out = run(&[
+        "analyze",
+        data("imu4.toml").to_str().unwrap(),
+        "--limit",
+        "100",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("standard error"));
+}
+
+/// `parity 6S --alpha 31.717474` (the angle the tool prints) is the exact angle of
+/// v2–v14 at the typed precision: they hold, and FDI is done there. At 40° they fail,
+/// with their residual printed.
+#[test]
+fn typed_alpha_is_read_at_its_precision() {
+    let out = run(&["parity", "6S", "--alpha", "31.717474", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for r in v["relations"].as_array().unwrap() {
+        assert_eq!(r["holds_at_alpha"], true, "{}", r["name"]);
+    }
+    let out = run(&["parity", "6S", "--alpha", "40", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v2 = &v["relations"][1];
+    assert_eq!(v2["holds_at_alpha"], false);
+    assert!(
+        v2["residual_at_alpha"].as_f64().unwrap() > v2["residual_first_order"].as_f64().unwrap()
+    );
+}
