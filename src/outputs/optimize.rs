@@ -157,7 +157,7 @@ pub fn human(r: &DesignReport) -> String {
     let _ = writeln!(s);
     let _ = writeln!(
         s,
-        "the best array by failures (E_R and E_T by SVD of each H_F):"
+        "the best array by failures (E_R and E_T certified, checked against the SVD of each H_F):"
     );
     let _ = writeln!(
         s,
@@ -165,15 +165,19 @@ pub fn human(r: &DesignReport) -> String {
         "m", "E_R(n,m)", "3/√(n−m)", "efficiency", "worst E_T"
     );
     for row in &r.rows {
-        let er = row.er.map_or("singular".into(), |v| format!("{v:.9}"));
-        let eff = row
+        let cert = crate::numeric::certify::fmt_certified;
+        let er = row
             .er
-            .map_or("—".into(), |v| format!("{:.6}", row.bound / v));
+            .map_or("singular".into(), |v| cert(v, row.er_bound, 9));
+        let eff = row.er.map_or("—".into(), |v| {
+            let r = row.bound / v;
+            cert(r, r * (row.er_bound / (v - row.er_bound) + 1e-15), 6)
+        });
         let (wt, ws) = row
             .worst
             .as_ref()
             .map_or(("—".into(), String::new()), |(set, v)| {
-                (format!("{v:.9}"), set_text(set))
+                (cert(*v, row.worst_bound, 9), set_text(set))
             });
         let _ = writeln!(
             s,
@@ -261,6 +265,8 @@ pub fn json(r: &DesignReport) -> Value {
         "by_failures": r.rows.iter().map(|row| json!({
             "m": row.m,
             "er_f64": f(row.er),
+            "er_bound": row.er_bound,
+            "worst_et_bound": row.worst_bound,
             "bound_f64": row.bound,
             "efficiency": f(row.er.map(|v| row.bound / v)),
             "worst_et_f64": f(row.worst.as_ref().map(|w| w.1)),

@@ -42,12 +42,16 @@ pub struct Request {
 pub struct Row {
     /// Failed sensors.
     pub m: usize,
-    /// E_R(n,m) (f64, by SVD), `None` when some m-set is singular.
+    /// E_R(n,m) (f64, the certified sweep), `None` when some m-set is singular.
     pub er: Option<f64>,
+    /// The certified absolute error bound of `er`.
+    pub er_bound: f64,
     /// 3/√(n − m).
     pub bound: f64,
     /// The worst E_T and its failure set.
     pub worst: Option<(Vec<usize>, f64)>,
+    /// The certified absolute error bound of the worst E_T.
+    pub worst_bound: f64,
 }
 
 /// A given start before the search.
@@ -182,19 +186,46 @@ pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<Desi
     })
 }
 
-/// E_R and the worst E_T for every m with at most [`ROW_SET_LIMIT`] sets, by SVD.
+/// E_R and the worst E_T for every m with at most [`ROW_SET_LIMIT`] sets, by the
+/// certified sweep ([`crate::numeric::sweep`], the rank rule of `sym3::spans`), and
+/// against the SVD of each H_F: the same singular sets, and E_R within the certified
+/// bound or 1e-9 relative (the SVD's own rounding).
 fn rows(axes: &[[f64; 3]]) -> Result<Vec<Row>> {
     let n = axes.len();
     let opts = LstsqOptions::default();
+    let unit = crate::algebra::sym3::unit_rows(axes);
+    let sigma = vec![1.0; n];
+    let input = crate::numeric::sweep::SweepInput {
+        unit: &unit,
+        sigma: &sigma,
+        exact: None,
+    };
     (0..=n - 3)
         .take_while(|&m| binomial(n, m) <= ROW_SET_LIMIT)
         .map(|m| {
             let f = failures(axes, m, &opts).map_err(|e| Error::Inconsistency(e.to_string()))?;
+            let sw = crate::numeric::sweep::sweep(&input, m, &Default::default());
+            let er = sw.er();
+            let singular_svd = f.singular.len() as u64;
+            let agree = match (er, f.e_r) {
+                (Some((a, e)), Some(b)) => (a - b).abs() <= e.max(1e-9 * b.abs().max(1.0)),
+                (None, _) => sw.singular_count == singular_svd,
+                _ => false,
+            };
+            if !agree || sw.singular_count != singular_svd {
+                return Err(Error::Inconsistency(format!(
+                    "E_R({n},{m}) of the best array: {er:?} ({} singular) by the sweep, {:?} ({singular_svd} singular) by SVD",
+                    sw.singular_count, f.e_r
+                )));
+            }
+            let worst = sw.worst_et();
             Ok(Row {
                 m,
-                er: f.e_r,
+                er: er.map(|x| x.0),
+                er_bound: er.map_or(0.0, |x| x.1),
                 bound: 3.0 / ((n - m) as f64).sqrt(),
-                worst: f.worst,
+                worst: sw.worst.as_ref().zip(worst).map(|((s, _), w)| (s.clone(), w.0)),
+                worst_bound: worst.map_or(0.0, |x| x.1),
             })
         })
         .collect()
