@@ -3,6 +3,7 @@ mod accuracy;
 mod algebra;
 mod analyze;
 mod bin;
+mod certified;
 mod checker;
 mod claims_files;
 mod cli;
