@@ -38,3 +38,4 @@ pub mod error;
 pub mod numeric;
 pub mod outputs;
 pub mod paper;
+pub mod words;

@@ -26,10 +26,10 @@ use super::tower::Surd;
 use num_rational::BigRational;
 
 /// Digits of one number literal (before and after the decimal point).
-pub const MAX_LITERAL_DIGITS: usize = 60;
+pub const MAX_LITERAL_DIGITS: usize = 310;
 
 /// Bits of any numerator or denominator in a value being evaluated.
-pub const MAX_BITS: u64 = 512;
+pub const MAX_BITS: u64 = 2048;
 
 /// Square roots adjoined to one tower.
 pub const MAX_TOWER_DEPTH: usize = 4;

@@ -432,6 +432,24 @@ fn float_check(
     singular: &[SingularAngle],
     sigma: Option<&[f64]>,
 ) -> Result<FloatCheck> {
+    // Weights (σ_max/σⱼ)² past the normal f64 range cannot be formed: the
+    // float route cannot weigh such an array, so the comparison is skipped.
+    if let Some(sig) = sigma {
+        let (lo, hi) = sig
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+        let w = (hi / lo) * (hi / lo);
+        if !(lo.is_normal() && w.is_normal()) {
+            return Ok(FloatCheck {
+                points: 0,
+                max_rel_diff: 0.0,
+                tolerance: FLOAT_TOLERANCE,
+                skipped: Some(format!(
+                    "σ from {lo:e} to {hi:e}: the weights (σ_max/σ)² lie outside the normal f64 range, so the float route cannot weigh this array"
+                )),
+            });
+        }
+    }
     let opts = numeric::LstsqOptions {
         sigma,
         ..Default::default()

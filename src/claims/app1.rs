@@ -101,7 +101,7 @@ fn values(ctx: &Ctx, id: &str, equations: &[u32]) -> CheckResult {
         let bad = rows.iter().filter(|r| r["equal"] == false).count() as u64;
         format!(
             "{} of {eqs} differ from the derivation",
-            crate::outputs::words::count(bad, "value", "values")
+            crate::words::count(bad, "value", "values")
         )
     };
     Ok(ClaimResult::new(

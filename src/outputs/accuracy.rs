@@ -1,7 +1,7 @@
 //! `redimu accuracy SYSTEM`: the report as text and as JSON.
 
 use super::exact_text::dec;
-use super::words::count;
+use crate::words::count;
 use crate::algebra::algebraic::sqrt_text;
 use crate::algebra::{Surd, ToF64};
 use crate::analyses::accuracy_report::{AccuracyReport, ByFailures, TowerKind};

@@ -1,7 +1,7 @@
 //! `redimu analyze FILE`: the report as text and as JSON.
 
 use super::csv::{field, num, table};
-use super::words::count;
+use crate::words::count;
 use crate::algebra::ToF64;
 use crate::analyses::analyze::AnalyzeReport;
 use crate::analyses::part_failures::PartReport;

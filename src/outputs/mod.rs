@@ -18,4 +18,4 @@ pub mod parity;
 pub mod plot;
 pub mod reliability;
 pub mod verify;
-pub mod words;
+

@@ -136,7 +136,7 @@ pub fn human(r: &DesignReport) -> String {
         s,
         "{} of {} reached the best value (within a relative 1e-6); the best is from start {}",
         res.hits(),
-        super::words::count(res.starts.len() as u64, "start", "starts"),
+        crate::words::count(res.starts.len() as u64, "start", "starts"),
         res.start + 1
     );
     let _ = writeln!(

@@ -1,6 +1,6 @@
 //! The `parity` command's output: readable text and the JSON of the contract.
 
-use super::words::count;
+use crate::words::count;
 use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
 use crate::algebra::expr::surd_text;
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};

@@ -27,7 +27,7 @@ pub fn human(results: &[ClaimResult]) -> String {
     let _ = writeln!(
         out,
         "\n{}: {} holds, {} fails, {} conditional",
-        super::words::count(results.len() as u64, "claim", "claims"),
+        crate::words::count(results.len() as u64, "claim", "claims"),
         count(Verdict::Holds),
         count(Verdict::Fails),
         count(Verdict::Conditional)

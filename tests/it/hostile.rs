@@ -59,10 +59,10 @@ const CASES: &[Case] = &[
     Case { files: &[("a.toml", arr!("\"((2^1000)^1000)^1000\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "over the budget", "bits"] },
     Case { files: &[("a.toml", arr!("\"sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(2))))))))))\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "over the budget", "square roots"] },
     Case { files: &[("a.toml", arr!("\"sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11)+sqrt(13)+sqrt(17)+sqrt(19)\""))], args: &["analyze", "a.toml"], status: 2, words: &["over the budget", "square roots"] },
-    Case { files: &[("a.toml", arr!("\"1234567890123456789012345678901234567890123456789012345678901234567890\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "70 digits", "over the budget"] },
+    Case { files: &[("a.toml", arr!("\"12345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890123456789012345678901234567890\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "320 digits", "over the budget"] },
     Case { files: &[("a.toml", arr!("\"root((x^1000)^1000-2,1,2)\""))], args: &["analyze", "a.toml"], status: 2, words: &["over the budget"] },
     Case { files: &[], args: &["parity", "6S", "--u", "(((1/2)^1000)^1000)^1000"], status: 2, words: &["--u", "over the budget"] },
-    Case { files: &[], args: &["parity", "6S", "--u", "1/99999999999999999999999999999999999999999999999999999999999999999999999999"], status: 2, words: &["--u", "digits"] },
+    Case { files: &[], args: &["parity", "6S", "--u", "1/9999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999999"], status: 2, words: &["--u", "digits"] },
     Case { files: &[], args: &["analyze", "/dev/zero"], status: 2, words: &["/dev/zero", "not a regular file"] },
     Case { files: &[], args: &["analyze", "."], status: 2, words: &["a folder"] },
     Case { files: &[("a.toml", "[[cone]]\nn = 40\nhalf_angle_deg = 50.3\n")], args: &["analyze", "a.toml", "--limit", "18446744073709551615"], status: 2, words: &["--limit", "between 1 and"] },
@@ -266,6 +266,7 @@ fn fuzz_in_process_within_bounds() {
             limit: 2000,
             seed: 1,
         },
+        ..Default::default()
     };
     for _ in 0..cases {
         let src = &sources[usize::arbitrary_in(&mut g, sources.len())];
@@ -295,5 +296,23 @@ fn fuzz_in_process_within_bounds() {
     );
     if let Some(k) = peak {
         assert!(k < PEAK_BOUND_KIB, "peak resident memory {k} KiB");
+    }
+}
+
+/// The budget table of docs/input.md is the budget the code enforces.
+#[test]
+fn budget_table_in_input_md_is_the_code() {
+    use redimu::algebra::budget::*;
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/input.md"))
+        .expect("docs/input.md");
+    for row in [
+        format!("| digits of one number literal | {MAX_LITERAL_DIGITS} |"),
+        format!("| bits of any numerator or denominator of a value being evaluated | {MAX_BITS} |"),
+        format!("| square roots adjoined to the tower (its degree is 2^depth) | {MAX_TOWER_DEPTH} |"),
+        format!("| degree in u (or x) of a polynomial or rational function | {MAX_DEGREE} |"),
+        format!("| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"),
+        format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
+    ] {
+        assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
     }
 }

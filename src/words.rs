@@ -3,7 +3,7 @@
 /// `n` and the noun in the number `n` asks for.
 ///
 /// ```
-/// use redimu::outputs::words::count;
+/// use redimu::words::count;
 /// assert_eq!(count(1u32, "failure set", "failure sets"), "1 failure set");
 /// assert_eq!(count(0u64, "axis", "axes"), "0 axes");
 /// ```
