@@ -185,6 +185,8 @@ pub struct UserArray {
     pub failure_rates: Vec<Q>,
     /// The failure group of each sensor (`group`), `None` outside any.
     pub groups: Vec<Option<String>>,
+    /// Each `[[triad]]` in file order: its name prefix and its three sensors (x, y, z).
+    pub triads: Vec<(String, [usize; 3])>,
 }
 
 impl UserArray {
@@ -272,6 +274,8 @@ struct Raw {
     rate: Option<Spanned<Value>>,
     /// The part it fails with (`group`).
     group: Option<Spanned<String>>,
+    /// The `[[triad]]` it belongs to (index and name prefix), if any.
+    triad: Option<(usize, String)>,
 }
 
 /// Reads and checks an array file. Every problem is an [`Error::Input`] naming
@@ -338,6 +342,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
             sigma: s.sigma.clone(),
             rate: s.failure_rate.clone(),
             group: s.group.clone(),
+            triad: None,
         });
     }
     for (i, c) in doc.cone.iter().enumerate() {
@@ -386,6 +391,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 sigma: c.sigma.clone(),
                 rate: c.failure_rate.clone(),
                 group: c.group.clone(),
+                triad: None,
             });
         }
     }
@@ -442,6 +448,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 sigma: t.sigma.clone(),
                 rate: t.failure_rate.clone(),
                 group: t.group.clone(),
+                triad: Some((i, prefix.clone())),
             });
         }
     }
@@ -466,6 +473,7 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
                 sigma: s.sigma.clone(),
                 rate: s.failure_rate.clone(),
                 group: s.group.clone(),
+                triad: None,
             });
         }
     }
@@ -511,6 +519,15 @@ fn build(
     }
     let sensors: Vec<String> = raws.iter().map(|r| r.name.clone()).collect();
     let groups = check_group_names(cx, &raws)?;
+    let mut triads: Vec<(String, [usize; 3])> = Vec::new();
+    for (j, r) in raws.iter().enumerate() {
+        if let Some((i, name)) = &r.triad {
+            match triads.get_mut(*i) {
+                Some((_, s)) => s[j - s[0]] = j,
+                None => triads.push((name.clone(), [j; 3])),
+            }
+        }
+    }
     let exact = raws.iter().all(|r| r.axis.iter().all(Value::is_exact));
     let mut tower = Tower::new();
     // σ and λ, exactly.
@@ -607,6 +624,7 @@ fn build(
             sigma_f64,
             failure_rates: rates,
             groups,
+            triads,
         };
         check_some_part_tolerable(cx, &arr)?;
         return Ok(arr);
@@ -672,6 +690,7 @@ fn build(
         sigma_f64,
         failure_rates: rates,
         groups,
+        triads,
     };
     check_some_part_tolerable(cx, &arr)?;
     Ok(arr)

@@ -13,6 +13,7 @@ pub mod optimize;
 pub mod parity;
 pub mod plot;
 pub mod reliability;
+pub mod rigid;
 pub mod verify;
 
 /// Writes `text` to `path` through a temporary file beside it and a rename, so that an

@@ -321,6 +321,59 @@ pub fn array_file(r: &DesignReport, command: &str) -> crate::error::Result<Strin
 /// The objective when none is given.
 pub const DEFAULT_OBJECTIVE: &str = "er(1)";
 
+/// The objective of `--rigid` when none is given.
+pub const DEFAULT_RIGID_OBJECTIVE: &str = "parts(1)";
+
+/// A progress bar on standard error unless `--quiet` or `--json`.
+fn progress_bar(a: &Args) -> indicatif::ProgressBar {
+    let bar = if !a.quiet && !a.json {
+        indicatif::ProgressBar::new(0)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:32} {pos}/{len} starts {elapsed}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar
+}
+
+/// `optimize FILE --rigid`: the search over one rotation per [[triad]].
+fn run_rigid(a: &Args, objective: &Objective) -> crate::error::Result<String> {
+    use crate::analyses::design::target::Target;
+    use crate::error::Error;
+    let t = a.target.as_deref().ok_or_else(|| {
+        Error::Usage("--rigid needs a TARGET: an array file of [[triad]]s".into())
+    })?;
+    let Target::File(arr) = Target::open(t)? else {
+        return Err(Error::Usage(format!(
+            "--rigid needs an array file of [[triad]]s; '{t}' is a paper system"
+        )));
+    };
+    if let Some(path) = &a.write {
+        check_writable(path)?;
+    }
+    let bar = progress_bar(a);
+    let report = crate::analyses::design::rigid::run(&arr, objective, &a.options(), &mut |d, n| {
+        bar.set_length(n as u64);
+        bar.set_position(d as u64);
+    });
+    bar.finish_and_clear();
+    let report = report?;
+    let text = if a.json {
+        super::cli::print_json(&super::rigid::json(&report))?
+    } else {
+        super::rigid::human(&report)
+    };
+    if let Some(path) = &a.write {
+        super::write_atomically(
+            path,
+            &super::rigid::array_file(&report, &a.command(objective)),
+        )?;
+    }
+    Ok(text)
+}
+
 /// The arguments of `redimu optimize`; `None` is "not given".
 #[derive(clap::Args, Clone, Debug, Default)]
 pub struct Args {
@@ -334,8 +387,13 @@ pub struct Args {
     /// Search over the sphere even when TARGET is a one-parameter family.
     #[arg(long)]
     pub sphere: bool,
-    /// er(M), worst, worst(K), parity, or a weighted sum such as "er(1) + 0.5*parity"
-    /// [default: er(1)].
+    /// TARGET is a file of [[triad]]s: turn each triad as a rigid body (one rotation
+    /// each) and compare with the free-axis optimum of the same n [default objective
+    /// with --rigid: parts(1)].
+    #[arg(long, conflicts_with_all = ["n", "sphere"])]
+    pub rigid: bool,
+    /// er(M), parts(M) (M failed parts of a file's failure groups), worst, worst(K),
+    /// parity, or a weighted sum such as "er(1) + 0.5*parity" [default: er(1)].
     #[arg(long, value_name = "EXPR")]
     pub objective: Option<String>,
     /// Random starts [default: 32; at most 1000000].
@@ -356,7 +414,7 @@ pub struct Args {
         long,
         value_name = "FILE",
         conflicts_with_all = [
-        "target", "n", "sphere", "objective", "starts", "seed", "iters", "write", "json"
+        "target", "n", "sphere", "rigid", "objective", "starts", "seed", "iters", "write", "json"
         ]
     )]
     pub table: Option<std::path::PathBuf>,
@@ -388,6 +446,9 @@ impl Args {
             if self.sphere {
                 c += " --sphere";
             }
+            if self.rigid {
+                c += " --rigid";
+            }
         }
         if let Some(n) = self.n {
             c += &format!(" --n {n}");
@@ -417,14 +478,26 @@ fn check_writable(path: &std::path::Path) -> crate::error::Result<()> {
 
 /// Runs `redimu optimize` and returns what it prints.
 pub fn run(a: &Args) -> crate::error::Result<String> {
-    use crate::analyses::design::report::{run as search, Request};
+    use crate::analyses::design::report::{run_with_parts, Request};
     use crate::analyses::design::target::Target;
     use crate::error::Error;
-    let objective_text = a.objective.as_deref().unwrap_or(DEFAULT_OBJECTIVE);
+    let default = if a.rigid {
+        DEFAULT_RIGID_OBJECTIVE
+    } else {
+        DEFAULT_OBJECTIVE
+    };
+    let objective_text = a.objective.as_deref().unwrap_or(default);
     let objective = Objective::parse(objective_text).map_err(Error::Usage)?;
     let mut given: Vec<(String, Vec<[f64; 3]>)> = Vec::new();
+    let mut parts: Vec<Vec<usize>> = Vec::new();
+    if a.rigid {
+        return run_rigid(a, &objective);
+    }
     if let Some(t) = &a.target {
         let tg = Target::open(t)?;
+        if let Target::File(f) = &tg {
+            parts = f.parts().into_iter().map(|p| p.sensors).collect();
+        }
         if tg.is_family() && !a.sphere {
             let search_only = [
                 (a.n.is_some(), "--n"),
@@ -476,16 +549,8 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         given,
         options: a.options(),
     };
-    let bar = if !a.quiet && !a.json {
-        indicatif::ProgressBar::new(0)
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:32} {pos}/{len} starts {elapsed}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    let report = search(&req, &mut |done, total| {
+    let bar = progress_bar(a);
+    let report = run_with_parts(&req, &parts, &mut |done, total| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     });

@@ -1,5 +1,6 @@
 //! The failure sets an objective visits, enumerated once per search (eq 37) and stored
-//! flat, so that an evaluation allocates nothing per set.
+//! flat, so that an evaluation allocates nothing per set: the sets of m failed sensors,
+//! and the sets of m failed parts ([`crate::array::parts`]) as the sensors each loses.
 
 use crate::array::failure_sets::{binomial, combinations};
 
@@ -11,6 +12,9 @@ pub const MAX_SETS: u128 = 200_000;
 pub struct FailureTable {
     n: usize,
     by_m: Vec<Vec<u16>>,
+    /// For m = 0 … the most part failures asked for: the sensors lost by each set of m
+    /// failed parts, flat, and where each set starts (one more entry than sets).
+    parts_by_m: Vec<(Vec<u16>, Vec<usize>)>,
 }
 
 impl FailureTable {
@@ -31,7 +35,63 @@ impl FailureTable {
                     .collect()
             })
             .collect();
-        Ok(FailureTable { n, by_m })
+        Ok(FailureTable {
+            n,
+            by_m,
+            parts_by_m: Vec::new(),
+        })
+    }
+
+    /// The table with the sets of m = 0 … `kmax` failed parts added, `parts` the sensors
+    /// of each part (every sensor in exactly one). An error when some set of at most
+    /// `kmax` failed parts leaves fewer than three sensors, or the sets exceed
+    /// [`MAX_SETS`] with those already held.
+    pub fn with_parts(mut self, parts: &[Vec<usize>], kmax: usize) -> Result<FailureTable, String> {
+        let k = parts.len();
+        let held: u128 = self
+            .by_m
+            .iter()
+            .enumerate()
+            .map(|(m, s)| if m == 0 { 1 } else { (s.len() / m) as u128 })
+            .sum();
+        let total: u128 = held + (0..=kmax).map(|m| binomial(k, m)).sum::<u128>();
+        if total > MAX_SETS {
+            return Err(format!(
+                "{k} parts with up to {kmax} failed visit {total} failure sets per evaluation \
+                 (at most {MAX_SETS}): choose terms with fewer failures"
+            ));
+        }
+        self.parts_by_m = (0..=kmax)
+            .map(|m| {
+                let mut flat = Vec::new();
+                let mut starts = vec![0];
+                for failed in combinations(k, m) {
+                    let lost: usize = failed.iter().map(|&p| parts[p].len()).sum();
+                    if self.n - lost < 3 {
+                        return Err(format!(
+                            "parts({m}): losing {m} of the {k} parts can leave {} sensors, \
+                             fewer than three",
+                            self.n - lost
+                        ));
+                    }
+                    flat.extend(
+                        failed
+                            .iter()
+                            .flat_map(|&p| parts[p].iter().map(|&j| j as u16)),
+                    );
+                    starts.push(flat.len());
+                }
+                Ok((flat, starts))
+            })
+            .collect::<Result<_, String>>()?;
+        Ok(self)
+    }
+
+    /// The sets of m failed parts, each as the sensors it loses (m = 0: one empty set),
+    /// or `None` when the table holds no part sets for m.
+    pub fn part_sets(&self, m: usize) -> Option<impl Iterator<Item = &[u16]> + Clone> {
+        let (flat, starts) = self.parts_by_m.get(m)?;
+        Some(starts.windows(2).map(move |w| &flat[w[0]..w[1]]))
     }
 
     /// n.

@@ -6,6 +6,10 @@
 //!
 //! * `er(m)`: E_R(n,m) = √(mean over the C(n,m) failure sets F of tr G_F⁻¹)
 //!   (eqs 47–55), with G_F = Σ_{j∉F} aⱼaⱼᵀ; it is at least 3/√(n − m).
+//! * `parts(m)`: E_R over m failed parts ([`crate::array::parts`]) = √(mean over the
+//!   C(K,m) sets P of m of the K parts of tr G_S(P)⁻¹), S(P) the sensors the parts in P
+//!   leave; with every sensor a part of its own it is `er(m)`. It is at least
+//!   √(mean_P 9/|S(P)|) (tr G⁻¹ ≥ 9/tr G for k unit axes).
 //! * `worst(K)` (`worst` = `worst(n−3)`): max over m = 0 … K of the efficiency loss
 //!   r_m = E_R(n,m)·√(n − m)/3 ≥ 1. The raw E_R grows with m, so an unscaled maximum
 //!   would only ever see m = K.
@@ -21,7 +25,8 @@
 //!
 //! Gradients (unit weights, a the unit axes, K = G⁻¹):
 //! * ∂ tr G_F⁻¹/∂aⱼ = −2 G_F⁻² aⱼ for every survivor j ∉ F, so with T = Σ_F G_F⁻² and
-//!   Uⱼ = Σ_{F∋j} G_F⁻²: ∂(Σ_F tr G_F⁻¹)/∂aⱼ = −2 (T − Uⱼ) aⱼ.
+//!   Uⱼ = Σ_{F∋j} G_F⁻²: ∂(Σ_F tr G_F⁻¹)/∂aⱼ = −2 (T − Uⱼ) aⱼ (F the sensors lost, for
+//!   `er` and `parts` alike).
 //! * for f(P) with df = Σ_ij W_ij dP_ij (W symmetric): ∂f/∂A = −2 P W A K.
 
 use super::failure_table::FailureTable;
@@ -67,6 +72,8 @@ pub const MAX_AXES: usize = 256;
 pub enum Term {
     /// E_R(n, m).
     Er(usize),
+    /// E_R over m failed parts.
+    Parts(usize),
     /// max over m ≤ K of E_R(n,m)·√(n−m)/3; `None` is K = n − 3.
     Worst(Option<usize>),
     /// The parity-column index max |cos|.
@@ -77,6 +84,7 @@ impl fmt::Display for Term {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Term::Er(m) => write!(f, "er({m})"),
+            Term::Parts(m) => write!(f, "parts({m})"),
             Term::Worst(None) => write!(f, "worst"),
             Term::Worst(Some(k)) => write!(f, "worst({k})"),
             Term::Parity => write!(f, "parity"),
@@ -153,13 +161,18 @@ impl Objective {
             };
             let term = if atom.starts_with("er") {
                 Term::Er(arg("er")?.ok_or_else(|| at("er needs a number of failures: er(M)"))?)
+            } else if atom.starts_with("parts") {
+                Term::Parts(
+                    arg("parts")?
+                        .ok_or_else(|| at("parts needs a number of failed parts: parts(M)"))?,
+                )
             } else if atom.starts_with("worst") {
                 Term::Worst(arg("worst")?)
             } else if atom == "parity" {
                 Term::Parity
             } else {
                 return Err(at(&format!(
-                    "unknown term '{atom}' (expected er(M), worst, worst(K) or parity)"
+                    "unknown term '{atom}' (expected er(M), parts(M), worst, worst(K) or parity)"
                 )));
             };
             match terms.iter_mut().find(|(_, t)| *t == term) {
@@ -188,10 +201,41 @@ impl Objective {
             .map(|(_, t)| match t {
                 Term::Er(m) => *m,
                 Term::Worst(k) => k.unwrap_or(top),
-                Term::Parity => 0,
+                Term::Parity | Term::Parts(_) => 0,
             })
             .max()
             .unwrap_or(0)
+    }
+
+    /// The largest number of failed parts the objective looks at (`parts(m)`), if any.
+    pub fn max_part_failures(&self) -> Option<usize> {
+        self.terms
+            .iter()
+            .filter_map(|(_, t)| match t {
+                Term::Parts(m) => Some(*m),
+                _ => None,
+            })
+            .max()
+    }
+
+    /// The failure table for n sensors in the parts `parts` (the sensors of each; empty:
+    /// every sensor a part of its own), after [`Objective::check`].
+    pub fn table(&self, n: usize, parts: &[Vec<usize>]) -> Result<FailureTable, String> {
+        self.check(n)?;
+        let table = FailureTable::new(n, self.max_failures(n))?;
+        let Some(k) = self.max_part_failures() else {
+            return Ok(table);
+        };
+        let single: Vec<Vec<usize>> = (0..n).map(|j| vec![j]).collect();
+        let parts = if parts.is_empty() { &single[..] } else { parts };
+        if k >= parts.len() {
+            return Err(format!(
+                "parts({k}): the array has {} parts, so at most {} may fail",
+                parts.len(),
+                parts.len().saturating_sub(1)
+            ));
+        }
+        table.with_parts(parts, k)
     }
 
     /// Failure sets one evaluation visits for n axes (Σ over terms).
@@ -204,7 +248,7 @@ impl Objective {
                 Term::Worst(k) => (0..=k.unwrap_or(n.saturating_sub(3)))
                     .map(|m| binomial(n, m))
                     .sum(),
-                Term::Parity => 0,
+                Term::Parity | Term::Parts(_) => 0,
             })
             .fold(0u128, |a, b| a.saturating_add(b))
     }
@@ -269,6 +313,9 @@ impl Objective {
             }
             let v = match t {
                 Term::Er(m) => er(table, unit, *m, want.then_some(&mut scratch[..]))?,
+                Term::Parts(m) => {
+                    er_over(unit, table.part_sets(*m)?, want.then_some(&mut scratch[..]))?
+                }
                 Term::Worst(k) => worst(
                     table,
                     unit,
@@ -291,24 +338,38 @@ impl Objective {
     }
 }
 
-/// E_R(n,m) = √(mean_F tr G_F⁻¹), with ∂E_R/∂aⱼ added into `grad`.
+/// E_R(n,m) = √(mean_F tr G_F⁻¹) over the m-sets F of failed sensors, with ∂E_R/∂aⱼ
+/// added into `grad`.
 pub fn er(
     table: &FailureTable,
     unit: &[[f64; 3]],
     m: usize,
     grad: Option<&mut [[f64; 3]]>,
 ) -> Option<f64> {
+    if m == 0 {
+        er_over(unit, std::iter::once(&[][..]), grad)
+    } else {
+        er_over(unit, table.sets(m).chunks_exact(m), grad)
+    }
+}
+
+/// √(mean_F tr G_F⁻¹) over the sets F of lost sensors `sets`, with its gradient
+/// −(1/(E_R·count)) (T − Uⱼ) aⱼ added into `grad` (T, Uⱼ as in the module doc); `None`
+/// when some G_F is singular or there is no set.
+pub fn er_over<'a>(
+    unit: &[[f64; 3]],
+    sets: impl Iterator<Item = &'a [u16]>,
+    grad: Option<&mut [[f64; 3]]>,
+) -> Option<f64> {
     let n = unit.len();
     let rows: Vec<Sym3> = unit.iter().map(|a| sym3::outer(a, 1.0)).collect();
     let g = rows.iter().fold([0.0; 6], |acc, r| sym3::add(&acc, r));
-    let sets = table.sets(m);
-    let count = sets.len() / m.max(1);
-    let count = if m == 0 { 1 } else { count };
+    let mut count = 0usize;
     let mut sum = 0.0;
     let mut t_all = [0.0; 6];
     let mut u = vec![[0.0; 6]; if grad.is_some() { n } else { 0 }];
-    for k in 0..count {
-        let f = &sets[k * m..(k + 1) * m];
+    for f in sets {
+        count += 1;
         let gf = f
             .iter()
             .fold(g, |acc, &j| sym3::sub(&acc, &rows[j as usize]));
@@ -321,6 +382,9 @@ pub fn er(
                 u[j as usize] = sym3::add(&u[j as usize], &k2);
             }
         }
+    }
+    if count == 0 {
+        return None;
     }
     let er = (sum / count as f64).sqrt();
     if let Some(grad) = grad {

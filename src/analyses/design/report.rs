@@ -106,14 +106,23 @@ impl DesignReport {
     }
 }
 
-/// The lower bound of an objective for n axes.
-pub fn lower_bound(objective: &Objective, n: usize) -> f64 {
+/// The lower bound of an objective for the n = `table.n()` axes of `table`.
+pub fn lower_bound(objective: &Objective, table: &FailureTable) -> f64 {
+    let n = table.n();
     objective
         .terms
         .iter()
         .map(|(w, t)| {
             w * match t {
                 Term::Er(m) => 3.0 / ((n - m) as f64).sqrt(),
+                Term::Parts(m) => {
+                    let (count, sum) = table.part_sets(*m).map_or((1, f64::NAN), |sets| {
+                        sets.fold((0, 0.0), |(c, s), f| {
+                            (c + 1, s + 9.0 / (n - f.len()) as f64)
+                        })
+                    });
+                    (sum / count as f64).sqrt()
+                }
                 Term::Worst(_) => 1.0,
                 Term::Parity => parity_bound(n),
             }
@@ -123,10 +132,21 @@ pub fn lower_bound(objective: &Objective, n: usize) -> f64 {
 
 /// Runs the search and builds the report; `progress(done, total)` after each start.
 pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<DesignReport> {
+    run_with_parts(req, &[], progress)
+}
+
+/// [`run`] for sensors that fail in `parts` (the sensors of each; empty: each alone),
+/// which the `parts(m)` terms follow. With a part of several sensors the paper's
+/// arrays are not compared (their sensors form no such parts).
+pub fn run_with_parts(
+    req: &Request,
+    parts: &[Vec<usize>],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<DesignReport> {
     let n = req.n;
     let obj = &req.objective;
-    obj.check(n).map_err(Error::Usage)?;
-    let table = FailureTable::new(n, obj.max_failures(n)).map_err(Error::Usage)?;
+    let table = obj.table(n, parts).map_err(Error::Usage)?;
+    let grouped = obj.max_part_failures().is_some() && parts.iter().any(|p| p.len() > 1);
     let given: Vec<Vec<[f64; 3]>> = req.given.iter().map(|(_, a)| a.clone()).collect();
     if let Some((name, a)) = req.given.iter().find(|(_, a)| a.len() != n) {
         return Err(Error::Usage(format!(
@@ -137,7 +157,7 @@ pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<Desi
     let result = search(obj, &table, &given, &req.options, progress).map_err(Error::Usage)?;
     let rows = rows(&result.axes)?;
     let cross_checked = cross_check(obj, &table, &result.axes, &rows)?;
-    let bound = lower_bound(obj, n);
+    let bound = lower_bound(obj, &table);
     if result.value < bound * (1.0 - 1e-12) {
         return Err(Error::Inconsistency(format!(
             "the best value {} of {obj} is below its lower bound {bound}",
@@ -168,7 +188,11 @@ pub fn run(req: &Request, progress: &mut dyn FnMut(usize, usize)) -> Result<Desi
         parity_index: parity,
         cross_checked,
         parity_bound: (n >= 4).then(|| parity_bound(n)),
-        baselines: baselines(obj, &table),
+        baselines: if grouped {
+            Vec::new()
+        } else {
+            baselines(obj, &table)
+        },
         given: req
             .given
             .iter()
@@ -214,7 +238,7 @@ fn cross_check(
         .flat_map(|(_, t)| match t {
             Term::Er(m) => vec![*m],
             Term::Worst(k) => (0..=k.unwrap_or(n - 3)).collect(),
-            Term::Parity => vec![],
+            Term::Parity | Term::Parts(_) => vec![],
         })
         .collect();
     ms.sort_unstable();

@@ -10,6 +10,9 @@
 //! p = 10, 10², …, 10⁵ of its log-sum-exp smoothing, each warm-started from the best
 //! point the last evaluated. A start ends at whichever of its start and its stage ends
 //! has the lowest exact (unsmoothed) value, so a search is never worse than its starts.
+//!
+//! The same search runs over any [`Space`] whose points give the n axes: [`Sphere`] is
+//! the one above; [`super::rigid`] moves rigid triads by one rotation each.
 
 use super::failure_table::FailureTable;
 use super::objective::Objective;
@@ -69,6 +72,8 @@ pub struct SearchResult {
     pub axes: Vec<[f64; 3]>,
     /// Their exact objective value.
     pub value: f64,
+    /// The point of the search space they are at (for [`Sphere`], the axes flat).
+    pub point: Vec<f64>,
     /// The index of the start that found them (given starts first).
     pub start: usize,
     /// Every start, in order.
@@ -112,6 +117,50 @@ pub fn unit_of(x: &[f64]) -> Option<Vec<[f64; 3]>> {
         .collect()
 }
 
+/// A search space: points x ∈ ℝ^d that give n unit axes a(x), the gradient pulled back
+/// by the chain rule ∂f/∂x = (∂a/∂x)ᵀ ∂f/∂a, and seeded random points.
+pub trait Space {
+    /// The unit axes at x, `None` where x gives none (a zero axis, a non-finite entry).
+    fn axes(&self, x: &[f64]) -> Option<Vec<[f64; 3]>>;
+    /// ∂f/∂x at x from ∂f/∂a at the axes of x.
+    fn pull_back(&self, x: &[f64], grad_axes: &[[f64; 3]]) -> Vec<f64>;
+    /// A random point (the random starts).
+    fn random(&self, rng: &mut Pcg64Mcg) -> Vec<f64>;
+    /// The representative of x kept between stages (x scaled to unit length pieces).
+    fn normalise(&self, x: &[f64]) -> Option<Vec<f64>>;
+}
+
+/// n free axes: x ∈ ℝ³ⁿ, aⱼ = xⱼ/‖xⱼ‖, ∂f/∂xⱼ = (I − aⱼaⱼᵀ) ∂f/∂aⱼ / ‖xⱼ‖.
+pub struct Sphere {
+    /// n.
+    pub n: usize,
+}
+
+impl Space for Sphere {
+    fn axes(&self, x: &[f64]) -> Option<Vec<[f64; 3]>> {
+        unit_of(x)
+    }
+    fn pull_back(&self, x: &[f64], grad_axes: &[[f64; 3]]) -> Vec<f64> {
+        let mut g = vec![0.0; x.len()];
+        for (j, ga) in grad_axes.iter().enumerate() {
+            let xj = &x[3 * j..3 * j + 3];
+            let r = (xj[0] * xj[0] + xj[1] * xj[1] + xj[2] * xj[2]).sqrt();
+            let a = [xj[0] / r, xj[1] / r, xj[2] / r];
+            let d = a[0] * ga[0] + a[1] * ga[1] + a[2] * ga[2];
+            for c in 0..3 {
+                g[3 * j + c] = (ga[c] - d * a[c]) / r;
+            }
+        }
+        g
+    }
+    fn random(&self, rng: &mut Pcg64Mcg) -> Vec<f64> {
+        random_axes(rng, self.n).into_iter().flatten().collect()
+    }
+    fn normalise(&self, x: &[f64]) -> Option<Vec<f64>> {
+        unit_of(x).map(|u| u.into_iter().flatten().collect())
+    }
+}
+
 /// ln f returned at a singular trial point (f = e¹⁰⁰⁰: above any value the objectives
 /// reach at a rank-3 point in f64).
 const SINGULAR_WALL: f64 = 1e3;
@@ -122,6 +171,7 @@ type Evaluation = (Vec<f64>, f64, Vec<f64>);
 /// The objective at one smoothing as an argmin problem, remembering the best point it
 /// evaluated (line-search trials included) and its last evaluation.
 struct Problem<'a> {
+    space: &'a dyn Space,
     objective: &'a Objective,
     table: &'a FailureTable,
     p: f64,
@@ -138,7 +188,10 @@ impl Problem<'_> {
             }
         }
         self.evaluations.set(self.evaluations.get() + 1);
-        let unit = unit_of(x).ok_or_else(|| argmin::core::Error::msg("zero axis"))?;
+        let unit = self
+            .space
+            .axes(x)
+            .ok_or_else(|| argmin::core::Error::msg("zero axis"))?;
         let mut ga = vec![[0.0; 3]; unit.len()];
         let Some(f) = self
             .objective
@@ -153,15 +206,12 @@ impl Problem<'_> {
         if !(f.is_finite() && f > 0.0) {
             return Err(argmin::core::Error::msg("not finite"));
         }
-        let mut g = vec![0.0; x.len()];
-        for (j, (a, ga)) in unit.iter().zip(&ga).enumerate() {
-            let xj = &x[3 * j..3 * j + 3];
-            let r = (xj[0] * xj[0] + xj[1] * xj[1] + xj[2] * xj[2]).sqrt();
-            let d = a[0] * ga[0] + a[1] * ga[1] + a[2] * ga[2];
-            for c in 0..3 {
-                g[3 * j + c] = (ga[c] - d * a[c]) / (r * f);
-            }
-        }
+        let g: Vec<f64> = self
+            .space
+            .pull_back(x, &ga)
+            .into_iter()
+            .map(|v| v / f)
+            .collect();
         let f = f.ln();
         if !(f.is_finite() && g.iter().all(|v| v.is_finite())) {
             return Err(argmin::core::Error::msg("not finite"));
@@ -191,25 +241,33 @@ impl Gradient for &Problem<'_> {
     }
 }
 
-/// Minimises from one start; returns the unit axes with the lowest exact value among the
-/// start and the end of every smoothing stage (so never worse than the start), and the
-/// evaluations.
+/// One start's end: the point, its axes, its exact value, the evaluations.
+type Descent = (Vec<f64>, Vec<[f64; 3]>, Option<f64>, u64);
+
+/// Minimises from one start; returns the point with the lowest exact value among the
+/// start and the end of every smoothing stage (so never worse than the start).
 fn descend(
+    space: &dyn Space,
     objective: &Objective,
     table: &FailureTable,
-    start: &[[f64; 3]],
+    start: &[f64],
     max_iters: u64,
-) -> (Vec<[f64; 3]>, Option<f64>, u64) {
+) -> Descent {
     let stages: &[f64] = if objective.is_minimax() {
         &[1e1, 1e2, 1e3, 1e4, 1e5]
     } else {
         &[f64::INFINITY]
     };
-    let mut kept = (start.to_vec(), objective.evaluate(table, start));
-    let mut x: Vec<f64> = start.iter().flatten().copied().collect();
+    let start_axes = space.axes(start).unwrap_or_default();
+    let start_value = (!start_axes.is_empty())
+        .then(|| objective.evaluate(table, &start_axes))
+        .flatten();
+    let mut kept = (start.to_vec(), start_axes, start_value);
+    let mut x: Vec<f64> = start.to_vec();
     let mut evaluations = 0;
     for &p in stages {
         let problem = Problem {
+            space,
             objective,
             table,
             p,
@@ -231,14 +289,15 @@ fn descend(
         if let Some((_, bx)) = problem.best.into_inner() {
             x = bx;
         }
-        let Some(u) = unit_of(&x) else { break };
+        let Some(nx) = space.normalise(&x) else { break };
+        let Some(u) = space.axes(&nx) else { break };
         let v = objective.evaluate(table, &u);
-        if v.is_some_and(|v| kept.1.is_none_or(|k| v < k)) {
-            kept = (u.clone(), v);
+        if v.is_some_and(|v| kept.2.is_none_or(|k| v < k)) {
+            kept = (nx.clone(), u, v);
         }
-        x = u.iter().flatten().copied().collect();
+        x = nx;
     }
-    (kept.0, kept.1, evaluations)
+    (kept.0, kept.1, kept.2, evaluations)
 }
 
 /// The multi-start search for n = `table.n()` axes (the objective checked against n and
@@ -251,7 +310,30 @@ pub fn search(
     opts: &SearchOptions,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<SearchResult, String> {
-    let n = table.n();
+    let given: Vec<Vec<f64>> = given
+        .iter()
+        .map(|a| a.iter().flatten().copied().collect())
+        .collect();
+    search_in(
+        &Sphere { n: table.n() },
+        objective,
+        table,
+        &given,
+        opts,
+        progress,
+    )
+}
+
+/// The multi-start search over `space`: first the `given` points, then `opts.starts`
+/// random ones (a seeded PCG stream per start); `progress(done, total)` after each.
+pub fn search_in(
+    space: &dyn Space,
+    objective: &Objective,
+    table: &FailureTable,
+    given: &[Vec<f64>],
+    opts: &SearchOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<SearchResult, String> {
     if opts.starts > MAX_STARTS {
         return Err(format!(
             "{} random starts: at most {MAX_STARTS}",
@@ -262,7 +344,7 @@ pub fn search(
     if total == 0 {
         return Err("no start: give at least one start".into());
     }
-    let mut best: Option<(f64, Vec<[f64; 3]>, usize)> = None;
+    let mut best: Option<(f64, Vec<f64>, Vec<[f64; 3]>, usize)> = None;
     let mut starts = Vec::new();
     let mut evaluations = 0;
     for k in 0..total {
@@ -272,21 +354,23 @@ pub fn search(
             let r = (k - given.len()) as u64;
             let mut rng =
                 Pcg64Mcg::seed_from_u64(opts.seed ^ r.wrapping_mul(0x9E37_79B9_7F4A_7C15));
-            (StartKind::Random, random_axes(&mut rng, n))
+            (StartKind::Random, space.random(&mut rng))
         };
-        let (axes, value, e) = descend(objective, table, &start, opts.max_iters);
+        let (point, axes, value, e) = descend(space, objective, table, &start, opts.max_iters);
         evaluations += e;
         if let Some(v) = value {
-            if best.as_ref().is_none_or(|(b, _, _)| v < *b) {
-                best = Some((v, axes, k));
+            if best.as_ref().is_none_or(|(b, _, _, _)| v < *b) {
+                best = Some((v, point, axes, k));
             }
         }
         starts.push(StartResult { kind, value });
         progress(k + 1, total);
     }
-    let (value, axes, start) = best.ok_or_else(|| "every start stayed singular".to_string())?;
+    let (value, point, axes, start) =
+        best.ok_or_else(|| "every start stayed singular".to_string())?;
     Ok(SearchResult {
         axes,
+        point,
         value,
         start,
         starts,

@@ -4,7 +4,6 @@
 //! over the sphere — a family at the angle that minimises the objective over it.
 
 use super::baseline::best_angle;
-use super::failure_table::FailureTable;
 use super::objective::Objective;
 use crate::algebra::sym3::unit_rows;
 use crate::analyses::accuracy_report::{accuracy, AccuracyReport};
@@ -99,7 +98,11 @@ impl Target {
         if !self.is_family() {
             return Ok(self.at(45.0));
         }
-        let table = FailureTable::new(n, objective.max_failures(n)).map_err(Error::Usage)?;
+        let parts: Vec<Vec<usize>> = match self {
+            Target::File(f) => f.parts().into_iter().map(|p| p.sensors).collect(),
+            Target::System(_) => Vec::new(),
+        };
+        let table = objective.table(n, &parts).map_err(Error::Usage)?;
         let (deg, _, _) = best_angle(&|d| objective.evaluate(&table, &self.at(d)));
         Ok(self.at(deg))
     }

@@ -1,0 +1,177 @@
+//! `redimu optimize FILE --rigid`: the rigid-triad search as text and JSON, and the
+//! best orientations as an array file of [[triad]]s.
+
+use crate::analyses::design::rigid::RigidReport;
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or("undefined".into(), |v| format!("{v:.9}"))
+}
+
+/// The text report.
+pub fn human(r: &RigidReport) -> String {
+    let mut s = String::new();
+    let res = &r.result;
+    let n = res.axes.len();
+    let _ = writeln!(
+        s,
+        "optimize --rigid: '{}', {} triads (n = {n} axes), each turned as one body; objective {}",
+        r.name,
+        r.triads.len(),
+        r.objective
+    );
+    let _ = writeln!(
+        s,
+        "search: one unit quaternion per triad (the first triad fixed: the objectives do not \
+         change when the whole array turns), gradient by the chain rule;\n 1 given (the file's \
+         orientations) + {} random starts (seed {}), L-BFGS with Moré–Thuente line search, at \
+         most {} iterations a stage; {} evaluations",
+        r.options.starts, r.options.seed, r.options.max_iters, res.evaluations
+    );
+    let _ = writeln!(
+        s,
+        "{} of {} starts reached the best value (within a relative 1e-6); the best is from start {}",
+        res.hits(),
+        res.starts.len(),
+        res.start + 1
+    );
+    let _ = writeln!(
+        s,
+        "rigid best {:.9}   file's orientations {}   lower bound {:.9}",
+        res.value,
+        opt(r.file_value),
+        r.lower_bound
+    );
+    let free = r.free.result.value;
+    let _ = writeln!(
+        s,
+        "free axes, same objective and parts (the search over the sphere, {} starts): {free:.9}",
+        r.free.result.starts.len()
+    );
+    let _ = writeln!(
+        s,
+        "rigid / free = {:.9} (the cost of keeping each triad rigid: {:+.4} %)",
+        r.ratio_to_free(),
+        (r.ratio_to_free() - 1.0) * 100.0
+    );
+    if r.ratio_to_free() < 1.0 - 1e-9 {
+        let _ = writeln!(
+            s,
+            "note: the rigid value is below the free one, so the free search missed its \
+             optimum (free axes can take any rigid orientation): give it more --starts"
+        );
+    }
+    let _ = writeln!(s);
+    if !r.part_rows.is_empty() {
+        let _ = writeln!(
+            s,
+            "E_R over m failed parts at the rigid best (the part-failure analysis):"
+        );
+        for (m, er) in &r.part_rows {
+            let _ = writeln!(s, "  m = {m}  {}", opt(*er));
+        }
+    }
+    let _ = writeln!(
+        s,
+        "each triad's axes orthonormal to {:.1e} (max |aᵢ·aⱼ − δᵢⱼ|)",
+        r.orthonormality
+    );
+    let _ = writeln!(s);
+    let _ = writeln!(
+        s,
+        "the best orientations (quaternion w, x, y, z with w ≥ 0; axes x, y, z to 6 decimals):"
+    );
+    for t in &r.triads {
+        let q = t.quaternion;
+        let _ = writeln!(
+            s,
+            "  {}{}  q = ({:.6}, {:.6}, {:.6}, {:.6})",
+            t.name,
+            t.group
+                .as_ref()
+                .map_or(String::new(), |g| format!(" (group {g})")),
+            q[0],
+            q[1],
+            q[2],
+            q[3]
+        );
+        for (a, axis) in ["x", "y", "z"].iter().zip(&t.axes) {
+            let [x, y, z] = axis.map(|v| super::optimize::shown(v, 6));
+            let _ = writeln!(s, "    {a}  {x:>10.6} {y:>10.6} {z:>10.6}");
+        }
+    }
+    s
+}
+
+fn f(x: Option<f64>) -> Value {
+    x.map_or(Value::Null, |v| json!(v))
+}
+
+/// The JSON document.
+pub fn json(r: &RigidReport) -> Value {
+    let res = &r.result;
+    json!({
+        "name": r.name,
+        "rigid": true,
+        "n": res.axes.len(),
+        "objective": r.objective.to_string(),
+        "seed": r.options.seed,
+        "random_starts": r.options.starts,
+        "max_iters": r.options.max_iters,
+        "evaluations": res.evaluations,
+        "value": res.value,
+        "file_value": f(r.file_value),
+        "lower_bound": r.lower_bound,
+        "hits": res.hits(),
+        "best_start": res.start,
+        "starts": res.starts.iter().map(|s| f(s.value)).collect::<Vec<_>>(),
+        "triads": r.triads.iter().map(|t| json!({
+            "name": t.name,
+            "group": t.group,
+            "quaternion": t.quaternion,
+            "axes": t.axes,
+        })).collect::<Vec<_>>(),
+        "orthonormality": r.orthonormality,
+        "parts_er_f64": r.part_rows.iter().map(|(m, e)| json!({"m": m, "er_f64": f(*e)})).collect::<Vec<_>>(),
+        "free": {
+            "value": r.free.result.value,
+            "starts": r.free.result.starts.len(),
+            "axes": r.free.axes,
+        },
+        "rigid_over_free": r.ratio_to_free(),
+    })
+}
+
+/// The best orientations as an array file of [[triad]]s (rotation rows = the axes,
+/// plain numbers to 15 decimals, groups kept), with the command that wrote it.
+pub fn array_file(r: &RigidReport, command: &str) -> String {
+    let mut s = format!(
+        "# Written by `{command}`.\n# Objective {}: rigid value {:.12} (free axes {:.12}).\n\
+         name = \"{} (rigid optimum)\"\n",
+        r.objective,
+        r.result.value,
+        r.free.result.value,
+        r.name.replace('\\', "\\\\").replace('"', "\\\"")
+    );
+    let quote = |x: &str| format!("\"{}\"", x.replace('\\', "\\\\").replace('"', "\\\""));
+    for t in &r.triads {
+        let _ = writeln!(s, "\n[[triad]]\nname = {}", quote(&t.name));
+        if let Some(g) = &t.group {
+            let _ = writeln!(s, "group = {}", quote(g));
+        }
+        let rows: Vec<String> = t
+            .axes
+            .iter()
+            .map(|a| {
+                let c: Vec<String> = a
+                    .iter()
+                    .map(|&v| format!("{:.15}", super::optimize::shown(v, 15)))
+                    .collect();
+                format!("[{}]", c.join(", "))
+            })
+            .collect();
+        let _ = writeln!(s, "rotation = [{}]", rows.join(", "));
+    }
+    s
+}
