@@ -14,4 +14,5 @@ mod optimize;
 mod parity;
 mod proofs;
 mod reliability;
+mod rigid;
 mod verdicts;
