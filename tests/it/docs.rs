@@ -135,6 +135,29 @@ const STEPS: &[Step] = &[
         args: &["optimize", "tests/data/oct8.toml", "--objective", "er(2)", "--starts", "8"],
     },
     Step {
+        heading: "Rigid IMUs: `redimu optimize FILE --rigid`",
+        prose: "For a file of `[[triad]]`s (three-axis units that can only be turned as a whole), \
+                the search is over one rotation per triad (a unit quaternion each; the first \
+                triad stays fixed, since no objective changes when the whole array turns), with \
+                the gradient by the chain rule through the rotation, and it is compared with the \
+                free-axis search of the same n, objective and parts. `parts(M)` is E_R over M \
+                failed parts of the file's groups (the default objective with `--rigid`). Each \
+                orthonormal triad adds I to G, so E_R over whole-triad failures is √(3/(k − m)) \
+                for any orientations, as the table below shows for four IMUs; what the \
+                orientations decide are single-axis failures (`er(2)`) and how well one faulty \
+                axis is told apart (`parity`), here at a measured cost over free axes. \
+                `--write FILE` writes the triads, their groups kept, as an array file.",
+        args: &[
+            "optimize",
+            "tests/data/imu4_groups.toml",
+            "--rigid",
+            "--objective",
+            "parity",
+            "--starts",
+            "16",
+        ],
+    },
+    Step {
         heading: "The derivations: `redimu derive [--out DIR] [--errata FILE]`",
         prose: "Writes one Markdown document per section of the paper, every step exact, with \
                 certificates that `tests/it/certificates.rs` re-checks; by default into `proofs/`, \

@@ -76,13 +76,13 @@ impl Space for Triads {
         }
         Some(out)
     }
-    fn pull_back(&self, x: &[f64], grad_axes: &[[f64; 3]]) -> Vec<f64> {
+    fn pull_back(&self, x: &[f64], _unit: &[[f64; 3]], grad_axes: &[[f64; 3]], f: f64) -> Vec<f64> {
         let mut g = vec![0.0; x.len()];
         for (t, q) in x.chunks_exact(4).enumerate() {
             for (i, e) in FRAME.iter().enumerate() {
                 let d = rotate_pull_back(q, e, &grad_axes[3 * (t + 1) + i]);
                 for c in 0..4 {
-                    g[4 * t + c] += d[c];
+                    g[4 * t + c] += d[c] / f;
                 }
             }
         }

@@ -122,12 +122,16 @@ pub fn unit_of(x: &[f64]) -> Option<Vec<[f64; 3]>> {
 pub trait Space {
     /// The unit axes at x, `None` where x gives none (a zero axis, a non-finite entry).
     fn axes(&self, x: &[f64]) -> Option<Vec<[f64; 3]>>;
-    /// ∂f/∂x at x from ∂f/∂a at the axes of x.
-    fn pull_back(&self, x: &[f64], grad_axes: &[[f64; 3]]) -> Vec<f64>;
+    /// ∂(ln f)/∂x = (∂f/∂x)/f at x from the unit axes `unit` of x, ∂f/∂a there and f.
+    fn pull_back(&self, x: &[f64], unit: &[[f64; 3]], grad_axes: &[[f64; 3]], f: f64) -> Vec<f64>;
     /// A random point (the random starts).
     fn random(&self, rng: &mut Pcg64Mcg) -> Vec<f64>;
     /// The representative of x kept between stages (x scaled to unit length pieces).
     fn normalise(&self, x: &[f64]) -> Option<Vec<f64>>;
+    /// The axes of a start point (by default [`Space::axes`]).
+    fn start_axes(&self, x: &[f64]) -> Option<Vec<[f64; 3]>> {
+        self.axes(x)
+    }
 }
 
 /// n free axes: x ∈ ℝ³ⁿ, aⱼ = xⱼ/‖xⱼ‖, ∂f/∂xⱼ = (I − aⱼaⱼᵀ) ∂f/∂aⱼ / ‖xⱼ‖.
@@ -140,15 +144,14 @@ impl Space for Sphere {
     fn axes(&self, x: &[f64]) -> Option<Vec<[f64; 3]>> {
         unit_of(x)
     }
-    fn pull_back(&self, x: &[f64], grad_axes: &[[f64; 3]]) -> Vec<f64> {
+    fn pull_back(&self, x: &[f64], unit: &[[f64; 3]], grad_axes: &[[f64; 3]], f: f64) -> Vec<f64> {
         let mut g = vec![0.0; x.len()];
-        for (j, ga) in grad_axes.iter().enumerate() {
+        for (j, (a, ga)) in unit.iter().zip(grad_axes).enumerate() {
             let xj = &x[3 * j..3 * j + 3];
             let r = (xj[0] * xj[0] + xj[1] * xj[1] + xj[2] * xj[2]).sqrt();
-            let a = [xj[0] / r, xj[1] / r, xj[2] / r];
             let d = a[0] * ga[0] + a[1] * ga[1] + a[2] * ga[2];
             for c in 0..3 {
-                g[3 * j + c] = (ga[c] - d * a[c]) / r;
+                g[3 * j + c] = (ga[c] - d * a[c]) / (r * f);
             }
         }
         g
@@ -158,6 +161,10 @@ impl Space for Sphere {
     }
     fn normalise(&self, x: &[f64]) -> Option<Vec<f64>> {
         unit_of(x).map(|u| u.into_iter().flatten().collect())
+    }
+    /// A start is unit axes already (given or [`random_axes`]): taken as it is.
+    fn start_axes(&self, x: &[f64]) -> Option<Vec<[f64; 3]>> {
+        Some(x.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect())
     }
 }
 
@@ -206,12 +213,7 @@ impl Problem<'_> {
         if !(f.is_finite() && f > 0.0) {
             return Err(argmin::core::Error::msg("not finite"));
         }
-        let g: Vec<f64> = self
-            .space
-            .pull_back(x, &ga)
-            .into_iter()
-            .map(|v| v / f)
-            .collect();
+        let g = self.space.pull_back(x, &unit, &ga, f);
         let f = f.ln();
         if !(f.is_finite() && g.iter().all(|v| v.is_finite())) {
             return Err(argmin::core::Error::msg("not finite"));
@@ -258,7 +260,7 @@ fn descend(
     } else {
         &[f64::INFINITY]
     };
-    let start_axes = space.axes(start).unwrap_or_default();
+    let start_axes = space.start_axes(start).unwrap_or_default();
     let start_value = (!start_axes.is_empty())
         .then(|| objective.evaluate(table, &start_axes))
         .flatten();
@@ -289,8 +291,8 @@ fn descend(
         if let Some((_, bx)) = problem.best.into_inner() {
             x = bx;
         }
+        let Some(u) = space.axes(&x) else { break };
         let Some(nx) = space.normalise(&x) else { break };
-        let Some(u) = space.axes(&nx) else { break };
         let v = objective.evaluate(table, &u);
         if v.is_some_and(|v| kept.2.is_none_or(|k| v < k)) {
             kept = (nx.clone(), u, v);
