@@ -52,7 +52,7 @@ impl FailureTable {
             .by_m
             .iter()
             .enumerate()
-            .map(|(m, s)| if m == 0 { 1 } else { (s.len() / m) as u128 })
+            .map(|(m, s)| s.len().checked_div(m).unwrap_or(1) as u128)
             .sum();
         let total: u128 = held + (0..=kmax).map(|m| binomial(k, m)).sum::<u128>();
         if total > MAX_SETS {

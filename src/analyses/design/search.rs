@@ -243,6 +243,9 @@ impl Gradient for &Problem<'_> {
     }
 }
 
+/// The best start so far: value, point, axes, start index.
+type Best = (f64, Vec<f64>, Vec<[f64; 3]>, usize);
+
 /// One start's end: the point, its axes, its exact value, the evaluations.
 type Descent = (Vec<f64>, Vec<[f64; 3]>, Option<f64>, u64);
 
@@ -346,7 +349,8 @@ pub fn search_in(
     if total == 0 {
         return Err("no start: give at least one start".into());
     }
-    let mut best: Option<(f64, Vec<f64>, Vec<[f64; 3]>, usize)> = None;
+    // (value, point, axes, start index) of the best start so far.
+    let mut best: Option<Best> = None;
     let mut starts = Vec::new();
     let mut evaluations = 0;
     for k in 0..total {
