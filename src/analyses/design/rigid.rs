@@ -398,6 +398,38 @@ mod tests {
         }
     }
 
+    /// The whole chain, objective → axes → quaternions, against central differences
+    /// of ln f in x.
+    #[test]
+    fn rigid_gradient_matches_central_differences() {
+        use rand::SeedableRng;
+        let space = Triads { k: 4 };
+        let parts: Vec<Vec<usize>> = (0..4).map(|t| vec![3 * t, 3 * t + 1, 3 * t + 2]).collect();
+        let o = Objective::parse("er(2) + 0.5*parity + parts(1)").unwrap();
+        let table = o.table(12, &parts).unwrap();
+        let x = space.random(&mut Pcg64Mcg::seed_from_u64(3));
+        let ln = |x: &[f64], p: f64| {
+            let u = space.axes(x).unwrap();
+            o.value_grad(&table, &u, p, None).unwrap().ln()
+        };
+        let u = space.axes(&x).unwrap();
+        let mut ga = vec![[0.0; 3]; 12];
+        let f = o.value_grad(&table, &u, 20.0, Some(&mut ga)).unwrap();
+        let g = space.pull_back(&x, &u, &ga, f);
+        let h = 1e-6;
+        for c in 0..x.len() {
+            let (mut xp, mut xm) = (x.clone(), x.clone());
+            xp[c] += h;
+            xm[c] -= h;
+            let fd = (ln(&xp, 20.0) - ln(&xm, 20.0)) / (2.0 * h);
+            assert!(
+                (fd - g[c]).abs() < 1e-6 * (1.0 + fd.abs()),
+                "entry {c}: {} vs {fd}",
+                g[c]
+            );
+        }
+    }
+
     #[test]
     fn quaternion_of_inverts_rotate() {
         let q = [0.5f64, 0.5, -0.5, 0.5];
