@@ -144,7 +144,8 @@ pub fn json(r: &RigidReport) -> Value {
 }
 
 /// The best orientations as an array file of [[triad]]s (rotation rows = the axes,
-/// plain numbers to 15 decimals, groups kept), with the command that wrote it.
+/// plain numbers to 15 decimals, groups and failure rates kept; σ is not written: the
+/// search takes one σ for all), with the command that wrote it.
 pub fn array_file(r: &RigidReport, command: &str) -> String {
     let mut s = format!(
         "# Written by `{command}`.\n# Objective {}: rigid value {:.12} (free axes {:.12}).\n\
@@ -159,6 +160,9 @@ pub fn array_file(r: &RigidReport, command: &str) -> String {
         let _ = writeln!(s, "\n[[triad]]\nname = {}", quote(&t.name));
         if let Some(g) = &t.group {
             let _ = writeln!(s, "group = {}", quote(g));
+        }
+        if t.rate != crate::algebra::Q::int(1) {
+            let _ = writeln!(s, "failure_rate = {}", quote(&t.rate.to_string()));
         }
         let rows: Vec<String> = t
             .axes

@@ -167,6 +167,8 @@ pub struct RigidTriad {
     pub name: String,
     /// Its failure group, if any.
     pub group: Option<String>,
+    /// Its failure rate λ (of its first sensor), exactly.
+    pub rate: crate::algebra::Q,
     /// Its unit quaternion (w ≥ 0; triad 1: the identity).
     pub quaternion: [f64; 4],
     /// Its axes x, y, z (the rows of its rotation in an array file).
@@ -318,6 +320,7 @@ pub fn run(
         .map(|(t, (name, s))| RigidTriad {
             name: name.clone(),
             group: arr.groups[s[0]].clone(),
+            rate: arr.failure_rates[s[0]].clone(),
             quaternion: if t == 0 {
                 [1.0, 0.0, 0.0, 0.0]
             } else {
