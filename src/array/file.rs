@@ -187,6 +187,8 @@ pub struct UserArray {
     pub failure_rates: Vec<Q>,
     /// The failure group of each sensor (`group`), `None` outside any.
     pub groups: Vec<Option<String>>,
+    /// Each `[[triad]]` in file order: its name prefix and its three sensors (x, y, z).
+    pub triads: Vec<(String, [usize; 3])>,
     /// A float array's entries as the exact decimals they are (`None` for an exact or
     /// parametric array, or when an entry or σ² is not rational): the reference of the
     /// certified float path.
@@ -291,6 +293,8 @@ struct Raw {
     /// The generator that wrote the axis (`[[cone]]`, …), whose text is not the
     /// user's and is never quoted.
     generated: Option<&'static str>,
+    /// The `[[triad]]` it belongs to (index and name prefix), if any.
+    triad: Option<(usize, String)>,
 }
 
 /// Reads and checks an array file. Every problem is an [`Error::Input`] naming
@@ -401,6 +405,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
             rate: s.failure_rate.clone(),
             group: s.group.clone(),
             generated: None,
+            triad: None,
         });
     }
     // A generator's own expressions are checked where the user wrote them, so
@@ -463,6 +468,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
                 rate: c.failure_rate.clone(),
                 group: c.group.clone(),
                 generated: Some("[[cone]]"),
+                triad: None,
             });
         }
     }
@@ -522,6 +528,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
                 rate: t.failure_rate.clone(),
                 group: t.group.clone(),
                 generated: t.rotation.as_ref().map(|_| "[[triad]]"),
+                triad: Some((i, prefix.clone())),
             });
         }
     }
@@ -547,6 +554,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
                 rate: s.failure_rate.clone(),
                 group: s.group.clone(),
                 generated: Some("[[solid]]"),
+                triad: None,
             });
         }
     }
@@ -592,6 +600,15 @@ fn build(
     }
     let sensors: Vec<String> = raws.iter().map(|r| r.name.clone()).collect();
     let groups = check_group_names(cx, &raws)?;
+    let mut triads: Vec<(String, [usize; 3])> = Vec::new();
+    for (j, r) in raws.iter().enumerate() {
+        if let Some((i, name)) = &r.triad {
+            match triads.get_mut(*i) {
+                Some((_, s)) => s[j - s[0]] = j,
+                None => triads.push((name.clone(), [j; 3])),
+            }
+        }
+    }
     let exact = raws.iter().all(|r| r.axis.iter().all(Value::is_exact));
     let mut tower = Tower::new();
     // σ and λ, exactly.
@@ -687,6 +704,7 @@ fn build(
             failure_rates: rates,
             groups,
             decimals: None,
+            triads,
         };
         check_some_part_tolerable(cx, &arr)?;
         return Ok(arr);
@@ -779,6 +797,7 @@ fn build(
         failure_rates: rates,
         groups,
         decimals,
+        triads,
     };
     check_some_part_tolerable(cx, &arr)?;
     Ok(arr)

@@ -17,5 +17,6 @@ pub mod options;
 pub mod parity;
 pub mod plot;
 pub mod reliability;
+pub mod rigid;
 pub mod verify;
 

@@ -19,5 +19,6 @@ mod optimize;
 mod parity;
 mod proofs;
 mod reliability;
+mod rigid;
 mod verdicts;
 mod workbench;
