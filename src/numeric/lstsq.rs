@@ -1,6 +1,6 @@
 //! Least squares M = H⁺ by the thin SVD of H, and the error measures of §6 of TM-296.
 
-use super::{h_matrix, normalise_axes, numeric_rank, NumericError, SvdFailure};
+use super::{axes_rank, h_matrix, normalise_axes, NumericError, SvdFailure};
 
 /// Default relative tolerance of the rank test: σ_i counts when σ_i > 1e-10 · σ_max,
 /// i.e. H is declared singular when its condition number exceeds 10¹⁰.
@@ -132,7 +132,7 @@ pub(super) fn solve_rows(
     let rank = if spans && sv[2] > 0.0 {
         3
     } else {
-        numeric_rank(&sv, rank_rtol).min(2)
+        axes_rank(&sv, rank_rtol).min(2)
     };
     if rank < 3 {
         return Err(NumericError::RankDeficient {

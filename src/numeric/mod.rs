@@ -168,21 +168,22 @@ fn h_matrix(unit: &[[f64; 3]], rows: impl Fn(usize) -> (usize, f64), k: usize) -
     })
 }
 
-/// Rank of a list of non-increasing singular values at relative tolerance `rel_tol`:
-/// the number of σ_i > rel_tol · σ_max.
-/// Full rank 3 is decided by the one rank rule of redimu
+/// Rank of the unit-row H (n × 3) of a set of axes from its singular values
+/// σ₁ ≥ σ₂ ≥ σ₃: full rank 3 is decided by the one rank rule of redimu
 /// ([`crate::algebra::sym3::spans_singular_values`]); below 3, by `rel_tol`.
-fn numeric_rank(singular_values: &[f64], rel_tol: f64) -> usize {
-    if singular_values.len() >= 3 {
-        if crate::algebra::sym3::spans_singular_values(&singular_values[..3]) {
+fn axes_rank(singular_values: &[f64], rel_tol: f64) -> usize {
+    if singular_values.len() == 3 {
+        if crate::algebra::sym3::spans_singular_values(singular_values) {
             return 3;
         }
-        return numeric_rank_below(&singular_values[..3], rel_tol).min(2);
+        return numeric_rank(singular_values, rel_tol).min(2);
     }
-    numeric_rank_below(singular_values, rel_tol)
+    numeric_rank(singular_values, rel_tol)
 }
 
-fn numeric_rank_below(singular_values: &[f64], rel_tol: f64) -> usize {
+/// Rank of any list of non-increasing singular values at relative tolerance
+/// `rel_tol`: the number of σ_i > rel_tol · σ_max.
+fn numeric_rank(singular_values: &[f64], rel_tol: f64) -> usize {
     let smax = singular_values.first().copied().unwrap_or(0.0);
     if smax <= 0.0 {
         return 0;

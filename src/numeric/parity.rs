@@ -1,6 +1,6 @@
 //! The parity space {v : vᵀH = 0} from the SVD of H, and ways to compare subspaces.
 
-use super::{normalise_axes, numeric_rank, NumericError, SvdFailure, DEFAULT_RANK_RTOL};
+use super::{axes_rank, normalise_axes, numeric_rank, NumericError, SvdFailure, DEFAULT_RANK_RTOL};
 use faer::Mat;
 
 /// An orthonormal basis of the parity space of H.
@@ -46,7 +46,7 @@ pub fn parity_basis(axes: &[[f64; 3]], rank_rtol: f64) -> Result<ParityBasis, Nu
     let svd = h.svd().map_err(|e| SvdFailure::new("H (parity)", e))?;
     let s = svd.S().column_vector();
     let sv: Vec<f64> = (0..n.min(3)).map(|i| s[i]).collect();
-    let rank = numeric_rank(&sv, rank_rtol);
+    let rank = axes_rank(&sv, rank_rtol);
     let u = svd.U();
     let v = (rank..n)
         .map(|col| (0..n).map(|row| u[(row, col)]).collect())
