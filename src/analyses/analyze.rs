@@ -350,7 +350,10 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         None => None,
     };
     Ok(AnalyzeReport {
-        m_columns: m_columns(&unit, &crate::numeric::sweep::scaled_weights(&arr.sigma_f64).1),
+        m_columns: m_columns(
+            &unit,
+            &crate::numeric::sweep::scaled_weights(&arr.sigma_f64).1,
+        ),
         unit_axes: unit,
         p_at,
         simulation,

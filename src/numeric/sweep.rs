@@ -157,8 +157,10 @@ impl Sweep {
     /// (RMS E_x1, E_x2, E_x3) = √(mean (G_F⁻¹)ᵢᵢ) over all sets, `None` when some set
     /// is singular.
     pub fn ex_rms(&self) -> Option<[f64; 3]> {
-        (self.singular_count == 0 && self.sets > 0)
-            .then(|| self.sum_ex2.map(|x| self.sigma_ref * (x / self.sets as f64).sqrt()))
+        (self.singular_count == 0 && self.sets > 0).then(|| {
+            self.sum_ex2
+                .map(|x| self.sigma_ref * (x / self.sets as f64).sqrt())
+        })
     }
     /// (worst E_x1, E_x2, E_x3) = √(max (G_F⁻¹)ᵢᵢ) over the spanning sets.
     pub fn ex_worst(&self) -> Option<[f64; 3]> {

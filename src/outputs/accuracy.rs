@@ -1,12 +1,12 @@
 //! `redimu accuracy SYSTEM`: the report as text and as JSON.
 
 use super::exact_text::dec;
-use crate::words::count;
 use crate::algebra::algebraic::sqrt_text;
 use crate::algebra::{Surd, ToF64};
 use crate::analyses::accuracy_report::{AccuracyReport, ByFailures, TowerKind};
 use crate::analyses::at_angle::{er2_at, near_exception, sqrt_f64, At};
 use crate::analyses::minimize::{alpha_deg, Limit};
+use crate::words::count;
 use serde_json::{json, Value};
 use std::fmt::Write;
 

@@ -1,12 +1,12 @@
 //! `redimu analyze FILE`: the report as text and as JSON.
 
 use super::csv::{field, num, table};
-use crate::words::count;
 use crate::algebra::ToF64;
 use crate::analyses::analyze::AnalyzeReport;
 use crate::analyses::part_failures::PartReport;
 use crate::numeric::certify::fmt_certified;
 use crate::numeric::sweep::SWEEP_DET_RTOL;
+use crate::words::count;
 use serde_json::{json, Value};
 use std::fmt::Write;
 

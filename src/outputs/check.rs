@@ -29,13 +29,19 @@ pub fn json(c: &Checked) -> Value {
 
 /// The file name of the derivation document of a claims file: its stem + `.md`.
 pub fn document_name(c: &Checked) -> String {
-    let stem = std::path::Path::new(&c.file.path)
-        .file_stem()
-        .map_or("claims".into(), |s| s.to_string_lossy().into_owned());
-    format!("{stem}.md")
+    format!("{}.md", stem(c))
 }
 
-fn array_section(d: &mut Doc, a: &ArraySpec) {
+fn stem(c: &Checked) -> String {
+    std::path::Path::new(&c.file.path)
+        .file_stem()
+        .map_or("claims".into(), |s| s.to_string_lossy().into_owned())
+}
+
+/// An array's section. Its certificates are named `STEM/ID` (the claims file's stem and
+/// the array's id), so that they never take the ids of `proofs/`'s systems when the
+/// documents share a folder.
+fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec) {
     d.h(3, &format!("Array `{}`", a.id));
     let at =
         a.u.as_ref()
@@ -52,9 +58,10 @@ fn array_section(d: &mut Doc, a: &ArraySpec) {
         a.array.sensors.join(", "),
         a.origin
     ));
-    d.cert(&cert::axes(&a.id, &a.array.sensors, &a.array.h));
-    d.cert(&cert::unit(&a.id));
-    let (g, _, _, _) = cert::gram(&a.id, &a.array.sensors, &[], &a.array.h);
+    let name = format!("{scope}/{}", a.id);
+    d.cert(&cert::axes(&name, &a.array.sensors, &a.array.h));
+    d.cert(&cert::unit(&name));
+    let (g, _, _, _) = cert::gram(&name, &a.array.sensors, &[], &a.array.h);
     d.cert(&g);
 }
 
@@ -75,7 +82,7 @@ pub fn document(c: &Checked) -> String {
     );
     d.h(2, "Arrays");
     for a in &c.file.arrays {
-        array_section(&mut d, a);
+        array_section(&mut d, &stem(c), a);
     }
     d.h(2, "Claims");
     for (spec, r) in c.file.claims.iter().zip(&c.results) {

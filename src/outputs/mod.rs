@@ -19,4 +19,3 @@ pub mod plot;
 pub mod reliability;
 pub mod rigid;
 pub mod verify;
-

@@ -1,12 +1,12 @@
 //! The `parity` command's output: readable text and the JSON of the contract.
 
-use crate::words::count;
 use crate::algebra::alpha_zeros::{AngleValue, Vanishing};
 use crate::algebra::expr::surd_text;
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};
 use crate::analyses::parity::ParityReport;
 use crate::analyses::parity_float::SimStudy;
 use crate::numeric::SimReport;
+use crate::words::count;
 use serde_json::{json, Value};
 use std::fmt::Write;
 
@@ -181,7 +181,13 @@ pub fn human(r: &ParityReport) -> String {
             .map_or(String::new(), |b| {
                 let at: Vec<String> = angles(&b.validity)
                     .iter()
-                    .map(|a| format!("β = {:.6}° (sin²(β/2) = {})", 2.0 * a.degrees, surd_text(&a.u)))
+                    .map(|a| {
+                        format!(
+                            "β = {:.6}° (sin²(β/2) = {})",
+                            2.0 * a.degrees,
+                            surd_text(&a.u)
+                        )
+                    })
                     .collect();
                 format!(
                     "; with the azimuth step β free, valid for every α {}",

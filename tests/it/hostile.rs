@@ -308,9 +308,13 @@ fn budget_table_in_input_md_is_the_code() {
     for row in [
         format!("| digits of one number literal | {MAX_LITERAL_DIGITS} |"),
         format!("| bits of any numerator or denominator of a value being evaluated | {MAX_BITS} |"),
-        format!("| square roots adjoined to the tower (its degree is 2^depth) | {MAX_TOWER_DEPTH} |"),
+        format!(
+            "| square roots adjoined to the tower (its degree is 2^depth) | {MAX_TOWER_DEPTH} |"
+        ),
         format!("| degree in u (or x) of a polynomial or rational function | {MAX_DEGREE} |"),
-        format!("| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"),
+        format!(
+            "| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"
+        ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
     ] {
         assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
