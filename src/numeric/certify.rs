@@ -80,7 +80,8 @@ pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
     let t = tr_adj / det;
     let e_eval = (e_tr + t.abs() * e_det) / (det - e_det) + U * t.abs();
     let lambda = 1.0 / (t + e_eval);
-    if !(delta < lambda) {
+    // NaN counts as not below: no bound.
+    if delta.partial_cmp(&lambda) != Some(std::cmp::Ordering::Less) {
         return None;
     }
     let e_pert = 3.0 * delta / (lambda * (lambda - delta));

@@ -336,8 +336,8 @@ impl Acc<'_> {
             let mut g = [0.0; 6];
             let mut ws = 0.0;
             for &j in &self.kept {
-                for k in 0..6 {
-                    g[k] += self.rows_w[j][k];
+                for (gk, r) in g.iter_mut().zip(&self.rows_w[j]) {
+                    *gk += r;
                 }
                 ws += self.w[j];
             }

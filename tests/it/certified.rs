@@ -47,13 +47,13 @@ impl Reference {
     fn gram(&self, kept: &[usize], weighted: bool) -> [Q; 6] {
         let mut g: [Q; 6] = std::array::from_fn(|_| Q::zero());
         for &j in kept {
-            for k in 0..6 {
+            for (k, gk) in g.iter_mut().enumerate() {
                 let x = if weighted {
                     &self.unit[j][k] * &self.w[j]
                 } else {
                     self.unit[j][k].clone()
                 };
-                g[k] = &g[k] + x;
+                *gk = &*gk + x;
             }
         }
         g
@@ -147,7 +147,7 @@ fn arbitrary_array(g: &mut Gen) -> (Vec<[f64; 3]>, Vec<f64>) {
         let a = match kind {
             // nearly coplanar (one axis off the plane so the whole array spans)
             0 => {
-                let t = 6.283 * r(g);
+                let t = std::f64::consts::TAU * r(g);
                 let z = if j == 0 {
                     0.5
                 } else {
