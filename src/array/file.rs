@@ -6,14 +6,14 @@
 //! name = "my array"          # optional
 //! alpha_deg = 54.7356        # optional: where a parametric array is evaluated in f64
 //!
-//! [[sensor]]
+//! `[[sensor]]`
 //! name = "a"                 # unique over the whole file
 //! axis = ["s", "0", "c"]     # exact strings (s = sin α, c = cos α, u = sin²α allowed),
 //!                            # TOML integers (exact), or TOML floats (plain numbers)
 //! sigma = "2"                # optional noise σ (default 1): weighted least squares
 //! failure_rate = 1           # optional λ (default 1, units of 1/t0)
 //!
-//! [[cone]]                   # n axes at half-angle θ about x3
+//! `[[cone]]`                   # n axes at half-angle θ about x3
 //! name = "k"                 # name prefix (sensors k1 … kn); default "cone<i>-"
 //! n = 5
 //! cos = "c"                  # cos θ and sin θ exactly (both), or:
@@ -21,11 +21,11 @@
 //! # half_angle_deg = 54.7356 # exact when an integer multiple of 18°, 30° or 45°
 //! azimuth_deg = 0            # azimuth of the first axis (default 0)
 //!
-//! [[triad]]                  # three orthogonal axes
+//! `[[triad]]`                  # three orthogonal axes
 //! name = "t"                 # sensors tx, ty, tz
 //! rotation = [["1","0","0"],["0","1","0"],["0","0","1"]]  # optional: axes = its rows
 //!
-//! [[solid]]
+//! `[[solid]]`
 //! kind = "icosahedron"       # tetrahedron | cube | octahedron | icosahedron | dodecahedron
 //! axes = "faces"             # faces | vertices (one axis per antipodal pair)
 //! rotation = …               # optional, applied to every axis (R·a)

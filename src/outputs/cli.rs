@@ -112,7 +112,7 @@ pub enum Command {
         /// One JSON document on standard output.
         #[arg(long)]
         json: bool,
-        /// Also write the derivation document DIR/<file stem>.md.
+        /// Also write the derivation document DIR/STEM.md (STEM: the claims file's name without `.toml`).
         #[arg(long, value_name = "DIR")]
         derive: Option<PathBuf>,
     },

@@ -344,7 +344,7 @@ fn progress_bar(a: &Args) -> indicatif::ProgressBar {
     bar
 }
 
-/// `optimize FILE --rigid`: the search over one rotation per [[triad]].
+/// `optimize FILE --rigid`: the search over one rotation per `[[triad]]`.
 fn run_rigid(a: &Args, objective: &Objective) -> crate::error::Result<String> {
     use crate::analyses::design::target::Target;
     use crate::error::Error;
@@ -393,7 +393,7 @@ pub struct Args {
     /// Search over the sphere even when TARGET is a one-parameter family.
     #[arg(long)]
     pub sphere: bool,
-    /// TARGET is a file of [[triad]]s: turn each triad as a rigid body (one rotation
+    /// TARGET is a file of `[[triad]]`s: turn each triad as a rigid body (one rotation
     /// each) and compare with the free-axis optimum of the same n [default objective
     /// with --rigid: parts(1)].
     #[arg(long, conflicts_with_all = ["n", "sphere"])]

@@ -1,5 +1,5 @@
 //! `redimu optimize FILE --rigid`: the rigid-triad search as text and JSON, and the
-//! best orientations as an array file of [[triad]]s.
+//! best orientations as an array file of `[[triad]]`s.
 
 use crate::analyses::design::rigid::RigidReport;
 use serde_json::{json, Value};
@@ -143,7 +143,7 @@ pub fn json(r: &RigidReport) -> Value {
     })
 }
 
-/// The best orientations as an array file of [[triad]]s (rotation rows = the axes,
+/// The best orientations as an array file of `[[triad]]`s (rotation rows = the axes,
 /// plain numbers to 15 decimals, groups and failure rates kept; σ is not written: the
 /// search takes one σ for all), with the command that wrote it.
 pub fn array_file(r: &RigidReport, command: &str) -> String {

@@ -42,7 +42,7 @@ fn umul(a: &UPoly, b: &UPoly) -> UPoly {
     trim(r)
 }
 
-/// An element of the α-ring: parts[k] multiplies s^(k&1)·c^(k>>1).
+/// An element of the α-ring: `parts[k]` multiplies s^(k&1)·c^(k>>1).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Alpha {
     parts: [UPoly; 4],

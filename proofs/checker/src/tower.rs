@@ -279,7 +279,7 @@ pub fn q_to_f64(q: &Q) -> f64 {
 }
 
 /// √x, x ≥ 0: the element of the tower whose square is x when there is one
-/// ([`sqrt_in`]), else a new generator. So no generator lies in the field of
+/// (`sqrt_in`), else a new generator. So no generator lies in the field of
 /// those before it: the tower stays a genuine one, every non-zero number has a
 /// non-zero coefficient, and [`Num::sign`] always separates it from 0.
 pub fn sqrt(x: &Num) -> Result<Num, String> {

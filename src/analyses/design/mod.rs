@@ -8,7 +8,7 @@
 //! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
 //! | [`frame`] | the canonical frame an array is shown in |
 //! | [`report`] | one search and what is said of its result, cross-checked by SVD |
-//! | [`rigid`] | the search over one rotation per [[triad]], against the free search |
+//! | [`rigid`] | the search over one rotation per `[[triad]]`, against the free search |
 //! | [`target`] | a paper system or a file as a family (exact) or as a start |
 //!
 //! The one-parameter families (a paper system, a file with α) are minimised exactly by

@@ -1,4 +1,4 @@
-//! Rigid design: an array of k three-axis units ([[triad]]s), each turned as a rigid
+//! Rigid design: an array of k three-axis units (`[[triad]]`s), each turned as a rigid
 //! body, searched for the rotations that minimise an [`Objective`], against the
 //! free-axis optimum of the same n = 3k.
 //!
@@ -208,7 +208,7 @@ impl RigidReport {
     }
 }
 
-/// Checks that `arr` is made of [[triad]]s only (at least two), of one σ and not a
+/// Checks that `arr` is made of `[[triad]]`s only (at least two), of one σ and not a
 /// family, and returns their sensors.
 fn triads_of(arr: &UserArray) -> Result<Vec<[usize; 3]>> {
     let bad = |why: String| Err(Error::Usage(format!("--rigid: '{}' {why}", arr.name)));
