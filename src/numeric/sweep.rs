@@ -40,7 +40,8 @@
 //! let r0 = sweep(&inp, 0, &SweepOptions::default());
 //! assert!((r0.mean_et2().unwrap() - 1.5).abs() < 1e-14);
 //! let (er, bound) = r0.er().unwrap();
-//! assert!((er * er - 1.5).abs() <= 2.0 * er * bound && bound < 1e-13);
+//! // certified to the target REL_TARGET = 1e-12 relative (here about 4e-13)
+//! assert!((er * er - 1.5).abs() <= 2.0 * er * bound && bound < 1e-12);
 //! let r2 = sweep(&inp, 2, &SweepOptions::default());
 //! assert_eq!(r2.singular_count, 3);
 //! assert_eq!(r2.singular[0], vec![0, 1]);
