@@ -270,25 +270,36 @@ pub fn fdi_6s_study() -> Result<crate::analyses::parity_float::SimStudy> {
 /// `fdi_6S.svg`: detection and isolation rates against b.
 pub fn fdi_6s_chart() -> Result<LineChart> {
     let s = fdi_6s_study()?;
+    Ok(fdi_chart(
+        format!("6S at α = {:.4}°", s.alpha_deg),
+        "optimum sin²α = (5 - √5)/10; one sensor biased by b",
+        &s,
+    ))
+}
+
+/// The detection/isolation rates of a simulation study against the bias b:
+/// `TITLE: fault detection and isolation`, the subtitle `WHAT; chi-square test, …`.
+pub fn fdi_chart(
+    title: String,
+    what: &str,
+    s: &crate::analyses::parity_float::SimStudy,
+) -> LineChart {
     let mut c = LineChart::new(
-        format!(
-            "6S at α = {:.4}°: fault detection and isolation",
-            s.alpha_deg
-        ),
+        format!("{title}: fault detection and isolation"),
         "bias b of the failed sensor (units of the noise σ)",
         "rate (fraction of the trials)",
         (0.0, 10.0),
         (0.0, 1.0),
     );
     c.subtitle = Some(format!(
-        "optimum sin²α = (5 - √5)/10; one sensor biased by b; chi-square test, P_fa = {}; {} trials per b, seed {}",
+        "{what}; chi-square test, P_fa = {}; {} trials per b, seed {}",
         s.report.p_fa, s.report.trials, s.report.seed
     ));
     c.x_decimals = 0;
     c.y_decimals = 1;
     c.legend = Legend::UpperLeft;
-    for (label, pts) in super::parity::simulation_series(&s) {
+    for (label, pts) in super::parity::simulation_series(s) {
         c.series.push(Series::new(label, pts));
     }
-    Ok(c)
+    c
 }

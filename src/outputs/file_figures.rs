@@ -125,24 +125,11 @@ fn fdi_chart(r: &AnalyzeReport) -> Result<LineChart> {
     let at = r
         .alpha_deg
         .map_or(String::new(), |d| format!(" at α = {d:.4}°"));
-    let mut c = LineChart::new(
-        format!("{}{at}: fault detection and isolation", arr.name),
-        "bias b of the failed sensor (units of the noise σ)",
-        "rate (fraction of the trials)",
-        (0.0, 10.0),
-        (0.0, 1.0),
-    );
-    c.subtitle = Some(format!(
-        "one sensor drawn at random biased by b; chi-square test, P_fa = {}; {} trials per b, seed {}",
-        s.report.p_fa, s.report.trials, s.report.seed
-    ));
-    c.x_decimals = 0;
-    c.y_decimals = 1;
-    c.legend = Legend::UpperLeft;
-    for (label, pts) in super::parity::simulation_series(&s) {
-        c.series.push(Series::new(label, pts));
-    }
-    Ok(c)
+    Ok(super::figures::fdi_chart(
+        format!("{}{at}", arr.name),
+        "one sensor drawn at random biased by b",
+        &s,
+    ))
 }
 
 /// Every figure of the array `arr` read from `path`, in memory.
