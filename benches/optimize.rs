@@ -1,5 +1,6 @@
 //! Benchmarks of `redimu optimize`: one objective evaluation with its gradient, whole
-//! searches, and the table of docs/optimal-arrays.md.
+//! searches, the rigid-triad search (`optimize FILE --rigid`), and the table of
+//! docs/optimal-arrays.md.
 //! Run: `cargo bench --bench optimize` (figures in docs/performance.md).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -44,6 +45,33 @@ fn bench(c: &mut Criterion) {
         group.bench_function(format!("n = {n}, {text}, 32 starts"), |b| {
             b.iter(|| black_box(search(n, text, 32)))
         });
+    }
+    // optimize FILE --rigid: one rotation per triad of the four-IMU example, then the
+    // free-axis search of the same n it is compared with (both searches are timed).
+    let imu4 = redimu::array::file::read(std::path::Path::new("tests/data/imu4_groups.toml"))
+        .expect("tests/data/imu4_groups.toml reads");
+    for text in ["parts(1)", "parity"] {
+        let objective = Objective::parse(text).unwrap();
+        let options = SearchOptions {
+            starts: 16,
+            seed: 1,
+            max_iters: 300,
+        };
+        group.bench_function(
+            format!("--rigid, four IMUs (n = 12), {text}, 16 starts"),
+            |b| {
+                b.iter(|| {
+                    let r = redimu::analyses::design::rigid::run(
+                        &imu4,
+                        &objective,
+                        &options,
+                        &mut |_, _| {},
+                    )
+                    .unwrap();
+                    black_box(r.result.value)
+                })
+            },
+        );
     }
     group.bench_function("docs/optimal-arrays.md (47 searches of 24 starts)", |b| {
         b.iter(|| black_box(redimu::outputs::optimal_arrays::document().unwrap().len()))
