@@ -48,7 +48,7 @@ impl std::fmt::Display for Failure {
 // A few hundred facts per run: their size does not matter, plain fields read best.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
-enum Fact {
+pub(crate) enum Fact {
     Axes {
         sensors: Vec<String>,
         h: Mat,
@@ -83,22 +83,23 @@ enum Fact {
     Minimum {
         minimizers: Vec<Num>,
     },
+    Rank(crate::rank::Rank),
     Verdict,
     Done,
 }
 
-type R<T> = Result<T, String>;
+pub(crate) type R<T> = Result<T, String>;
 
-fn s<'a>(v: &'a Value, k: &str) -> R<&'a str> {
+pub(crate) fn s<'a>(v: &'a Value, k: &str) -> R<&'a str> {
     v[k].as_str().ok_or_else(|| format!("field '{k}' missing"))
 }
 
-fn arr<'a>(v: &'a Value, k: &str) -> R<&'a Vec<Value>> {
+pub(crate) fn arr<'a>(v: &'a Value, k: &str) -> R<&'a Vec<Value>> {
     v[k].as_array()
         .ok_or_else(|| format!("field '{k}' missing"))
 }
 
-fn strs(v: &Value) -> R<Vec<String>> {
+pub(crate) fn strs(v: &Value) -> R<Vec<String>> {
     v.as_array()
         .ok_or("a list of strings expected")?
         .iter()
@@ -110,7 +111,7 @@ fn strs(v: &Value) -> R<Vec<String>> {
         .collect()
 }
 
-fn matrix(v: &Value) -> R<Mat> {
+pub(crate) fn matrix(v: &Value) -> R<Mat> {
     v.as_array()
         .ok_or("a matrix expected")?
         .iter()
@@ -118,11 +119,11 @@ fn matrix(v: &Value) -> R<Mat> {
         .collect()
 }
 
-fn same_alpha(a: &Alpha, b: &Alpha) -> R<bool> {
+pub(crate) fn same_alpha(a: &Alpha, b: &Alpha) -> R<bool> {
     a.sub(b).is_zero()
 }
 
-fn same_matrix(a: &Mat, b: &Mat) -> R<bool> {
+pub(crate) fn same_matrix(a: &Mat, b: &Mat) -> R<bool> {
     if a.len() != b.len() {
         return Ok(false);
     }
@@ -139,7 +140,7 @@ fn same_matrix(a: &Mat, b: &Mat) -> R<bool> {
     Ok(true)
 }
 
-fn ensure(ok: bool, what: impl Into<String>) -> R<()> {
+pub(crate) fn ensure(ok: bool, what: impl Into<String>) -> R<()> {
     if ok {
         Ok(())
     } else {
@@ -148,12 +149,12 @@ fn ensure(ok: bool, what: impl Into<String>) -> R<()> {
 }
 
 /// The sign of a − b.
-fn cmp(a: &Num, b: &Num) -> R<i32> {
+pub(crate) fn cmp(a: &Num, b: &Num) -> R<i32> {
     a.sub(b).sign()
 }
 
 /// Σ_{k=0}^{n} C(n, k) … : the binomial coefficient.
-fn binomial(n: usize, k: usize) -> usize {
+pub(crate) fn binomial(n: usize, k: usize) -> usize {
     (0..k).fold(1, |acc, i| acc * (n - i) / (i + 1))
 }
 
@@ -296,7 +297,7 @@ impl<'a> Checker<'a> {
     }
 
     /// The facts of the certificates of one kind among `deps`.
-    fn deps_of(&self, deps: &[String], kind: &str) -> Vec<(&'a Value, &Fact)> {
+    pub(crate) fn deps_of(&self, deps: &[String], kind: &str) -> Vec<(&'a Value, &Fact)> {
         deps.iter()
             .filter_map(|d| {
                 let c = &self.certs[self.index[d]];
@@ -305,13 +306,13 @@ impl<'a> Checker<'a> {
             .collect()
     }
 
-    fn one(&self, deps: &[String], kind: &str) -> R<&Fact> {
+    pub(crate) fn one(&self, deps: &[String], kind: &str) -> R<&Fact> {
         let v = self.deps_of(deps, kind);
         ensure(v.len() == 1, format!("must rest on exactly one '{kind}'"))?;
         Ok(v[0].1)
     }
 
-    fn axes(&self, deps: &[String]) -> R<(Vec<String>, Mat)> {
+    pub(crate) fn axes(&self, deps: &[String]) -> R<(Vec<String>, Mat)> {
         match self.one(deps, "axes")? {
             Fact::Axes { sensors, h } => Ok((sensors.clone(), h.clone())),
             _ => Err("not axes".into()),
@@ -408,6 +409,7 @@ impl<'a> Checker<'a> {
             "minimum" => self.check_minimum(v, deps),
             "residual" => self.check_residual(v, deps),
             "reliability" => self.check_reliability(v, deps),
+            "rank" => crate::rank::check_rank(self, v, deps),
             "verdict" => self.check_verdict(v, deps),
             k => Err(format!("unknown kind '{k}'")),
         }
@@ -814,7 +816,7 @@ impl<'a> Checker<'a> {
                 )?;
                 "holds"
             }
-            r => return Err(format!("unknown rule '{r}'")),
+            r => crate::rules::decide(self, r, v, deps)?,
         };
         ensure(
             s(v, "verdict")? == verdict,
@@ -847,7 +849,7 @@ fn scope(id: &str) -> &str {
 }
 
 /// A polynomial in u over Q as an α-ring element.
-fn poly_alpha(p: &QPoly) -> Alpha {
+pub(crate) fn poly_alpha(p: &QPoly) -> Alpha {
     let u = Alpha::var("u").expect("u");
     p.0.iter().rev().fold(Alpha::default(), |acc, c| {
         acc.mul(&u).add(&Alpha::num(Num::rat(c.clone())))
@@ -867,7 +869,7 @@ fn check_axes(v: &Value) -> R<Fact> {
 }
 
 /// The rows left after the named sensors failed.
-fn kept_rows(sensors: &[String], failed: &[String]) -> R<Vec<usize>> {
+pub(crate) fn kept_rows(sensors: &[String], failed: &[String]) -> R<Vec<usize>> {
     for f in failed {
         ensure(sensors.contains(f), format!("no sensor '{f}'"))?;
     }

@@ -6,9 +6,13 @@
 
 pub mod check;
 pub mod expr;
+pub mod inverse;
 pub mod poly;
+pub mod rank;
 pub mod read;
+pub mod reliability;
 pub mod ring;
+pub mod rules;
 pub mod tamper;
 pub mod tower;
 

@@ -128,6 +128,10 @@ impl Alpha {
         }
         Ok(true)
     }
+    /// Part k (the coefficient of s^(k&1)·c^(k>>1)) as a polynomial in u.
+    pub fn part(&self, k: usize) -> &[Num] {
+        &self.parts[k]
+    }
     /// The constant, when it is one.
     pub fn as_num(&self) -> Option<Num> {
         if self.parts[1..].iter().any(|p| !p.is_empty()) || self.parts[0].len() > 1 {

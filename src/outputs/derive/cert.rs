@@ -22,6 +22,7 @@
 //! | `minimum` | `minimum:SYS:m` | er2, sturm, values | minimizers, value | every critical point valued, the least one, the limits at the ends |
 //! | `residual` | `residual:SYS:REL` | axes | r, residual, valid, at_u | recomputes rᵀH; zero identically or at u |
 //! | `reliability` | `reliability:SYS` | axes | working, polynomial | recomputes which sets span and Σ R^(n−k)(1−R)^k |
+//! | `rank` | `rank:SYS` | axes | sets (failed, det, zeros) | every set keeping ≥ 3 sensors: det G, ≢ 0 or not, and every zero 0 < u < 1 |
 //! | `verdict` | `claim:ID` | facts | claim, rule, verdict | decides the claim by its rule from the facts |
 
 use crate::algebra::alpha::Alpha;
@@ -68,6 +69,17 @@ pub fn printed(key: &str, what: &str, expr: &str, about: &str) -> Value {
 pub fn printed_list(key: &str, what: &str, list: &[&str], about: &str) -> Value {
     json!({"kind": "printed", "id": format!("paper:{key}"), "rests_on": [], "what": what,
            "list": list, "about": about})
+}
+
+/// `printed` with fields of its own (a table column, a count, a list of
+/// failure sets, …): a root like [`printed`], read by the checker's rule.
+pub fn printed_fields(key: &str, what: &str, fields: Value) -> Value {
+    let mut v =
+        json!({"kind": "printed", "id": format!("paper:{key}"), "rests_on": [], "what": what});
+    if let (Some(o), Value::Object(f)) = (v.as_object_mut(), fields) {
+        o.extend(f);
+    }
+    v
 }
 
 /// `unit`: every axis of the system has length 1.

@@ -9,7 +9,114 @@ use crate::algebra::Ring;
 use crate::array::failure_sets::{combinations, survivors};
 use crate::array::systems::{table2_differences, SKEWED_NAMES, SYSTEM_NAMES};
 use crate::claims::ledger::CLAIMS;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::paper::systems::FailureTolerance;
+use serde_json::{json, Value};
+
+/// The systems whose tolerated failures §3 describes in words (§3.2.1,
+/// §3.3.1, §3.4.1, §3.4.2), as the block models of Fig. 12 transcribe them.
+pub const DESCRIBED: [&str; 5] = ["3S", "O4", "O5", "O6-1", "O6-2"];
+
+/// `rank:SYS`: every failure set that leaves at least three sensors, its
+/// det G and the angles 0 < u < 1 where det G vanishes (none when det G ≡ 0).
+fn rank(name: &str) -> Result<Value> {
+    let r = crate::analyses::reliability::report(name)?;
+    let sets: Vec<Value> = r
+        .geometric
+        .sets
+        .iter()
+        .filter(|s| s.kept.len() >= 3)
+        .map(|s| {
+            json!({"failed": s.failed.iter().map(|&i| r.sensors[i].as_str()).collect::<Vec<_>>(),
+                   "det": s.gram_det.fmt_u(),
+                   "zeros": s.singular_u.iter().map(|u| u.to_string()).collect::<Vec<_>>()})
+        })
+        .collect();
+    Ok(
+        json!({"kind": "rank", "id": format!("rank:{name}"), "rests_on": [cert::axes_id(name)],
+              "system": name, "sets": sets}),
+    )
+}
+
+/// The number of failures a skewed system is said to survive (§3).
+fn tolerated_count(name: &str) -> Result<usize> {
+    match crate::paper::systems::system(name).map(|s| s.tolerance) {
+        Some(FailureTolerance::AnyUpTo(m)) => Ok(m),
+        _ => Err(Error::Inconsistency(format!(
+            "{name} is not a skewed system"
+        ))),
+    }
+}
+
+/// `printed`: the failure sets §3 describes as tolerated by an orthogonal
+/// system, every set its block model (Fig. 12) survives.
+pub fn described(name: &str) -> Result<Value> {
+    let arr = crate::array::systems::system(name)?;
+    let model = crate::analyses::blocks::paper_model(name)
+        .ok_or_else(|| Error::Inconsistency(format!("no block model for {name}")))?;
+    let n = arr.n();
+    let mut tolerated = Vec::new();
+    for k in 0..=n {
+        for failed in combinations(n, k) {
+            let names: Vec<&str> = failed.iter().map(|&i| arr.sensors[i].as_str()).collect();
+            if model.works(&names) {
+                tolerated.push(names.iter().map(|x| x.to_string()).collect::<Vec<_>>());
+            }
+        }
+    }
+    Ok(cert::printed_fields(
+        &format!("described.{name}"),
+        &format!("§3: the failures {name} tolerates as described ({model})"),
+        json!({"of": name, "tolerated": tolerated}),
+    ))
+}
+
+/// `printed`: Table 2's column of a system as printed, its β = 72° note
+/// substituted, and the pairs whose dot products eq (8) or (12) says are equal.
+fn table2_printed(name: &str) -> Result<Value> {
+    let col = crate::paper::table2::column(name)
+        .ok_or_else(|| Error::Inconsistency(format!("Table 2 has no column for {name}")))?;
+    let beta = crate::paper::systems::BETA_72;
+    let subst = |t: &str| -> String {
+        let mut out = String::new();
+        let mut word = String::new();
+        for ch in t.chars().chain(std::iter::once(' ')) {
+            if ch.is_ascii_alphanumeric() || ch == '_' {
+                word.push(ch);
+                continue;
+            }
+            out.push_str(&match word.as_str() {
+                "cb" => format!("({})", beta.cb),
+                "sb" => format!("({})", beta.sb),
+                "ch" => format!("({})", beta.ch),
+                "sh" => format!("({})", beta.sh),
+                w => w.to_string(),
+            });
+            word.clear();
+            out.push(ch);
+        }
+        out.pop();
+        out
+    };
+    let rows: Vec<Vec<String>> = col
+        .rows
+        .iter()
+        .map(|r| r.iter().map(|x| subst(x)).collect())
+        .collect();
+    let def = crate::paper::systems::SKEWED
+        .iter()
+        .find(|d| d.system == name)
+        .ok_or_else(|| Error::Inconsistency(format!("no definition of {name}")))?;
+    let pairs: Vec<[&str; 2]> = def
+        .equal_dots
+        .map(|e| e.pairs.iter().map(|(a, b)| [*a, *b]).collect())
+        .unwrap_or_default();
+    Ok(cert::printed_fields(
+        &format!("table2.{name}"),
+        &format!("Table 2, column {}", col.heading),
+        json!({"of": name, "rows": rows, "equal_dots": pairs}),
+    ))
+}
 
 fn tolerance_table(d: &mut Doc, run: &Run, name: &str, max_m: usize) -> Result<()> {
     let arr = run.array(name)?;
@@ -64,6 +171,7 @@ pub fn document(run: &Run) -> Result<String> {
         ));
         d.cert(&cert::axes(name, &arr.sensors, &arr.h));
         d.cert(&cert::unit(name));
+        d.cert(&rank(name)?);
     }
     d.h(2, "The claims");
     for c in CLAIMS.iter().filter(|c| c.id.starts_with("geom.")) {
@@ -87,6 +195,13 @@ pub fn document(run: &Run) -> Result<String> {
                 d.p("Entries where Table 2 differs from the derived array:");
                 d.table(&["row", "column", "printed", "derived"], &rows);
             }
+            d.cert(&table2_printed(name)?);
+            d.cert(&cert::verdict(
+                c.id,
+                "table2",
+                run.result(c.id)?.verdict.as_str(),
+                &[cert::axes_id(name), format!("paper:table2.{name}")],
+            ));
         } else if c.id == "geom.unit" {
             d.p("The squared lengths are listed beside each array above and checked by its `unit` certificate.");
             let on: Vec<String> = SYSTEM_NAMES.iter().map(|s| format!("unit:{s}")).collect();
@@ -100,11 +215,35 @@ pub fn document(run: &Run) -> Result<String> {
             if SKEWED_NAMES.contains(&name) {
                 let arr = run.array(name)?;
                 tolerance_table(&mut d, run, name, arr.n() - 3)?;
+                let m = tolerated_count(name)?;
+                d.cert(&cert::printed_fields(
+                    &format!("tolerance.{name}"),
+                    &format!("§3: {name} survives any {m} failures"),
+                    json!({"of": name, "m": m}),
+                ));
+                d.cert(&cert::verdict(
+                    c.id,
+                    "tolerance",
+                    run.result(c.id)?.verdict.as_str(),
+                    &[format!("rank:{name}"), format!("paper:tolerance.{name}")],
+                ));
             } else {
                 for o in ["O4", "O5", "O6-1", "O6-2"] {
                     let arr = run.array(o)?;
                     tolerance_table(&mut d, run, o, arr.n() - 3)?;
                 }
+                let mut on = Vec::new();
+                for o in DESCRIBED {
+                    d.cert(&described(o)?);
+                    on.push(format!("rank:{o}"));
+                    on.push(format!("paper:described.{o}"));
+                }
+                d.cert(&cert::verdict(
+                    c.id,
+                    "described",
+                    run.result(c.id)?.verdict.as_str(),
+                    &on,
+                ));
             }
         }
         d.verdict(run.result(c.id)?);

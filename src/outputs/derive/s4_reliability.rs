@@ -1,12 +1,89 @@
 //! §4: the reliability polynomials, summed over the working failure sets.
 
+use super::cert;
 use super::latex::{poly_in, set_name};
+use super::s3_geometry::DESCRIBED;
 use super::{m, Doc, Run};
 use crate::analyses::reliability::report;
+use crate::array::failure_sets::binomial;
 use crate::array::systems::SYSTEM_NAMES;
 use crate::claims::ledger::CLAIMS;
 use crate::error::Result;
-use serde_json::json;
+use crate::paper::formulas::{TABLE1, TABLE1_COMPARISONS};
+use serde_json::{json, Value};
+
+/// The facts a claim about systems rests on: `rank:SYS`, and the described
+/// tolerated sets of the orthogonal systems.
+fn system_facts(systems: &[&str]) -> Vec<String> {
+    let mut on = Vec::new();
+    for s in systems {
+        on.push(format!("rank:{s}"));
+        if DESCRIBED.contains(s) {
+            on.push(format!("paper:described.{s}"));
+        }
+    }
+    on
+}
+
+/// Eq (27) written out for n sensors of which any m may fail:
+/// R^n + C(n, n−1)·R^(n−1)·(1 − R) + … + C(n, n−m)·R^(n−m)·(1 − R)^m.
+fn eq27_text(n: usize, m: usize) -> String {
+    (0..=m)
+        .map(|j| format!("{}*R^{}*(1-R)^{j}", binomial(n, n - j), n - j))
+        .collect::<Vec<_>>()
+        .join(" + ")
+}
+
+/// A claim's printed root, its rule and the other facts its verdict rests on.
+fn claim_root(id: &str) -> Result<(Value, &'static str, Vec<String>)> {
+    if id == "rel.eq27" {
+        let cases: Vec<Value> = (1..=8usize)
+            .flat_map(|n| (0..n).map(move |m| json!({"n": n.to_string(), "m": m.to_string(), "expr": eq27_text(n, m)})))
+            .collect();
+        let root = cert::printed_fields(
+            "eq27",
+            "eq (27), for 1 ≤ n ≤ 8, 0 ≤ m < n",
+            json!({"cases": cases}),
+        );
+        return Ok((root, "eq27", Vec::new()));
+    }
+    if let Some(name) = id.strip_prefix("rel.table1.") {
+        if let Some(e) = TABLE1.iter().find(|e| e.name == name) {
+            let root = cert::printed_fields(
+                &format!("table1.{name}"),
+                &format!("Table 1, {name} ({})", e.printed_model),
+                json!({"expr": e.polynomial, "systems": e.systems}),
+            );
+            return Ok((root, "reliability-equals", system_facts(e.systems)));
+        }
+        let pairs: Vec<[&str; 2]> = TABLE1_COMPARISONS
+            .iter()
+            .map(|c| [c.greater, c.lesser])
+            .collect();
+        let root = cert::printed_fields(
+            "table1.cmp",
+            "Table 1, the comparisons",
+            json!({"pairs": pairs}),
+        );
+        let on = TABLE1
+            .iter()
+            .map(|e| format!("paper:table1.{}", e.name))
+            .collect();
+        return Ok((root, "printed-ge", on));
+    }
+    let (key, what, pairs, strict): (&str, &str, &[[&str; 2]], bool) = match id {
+        "rel.abstract" => ("abstract.rel", "Abstract, §4.3: each skewed array more reliable than the orthogonal one of as many sensors (0 < R < 1)",
+            &[["4S-1", "O4"], ["4S-2", "O4"], ["4S-3", "O4"], ["5S", "O5"], ["6S", "O6-1"], ["6S", "O6-2"]], true),
+        "rel.fig13" => ("fig13", "Fig. 13: 6S ≥ 5S ≥ 4S ≥ 3S at every t > 0 (R = e^(−t/t0), 0 < R < 1)",
+            &[["6S", "5S"], ["5S", "4S-1"], ["5S", "4S-2"], ["5S", "4S-3"], ["4S-1", "3S"], ["4S-2", "3S"], ["4S-3", "3S"]], false),
+        _ => return Err(crate::error::Error::Inconsistency(format!("no certificate for {id}"))),
+    };
+    let mut systems: Vec<&str> = pairs.iter().flatten().copied().collect();
+    systems.sort();
+    systems.dedup();
+    let root = cert::printed_fields(key, what, json!({"pairs": pairs, "strict": strict}));
+    Ok((root, "dominates", system_facts(&systems)))
+}
 
 /// The document.
 pub fn document(run: &Run) -> Result<String> {
@@ -89,7 +166,18 @@ pub fn document(run: &Run) -> Result<String> {
     }
     d.h(2, "The claims");
     for c in CLAIMS.iter().filter(|c| c.id.starts_with("rel.")) {
-        d.claim(run, c.id, "From the polynomials above.")?;
+        d.claim_head(c.id)?;
+        d.p("From the polynomials above.");
+        let (root, rule, mut on) = claim_root(c.id)?;
+        on.insert(0, root["id"].as_str().unwrap_or("").to_string());
+        d.cert(&root);
+        d.cert(&cert::verdict(
+            c.id,
+            rule,
+            run.result(c.id)?.verdict.as_str(),
+            &on,
+        ));
+        d.verdict(run.result(c.id)?);
     }
     Ok(d.finish())
 }

@@ -16,6 +16,7 @@ pub fn document(run: &Run) -> Result<String> {
         "The least-squares transformation is $M = (H^\\mathsf{T}H)^{-1}H^\\mathsf{T} = \\operatorname{adj}(G)\\,H^\\mathsf{T}/\\det G$ with $G = H^\\mathsf{T}H$ (eqs 28–36), so $MH = I$ exactly when $\\operatorname{adj}(G)\\,G = \\det(G)\\, I$ and $\\det G \\ne 0$. For each array the full $G$, $\\det G$ and $\\operatorname{adj} G$ follow, with a `gram` certificate ($H^\\mathsf{T}H = G$, $G\\operatorname{adj}G = \\operatorname{adj}G\\,G = \\det G\\,I$); the certificates of every tolerated failure set are collapsed below each array.",
     );
     let mut total = 0;
+    let mut on: Vec<String> = SYSTEM_NAMES.iter().map(|s| format!("rank:{s}")).collect();
     for name in SYSTEM_NAMES {
         let arr = run.array(name)?;
         let n = arr.n();
@@ -27,6 +28,7 @@ pub fn document(run: &Run) -> Result<String> {
             det.tex(),
             matrix(&adj)
         ));
+        on.push(c["id"].as_str().unwrap_or("").to_string());
         d.cert(&c);
         total += 1;
         let mut body = String::new();
@@ -42,6 +44,7 @@ pub fn document(run: &Run) -> Result<String> {
                     set_name(&arr.sensors, &failed),
                     det.tex()
                 ));
+                on.push(c["id"].as_str().unwrap_or("").to_string());
                 body.push_str(&cert::block(&c));
                 count += 1;
             }
@@ -52,7 +55,15 @@ pub fn document(run: &Run) -> Result<String> {
         }
     }
     d.h(2, "The claims");
-    d.claim(run, "tm.left-inverse", &format!("{total} `gram` certificates above, one per spanning failure set of the ten arrays (the full array included)."))?;
+    d.claim_head("tm.left-inverse")?;
+    d.p(&format!("{total} `gram` certificates above, one per spanning failure set of the ten arrays (the full array included)."));
+    d.cert(&cert::verdict(
+        "tm.left-inverse",
+        "left-inverse",
+        run.result("tm.left-inverse")?.verdict.as_str(),
+        &on,
+    ));
+    d.verdict(run.result("tm.left-inverse")?);
     let rows: Vec<Vec<String>> = EQ37_COUNTS
         .iter()
         .map(|c| {
@@ -78,6 +89,23 @@ pub fn document(run: &Run) -> Result<String> {
         ],
         &rows,
     );
-    d.claim(run, "tm.eq37", &t.finish())?;
+    d.claim_head("tm.eq37")?;
+    d.p(&t.finish());
+    let counts: Vec<serde_json::Value> = EQ37_COUNTS
+        .iter()
+        .map(|c| serde_json::json!({"n": c.n.to_string(), "m": c.m.to_string(), "count": c.count.to_string()}))
+        .collect();
+    d.cert(&cert::printed_fields(
+        "eq37",
+        "§5: the numbers of failure sets, C(n, m) by eq (37)",
+        serde_json::json!({"counts": counts}),
+    ));
+    d.cert(&cert::verdict(
+        "tm.eq37",
+        "counts",
+        run.result("tm.eq37")?.verdict.as_str(),
+        &["paper:eq37".to_string()],
+    ));
+    d.verdict(run.result("tm.eq37")?);
     Ok(d.finish())
 }
