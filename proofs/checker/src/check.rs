@@ -809,13 +809,6 @@ impl<'a> Checker<'a> {
                     return Err("'never' cannot be decided by this checker".into());
                 }
             }
-            "all-unit" => {
-                ensure(
-                    !self.deps_of(deps, "unit").is_empty(),
-                    "no unit certificate",
-                )?;
-                "holds"
-            }
             r => crate::rules::decide(self, r, v, deps)?,
         };
         ensure(

@@ -12,6 +12,8 @@
 //!   compared exactly with the squares of the printed values.
 //! - `table2`: Table 2's column equals H entry by entry, and the dot
 //!   products that eq (8) or (12) says are equal are.
+//! - `all-unit`: a `unit` fact (every row of H of squared length 1) for
+//!   each of the systems a printed root names, and no other.
 
 use crate::check::{
     arr, ensure, matrix, poly_alpha, s, same_alpha, same_matrix, strs, Checker, Fact, R,
@@ -19,7 +21,7 @@ use crate::check::{
 use crate::expr;
 use crate::rank::{rank_of, rank_systems};
 use crate::ring::{trace, Alpha, Frac, Mat};
-use crate::rules::{root, small_int, word};
+use crate::rules::{int, root, word};
 use num_bigint::BigInt;
 use serde_json::Value;
 
@@ -98,26 +100,51 @@ fn factorial(n: usize) -> BigInt {
     (1..=n).fold(BigInt::from(1), |a, k| a * BigInt::from(k))
 }
 
-/// `counts`: each stated count of failure sets is C(n, m), by enumeration
-/// and by eq (37).
+/// `counts`: the stated counts of failure sets of n sensors, for
+/// m = 1, 2, … in order, are C(n, m), by enumeration and by eq (37).
 pub(crate) fn counts(c: &Checker, deps: &[String]) -> R<&'static str> {
     let list = arr(root(c, deps, "counts")?, "counts")?;
     ensure(!list.is_empty(), "no count")?;
     let mut all = true;
     for x in list {
-        let (n, m, count) = (
-            small_int(x, "n")?,
-            small_int(x, "m")?,
-            small_int(x, "count")?,
-        );
-        ensure(m <= n && n <= 12, "m > n, or n > 12")?;
-        let enumerated = (0u32..1 << n)
-            .filter(|k| k.count_ones() as usize == m)
-            .count();
-        let formula = factorial(n) / (factorial(m) * factorial(n - m));
-        all &= enumerated == count && formula == BigInt::from(count);
+        let n = int(s(x, "n")?)?;
+        let stated = strs(&x["sets"])?;
+        ensure(
+            stated.len() <= n && n <= 12,
+            "more counts than n, or n > 12",
+        )?;
+        for (k, count) in stated.iter().enumerate() {
+            let (m, count) = (k + 1, int(count)?);
+            let enumerated = (0u32..1 << n)
+                .filter(|k| k.count_ones() as usize == m)
+                .count();
+            let formula = factorial(n) / (factorial(m) * factorial(n - m));
+            all &= enumerated == count && formula == BigInt::from(count);
+        }
     }
     Ok(word(all))
+}
+
+/// `all-unit`: one accepted `unit` fact per system of the root, no other.
+pub(crate) fn all_unit(c: &Checker, deps: &[String]) -> R<&'static str> {
+    let systems = strs(&root(c, deps, "systems")?["systems"])?;
+    let units: Vec<&str> = c
+        .deps_of(deps, "unit")
+        .into_iter()
+        .filter_map(|(v, _)| v["system"].as_str())
+        .collect();
+    for (k, x) in systems.iter().enumerate() {
+        ensure(!systems[..k].contains(x), format!("{x} is named twice"))?;
+        ensure(
+            units.contains(&x.as_str()),
+            format!("no unit certificate of {x}"),
+        )?;
+    }
+    ensure(
+        units.len() == systems.len(),
+        "a unit certificate of a system not named",
+    )?;
+    Ok("holds")
 }
 
 /// `errors`: every printed squared value of Appendix 1 equals the derived one.

@@ -213,7 +213,8 @@ pub(crate) fn rank_systems(c: &Checker, deps: &[String]) -> Vec<String> {
         .collect()
 }
 
-/// `tolerance`: the printed root says the system survives any m failures.
+/// `tolerance`: the printed root says the system survives any m failures,
+/// m = n − 3 (§3: whichever m fail, the three sensors left measure).
 /// Fails when a set of at most m failures has det G ≡ 0; conditional when
 /// one has a zero in 0 < u < 1 (the exceptional angles, certified above);
 /// holds otherwise.
@@ -227,8 +228,11 @@ pub(crate) fn tolerance(c: &Checker, deps: &[String]) -> R<&'static str> {
         "one rank certificate expected",
     )?;
     let r = rank_of(c, deps, sys)?;
-    let n = r.sensors.len();
-    ensure(m + 3 <= n, "m > n − 3")?;
+    // the paper's statement: any m fail and the three sensors left measure
+    ensure(
+        m + 3 == r.sensors.len(),
+        "m is not n − 3: not the paper's 'the three left measure'",
+    )?;
     let within: Vec<&SetRank> = r.sets.iter().filter(|x| x.failed.len() <= m).collect();
     Ok(if within.iter().any(|x| !x.spans) {
         "fails"

@@ -11,7 +11,7 @@ use crate::check::{arr, cmp, ensure, s, strs, Checker, R};
 use crate::expr;
 use crate::poly::{sign_on_unit, QPoly};
 use crate::rank::{described_roots, described_sets, rank_of, rank_systems, roots_open, Rank};
-use crate::rules::{root, small_int, word};
+use crate::rules::{int, root, word};
 use crate::tower::Num;
 use num_rational::BigRational as Q;
 use num_traits::{One, Zero};
@@ -79,8 +79,13 @@ fn variants(c: &Checker, deps: &[String], sys: &str) -> R<Vec<QPoly>> {
     Ok(out)
 }
 
-/// Every rank and described fact among `deps` is of one of `systems`.
+/// Every rank and described fact among `deps` is of one of `systems`, and
+/// the only other printed root is the rule's own.
 fn all_used(c: &Checker, deps: &[String], systems: &[String]) -> R<()> {
+    ensure(
+        c.deps_of(deps, "printed").len() == described_roots(c, deps).len() + 1,
+        "rests on a printed root the rule does not read",
+    )?;
     for x in rank_systems(c, deps) {
         ensure(systems.contains(&x), format!("rests on rank:{x}, not used"))?;
     }
@@ -203,7 +208,7 @@ pub(crate) fn eq27(c: &Checker, deps: &[String]) -> R<&'static str> {
     ensure(!cases.is_empty(), "no case")?;
     let mut all = true;
     for x in cases {
-        let (n, m) = (small_int(x, "n")?, small_int(x, "m")?);
+        let (n, m) = (int(s(x, "n")?)?, int(s(x, "m")?)?);
         ensure(m < n && n <= 12, "m ≥ n, or n > 12")?;
         let sets: Vec<Vec<usize>> = (0u32..1 << n)
             .filter(|k| k.count_ones() as usize <= m)

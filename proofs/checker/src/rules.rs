@@ -14,6 +14,7 @@ pub(crate) fn decide(c: &Checker, rule: &str, _v: &Value, deps: &[String]) -> R<
         "printed-ge" => crate::reliability::printed_ge(c, deps),
         "dominates" => crate::reliability::dominates(c, deps),
         "eq27" => crate::reliability::eq27(c, deps),
+        "all-unit" => crate::inverse::all_unit(c, deps),
         "table2" => crate::inverse::table2(c, deps),
         "left-inverse" => crate::inverse::left_inverse(c, deps),
         "counts" => crate::inverse::counts(c, deps),
@@ -38,17 +39,15 @@ pub(crate) fn root<'a>(c: &Checker<'a>, deps: &[String], key: &str) -> R<&'a Val
 }
 
 /// A non-negative integer written as an expression.
-pub(crate) fn small_int(v: &Value, key: &str) -> R<usize> {
-    let q = crate::expr::rat(crate::check::s(v, key)?)?;
+pub(crate) fn int(text: &str) -> R<usize> {
+    let q = crate::expr::rat(text)?;
     crate::check::ensure(
         q.is_integer() && q >= num_rational::BigRational::from_integer(0.into()),
-        format!("'{key}' is not a non-negative integer"),
+        format!("'{text}' is not a non-negative integer"),
     )?;
-    let n: usize = q
-        .to_integer()
+    q.to_integer()
         .try_into()
-        .map_err(|_| format!("'{key}' too large"))?;
-    Ok(n)
+        .map_err(|_| format!("'{text}' too large"))
 }
 
 /// `holds` or `fails`.

@@ -204,7 +204,13 @@ pub fn document(run: &Run) -> Result<String> {
             ));
         } else if c.id == "geom.unit" {
             d.p("The squared lengths are listed beside each array above and checked by its `unit` certificate.");
-            let on: Vec<String> = SYSTEM_NAMES.iter().map(|s| format!("unit:{s}")).collect();
+            let mut on: Vec<String> = SYSTEM_NAMES.iter().map(|s| format!("unit:{s}")).collect();
+            d.cert(&cert::printed_fields(
+                "systems",
+                "§3: the ten arrays",
+                json!({"systems": SYSTEM_NAMES}),
+            ));
+            on.push("paper:systems".into());
             d.cert(&cert::verdict(
                 c.id,
                 "all-unit",

@@ -91,10 +91,19 @@ pub fn document(run: &Run) -> Result<String> {
     );
     d.claim_head("tm.eq37")?;
     d.p(&t.finish());
-    let counts: Vec<serde_json::Value> = EQ37_COUNTS
-        .iter()
-        .map(|c| serde_json::json!({"n": c.n.to_string(), "m": c.m.to_string(), "count": c.count.to_string()}))
-        .collect();
+    // per n, the stated counts for m = 1, 2, … in order
+    let mut counts: Vec<serde_json::Value> = Vec::new();
+    for c in EQ37_COUNTS {
+        match counts.last_mut() {
+            Some(last) if last["n"] == c.n.to_string() => {
+                if let Some(a) = last["sets"].as_array_mut() {
+                    a.push(c.count.to_string().into());
+                }
+            }
+            _ => counts
+                .push(serde_json::json!({"n": c.n.to_string(), "sets": [c.count.to_string()]})),
+        }
+    }
     d.cert(&cert::printed_fields(
         "eq37",
         "§5: the numbers of failure sets, C(n, m) by eq (37)",
