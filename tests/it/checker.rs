@@ -117,17 +117,14 @@ fn every_tamper_of_the_seeded_harness_is_rejected() {
 #[test]
 fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
     let src = root().join("proofs/checker/src");
-    let lines: usize = [
-        "tower", "poly", "ring", "expr", "read", "check", "lib", "main",
-    ]
-    .iter()
-    .map(|f| {
-        std::fs::read_to_string(src.join(format!("{f}.rs")))
-            .unwrap()
-            .lines()
-            .count()
-    })
-    .sum();
+    // every source but the tamper harness
+    let lines: usize = std::fs::read_dir(&src)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "rs"))
+        .filter(|p| !p.ends_with("tamper.rs"))
+        .map(|p| std::fs::read_to_string(p).unwrap().lines().count())
+        .sum();
     let readme = std::fs::read_to_string(root().join("proofs/checker/README.md")).unwrap();
     assert!(
         readme.contains(&format!("{lines} lines in all")),

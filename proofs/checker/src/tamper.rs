@@ -7,7 +7,8 @@
 //! and after differs), a value's sign flipped, a JSON count changed by one, a
 //! listed set or root dropped or duplicated, a root interval moved, a link of
 //! `rests_on` redirected to another certificate of the same kind, a root input
-//! (`axes`, `printed`) changed, a verdict changed.
+//! (`axes`, `printed`) changed, a zero of a `rank` set dropped or added, a
+//! verdict changed.
 
 use crate::check::Checker;
 use crate::expr;
@@ -134,7 +135,7 @@ fn same_roots(old: &Value, new: &Value) -> bool {
 fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
     let mut v = certs[i].v.clone();
     let kind = v["kind"].as_str().unwrap_or("").to_string();
-    match rng.below(8) {
+    match rng.below(9) {
         0 | 1 => {
             let mut leaves = Vec::new();
             math_leaves(&v, &mut Vec::new(), &mut leaves);
@@ -228,6 +229,19 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
             }
             v["rests_on"][k] = Value::from(others[rng.below(others.len())]);
             Some((format!("{kind}: a link redirected"), v))
+        }
+        7 if kind == "rank" => {
+            let sets = v["sets"].as_array_mut()?;
+            let k = rng.below(sets.len());
+            let zeros = sets[k]["zeros"].as_array_mut()?;
+            if zeros.is_empty() {
+                let x = ["1/2", "1/3", "(5 - sqrt(5))/10"][rng.below(3)];
+                zeros.push(Value::from(x));
+                Some(("rank: a zero added".into(), v))
+            } else {
+                zeros.remove(rng.below(zeros.len()));
+                Some(("rank: a zero dropped".into(), v))
+            }
         }
         _ => {
             if kind == "verdict" {
