@@ -157,7 +157,7 @@ fn tolerance_table(d: &mut Doc, run: &Run, name: &str, max_m: usize) -> Result<(
 pub fn document(run: &Run) -> Result<String> {
     let mut d = Doc::new(
         "§3 Geometry of the arrays",
-        "Each skewed array is built from the dot products of its defining equations (eqs 1–22), each missing component fixed by unit length; the orthogonal arrays are the body axes. Entries are polynomials in $s = \\sin\\alpha$, $c = \\cos\\alpha$ (5S also uses the constants of $\\beta = 72°$). Each array is followed by its `axes` certificate (the root of every chain of certificates about it) and a `unit` certificate (every row has squared length 1).",
+        "Each skewed array is built from the dot products of its defining equations (eqs 1–22), each missing component fixed by unit length; the orthogonal arrays are the body axes. Entries are polynomials in $s = \\sin\\alpha$, $c = \\cos\\alpha$ (5S also uses the constants of $\\beta = 72°$). Each array is followed by its `axes` certificate (the root of every chain of certificates about it) a `unit` certificate (every row has squared length 1) and a `rank` certificate (every failure set that keeps three sensors, its $\\det G$ and the angles $0 < u < 1$ where it vanishes).",
     );
     d.h(2, "The ten arrays");
     for name in SYSTEM_NAMES {
