@@ -92,18 +92,17 @@ pub fn document(run: &Run) -> Result<String> {
     d.claim_head("tm.eq37")?;
     d.p(&t.finish());
     // per n, the stated counts for m = 1, 2, … in order
-    let mut counts: Vec<serde_json::Value> = Vec::new();
+    let mut by_n: Vec<(usize, Vec<String>)> = Vec::new();
     for c in EQ37_COUNTS {
-        match counts.last_mut() {
-            Some(last) if last["n"] == c.n.to_string() => {
-                if let Some(a) = last["sets"].as_array_mut() {
-                    a.push(c.count.to_string().into());
-                }
-            }
-            _ => counts
-                .push(serde_json::json!({"n": c.n.to_string(), "sets": [c.count.to_string()]})),
+        match by_n.last_mut() {
+            Some((n, sets)) if *n == c.n => sets.push(c.count.to_string()),
+            _ => by_n.push((c.n, vec![c.count.to_string()])),
         }
     }
+    let counts: Vec<serde_json::Value> = by_n
+        .iter()
+        .map(|(n, sets)| serde_json::json!({"n": n.to_string(), "sets": sets}))
+        .collect();
     d.cert(&cert::printed_fields(
         "eq37",
         "§5: the numbers of failure sets, C(n, m) by eq (37)",
