@@ -147,3 +147,36 @@ fn the_coverage_in_proofs_readme_is_what_the_checker_decides() {
     marked_sorted.sort();
     assert_eq!(decided, marked_sorted);
 }
+
+/// 6S loses rank at u = 1/2 after a, c, e fail, not after a, c, f: their
+/// det G = A ± D·s·c have the same norm A² − D²u(1 − u), and only the sign
+/// of A·D at its root (a Sturm–Tarski query) tells them apart. A zero
+/// dropped, or moved to the conjugate set, is rejected.
+#[test]
+fn a_rank_zero_dropped_or_moved_to_the_conjugate_set_is_rejected() {
+    let certs = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let i = certs.iter().position(|c| c.v["id"] == "rank:6S").unwrap();
+    let set = |failed: &[&str]| {
+        certs[i].v["sets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|s| s["failed"] == serde_json::json!(failed))
+            .unwrap()
+    };
+    let (ace, acf) = (set(&["a", "c", "e"]), set(&["a", "c", "f"]));
+    assert_eq!(certs[i].v["sets"][ace]["zeros"], serde_json::json!(["1/2"]));
+    assert_eq!(certs[i].v["sets"][acf]["zeros"], serde_json::json!([]));
+    let mut dropped = certs.clone();
+    dropped[i].v["sets"][ace]["zeros"] = serde_json::json!([]);
+    let f = redimu_check::check_certs(&dropped).unwrap_err();
+    assert_eq!(f.id, "rank:6S");
+    assert!(f.what.contains("not every zero"), "{}", f.what);
+    let mut moved = dropped.clone();
+    moved[i].v["sets"][acf]["zeros"] = serde_json::json!(["1/2"]);
+    assert_eq!(redimu_check::check_certs(&moved).unwrap_err().id, "rank:6S");
+    let mut conjugate_only = certs.clone();
+    conjugate_only[i].v["sets"][acf]["zeros"] = serde_json::json!(["1/2"]);
+    let f = redimu_check::check_certs(&conjugate_only).unwrap_err();
+    assert!(f.what.contains("det G ≠ 0 at a listed zero"), "{}", f.what);
+}
