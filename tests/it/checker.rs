@@ -180,3 +180,77 @@ fn a_rank_zero_dropped_or_moved_to_the_conjugate_set_is_rejected() {
     let f = redimu_check::check_certs(&conjugate_only).unwrap_err();
     assert!(f.what.contains("det G ≠ 0 at a listed zero"), "{}", f.what);
 }
+
+/// The rules of §3–§5 and Appendix 1 can fail: a printed root changed to a
+/// false statement gives `fails` by the checker's own rule (and the
+/// certificate that still says `holds` is rejected).
+#[test]
+fn a_false_printed_root_makes_the_rule_say_fails() {
+    let certs = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let cases: &[(&str, &[serde_json::Value], &str, &str)] = &[
+        (
+            "paper:table1.P2",
+            &[serde_json::json!("expr")],
+            "R^3*(4-2*R)",
+            "rel.table1.P2",
+        ),
+        (
+            "paper:table2.4S-1",
+            &[serde_json::json!("rows"), 3.into(), 2.into()],
+            "s",
+            "geom.table2.4S-1",
+        ),
+        (
+            "paper:app1.eq3",
+            &[
+                serde_json::json!("values"),
+                0.into(),
+                serde_json::json!("squared"),
+            ],
+            "3",
+            "app1.eq3",
+        ),
+        (
+            "paper:eq37",
+            &[
+                serde_json::json!("counts"),
+                0.into(),
+                serde_json::json!("sets"),
+                0.into(),
+            ],
+            "5",
+            "tm.eq37",
+        ),
+        (
+            "paper:eq27",
+            &[
+                serde_json::json!("cases"),
+                4.into(),
+                serde_json::json!("expr"),
+            ],
+            "R^3 + 2*R^2*(1-R)",
+            "rel.eq27",
+        ),
+    ];
+    for (id, path, value, claim) in cases {
+        let mut all = certs.clone();
+        let i = all.iter().position(|c| c.v["id"] == *id).unwrap();
+        let leaf = path.iter().fold(&mut all[i].v, |v, p| match p {
+            serde_json::Value::String(k) => &mut v[k.as_str()],
+            p => &mut v[p.as_u64().unwrap() as usize],
+        });
+        assert!(leaf.is_string(), "{id}: {path:?}");
+        *leaf = serde_json::json!(value);
+        let f = redimu_check::check_certs(&all).unwrap_err();
+        assert_eq!(f.id, format!("claim:{claim}"), "{}", f.what);
+        assert!(f.what.contains("is 'fails' by the rule"), "{}", f.what);
+        let k = all
+            .iter()
+            .position(|c| c.v["id"] == format!("claim:{claim}"))
+            .unwrap();
+        all[k].v["verdict"] = serde_json::json!("fails");
+        let verdicts = redimu_check::check_certs(&all).unwrap();
+        let v = verdicts.iter().find(|v| v.id == *claim).unwrap();
+        assert_eq!(v.verdict, "fails", "{claim}");
+    }
+}
