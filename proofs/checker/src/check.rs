@@ -154,7 +154,7 @@ pub(crate) fn cmp(a: &Num, b: &Num) -> R<i32> {
 }
 
 /// Σ_{k=0}^{n} C(n, k) … : the binomial coefficient.
-pub(crate) fn binomial(n: usize, k: usize) -> usize {
+fn binomial(n: usize, k: usize) -> usize {
     (0..k).fold(1, |acc, i| acc * (n - i) / (i + 1))
 }
 
@@ -306,7 +306,7 @@ impl<'a> Checker<'a> {
             .collect()
     }
 
-    pub(crate) fn one(&self, deps: &[String], kind: &str) -> R<&Fact> {
+    fn one(&self, deps: &[String], kind: &str) -> R<&Fact> {
         let v = self.deps_of(deps, kind);
         ensure(v.len() == 1, format!("must rest on exactly one '{kind}'"))?;
         Ok(v[0].1)
@@ -809,7 +809,7 @@ impl<'a> Checker<'a> {
                     return Err("'never' cannot be decided by this checker".into());
                 }
             }
-            r => crate::rules::decide(self, r, v, deps)?,
+            r => crate::rules::decide(self, r, deps)?,
         };
         ensure(
             s(v, "verdict")? == verdict,

@@ -6,7 +6,7 @@ use crate::check::{Checker, R};
 use serde_json::Value;
 
 /// The verdict by `rule`, or an error for an unknown rule.
-pub(crate) fn decide(c: &Checker, rule: &str, _v: &Value, deps: &[String]) -> R<&'static str> {
+pub(crate) fn decide(c: &Checker, rule: &str, deps: &[String]) -> R<&'static str> {
     match rule {
         "tolerance" => crate::rank::tolerance(c, deps),
         "described" => crate::rank::described(c, deps),
