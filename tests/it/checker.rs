@@ -117,17 +117,14 @@ fn every_tamper_of_the_seeded_harness_is_rejected() {
 #[test]
 fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
     let src = root().join("proofs/checker/src");
-    let lines: usize = [
-        "tower", "poly", "ring", "expr", "read", "check", "lib", "main",
-    ]
-    .iter()
-    .map(|f| {
-        std::fs::read_to_string(src.join(format!("{f}.rs")))
-            .unwrap()
-            .lines()
-            .count()
-    })
-    .sum();
+    // every source but the tamper harness
+    let lines: usize = std::fs::read_dir(&src)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "rs"))
+        .filter(|p| !p.ends_with("tamper.rs"))
+        .map(|p| std::fs::read_to_string(p).unwrap().lines().count())
+        .sum();
     let readme = std::fs::read_to_string(root().join("proofs/checker/README.md")).unwrap();
     assert!(
         readme.contains(&format!("{lines} lines in all")),
@@ -149,4 +146,111 @@ fn the_coverage_in_proofs_readme_is_what_the_checker_decides() {
     let mut marked_sorted = marked.clone();
     marked_sorted.sort();
     assert_eq!(decided, marked_sorted);
+}
+
+/// 6S loses rank at u = 1/2 after a, c, e fail, not after a, c, f: their
+/// det G = A ± D·s·c have the same norm A² − D²u(1 − u), and only the sign
+/// of A·D at its root (a Sturm–Tarski query) tells them apart. A zero
+/// dropped, or moved to the conjugate set, is rejected.
+#[test]
+fn a_rank_zero_dropped_or_moved_to_the_conjugate_set_is_rejected() {
+    let certs = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let i = certs.iter().position(|c| c.v["id"] == "rank:6S").unwrap();
+    let set = |failed: &[&str]| {
+        certs[i].v["sets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|s| s["failed"] == serde_json::json!(failed))
+            .unwrap()
+    };
+    let (ace, acf) = (set(&["a", "c", "e"]), set(&["a", "c", "f"]));
+    assert_eq!(certs[i].v["sets"][ace]["zeros"], serde_json::json!(["1/2"]));
+    assert_eq!(certs[i].v["sets"][acf]["zeros"], serde_json::json!([]));
+    let mut dropped = certs.clone();
+    dropped[i].v["sets"][ace]["zeros"] = serde_json::json!([]);
+    let f = redimu_check::check_certs(&dropped).unwrap_err();
+    assert_eq!(f.id, "rank:6S");
+    assert!(f.what.contains("not every zero"), "{}", f.what);
+    let mut moved = dropped.clone();
+    moved[i].v["sets"][acf]["zeros"] = serde_json::json!(["1/2"]);
+    assert_eq!(redimu_check::check_certs(&moved).unwrap_err().id, "rank:6S");
+    let mut conjugate_only = certs.clone();
+    conjugate_only[i].v["sets"][acf]["zeros"] = serde_json::json!(["1/2"]);
+    let f = redimu_check::check_certs(&conjugate_only).unwrap_err();
+    assert!(f.what.contains("det G ≠ 0 at a listed zero"), "{}", f.what);
+}
+
+/// The rules of §3–§5 and Appendix 1 can fail: a printed root changed to a
+/// false statement gives `fails` by the checker's own rule (and the
+/// certificate that still says `holds` is rejected).
+#[test]
+fn a_false_printed_root_makes_the_rule_say_fails() {
+    let certs = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let cases: &[(&str, &[serde_json::Value], &str, &str)] = &[
+        (
+            "paper:table1.P2",
+            &[serde_json::json!("expr")],
+            "R^3*(4-2*R)",
+            "rel.table1.P2",
+        ),
+        (
+            "paper:table2.4S-1",
+            &[serde_json::json!("rows"), 3.into(), 2.into()],
+            "s",
+            "geom.table2.4S-1",
+        ),
+        (
+            "paper:app1.eq3",
+            &[
+                serde_json::json!("values"),
+                0.into(),
+                serde_json::json!("squared"),
+            ],
+            "3",
+            "app1.eq3",
+        ),
+        (
+            "paper:eq37",
+            &[
+                serde_json::json!("counts"),
+                0.into(),
+                serde_json::json!("sets"),
+                0.into(),
+            ],
+            "5",
+            "tm.eq37",
+        ),
+        (
+            "paper:eq27",
+            &[
+                serde_json::json!("cases"),
+                4.into(),
+                serde_json::json!("expr"),
+            ],
+            "R^3 + 2*R^2*(1-R)",
+            "rel.eq27",
+        ),
+    ];
+    for (id, path, value, claim) in cases {
+        let mut all = certs.clone();
+        let i = all.iter().position(|c| c.v["id"] == *id).unwrap();
+        let leaf = path.iter().fold(&mut all[i].v, |v, p| match p {
+            serde_json::Value::String(k) => &mut v[k.as_str()],
+            p => &mut v[p.as_u64().unwrap() as usize],
+        });
+        assert!(leaf.is_string(), "{id}: {path:?}");
+        *leaf = serde_json::json!(value);
+        let f = redimu_check::check_certs(&all).unwrap_err();
+        assert_eq!(f.id, format!("claim:{claim}"), "{}", f.what);
+        assert!(f.what.contains("is 'fails' by the rule"), "{}", f.what);
+        let k = all
+            .iter()
+            .position(|c| c.v["id"] == format!("claim:{claim}"))
+            .unwrap();
+        all[k].v["verdict"] = serde_json::json!("fails");
+        let verdicts = redimu_check::check_certs(&all).unwrap();
+        let v = verdicts.iter().find(|v| v.id == *claim).unwrap();
+        assert_eq!(v.verdict, "fails", "{claim}");
+    }
 }
