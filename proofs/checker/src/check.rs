@@ -14,6 +14,11 @@ use num_traits::{One, Zero};
 use serde_json::Value;
 use std::collections::HashMap;
 
+#[path = "order.rs"]
+mod order;
+#[path = "parity.rs"]
+mod parity;
+
 /// A claim decided by the checker.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ClaimVerdict {
@@ -68,6 +73,10 @@ enum Fact {
     Er2 {
         n: QPoly,
         d: QPoly,
+        /// (number of sensors, m).
+        size: (usize, usize),
+        /// E_T² = tr adj G / det G of each failure set.
+        sets: Vec<Frac>,
     },
     Derivative {
         num: QPoly,
@@ -82,6 +91,7 @@ enum Fact {
     },
     Minimum {
         minimizers: Vec<Num>,
+        value: Num,
     },
     Verdict,
     Done,
@@ -320,7 +330,7 @@ impl<'a> Checker<'a> {
 
     fn er2(&self, deps: &[String]) -> R<(QPoly, QPoly)> {
         match self.one(deps, "er2")? {
-            Fact::Er2 { n, d } => Ok((n.clone(), d.clone())),
+            Fact::Er2 { n, d, .. } => Ok((n.clone(), d.clone())),
             _ => Err("not er2".into()),
         }
     }
@@ -433,6 +443,7 @@ impl<'a> Checker<'a> {
         )?;
         let mut seen: Vec<Vec<usize>> = Vec::new();
         let mut groups: Vec<(Alpha, Alpha)> = Vec::new();
+        let mut per_set = Vec::new();
         for x in sets {
             let failed = strs(&x["failed"])?;
             ensure(failed.len() == m, "a set of the wrong size")?;
@@ -447,6 +458,10 @@ impl<'a> Checker<'a> {
                 "trace_adj ≠ tr adj G",
             )?;
             ensure(!dt.is_zero()?, "a failure set with det G = 0")?;
+            per_set.push(Frac {
+                n: tr.clone(),
+                d: dt.clone(),
+            });
             match groups.iter_mut().find(|(d, _)| *d == dt) {
                 Some(g) => g.1 = g.1.add(&tr),
                 None => groups.push((dt, tr)),
@@ -466,7 +481,12 @@ impl<'a> Checker<'a> {
             cf.n.as_qpoly().ok_or("closed form not over Q")?,
             cf.d.as_qpoly().ok_or("closed form not over Q")?,
         );
-        Ok(Fact::Er2 { n: nq, d: dq })
+        Ok(Fact::Er2 {
+            n: nq,
+            d: dq,
+            size: (n, m),
+            sets: per_set,
+        })
     }
 
     fn check_value(&self, v: &Value, deps: &[String]) -> R<Fact> {
@@ -568,7 +588,10 @@ impl<'a> Checker<'a> {
             cmp(&expr::num(s(v, "value")?)?, &best)? == 0,
             "wrong minimum",
         )?;
-        Ok(Fact::Minimum { minimizers: mins })
+        Ok(Fact::Minimum {
+            minimizers: mins,
+            value: best,
+        })
     }
 
     fn check_residual(&self, v: &Value, deps: &[String]) -> R<Fact> {
@@ -703,7 +726,7 @@ impl<'a> Checker<'a> {
 
     fn minimizers(&self, deps: &[String]) -> R<Vec<Num>> {
         match self.one(deps, "minimum")? {
-            Fact::Minimum { minimizers } => Ok(minimizers.clone()),
+            Fact::Minimum { minimizers, .. } => Ok(minimizers.clone()),
             _ => Err("not a minimum".into()),
         }
     }
@@ -808,12 +831,27 @@ impl<'a> Checker<'a> {
                 }
             }
             "all-unit" => {
+                // every system: a unit fact for each axes root of the verdict's own document
+                let file = &self.certs[self.index[&s(v, "id")?.to_string()]].file;
+                let mut want: Vec<&str> = (self.certs.iter())
+                    .filter(|c| c.v["kind"] == "axes" && &c.file == file)
+                    .map(|c| scope(c.v["id"].as_str().unwrap_or("")))
+                    .collect();
+                let mut got: Vec<&str> = self
+                    .deps_of(deps, "unit")
+                    .iter()
+                    .map(|(u, _)| scope(u["id"].as_str().unwrap_or("")))
+                    .collect();
+                want.sort_unstable();
+                got.sort_unstable();
                 ensure(
-                    !self.deps_of(deps, "unit").is_empty(),
-                    "no unit certificate",
+                    !got.is_empty() && got == want,
+                    "not a unit certificate for every system of the document",
                 )?;
                 "holds"
             }
+            r if order::RULES.contains(&r) => self.decide_order(r, v, deps)?,
+            r if parity::RULES.contains(&r) => self.decide_parity(r, v, deps)?,
             r => return Err(format!("unknown rule '{r}'")),
         };
         ensure(

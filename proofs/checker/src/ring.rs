@@ -143,6 +143,18 @@ impl Alpha {
         let c: Option<Vec<Q>> = self.parts[0].iter().map(|x| x.as_rat()).collect();
         Some(QPoly(c?).trim())
     }
+    /// The conjugate under s → −s (when `s`) and c → −c (when `c`).
+    pub fn conj(&self, s: bool, c: bool) -> Alpha {
+        let mut r = self.clone();
+        for (k, p) in r.parts.iter_mut().enumerate() {
+            if (s && k & 1 != 0) != (c && k & 2 != 0) {
+                for x in p.iter_mut() {
+                    *x = x.neg();
+                }
+            }
+        }
+        r
+    }
     /// Product by a tower constant.
     pub fn scale(&self, x: &Num) -> Alpha {
         self.mul(&Alpha::num(x.clone()))

@@ -81,6 +81,21 @@ pub fn verdict(claim: &str, rule: &str, verdict: &str, rests_on: &[String]) -> V
            "claim": claim, "rule": rule, "verdict": verdict})
 }
 
+/// `verdict` with the fields its rule reads (`cases`, `criterion`, `reference`, …).
+pub fn verdict_with(
+    claim: &str,
+    rule: &str,
+    verdict: &str,
+    rests_on: &[String],
+    fields: Value,
+) -> Value {
+    let mut v = self::verdict(claim, rule, verdict, rests_on);
+    if let (Some(o), Value::Object(f)) = (v.as_object_mut(), fields) {
+        o.extend(f);
+    }
+    v
+}
+
 /// A `gram` certificate with G, adj G and det G.
 pub type Gram = (
     Value,

@@ -12,7 +12,9 @@ use crate::array::systems::SKEWED_NAMES;
 use crate::claims::ledger::CLAIMS;
 use crate::claims::support::paper_function;
 use crate::error::{Error, Result};
-use crate::paper::formulas::{EQ57_ES_SQUARED, ER_FORMULAS, TABLE3, TABLE3_6S_BOTH_U};
+use crate::paper::formulas::{
+    EQ57_ES_SQUARED, ER_FORMULAS, OPTIMAL_SOLIDS, SELECTIONS, TABLE3, TABLE3_6S_BOTH_U,
+};
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 use serde_json::{json, Value};
@@ -375,10 +377,24 @@ fn claim_body(run: &Run, id: &str) -> Result<String> {
         ));
     }
     if let Some(sys) = id.strip_prefix("err.select.") {
+        let sel = SELECTIONS
+            .iter()
+            .find(|x| x.system == sys)
+            .ok_or_else(|| Error::Inconsistency(format!("{id}: no selection")))?;
+        let mut rests = er_facts(run, sys, sel.criterion_m)?;
+        for &mm in sel.also_minimises {
+            rests.extend(er_facts(run, sys, mm)?);
+        }
+        let fields = json!({"criterion": format!("{sys}:{}", sel.criterion_m),
+            "cases": sel.also_minimises.iter().map(|mm| format!("{sys}:{mm}")).collect::<Vec<_>>()});
         return Ok(format!(
-            "The minimisers of every $E_R({{\\cdot}},m)$ of {sys} are computed in [System {sys}]({}); the claim compares them.",
-            anchor(sys)
+            "The minimisers of every $E_R({{\\cdot}},m)$ of {sys} are computed in [System {sys}]({}); the claim compares them (where the criterion's minimiser is not another's, $E_R^2$ there exceeds that one's certified minimum).\n\n{}",
+            anchor(sys),
+            verdict_block(run, id, "select", &rests, fields)?
         ));
+    }
+    if let Some(text) = order_claim(run, id)? {
+        return Ok(text);
     }
     Ok(format!(
         "From the derivations above ({}).",
@@ -388,6 +404,124 @@ fn claim_body(run: &Run, id: &str) -> Result<String> {
             .collect::<Vec<_>>()
             .join(", ")
     ))
+}
+
+/// The m of the E_R(n,m) that Table 3 minimises for a system.
+pub(super) fn table3_m(t: &crate::paper::formulas::OptimalAngle) -> Result<usize> {
+    ER_FORMULAS
+        .iter()
+        .find(|f| f.q_name == t.q_name && f.system == t.system)
+        .map(|f| f.m)
+        .ok_or_else(|| Error::Inconsistency(format!("{}: no formula", t.system)))
+}
+
+/// The ids of the facts of E_R(n,m)² of a system: its `er2` and, when it
+/// depends on α, its `minimum`.
+pub(super) fn er_facts(run: &Run, sys: &str, mm: usize) -> Result<Vec<String>> {
+    let rep = run.accuracy(sys)?;
+    let b = rep
+        .by_failures
+        .iter()
+        .find(|b| b.m == mm)
+        .ok_or_else(|| Error::Inconsistency(format!("{sys}: no E_R with m = {mm}")))?;
+    let mut v = vec![cert::mid("er2", sys, mm)];
+    if b.minimum.as_ref().is_some_and(|x| x.constant.is_none()) {
+        v.push(cert::mid("minimum", sys, mm));
+    }
+    Ok(v)
+}
+
+/// The verdict certificate of a claim with the fields its rule reads.
+pub(super) fn verdict_block(
+    run: &Run,
+    id: &str,
+    rule: &str,
+    rests: &[String],
+    fields: Value,
+) -> Result<String> {
+    Ok(cert::block(&cert::verdict_with(
+        id,
+        rule,
+        run.result(id)?.verdict.as_str(),
+        rests,
+        fields,
+    )))
+}
+
+/// The scopes `SYS:m` of E_R(n,m) for every skewed system and each m of `ms(n)`.
+pub(super) fn skewed_cases(
+    run: &Run,
+    ms: impl Fn(usize) -> Vec<usize>,
+) -> Result<(Vec<String>, Vec<String>)> {
+    let (mut cases, mut rests) = (Vec::new(), Vec::new());
+    for &sys in SKEWED_NAMES {
+        for mm in ms(run.array(sys)?.n()) {
+            cases.push(format!("{sys}:{mm}"));
+            rests.extend(er_facts(run, sys, mm)?);
+        }
+    }
+    Ok((cases, rests))
+}
+
+/// The comparisons of §6 against E_S² and between failure sets, and the
+/// solids at the optimum; None for another claim.
+fn order_claim(run: &Run, id: &str) -> Result<Option<String>> {
+    let es = cert::mid("er2", "3S", 0);
+    let (text, rule, (cases, mut rests), mut fields) = match id {
+        "err.three-left" => (
+            "$E_R^2 - E_S^2$ with three sensors left, as a rational function of $u$, has no root in $0 < u < 1$ and the sign of $E_R^2 > E_S^2$ there (Sturm).",
+            "above-es",
+            skewed_cases(run, |n| vec![n - 3])?,
+            json!({"reference": "3S:0", "left": 3}),
+        ),
+        "err.below-es" => (
+            "The certified least $E_R(n,0)^2$ of each system against $E_S^2$.",
+            "below-es",
+            skewed_cases(run, |_| vec![0])?,
+            json!({"reference": "3S:0", "m": 0}),
+        ),
+        "err.fail-sets-differ" => (
+            "The $E_T^2$ of the failure sets of each size, as listed in the `er2` certificates, compared as functions of $u$.",
+            "sets-differ",
+            skewed_cases(run, |n| (1..=n - 3).collect())?,
+            json!({}),
+        ),
+        "err.table3.solids" => {
+            let (mut printed, mut rests) = (Vec::new(), Vec::new());
+            for (sys, solid) in OPTIMAL_SOLIDS {
+                let t = TABLE3
+                    .iter()
+                    .find(|t| t.system == *sys)
+                    .ok_or_else(|| Error::Inconsistency(format!("{id}: no Table 3")))?;
+                let mm = table3_m(t)?;
+                let mut p = cert::printed(
+                    &format!("solids.{sys}"),
+                    "sin²α (Table 3) at which the paper says the axes are a solid's face normals",
+                    t.u,
+                    &format!("{sys}:{mm}"),
+                );
+                p["solid"] = json!(solid);
+                printed.push(p);
+                rests.push(cert::mid("minimum", sys, mm));
+            }
+            rests.extend(OPTIMAL_SOLIDS.iter().map(|(s, _)| cert::axes_id(s)));
+            rests.extend(printed.iter().filter_map(|p| p["id"].as_str().map(String::from)));
+            let certs: String = printed.iter().map(cert::block).collect();
+            return Ok(Some(format!(
+                "The pairwise cosines of the axes at the Table 3 angle, against those of the face normals (tetrahedron $\\cos = -1/3$, octahedron $\\cos^2 = 1/9$, dodecahedron $\\cos^2 = 1/5$).\n\n{certs}{}",
+                verdict_block(run, id, "solids", &rests, json!({}))?
+            )));
+        }
+        _ => return Ok(None),
+    };
+    if rule != "sets-differ" {
+        rests.push(es);
+    }
+    fields["cases"] = json!(cases);
+    Ok(Some(format!(
+        "{text}\n\n{}",
+        verdict_block(run, id, rule, &rests, fields)?
+    )))
 }
 
 /// The document.
