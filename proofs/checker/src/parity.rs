@@ -7,16 +7,21 @@
 
 use super::{cmp, ensure, matrix, s, same_matrix, scope, strs, Checker, Fact, R};
 use crate::poly::{gcd, roots_in_unit, QPoly};
-use crate::ring::{det, gram, Alpha};
+use crate::ring::{det, gram, Alpha, Frac};
 use crate::tower::{sqrt, Num};
 use num_rational::BigRational as Q;
 use serde_json::Value;
 
 /// The rules decided in this file.
-pub(super) const RULES: &[&str] = &["identically", "need-angle", "span", "eliminates"];
+pub(super) const RULES: &[&str] = &["identically", "need-angle", "span", "eliminates", "fdi"];
+
+#[path = "fdi.rs"]
+mod fdi;
+use fdi::Ability;
 
 /// One relation r of a system with rᵀH, recomputed by its residual certificate.
 struct Relation {
+    name: String,
     r: Vec<Alpha>,
     res: Vec<Alpha>,
     zero: bool,
@@ -143,6 +148,7 @@ impl Checker<'_> {
             .filter(|d| self.certs[self.index[*d]].v["kind"] == "residual" && mine(d))
             .filter_map(|d| match &self.facts[d] {
                 Fact::Residual { r, res, zero, .. } => Some(Relation {
+                    name: scope(d).rsplit(':').next().unwrap_or("").to_string(),
                     r: r.clone(),
                     res: res.clone(),
                     zero: *zero,
@@ -192,6 +198,129 @@ impl Checker<'_> {
         Ok(out)
     }
 
+    /// The relations of a system where the paper states them (every α, or
+    /// the printed u) as rows, and whether they span the parity space there:
+    /// all hold, rank H = 3 (so they lie in a space of dimension n − 3) and
+    /// some (n − 3)-minor of theirs is non-zero.
+    fn place(
+        &self,
+        deps: &[String],
+        sys: &str,
+        h: &[Vec<Alpha>],
+    ) -> R<(bool, Vec<Relation>, Vec<Vec<Alpha>>)> {
+        let rels = self.relations(deps, sys)?;
+        let n = h.len();
+        ensure(n > 3, format!("{sys}: no redundancy"))?;
+        let mut rm: Vec<Vec<Alpha>> = rels.iter().map(|r| r.r.clone()).collect();
+        let mut hm = h.to_vec();
+        let mut valid = true;
+        if let Some(u) = self.stated_u(deps, sys)? {
+            let (sn, cs) = (sqrt(&u)?, sqrt(&Num::int(1).sub(&u))?);
+            for r in &rels {
+                for x in &r.res {
+                    valid &= x.at(&u, &sn, &cs).is_zero()?;
+                }
+            }
+            rm = at(&rm, &u)?;
+            hm = at(&hm, &u)?;
+        } else {
+            valid = rels.iter().all(|r| r.zero);
+        }
+        let rank_h = !det(&gram(&hm)).is_zero()?;
+        let spans = valid && rank_h && rank_at_least(&rm, n - 3)?;
+        Ok((spans, rels, rm))
+    }
+
+    /// The paper's FDI statements (a printed root: `statements` of k and
+    /// ability, optionally `moves`, the relations one failed sensor moves,
+    /// and `after_removal`, the ability for a second failure once the first
+    /// sensor is removed) against detection and isolation recomputed from
+    /// the relations, which must span the parity space where stated.
+    fn fdi(&self, v: &Value, deps: &[String]) -> R<&'static str> {
+        let p = self
+            .deps_of(deps, "printed")
+            .into_iter()
+            .find(|(p, _)| p.get("statements").is_some())
+            .map(|(p, _)| p)
+            .ok_or("rests on no printed FDI statements")?;
+        let ability = |t: &str| -> R<(Ability, Ability)> {
+            match t {
+                "detected and isolated" => Ok((Ability::Yes, Ability::Yes)),
+                "detected only" => Ok((Ability::Yes, Ability::No)),
+                _ => Err(format!("unknown ability '{t}'")),
+            }
+        };
+        let mut verdict = "holds";
+        for (sys, h) in self.systems(v, deps)? {
+            let (spans, rels, rm) = self.place(deps, &sys, &h)?;
+            ensure(
+                spans,
+                format!("{sys}: the relations do not span the parity space"),
+            )?;
+            let n = h.len();
+            let fm: fdi::FMat = rm
+                .iter()
+                .map(|r| r.iter().map(|x| Frac::of(x.clone())).collect())
+                .collect();
+            let basis = fdi::row_basis(&fm)?;
+            ensure(basis.len() == n - 3, "the parity matrix has the wrong rank")?;
+            for st in p["statements"]
+                .as_array()
+                .ok_or("statements: a list expected")?
+            {
+                let k = st["failures"].as_u64().ok_or("failures missing")? as usize;
+                ensure(k >= 1 && k <= n - 3, "k outside 1 … n − 3")?;
+                let (wd, wi) = ability(st["ability"].as_str().unwrap_or(""))?;
+                let (d, i) = fdi::fdi_k(&basis, n, k)?;
+                judge(&mut verdict, wd, d);
+                judge(&mut verdict, wi, i);
+            }
+            if let Some(mv) = p.get("moves") {
+                let sensors = match self.dep_in_axes(deps, &sys) {
+                    Some(x) => x,
+                    None => return Err(format!("rests on no axes of {sys}")),
+                };
+                let j = sensors
+                    .iter()
+                    .position(|x| Some(x.as_str()) == mv["failed"].as_str())
+                    .ok_or("moves: no such sensor")?;
+                let mut moved = Vec::new();
+                for (r, row) in rels.iter().zip(&rm) {
+                    if !row[j].is_zero()? {
+                        moved.push(r.name.clone());
+                    }
+                }
+                if moved != strs(&mv["relations"])? {
+                    verdict = "fails";
+                }
+            }
+            if let Some(t) = p["after_removal"].as_str() {
+                let (wd, wi) = ability(t)?;
+                for i in 0..n {
+                    if let Some(b) = fdi::after_removal(&basis, i)? {
+                        let (d, iso) = fdi::fdi_k(&b, n - 1, 1)?;
+                        if (d, iso) != (wd, wi) {
+                            verdict = "fails";
+                        }
+                    }
+                }
+            }
+        }
+        Ok(verdict)
+    }
+
+    /// The sensor names of the axes of `sys` rested on.
+    fn dep_in_axes(&self, deps: &[String], sys: &str) -> Option<Vec<String>> {
+        self.deps_of(deps, "axes")
+            .into_iter()
+            .find_map(|(a, f)| match f {
+                Fact::Axes { sensors, .. } if scope(a["id"].as_str().unwrap_or("")) == sys => {
+                    Some(sensors.clone())
+                }
+                _ => None,
+            })
+    }
+
     /// Decides a claim by one of [`RULES`].
     pub(super) fn decide_parity(&self, rule: &str, v: &Value, deps: &[String]) -> R<&'static str> {
         match rule {
@@ -238,29 +367,11 @@ impl Checker<'_> {
             "span" => {
                 let mut all = true;
                 for (sys, h) in self.systems(v, deps)? {
-                    let rels = self.relations(deps, &sys)?;
-                    let n = h.len();
-                    let mut rm: Vec<Vec<Alpha>> = rels.iter().map(|r| r.r.clone()).collect();
-                    let mut hm = h.clone();
-                    let mut valid = true;
-                    if let Some(u) = self.stated_u(deps, &sys)? {
-                        let (sn, cs) = (sqrt(&u)?, sqrt(&Num::int(1).sub(&u))?);
-                        for r in &rels {
-                            for x in &r.res {
-                                valid &= x.at(&u, &sn, &cs).is_zero()?;
-                            }
-                        }
-                        rm = at(&rm, &u)?;
-                        hm = at(&hm, &u)?;
-                    } else {
-                        valid = rels.iter().all(|r| r.zero);
-                    }
-                    ensure(n > 3, format!("{sys}: no redundancy"))?;
-                    let rank_h = !det(&gram(&hm)).is_zero()?;
-                    all &= valid && rank_h && rank_at_least(&rm, n - 3)?;
+                    all &= self.place(deps, &sys, &h)?.0;
                 }
                 Ok(word(all))
             }
+            "fdi" => self.fdi(v, deps),
             // eq (1) as printed is H; the printed eq (3) r ≠ 0 has rᵀH = 0
             // identically and rank H = 3 = n − 1: the left null space of eq
             // (1), what eliminating the body rates leaves, is spanned by r
@@ -300,6 +411,18 @@ impl Checker<'_> {
             }
             r => Err(format!("unknown rule '{r}'")),
         }
+    }
+}
+
+/// A shortfall only on a lower-dimensional set of faults (`conditional`
+/// where the paper says yes) makes the verdict conditional, any other fails.
+fn judge(verdict: &mut &'static str, want: Ability, got: Ability) {
+    if want != got {
+        *verdict = match (*verdict, got) {
+            ("fails", _) => "fails",
+            (_, Ability::Conditional) if want == Ability::Yes => "conditional",
+            _ => "fails",
+        };
     }
 }
 

@@ -7,7 +7,8 @@ use crate::algebra::alpha_zeros::Vanishing;
 use crate::analyses::parity::check_relations;
 use crate::claims::ledger::CLAIMS;
 use crate::error::Result;
-use crate::paper::parity::{RELATIONS, RELATION_CONDITIONS};
+use crate::paper::parity::{EQ1_MODEL_4S_1, RELATIONS, RELATION_CONDITIONS};
+use serde_json::json;
 
 /// The paper's relation (and the angle it is stated for) as roots, and the
 /// verdict of its claim by the rule `relation`, when the claim is this relation's.
@@ -60,13 +61,78 @@ fn relation_verdict(d: &mut Doc, run: &Run, system: &str, rel: &str, valid: &str
     Ok(())
 }
 
+/// The systems of the appendix table.
+const SYSTEMS: [&str; 5] = ["4S-1", "4S-2", "4S-3", "5S", "6S"];
+
+/// The roots and verdict certificate of a claim about the relations as a
+/// whole (the checker's rules `eliminates`, `identically`, `need-angle`,
+/// `span`); empty for the claims it does not decide.
+fn claim_certs(run: &Run, id: &str, residuals: &[(&str, String)]) -> Result<String> {
+    let of = |systems: &[&str]| -> Vec<String> {
+        residuals
+            .iter()
+            .filter(|(s, _)| systems.contains(s))
+            .map(|(_, r)| r.clone())
+            .collect()
+    };
+    let six_u = "paper:app2.6S.u".to_string();
+    let (rule, systems, mut rests, mut out): (&str, Vec<&str>, Vec<String>, String) = match id {
+        "app2.eq3" => {
+            let eq1 = json!({"kind": "printed", "id": "paper:app2.eq1", "rests_on": [],
+                "what": "the measurement model of 4S No1 (Appendix 2, eq 1)", "rows": EQ1_MODEL_4S_1,
+                "about": "4S-1"});
+            (
+                "eliminates",
+                vec!["4S-1"],
+                vec![
+                    cert::axes_id("4S-1"),
+                    "paper:app2.eq1".into(),
+                    "paper:app2.4S-1.v".into(),
+                ],
+                cert::block(&eq1),
+            )
+        }
+        "app2.any-alpha" => {
+            let sys = vec!["4S-1", "4S-2", "4S-3", "5S"];
+            ("identically", sys.clone(), of(&sys), String::new())
+        }
+        "app2.6S-alpha" => {
+            let mut r = of(&["6S"]);
+            r.push(six_u.clone());
+            ("need-angle", vec!["6S"], r, String::new())
+        }
+        "app2.span" => {
+            let mut r = of(&SYSTEMS);
+            r.extend(SYSTEMS.iter().map(|s| cert::axes_id(s)));
+            r.push(six_u);
+            ("span", SYSTEMS.to_vec(), r, String::new())
+        }
+        _ => return Ok(String::new()),
+    };
+    rests.dedup();
+    let fields = if rule == "need-angle" {
+        json!({"system": "6S"})
+    } else {
+        json!({"systems": systems})
+    };
+    out.push_str(&cert::block(&cert::verdict_with(
+        id,
+        rule,
+        run.result(id)?.verdict.as_str(),
+        &rests,
+        fields,
+    )));
+    Ok(out)
+}
+
 /// The document.
 pub fn document(run: &Run) -> Result<String> {
     let mut d = Doc::new(
         "Appendix 2: parity relations",
         "With error-free outputs $\\omega = H\\omega_x$ (eq 28), a vector $r$ gives a relation $r^\\mathsf{T}\\omega = 0$ for every body rate exactly when $r^\\mathsf{T}H = 0$. For each tabulated relation: $r$, the product $r^\\mathsf{T}H$ computed now, and the angles $0° < \\alpha < 90°$ where all three components vanish. The `residual` certificates give $H$, $r$ and $r^\\mathsf{T}H$ (and the angle where it must vanish, when it is not identically zero).",
     );
-    for name in ["4S-1", "4S-2", "4S-3", "5S", "6S"] {
+    let mut residuals: Vec<(&str, String)> = Vec::new();
+    for name in SYSTEMS {
         let mut arr = (*run.array(name)?).clone();
         let checks = check_relations(&mut arr)?;
         d.h(2, &format!("System {name}"));
@@ -105,16 +171,17 @@ pub fn document(run: &Run) -> Result<String> {
                 valid,
                 at.as_deref(),
             ));
+            residuals.push((name, format!("residual:{name}:{}", c.name)));
             relation_verdict(&mut d, run, name, &c.name, valid)?;
         }
     }
     d.h(2, "The claims");
     for c in CLAIMS.iter().filter(|c| c.id.starts_with("app2.")) {
-        d.claim(
-            run,
-            c.id,
-            "From the relations above and the parity space of each array (`redimu parity`).",
-        )?;
+        let body = format!(
+            "From the relations above and the parity space of each array (`redimu parity`).\n\n{}",
+            claim_certs(run, c.id, &residuals)?
+        );
+        d.claim(run, c.id, &body)?;
     }
     Ok(d.finish())
 }
