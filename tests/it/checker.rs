@@ -116,23 +116,42 @@ fn every_tamper_of_the_seeded_harness_is_rejected() {
 
 #[test]
 fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
+    // every source of the checker but the tamper harness
     let src = root().join("proofs/checker/src");
-    let lines: usize = [
-        "tower", "poly", "ring", "expr", "read", "check", "lib", "main",
-    ]
-    .iter()
-    .map(|f| {
-        std::fs::read_to_string(src.join(format!("{f}.rs")))
-            .unwrap()
-            .lines()
-            .count()
-    })
-    .sum();
+    let mut lines = 0;
+    for e in std::fs::read_dir(&src).unwrap() {
+        let path = e.unwrap().path();
+        if path.extension().is_some_and(|x| x == "rs") && !path.ends_with("tamper.rs") {
+            lines += std::fs::read_to_string(&path).unwrap().lines().count();
+        }
+    }
     let readme = std::fs::read_to_string(root().join("proofs/checker/README.md")).unwrap();
     assert!(
         readme.contains(&format!("{lines} lines in all")),
         "proofs/checker/README.md should state {lines} lines"
     );
+}
+
+/// Claims of §6, §7 and Appendix 2 the checker does not decide yet, with why.
+const NOT_DECIDED: &[&str] = &[
+    // β = 72° as a parameter of the 5S axes: no root carries the β-family
+    "app2.5S-beta",
+];
+
+#[test]
+fn the_checker_decides_every_claim_of_sections_6_7_and_appendix_2() {
+    let verdicts = redimu_check::check_dir(&root().join("proofs")).unwrap();
+    let decided: Vec<&str> = verdicts.iter().map(|v| v.id.as_str()).collect();
+    let mut missing = Vec::new();
+    for r in verify(None).unwrap() {
+        let part = ["err.", "concl.", "app2."]
+            .iter()
+            .any(|p| r.id.starts_with(p));
+        if part && !decided.contains(&r.id.as_str()) {
+            missing.push(r.id.clone());
+        }
+    }
+    assert_eq!(missing, NOT_DECIDED, "claims of §6, §7, App. 2 not decided");
 }
 
 #[test]

@@ -165,6 +165,9 @@ impl Checker<'_> {
     fn cases(&self, v: &Value, deps: &[String], key: &str, extra: &[String]) -> R<Vec<Case>> {
         let names = strs(&v[key])?;
         ensure(!names.is_empty(), format!("no {key}"))?;
+        for (k, x) in names.iter().enumerate() {
+            ensure(!names[..k].contains(x), format!("{x} twice"))?;
+        }
         for d in deps {
             let k = &self.certs[self.index[d]].v["kind"];
             if k == "er2" || k == "minimum" {

@@ -177,10 +177,33 @@ impl Checker<'_> {
         Ok(out)
     }
 
+    /// The `systems` of the verdict, distinct, and no axes or residual
+    /// rested on of another system.
+    fn names(&self, v: &Value, deps: &[String]) -> R<Vec<String>> {
+        let names = match v.get("systems") {
+            Some(x) => strs(x)?,
+            None => vec![s(v, "system")?.to_string()],
+        };
+        ensure(!names.is_empty(), "no systems")?;
+        for (k, x) in names.iter().enumerate() {
+            ensure(!names[..k].contains(x), format!("{x} twice"))?;
+        }
+        for d in deps {
+            let kind = &self.certs[self.index[d]].v["kind"];
+            if kind == "axes" || kind == "residual" {
+                let sys = scope(d).split(':').next().unwrap_or("");
+                ensure(
+                    names.iter().any(|n| n == sys),
+                    format!("rests on '{d}', of a system it does not name"),
+                )?;
+            }
+        }
+        Ok(names)
+    }
+
     /// The systems of the verdict, each with its axes rested on.
     fn systems(&self, v: &Value, deps: &[String]) -> R<Vec<(String, Vec<Vec<Alpha>>)>> {
-        let names = strs(&v["systems"])?;
-        ensure(!names.is_empty(), "no systems")?;
+        let names = self.names(v, deps)?;
         let mut out = Vec::new();
         for sys in names {
             let h = self
@@ -264,12 +287,16 @@ impl Checker<'_> {
                 .collect();
             let basis = fdi::row_basis(&fm)?;
             ensure(basis.len() == n - 3, "the parity matrix has the wrong rank")?;
-            for st in p["statements"]
+            let sts = p["statements"]
                 .as_array()
-                .ok_or("statements: a list expected")?
-            {
+                .ok_or("statements: a list expected")?;
+            ensure(
+                sts.len() == n - 3,
+                "not one statement for each k = 1 … n − 3",
+            )?;
+            for (st, want_k) in sts.iter().zip(1..) {
                 let k = st["failures"].as_u64().ok_or("failures missing")? as usize;
-                ensure(k >= 1 && k <= n - 3, "k outside 1 … n − 3")?;
+                ensure(k == want_k, "the statements are not k = 1 … n − 3 in order")?;
                 let (wd, wi) = ability(st["ability"].as_str().unwrap_or(""))?;
                 let (d, i) = fdi::fdi_k(&basis, n, k)?;
                 judge(&mut verdict, wd, d);
@@ -327,7 +354,7 @@ impl Checker<'_> {
             // every relation of every listed system has rᵀH = 0 identically
             "identically" => {
                 let mut all = true;
-                for sys in strs(&v["systems"])? {
+                for sys in self.names(v, deps)? {
                     for r in self.relations(deps, &sys)? {
                         all &= r.zero;
                     }
@@ -338,7 +365,7 @@ impl Checker<'_> {
             // nowhere else; conditional when, besides such, some vanish for
             // every α; fails otherwise
             "need-angle" => {
-                let sys = s(v, "system")?;
+                let sys = &self.names(v, deps)?[0];
                 let u = self
                     .stated_u(deps, sys)?
                     .ok_or("rests on no printed angle")?;

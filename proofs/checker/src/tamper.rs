@@ -5,7 +5,7 @@
 //!
 //! Mutations: a digit of a value changed (only when the value parsed before
 //! and after differs), a value's sign flipped, a JSON count changed by one, a
-//! listed set or root dropped or duplicated, a root interval moved, a link of
+//! listed set, root, case, system or statement dropped or duplicated, a root interval moved, a link of
 //! `rests_on` redirected to another certificate of the same kind, a root input
 //! (`axes`, `printed`) changed, a verdict changed.
 
@@ -172,7 +172,7 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
             Some((format!("{kind}: value {path:?} changed"), v))
         }
         2 => {
-            let key = ["v_lo", "v_hi", "m", "n", "count"]
+            let key = ["v_lo", "v_hi", "m", "n", "count", "left", "sensors"]
                 .into_iter()
                 .find(|k| v[*k].is_u64())?;
             let x = v[key].as_u64()?;
@@ -180,9 +180,19 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
             Some((format!("{kind}: {key} changed"), v))
         }
         3 | 4 => {
-            let key = ["sets", "working", "roots", "failed", "minimizers", "r"]
-                .into_iter()
-                .find(|k| v[*k].as_array().is_some_and(|a| !a.is_empty()))?;
+            let key = [
+                "sets",
+                "working",
+                "roots",
+                "failed",
+                "minimizers",
+                "r",
+                "cases",
+                "systems",
+                "statements",
+            ]
+            .into_iter()
+            .find(|k| v[*k].as_array().is_some_and(|a| !a.is_empty()))?;
             let a = v[key].as_array_mut()?;
             let k = rng.below(a.len());
             if rng.below(2) == 0 {

@@ -6,8 +6,12 @@ use super::{m, Doc, Run};
 use crate::algebra::alpha_zeros::Vanishing;
 use crate::analyses::parity::check_relations;
 use crate::claims::ledger::CLAIMS;
+use crate::error::Error;
 use crate::error::Result;
-use crate::paper::parity::{EQ1_MODEL_4S_1, RELATIONS, RELATION_CONDITIONS};
+use crate::paper::parity::{
+    FdiAbility, FdiStatement, EQ1_MODEL_4S_1, EXAMPLE_5S_A, FDI_STATEMENTS, RELATIONS,
+    RELATION_CONDITIONS,
+};
 use serde_json::json;
 
 /// The paper's relation (and the angle it is stated for) as roots, and the
@@ -107,7 +111,19 @@ fn claim_certs(run: &Run, id: &str, residuals: &[(&str, String)]) -> Result<Stri
             r.push(six_u);
             ("span", SYSTEMS.to_vec(), r, String::new())
         }
-        _ => return Ok(String::new()),
+        _ => match id.strip_prefix("app2.fdi.") {
+            Some(family) => {
+                let (systems, root) = fdi_root(family)?;
+                let mut r = of(&systems);
+                r.extend(systems.iter().map(|s| cert::axes_id(s)));
+                r.push(root["id"].as_str().unwrap_or_default().to_string());
+                if systems.contains(&"6S") {
+                    r.push(six_u);
+                }
+                ("fdi", systems, r, cert::block(&root))
+            }
+            None => return Ok(String::new()),
+        },
     };
     rests.dedup();
     let fields = if rule == "need-angle" {
@@ -123,6 +139,39 @@ fn claim_certs(run: &Run, id: &str, residuals: &[(&str, String)]) -> Result<Stri
         fields,
     )));
     Ok(out)
+}
+
+/// The paper's FDI statements of a family (`4S`, `5S`, `6S`) as a root:
+/// each k with its ability, the relations a failure of one sensor moves, and
+/// what a second failure allows once the first sensor is removed (5S).
+fn fdi_root(family: &str) -> Result<(Vec<&'static str>, serde_json::Value)> {
+    let sts: Vec<&FdiStatement> = FDI_STATEMENTS
+        .iter()
+        .filter(|s| s.system == family)
+        .collect();
+    let systems = sts
+        .first()
+        .map(|s| s.systems.to_vec())
+        .ok_or_else(|| Error::Inconsistency(format!("no FDI statement of {family}")))?;
+    let word = |a: FdiAbility| match a {
+        FdiAbility::DetectedAndIsolated => "detected and isolated",
+        FdiAbility::DetectedOnly => "detected only",
+    };
+    // 5S: the second failure is read both ways, simultaneous and after removal
+    let simultaneous: Vec<_> = sts
+        .iter()
+        .map(|s| json!({"failures": s.failures, "ability": word(s.ability)}))
+        .collect();
+    let mut root = json!({"kind": "printed", "id": format!("paper:app2.fdi.{family}"), "rests_on": [],
+        "what": "failure detection and isolation (Appendix 2)", "statements": simultaneous,
+        "about": family});
+    if EXAMPLE_5S_A.system == family {
+        root["moves"] = json!({"failed": EXAMPLE_5S_A.failed, "relations": EXAMPLE_5S_A.moves});
+        if let Some(second) = sts.iter().find(|s| s.failures == 2) {
+            root["after_removal"] = json!(word(second.ability));
+        }
+    }
+    Ok((systems, root))
 }
 
 /// The document.
