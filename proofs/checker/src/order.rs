@@ -56,6 +56,9 @@ impl Case {
     }
 }
 
+/// A system at its printed optimum: name, the printed root, u, H.
+type Optimum<'v> = (String, &'v Value, Num, Vec<Vec<Alpha>>);
+
 /// Whether x is one of xs, exactly.
 fn among(xs: &[Num], x: &Num) -> R<bool> {
     for y in xs {
@@ -205,8 +208,8 @@ impl Checker<'_> {
     /// The printed optimum u of each system with that system's axes: the
     /// printed root is about `SYS:m`, and u must be a certified minimiser of
     /// E_R(n,m)² (`minimum:SYS:m`, rested on), so u is the optimum.
-    fn at_optimum(&self, deps: &[String]) -> R<Vec<(String, &Value, Num, Vec<Vec<Alpha>>)>> {
-        let mut out: Vec<(String, &Value, Num, Vec<Vec<Alpha>>)> = Vec::new();
+    fn at_optimum(&self, deps: &[String]) -> R<Vec<Optimum<'_>>> {
+        let mut out: Vec<Optimum<'_>> = Vec::new();
         for (pv, u) in self.printed_values(deps) {
             let about = pv["about"].as_str().ok_or("a printed u names no E_R")?;
             let sys = system_of(about);
@@ -294,7 +297,7 @@ impl Checker<'_> {
             .as_ref()
             .ok_or("the criterion's E_R² does not depend on α")?;
         let mut ok = true;
-        for c in self.cases(v, deps, "cases", &[csc.clone()])? {
+        for c in self.cases(v, deps, "cases", std::slice::from_ref(&csc))? {
             ensure(c.sys == crit.sys, format!("{} is another system", c.sys))?;
             let Some((mins, best)) = &c.min else {
                 continue;
@@ -403,7 +406,7 @@ impl Checker<'_> {
             let (s, c) = angle(&u)?;
             let n = h.len();
             ensure(
-                n >= 3 && n <= 12,
+                (3..=12).contains(&n),
                 format!("{sys}: 3 to 12 sensors expected"),
             )?;
             for m in 0..=n - 3 {

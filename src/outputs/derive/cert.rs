@@ -22,7 +22,7 @@
 //! | `minimum` | `minimum:SYS:m` | er2, sturm, values | minimizers, value | every critical point valued, the least one, the limits at the ends |
 //! | `residual` | `residual:SYS:REL` | axes | r, residual, valid, at_u | recomputes rᵀH; zero identically or at u |
 //! | `reliability` | `reliability:SYS` | axes | working, polynomial | recomputes which sets span and Σ R^(n−k)(1−R)^k |
-//! | `verdict` | `claim:ID` | facts | claim, rule, verdict | decides the claim by its rule from the facts |
+//! | `verdict` | `claim:ID` | facts | claim, rule, verdict (and the rule's fields: cases, criterion, reference, systems, …) | decides the claim by its rule from the facts |
 
 use crate::algebra::alpha::Alpha;
 use crate::algebra::{AlphaPoly, Matrix, Poly, RatFunc, Surd, Q};
