@@ -154,6 +154,9 @@ pub fn fdi_k(v: &FMat, n: usize, k: usize) -> R<(Ability, Ability)> {
     let mut isolated = Ability::Yes;
     for (a, s) in sets.iter().enumerate() {
         for (b, t) in sets.iter().enumerate().skip(a + 1) {
+            if isolated == Ability::No {
+                break; // the worst already: no pair can change it
+            }
             let mut m = columns(v, s, false);
             for (row, extra) in m.iter_mut().zip(columns(v, t, true)) {
                 row.extend(extra);
