@@ -116,6 +116,7 @@ fn every_tamper_of_the_seeded_harness_is_rejected() {
 
 #[test]
 fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
+    // every source of the checker but the tamper harness
     let src = root().join("proofs/checker/src");
     // every source but the tamper harness
     let lines: usize = std::fs::read_dir(&src)
@@ -130,6 +131,28 @@ fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
         readme.contains(&format!("{lines} lines in all")),
         "proofs/checker/README.md should state {lines} lines"
     );
+}
+
+/// Claims of §6, §7 and Appendix 2 the checker does not decide yet, with why.
+const NOT_DECIDED: &[&str] = &[
+    // β = 72° as a parameter of the 5S axes: no root carries the β-family
+    "app2.5S-beta",
+];
+
+#[test]
+fn the_checker_decides_every_claim_of_sections_6_7_and_appendix_2() {
+    let verdicts = redimu_check::check_dir(&root().join("proofs")).unwrap();
+    let decided: Vec<&str> = verdicts.iter().map(|v| v.id.as_str()).collect();
+    let mut missing = Vec::new();
+    for r in verify(None).unwrap() {
+        let part = ["err.", "concl.", "app2."]
+            .iter()
+            .any(|p| r.id.starts_with(p));
+        if part && !decided.contains(&r.id.as_str()) {
+            missing.push(r.id.clone());
+        }
+    }
+    assert_eq!(missing, NOT_DECIDED, "claims of §6, §7, App. 2 not decided");
 }
 
 #[test]

@@ -14,6 +14,11 @@ use num_traits::{One, Zero};
 use serde_json::Value;
 use std::collections::HashMap;
 
+#[path = "order.rs"]
+mod order;
+#[path = "parity.rs"]
+mod parity;
+
 /// A claim decided by the checker.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ClaimVerdict {
@@ -68,6 +73,10 @@ pub(crate) enum Fact {
     Er2 {
         n: QPoly,
         d: QPoly,
+        /// (number of sensors, m).
+        size: (usize, usize),
+        /// E_T² = tr adj G / det G of each failure set.
+        sets: Vec<Frac>,
     },
     Derivative {
         num: QPoly,
@@ -82,6 +91,7 @@ pub(crate) enum Fact {
     },
     Minimum {
         minimizers: Vec<Num>,
+        value: Num,
     },
     Rank(crate::rank::Rank),
     Verdict,
@@ -109,6 +119,16 @@ pub(crate) fn strs(v: &Value) -> R<Vec<String>> {
                 .ok_or("a string expected".into())
         })
         .collect()
+}
+
+/// A list of distinct names (systems, claims): a name listed twice is an error,
+/// not a second entry.
+pub(crate) fn names(v: &Value) -> R<Vec<String>> {
+    let out = strs(v)?;
+    for (k, x) in out.iter().enumerate() {
+        ensure(!out[..k].contains(x), format!("'{x}' is listed twice"))?;
+    }
+    Ok(out)
 }
 
 pub(crate) fn matrix(v: &Value) -> R<Mat> {
@@ -321,7 +341,7 @@ impl<'a> Checker<'a> {
 
     fn er2(&self, deps: &[String]) -> R<(QPoly, QPoly)> {
         match self.one(deps, "er2")? {
-            Fact::Er2 { n, d } => Ok((n.clone(), d.clone())),
+            Fact::Er2 { n, d, .. } => Ok((n.clone(), d.clone())),
             _ => Err("not er2".into()),
         }
     }
@@ -435,6 +455,7 @@ impl<'a> Checker<'a> {
         )?;
         let mut seen: Vec<Vec<usize>> = Vec::new();
         let mut groups: Vec<(Alpha, Alpha)> = Vec::new();
+        let mut per_set = Vec::new();
         for x in sets {
             let failed = strs(&x["failed"])?;
             ensure(failed.len() == m, "a set of the wrong size")?;
@@ -449,6 +470,10 @@ impl<'a> Checker<'a> {
                 "trace_adj ≠ tr adj G",
             )?;
             ensure(!dt.is_zero()?, "a failure set with det G = 0")?;
+            per_set.push(Frac {
+                n: tr.clone(),
+                d: dt.clone(),
+            });
             match groups.iter_mut().find(|(d, _)| *d == dt) {
                 Some(g) => g.1 = g.1.add(&tr),
                 None => groups.push((dt, tr)),
@@ -468,7 +493,12 @@ impl<'a> Checker<'a> {
             cf.n.as_qpoly().ok_or("closed form not over Q")?,
             cf.d.as_qpoly().ok_or("closed form not over Q")?,
         );
-        Ok(Fact::Er2 { n: nq, d: dq })
+        Ok(Fact::Er2 {
+            n: nq,
+            d: dq,
+            size: (n, m),
+            sets: per_set,
+        })
     }
 
     fn check_value(&self, v: &Value, deps: &[String]) -> R<Fact> {
@@ -570,7 +600,10 @@ impl<'a> Checker<'a> {
             cmp(&expr::num(s(v, "value")?)?, &best)? == 0,
             "wrong minimum",
         )?;
-        Ok(Fact::Minimum { minimizers: mins })
+        Ok(Fact::Minimum {
+            minimizers: mins,
+            value: best,
+        })
     }
 
     fn check_residual(&self, v: &Value, deps: &[String]) -> R<Fact> {
@@ -705,7 +738,7 @@ impl<'a> Checker<'a> {
 
     fn minimizers(&self, deps: &[String]) -> R<Vec<Num>> {
         match self.one(deps, "minimum")? {
-            Fact::Minimum { minimizers } => Ok(minimizers.clone()),
+            Fact::Minimum { minimizers, .. } => Ok(minimizers.clone()),
             _ => Err("not a minimum".into()),
         }
     }
@@ -809,6 +842,8 @@ impl<'a> Checker<'a> {
                     return Err("'never' cannot be decided by this checker".into());
                 }
             }
+            r if order::RULES.contains(&r) => self.decide_order(r, v, deps)?,
+            r if parity::RULES.contains(&r) => self.decide_parity(r, v, deps)?,
             r => crate::rules::decide(self, r, deps)?,
         };
         ensure(

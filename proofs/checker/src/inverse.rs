@@ -171,7 +171,7 @@ pub(crate) fn errors(c: &Checker, deps: &[String]) -> R<&'static str> {
             )?;
             used.push(id);
             match found[0].1 {
-                Fact::Er2 { n, d } => Frac {
+                Fact::Er2 { n, d, .. } => Frac {
                     n: poly_alpha(n),
                     d: poly_alpha(d),
                 },

@@ -7,7 +7,7 @@
 //! Polynomials on (0, 1) are compared by the exact sign of their difference
 //! (Sturm chains, Yun's square-free parts: [`crate::poly::sign_on_unit`]).
 
-use crate::check::{arr, cmp, ensure, s, strs, Checker, R};
+use crate::check::{arr, cmp, ensure, names, s, strs, Checker, R};
 use crate::expr;
 use crate::poly::{sign_on_unit, QPoly};
 use crate::rank::{described_roots, described_sets, rank_of, rank_systems, roots_open, Rank};
@@ -114,7 +114,7 @@ fn ge(p: &QPoly, q: &QPoly, strict: bool) -> bool {
 pub(crate) fn equals(c: &Checker, deps: &[String]) -> R<&'static str> {
     let p = root(c, deps, "systems")?;
     let printed = expr::qpoly(s(p, "expr")?)?;
-    let systems = strs(&p["systems"])?;
+    let systems = names(&p["systems"])?;
     all_used(c, deps, &systems)?;
     let (mut wrong, mut excepted) = (false, false);
     for sys in &systems {
@@ -206,10 +206,12 @@ pub(crate) fn dominates(c: &Checker, deps: &[String]) -> R<&'static str> {
 pub(crate) fn eq27(c: &Checker, deps: &[String]) -> R<&'static str> {
     let cases = arr(root(c, deps, "cases")?, "cases")?;
     ensure(!cases.is_empty(), "no case")?;
-    let mut all = true;
+    let (mut all, mut seen) = (true, Vec::new());
     for x in cases {
         let (n, m) = (int(s(x, "n")?)?, int(s(x, "m")?)?);
         ensure(m < n && n <= 12, "m ≥ n, or n > 12")?;
+        ensure(!seen.contains(&(n, m)), format!("the case n = {n}, m = {m} twice"))?;
+        seen.push((n, m));
         let sets: Vec<Vec<usize>> = (0u32..1 << n)
             .filter(|k| k.count_ones() as usize <= m)
             .map(|k| (0..n).filter(|i| k & (1 << i) == 0).collect())
@@ -217,5 +219,11 @@ pub(crate) fn eq27(c: &Checker, deps: &[String]) -> R<&'static str> {
         let truth = sum_over(n, &sets.iter().collect::<Vec<_>>());
         all &= expr::qpoly(s(x, "expr")?)? == truth;
     }
+    // every case 0 ≤ m < n ≤ N of the table, none left out
+    let top = seen.iter().map(|&(n, _)| n).max().unwrap_or(0);
+    ensure(
+        seen.len() == top * (top + 1) / 2,
+        format!("not every case m < n ≤ {top}"),
+    )?;
     Ok(word(all))
 }

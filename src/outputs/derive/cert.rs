@@ -23,7 +23,7 @@
 //! | `residual` | `residual:SYS:REL` | axes | r, residual, valid, at_u | recomputes rᵀH; zero identically or at u |
 //! | `reliability` | `reliability:SYS` | axes | working, polynomial | recomputes which sets span and Σ R^(n−k)(1−R)^k |
 //! | `rank` | `rank:SYS` | axes | sets (failed, det, zeros) | every set keeping ≥ 3 sensors: det G, ≢ 0 or not, and every zero 0 < u < 1 |
-//! | `verdict` | `claim:ID` | facts | claim, rule, verdict | decides the claim by its rule from the facts |
+//! | `verdict` | `claim:ID` | facts | claim, rule, verdict (and the rule's fields: cases, criterion, reference, systems, …) | decides the claim by its rule from the facts |
 
 use crate::algebra::alpha::Alpha;
 use crate::algebra::{AlphaPoly, Matrix, Poly, RatFunc, Surd, Q};
@@ -91,6 +91,21 @@ pub fn unit(system: &str) -> Value {
 pub fn verdict(claim: &str, rule: &str, verdict: &str, rests_on: &[String]) -> Value {
     json!({"kind": "verdict", "id": format!("claim:{claim}"), "rests_on": rests_on,
            "claim": claim, "rule": rule, "verdict": verdict})
+}
+
+/// `verdict` with the fields its rule reads (`cases`, `criterion`, `reference`, …).
+pub fn verdict_with(
+    claim: &str,
+    rule: &str,
+    verdict: &str,
+    rests_on: &[String],
+    fields: Value,
+) -> Value {
+    let mut v = self::verdict(claim, rule, verdict, rests_on);
+    if let (Some(o), Value::Object(f)) = (v.as_object_mut(), fields) {
+        o.extend(f);
+    }
+    v
 }
 
 /// A `gram` certificate with G, adj G and det G.
