@@ -217,11 +217,21 @@ impl<'a> Decider<'a> {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
             Kind::ParityDimension(d) => parity_dimension(a, *d),
+            Kind::Relation { relations, valid } => {
+                super::relations::relation(&c.id, a, relations, valid)
+            }
+            Kind::ParitySpan(relations) => super::relations::parity_span(&c.id, a, relations),
+            Kind::Moves {
+                relations,
+                failed,
+                moves,
+            } => super::relations::moves(&c.id, a, relations, failed, moves),
             Kind::Fdi {
+                removed,
                 k,
                 detected,
                 isolated,
-            } => Ok(fdi_claim(a, *k, *detected, *isolated)),
+            } => Ok(fdi_claim(a, removed, *k, *detected, *isolated)),
             Kind::Optimal {
                 objective,
                 starts,
@@ -681,12 +691,34 @@ pub fn fdi_ability(a: &SensorArray, k: usize) -> crate::analyses::fdi::FdiRow {
     fdi_rows(a, k).pop().expect("k ≥ 1 rows")
 }
 
+/// The array left when the sensors `removed` have failed and been taken out.
+fn without(a: &SensorArray, removed: &[usize]) -> SensorArray {
+    let keep = crate::array::failure_sets::survivors(a.n(), removed);
+    SensorArray {
+        name: a.name.clone(),
+        sensors: keep.iter().map(|&i| a.sensors[i].clone()).collect(),
+        h: a.h.select_rows(&keep),
+        tower: a.tower.clone(),
+    }
+}
+
 fn fdi_claim(
-    a: &ArraySpec,
+    spec: &ArraySpec,
+    removed: &[usize],
     k: usize,
     detected: Option<Ability>,
     isolated: Option<Ability>,
 ) -> Outcome {
+    let owned;
+    let a = if removed.is_empty() {
+        spec
+    } else {
+        owned = ArraySpec {
+            array: without(&spec.array, removed),
+            ..spec.clone()
+        };
+        &owned
+    };
     let row = fdi_ability(&a.array, k);
     let judge = |claimed: Option<Ability>, got: Ability| -> Option<Verdict> {
         claimed.map(|c| {
@@ -714,14 +746,15 @@ fn fdi_claim(
         v,
         Method::Exact,
         format!(
-            "k = {k}: detected {}, isolated {}{} ({} set(s) with unseen faults, {} confused pair(s) of sets)",
+            "{}k = {k}: detected {}, isolated {}{} ({} set(s) with unseen faults, {} confused pair(s) of sets)",
+            if removed.is_empty() { String::new() } else { format!("after removing {}: ", names(&spec.array, removed)) },
             row.detected.as_str(),
             row.isolated.as_str(),
             if a.array.is_parametric() { " at generic α" } else { "" },
             row.unseen.len(),
             row.confused.len()
         ),
-        json!({"k": k, "detected": row.detected.as_str(), "isolated": row.isolated.as_str(), "claimed_detected": detected.map(|x| x.as_str()), "claimed_isolated": isolated.map(|x| x.as_str()), "unseen_faults": unseen, "confused_faults": confused, "confused_count": row.confused.len()}),
+        json!({"k": k, "removed_first": names(&spec.array, removed), "detected": row.detected.as_str(), "isolated": row.isolated.as_str(), "claimed_detected": detected.map(|x| x.as_str()), "claimed_isolated": isolated.map(|x| x.as_str()), "unseen_faults": unseen, "confused_faults": confused, "confused_count": row.confused.len()}),
     )
 }
 

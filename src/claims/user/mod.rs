@@ -5,11 +5,13 @@
 //! input error with file, line and column), [`decide`] turns each claim into a verdict
 //! by calling the analyses that exist (accuracy, minimize, reliability, parity, fdi),
 //! [`search`] decides claims about all arrays of n axes against the seeded search of
-//! `redimu optimize`, and [`lemmas`] holds the statements proved once and instantiated.
+//! `redimu optimize`, [`lemmas`] holds the statements proved once and instantiated, and
+//! [`relations`] decides the parity-relation kinds.
 //! The verdicts are the ledger's type ([`crate::claims::verdict`]).
 
 pub mod decide;
 pub mod lemmas;
+pub mod relations;
 pub mod search;
 pub mod spec;
 

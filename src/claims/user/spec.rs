@@ -60,6 +60,11 @@ struct ClaimDoc {
     seed: Option<Spanned<i64>>,
     lemma: Option<Spanned<String>>,
     parts: Option<Vec<Spanned<ClaimDoc>>>,
+    relations: Option<Spanned<toml::Value>>,
+    names: Option<Vec<Spanned<String>>>,
+    valid: Option<Spanned<String>>,
+    removed: Option<Vec<Spanned<String>>>,
+    moves: Option<Vec<Spanned<String>>>,
 }
 
 /// An array of the file: a family in α, or one instance at an exact u.
@@ -159,6 +164,28 @@ pub enum Lemma {
     SixDouble,
 }
 
+/// Where a parity relation is claimed to hold, for α in (0°, 90°) (a fixed array:
+/// `Identically` is "rᵀH = 0", `Never` is "rᵀH ≠ 0").
+#[derive(Clone, Debug)]
+pub enum Validity {
+    /// For every α.
+    Identically,
+    /// Only at some angles; at exactly these u = sin²α when they are given.
+    At(Option<Vec<RealAlg>>),
+    /// At no α.
+    Never,
+}
+
+/// Parity relations of a claim: their names and coefficient expressions (one a sensor,
+/// in the array's order; in s, c, u for a family or an array at one angle).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Relations {
+    /// Their names (`r1`, `r2`, … unless given).
+    pub names: Vec<String>,
+    /// Their coefficients, as written.
+    pub coefficients: Vec<Vec<String>>,
+}
+
 /// What a claim says, typed.
 #[derive(Clone, Debug)]
 pub enum Kind {
@@ -193,8 +220,29 @@ pub enum Kind {
     },
     /// n − rank H.
     ParityDimension(usize),
+    /// Each relation vᵀω = 0 holds for error-free outputs (vᵀH = 0) as claimed.
+    Relation {
+        /// The relations.
+        relations: Relations,
+        /// Where they are claimed valid.
+        valid: Validity,
+    },
+    /// The relations (each valid) span the whole parity space {v : vᵀH = 0}.
+    ParitySpan(Relations),
+    /// A fault on one sensor moves exactly the relations named (those with a nonzero
+    /// coefficient of that sensor).
+    Moves {
+        /// The relations.
+        relations: Relations,
+        /// The failed sensor's name.
+        failed: String,
+        /// The names of the relations claimed to move.
+        moves: Vec<String>,
+    },
     /// Detection/isolation of k simultaneous failures.
     Fdi {
+        /// Sensors failed and taken out first (the FDI of the rest: sequential).
+        removed: Vec<usize>,
         /// k.
         k: usize,
         /// The claimed detection, if any.
@@ -465,7 +513,7 @@ fn parse_u(cx: &Cx, t: &Spanned<String>) -> Result<RealAlg> {
 }
 
 const KINDS: &str =
-    "er2, et2, ex2, minimisers, tolerates, reliability, parity_dimension, fdi, bound, optimal, lower_bound, lemma, all";
+    "er2, et2, ex2, minimisers, tolerates, reliability, parity_dimension, relation, parity_span, moves, fdi, bound, optimal, lower_bound, lemma, all";
 
 fn claim(
     cx: &Cx,
@@ -669,6 +717,103 @@ fn claim(
         }
         Ok(idx[0])
     };
+    let u_list = || -> Result<Option<Vec<RealAlg>>> {
+        let Some(v) = &d.u else { return Ok(None) };
+        let list = v
+            .get_ref()
+            .as_array()
+            .ok_or_else(|| at(v.span(), "u: a list of exact strings".into()))?;
+        let mut out = Vec::new();
+        for x in list {
+            let t = x
+                .as_str()
+                .ok_or_else(|| at(v.span(), "u: a list of exact strings".into()))?;
+            out.push(parse_u(cx, &Spanned::new(v.span(), t.to_string()))?);
+        }
+        Ok(Some(out))
+    };
+    // Parity relations: a list of coefficient lists (or one list), one expression a sensor.
+    let relations = || -> Result<Relations> {
+        let v = d.relations.as_ref().ok_or_else(|| {
+            at(
+                kspan.clone(),
+                format!("kind '{kind_name}' needs relations = [[…], …]"),
+            )
+        })?;
+        let shape = || {
+            at(
+                v.span(),
+                "relations: a list of relations, each a list of exact strings (one a sensor)"
+                    .into(),
+            )
+        };
+        let outer = v.get_ref().as_array().ok_or_else(shape)?;
+        let lists: Vec<&Vec<toml::Value>> = if outer.iter().all(|x| x.is_str()) {
+            vec![outer]
+        } else {
+            outer
+                .iter()
+                .map(|x| x.as_array().ok_or_else(shape))
+                .collect::<Result<_>>()?
+        };
+        if lists.is_empty() {
+            return Err(at(v.span(), "relations is empty".into()));
+        }
+        let mut coefficients = Vec::new();
+        for l in lists {
+            let mut row = Vec::new();
+            for x in l {
+                let t = x.as_str().ok_or_else(shape)?;
+                crate::algebra::parse(t).map_err(|e| {
+                    at(
+                        v.span(),
+                        format!("relation coefficient '{t}' does not parse: {e}"),
+                    )
+                })?;
+                row.push(t.to_string());
+            }
+            for &i in &idx {
+                if row.len() != arrays[i].array.n() {
+                    return Err(at(
+                        v.span(),
+                        format!(
+                            "a relation of {} coefficients for array '{}' of {} sensors",
+                            row.len(),
+                            arrays[i].id,
+                            arrays[i].array.n()
+                        ),
+                    ));
+                }
+            }
+            coefficients.push(row);
+        }
+        let names: Vec<String> = match &d.names {
+            None => (1..=coefficients.len()).map(|k| format!("r{k}")).collect(),
+            Some(ns) => {
+                if ns.len() != coefficients.len() {
+                    return Err(at(
+                        kspan.clone(),
+                        format!("{} names for {} relations", ns.len(), coefficients.len()),
+                    ));
+                }
+                let mut out: Vec<String> = Vec::new();
+                for n in ns {
+                    if out.contains(n.get_ref()) {
+                        return Err(at(
+                            n.span(),
+                            format!("relation name '{}' twice", n.get_ref()),
+                        ));
+                    }
+                    out.push(n.get_ref().clone());
+                }
+                out
+            }
+        };
+        Ok(Relations {
+            names,
+            coefficients,
+        })
+    };
     let kind = match kind_name {
         "er2" => {
             let m = m_checked(&d.m, "m", &|n| n - 3)?;
@@ -726,23 +871,7 @@ fn claim(
                     "kind 'minimisers' needs an array that depends on α".into(),
                 ));
             }
-            let u = match &d.u {
-                None => None,
-                Some(v) => {
-                    let list = v
-                        .get_ref()
-                        .as_array()
-                        .ok_or_else(|| at(v.span(), "u: a list of exact strings".into()))?;
-                    let mut out = Vec::new();
-                    for x in list {
-                        let t = x
-                            .as_str()
-                            .ok_or_else(|| at(v.span(), "u: a list of exact strings".into()))?;
-                        out.push(parse_u(cx, &Spanned::new(v.span(), t.to_string()))?);
-                    }
-                    Some(out)
-                }
-            };
+            let u = u_list()?;
             let count = uint(&d.count, "count")?;
             if count.is_none() && u.is_none() {
                 return Err(at(kspan, "kind 'minimisers' needs count or u".into()));
@@ -775,8 +904,99 @@ fn claim(
             })?;
             Kind::ParityDimension(dim)
         }
+        "relation" => {
+            let relations = relations()?;
+            let valid = match d.valid.as_ref().map(|v| (v.span(), v.get_ref().as_str())) {
+                None | Some((_, "identically")) => Validity::Identically,
+                Some((_, "never")) => Validity::Never,
+                Some((sp, "at")) => {
+                    if idx.iter().any(|&i| !arrays[i].array.is_parametric()) {
+                        return Err(at(
+                            sp,
+                            "valid = \"at\" needs an array that depends on α (a fixed array: identically or never)".into(),
+                        ));
+                    }
+                    Validity::At(u_list()?)
+                }
+                Some((sp, x)) => {
+                    return Err(at(
+                        sp,
+                        format!("valid '{x}': one of identically, at, never"),
+                    ))
+                }
+            };
+            if d.u.is_some() && !matches!(valid, Validity::At(_)) {
+                return Err(at(kspan, "u is given only with valid = \"at\"".into()));
+            }
+            Kind::Relation { relations, valid }
+        }
+        "parity_span" => Kind::ParitySpan(relations()?),
+        "moves" => {
+            let a = one_array("moves")?;
+            let relations = relations()?;
+            let failed = match d.failed.as_deref() {
+                Some([f]) => {
+                    if arrays[a].array.index(f.get_ref()).is_none() {
+                        return Err(at(
+                            f.span(),
+                            format!("array '{}' has no sensor '{}'", arrays[a].id, f.get_ref()),
+                        ));
+                    }
+                    f.get_ref().clone()
+                }
+                _ => {
+                    return Err(at(
+                        kspan,
+                        "kind 'moves' needs failed = [\"one sensor\"]".into(),
+                    ))
+                }
+            };
+            let mut moves = Vec::new();
+            for m in d.moves.iter().flatten() {
+                if !relations.names.contains(m.get_ref()) {
+                    return Err(at(m.span(), format!("no relation named '{}'", m.get_ref())));
+                }
+                moves.push(m.get_ref().clone());
+            }
+            if d.moves.is_none() {
+                return Err(at(
+                    kspan,
+                    "kind 'moves' needs moves = [relation names]".into(),
+                ));
+            }
+            Kind::Moves {
+                relations,
+                failed,
+                moves,
+            }
+        }
         "fdi" => {
-            let k = m_checked(&d.k, "k", &|n| n - 3)?;
+            let removed = match &d.removed {
+                None => Vec::new(),
+                Some(list) => {
+                    let a = one_array("fdi with removed")?;
+                    let mut out = Vec::new();
+                    for f in list {
+                        let j = arrays[a].array.index(f.get_ref()).ok_or_else(|| {
+                            at(
+                                f.span(),
+                                format!("array '{}' has no sensor '{}'", arrays[a].id, f.get_ref()),
+                            )
+                        })?;
+                        if out.contains(&j) {
+                            return Err(at(
+                                f.span(),
+                                format!("sensor '{}' named twice", f.get_ref()),
+                            ));
+                        }
+                        out.push(j);
+                    }
+                    out.sort_unstable();
+                    out
+                }
+            };
+            let r = removed.len();
+            let k = m_checked(&d.k, "k", &|n| n.saturating_sub(3 + r))?;
             if k == 0 {
                 return Err(at(
                     d.k.as_ref().expect("given").span(),
@@ -789,6 +1009,7 @@ fn claim(
                 return Err(at(kspan, "kind 'fdi' needs detected or isolated".into()));
             }
             Kind::Fdi {
+                removed,
                 k,
                 detected,
                 isolated,
