@@ -1,10 +1,12 @@
 //! `redimu check FILE`: the report of a claims file (the rows of `verify`), its JSON,
 //! and its derivation document (`--derive DIR`, written through [`super::derive`]).
 
+use super::derive::claims_certs::ClaimCerts;
 use super::derive::{cert, Doc};
 use crate::claims::user::spec::ArraySpec;
 use crate::claims::user::Checked;
 use crate::claims::verdict::Verdict;
+use crate::error::Result;
 use serde_json::Value;
 use std::fmt::Write;
 
@@ -66,8 +68,9 @@ fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec) {
 }
 
 /// The derivation document: the arrays with their certificates, then each claim with
-/// its statement, source, verdict and exact evidence.
-pub fn document(c: &Checked) -> String {
+/// its statement, source, verdict and exact evidence, and the chained certificates of
+/// what it is about (`derive::claims_certs`).
+pub fn document(c: &Checked) -> Result<String> {
     let count = |v: Verdict| c.results.iter().filter(|r| r.verdict == v).count();
     let mut d = Doc::new(
         &c.file.title,
@@ -85,10 +88,13 @@ pub fn document(c: &Checked) -> String {
         array_section(&mut d, &stem(c), a);
     }
     d.h(2, "Claims");
+    let scope = stem(c);
+    let mut certs = ClaimCerts::new(&c.file, &scope);
     for (spec, r) in c.file.claims.iter().zip(&c.results) {
         d.h(3, &format!("`{}`", spec.id));
         d.p(&format!("> {}\n>\n> — {}", spec.statement, spec.source));
         d.verdict(r);
+        certs.claim(&mut d, spec, r)?;
     }
-    d.finish()
+    Ok(d.finish())
 }

@@ -165,7 +165,7 @@ pub fn run_status(cli: Cli) -> Result<(String, i32)> {
         };
         if let Some(dir) = derive {
             let path = dir.join(super::check::document_name(&c));
-            super::files::write_file(&path, &super::check::document(&c))?;
+            super::files::write_file(&path, &super::check::document(&c)?)?;
             if !*json {
                 text.push_str(&format!("wrote {}\n", path.display()));
             }

@@ -13,6 +13,7 @@
 pub mod appendix1;
 pub mod appendix2;
 pub mod cert;
+pub mod claims_certs;
 pub mod errata;
 pub mod latex;
 pub mod s3_geometry;
@@ -304,7 +305,7 @@ pub fn outputs(out: &Path, errata_path: &Path) -> Result<Vec<(PathBuf, String)>>
         .collect();
     files.push((
         out.join(crate::outputs::check::document_name(&lit)),
-        crate::outputs::check::document(&lit),
+        crate::outputs::check::document(&lit)?,
     ));
     files.push((errata_path.to_path_buf(), errata::document(&run, &lit)?));
     Ok(files)

@@ -1,0 +1,256 @@
+//! The chained certificates of a claims file's derivation document (`redimu check FILE
+//! --derive DIR`), in the kinds the independent checker knows (table in [`super::cert`]):
+//!
+//! - `er2:SCOPE/ARRAY:m` for every E_R(n,m)² a claim is about (`er2`, `bound`,
+//!   `minimisers`, `optimal` with `er(m)`, the trace-bound and Sherman–Morrison lemmas):
+//!   every failure set with det G and tr adj G, and the closed form, where E_R² is a
+//!   rational function of u (or a rational number) — the checker re-enumerates the sets
+//!   and re-sums Σ tr adj/det = C(n,m)·closed form;
+//! - `residual:SCOPE/ARRAY:CLAIM/NAME` for every parity relation of `relation`,
+//!   `parity_span` and `moves` claims: v, vᵀH and where it vanishes;
+//! - `reliability:SCOPE/ARRAY` for `reliability` claims: the spanning sets and P(R);
+//! - `verdict` (id `claim:SCOPE/CLAIM`) where the checker has the claim's rule and the rule
+//!   states what the claim states: rule `er2-equals` for `er2` with `=` identically on one
+//!   array, rule `relation` for one relation claimed valid identically on one array (when
+//!   it is not `never`). The file's verdict is written; the checker recomputes it.
+//!
+//! `SCOPE` is the claims file's stem, so that no id collides with those of `proofs/`.
+
+use super::cert;
+use super::Doc;
+use crate::algebra::alpha_zeros::Vanishing;
+use crate::algebra::Ring;
+use crate::analyses::accuracy::gram_parts;
+use crate::analyses::accuracy_report::accuracy;
+use crate::analyses::reliability::report_for_array;
+use crate::array::failure_sets::{binomial, combinations, survivors};
+use crate::claims::user::relations::evaluate;
+use crate::claims::user::spec::{
+    ClaimSpec, ClaimsFile, Kind, Lemma, Objective, Op, Place, Quantity, Relations, Validity,
+};
+use crate::claims::verdict::ClaimResult;
+use crate::error::Result;
+use serde_json::json;
+use std::collections::HashSet;
+
+/// Writes the certificates of the claims of a file, each after its claim's verdict.
+pub struct ClaimCerts<'a> {
+    file: &'a ClaimsFile,
+    scope: String,
+    written: HashSet<String>,
+}
+
+impl<'a> ClaimCerts<'a> {
+    /// The writer for `file`, ids scoped by `scope` (the file's stem).
+    pub fn new(file: &'a ClaimsFile, scope: &str) -> ClaimCerts<'a> {
+        ClaimCerts {
+            file,
+            scope: scope.to_string(),
+            written: HashSet::new(),
+        }
+    }
+
+    fn name(&self, array: usize) -> String {
+        format!("{}/{}", self.scope, self.file.arrays[array].id)
+    }
+
+    /// The certificates of one claim (its parts included) and its verdict certificate
+    /// where the checker has the rule.
+    pub fn claim(&mut self, d: &mut Doc, c: &ClaimSpec, r: &ClaimResult) -> Result<()> {
+        self.facts(d, c)?;
+        self.verdict(d, c, r)
+    }
+
+    fn facts(&mut self, d: &mut Doc, c: &ClaimSpec) -> Result<()> {
+        let er_m: Option<usize> = match &c.kind {
+            Kind::Compare {
+                quantity: Quantity::Er2(m),
+                ..
+            }
+            | Kind::Minimisers { m, .. } => Some(*m),
+            Kind::Optimal {
+                objective: Objective::Er(m),
+                ..
+            } => Some(*m),
+            Kind::Lemma(Lemma::TraceBound) => Some(0),
+            Kind::Lemma(Lemma::ShermanMorrison) => Some(1),
+            _ => None,
+        };
+        if let Some(m) = er_m {
+            for &a in &c.arrays {
+                self.er2(d, a, m)?;
+            }
+        }
+        match &c.kind {
+            Kind::Relation { relations, .. }
+            | Kind::ParitySpan(relations)
+            | Kind::Moves { relations, .. } => {
+                for &a in &c.arrays {
+                    self.residuals(d, &c.id, a, relations)?;
+                }
+            }
+            Kind::Reliability { .. } => {
+                for &a in &c.arrays {
+                    self.reliability(d, a)?;
+                }
+            }
+            Kind::All(parts) => {
+                for p in parts {
+                    self.facts(d, p)?;
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// `er2`, once per (array, m), when E_R(n,m)² is a rational function of u.
+    fn er2(&mut self, d: &mut Doc, a: usize, m: usize) -> Result<Option<String>> {
+        let name = self.name(a);
+        let id = cert::mid("er2", &name, m);
+        if self.written.contains(&id) {
+            return Ok(Some(id));
+        }
+        let arr = &self.file.arrays[a].array;
+        let rep = accuracy(arr)?;
+        let Some(f) = rep.by_failures.get(m).and_then(|b| b.er2.clone()) else {
+            return Ok(None);
+        };
+        let n = arr.n();
+        let mut sets = Vec::new();
+        for failed in combinations(n, m) {
+            let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
+            if det.is_zero() {
+                return Ok(None);
+            }
+            let names: Vec<&str> = failed.iter().map(|&i| arr.sensors[i].as_str()).collect();
+            sets.push(
+                json!({"failed": names, "det": det.fmt_u(), "trace_adj": adj.trace().fmt_u()}),
+            );
+        }
+        d.cert(
+            &json!({"kind": "er2", "id": id, "rests_on": [cert::axes_id(&name)],
+            "system": name, "n": n, "m": m, "count": binomial(n, m), "sets": sets,
+            "closed_form": f.to_string()}),
+        );
+        self.written.insert(id.clone());
+        Ok(Some(id))
+    }
+
+    fn residual_id(&self, claim: &str, a: usize, rel: &str) -> String {
+        format!("residual:{}:{claim}/{rel}", self.name(a))
+    }
+
+    fn residuals(&mut self, d: &mut Doc, claim: &str, a: usize, rels: &Relations) -> Result<()> {
+        let spec = &self.file.arrays[a];
+        let name = self.name(a);
+        for e in evaluate(claim, spec, rels)? {
+            let id = self.residual_id(claim, a, &e.name);
+            if !self.written.insert(id) {
+                continue;
+            }
+            let at_u = match &e.validity {
+                Vanishing::At(z) => z.first().map(|p| p.u.to_string()),
+                _ => None,
+            };
+            d.cert(&cert::residual(
+                &name,
+                &format!("{claim}/{}", e.name),
+                &e.v,
+                &e.residual,
+                e.validity.word(),
+                at_u.as_deref(),
+            ));
+        }
+        Ok(())
+    }
+
+    fn reliability(&mut self, d: &mut Doc, a: usize) -> Result<()> {
+        let name = self.name(a);
+        let id = format!("reliability:{name}");
+        if self.written.contains(&id) {
+            return Ok(());
+        }
+        let arr = &self.file.arrays[a].array;
+        let r = report_for_array(arr)?;
+        let working: Vec<Vec<&str>> = r
+            .geometric
+            .sets
+            .iter()
+            .filter(|s| s.spans)
+            .map(|s| s.failed.iter().map(|&i| arr.sensors[i].as_str()).collect())
+            .collect();
+        d.cert(&json!({
+            "kind": "reliability", "id": id, "rests_on": [cert::axes_id(&name)],
+            "system": name, "n": arr.n(), "var": "R", "working": working,
+            "polynomial": r.geometric.polynomial.fmt_var("R"),
+        }));
+        self.written.insert(id);
+        Ok(())
+    }
+
+    fn verdict(&mut self, d: &mut Doc, c: &ClaimSpec, r: &ClaimResult) -> Result<()> {
+        let [a] = c.arrays[..] else { return Ok(()) };
+        let claim = format!("{}/{}", self.scope, c.id);
+        match &c.kind {
+            Kind::Compare {
+                quantity: Quantity::Er2(m),
+                op: Op::Eq,
+                value,
+                place: Place::Identically,
+            } => {
+                let Some(er2) = self.er2(d, a, *m)? else {
+                    return Ok(());
+                };
+                let key = claim.clone();
+                let about = format!("{}:{m}", self.name(a));
+                d.cert(&cert::printed(
+                    &key,
+                    "E_R(n,m)² as the claim states it",
+                    value,
+                    &about,
+                ));
+                d.cert(&cert::verdict(
+                    &claim,
+                    "er2-equals",
+                    r.verdict.as_str(),
+                    &[er2, format!("paper:{key}")],
+                ));
+            }
+            Kind::Relation {
+                relations,
+                valid: Validity::Identically,
+            } if relations.names.len() == 1 => {
+                let spec = &self.file.arrays[a];
+                let e = evaluate(&c.id, spec, relations)?.remove(0);
+                if matches!(e.validity, Vanishing::Never) {
+                    return Ok(());
+                }
+                let res = self.residual_id(&c.id, a, &e.name);
+                let key = claim.clone();
+                let about = format!("{}:{}/{}", self.name(a), c.id, e.name);
+                // A family's relation as the file writes it; at one angle, its value there.
+                let list: Vec<String> = if spec.array.is_parametric() {
+                    relations.coefficients[0].clone()
+                } else {
+                    e.v.iter().map(|x| x.to_string()).collect()
+                };
+                let refs: Vec<&str> = list.iter().map(String::as_str).collect();
+                d.cert(&cert::printed_list(
+                    &key,
+                    "the relation as the claim states it",
+                    &refs,
+                    &about,
+                ));
+                d.cert(&cert::verdict(
+                    &claim,
+                    "relation",
+                    r.verdict.as_str(),
+                    &[res, format!("paper:{key}")],
+                ));
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
