@@ -21,6 +21,18 @@ sensor = [
   { name = "d", axis = ["0", "0", "1"] },
 ]
 
+# e1, e1, e2, e3, e3.
+[[array]]
+id = "t5"
+[array.inline]
+sensor = [
+  { name = "a", axis = ["1", "0", "0"] },
+  { name = "b", axis = ["1", "0", "0"] },
+  { name = "c", axis = ["0", "1", "0"] },
+  { name = "d", axis = ["0", "0", "1"] },
+  { name = "e", axis = ["0", "0", "1"] },
+]
+
 # e1, e2, e3 and d = (cos 2α, √2 sc, √2 sc), a unit axis for every α.
 [[array]]
 id = "fam"
@@ -575,4 +587,382 @@ fn literature_states_all_nine() {
             assert!(r.evidence.to_string().contains("not proved"), "{}", r.id);
         }
     }
+}
+
+#[test]
+fn relation_kinds() {
+    // t4 = e1, e2, e3, e3: vᵀH = (v_a, v_b, v_c + v_d), so v = (0, 0, 1, −1) is a relation
+    // and (1, 0, 0, 0) is not (vᵀH = (1, 0, 0)).
+    case(
+        r#"kind = "relation"
+array = "t4"
+relations = ["0", "0", "1", "-1"]"#,
+        "holds",
+    );
+    case(
+        r#"kind = "relation"
+array = "t4"
+relations = [["1", "0", "0", "0"]]"#,
+        "fails",
+    );
+    case(
+        r#"kind = "relation"
+array = "t4"
+valid = "never"
+relations = [["1", "0", "0", "0"]]"#,
+        "holds",
+    );
+    // Both at once: one holds, one does not.
+    case(
+        r#"kind = "relation"
+array = "t4"
+relations = [["0", "0", "1", "-1"], ["1", "0", "0", "0"]]"#,
+        "conditional",
+    );
+    // fam: d = (cos 2α, √2sc, √2sc). v = (cos 2α, √2sc, √2sc, −1) gives vᵀH = 0 for every α;
+    // v = (0, 1, 1, −√2) gives vᵀH = (−√2 cos 2α, 1 − 2sc, 1 − 2sc), zero only where
+    // cos 2α = 0 and sin 2α = 1: α = 45°, u = 1/2.
+    case(
+        r#"kind = "relation"
+array = "fam"
+relations = ["c^2 - s^2", "sqrt(2)*s*c", "sqrt(2)*s*c", "-1"]"#,
+        "holds",
+    );
+    let at45 = r#"kind = "relation"
+array = "fam"
+relations = ["0", "1", "1", "-sqrt(2)"]"#;
+    case(at45, "conditional");
+    case(&format!("{at45}\nvalid = \"at\"\nu = [\"1/2\"]"), "holds");
+    case(&format!("{at45}\nvalid = \"at\"\nu = [\"1/3\"]"), "fails");
+    case(&format!("{at45}\nvalid = \"never\""), "fails");
+    // v = (1, 0, 0, −1): vᵀH = (1 − cos 2α, −√2sc, −√2sc) ≠ 0 since sc > 0.
+    case(
+        r#"kind = "relation"
+array = "fam"
+relations = ["1", "0", "0", "-1"]"#,
+        "fails",
+    );
+    // The parity space of t4 is one-dimensional (n − rank H = 4 − 3), spanned by (0, 0, 1, −1).
+    case(
+        r#"kind = "parity_span"
+array = "t4"
+relations = [["0", "0", "2", "-2"]]"#,
+        "holds",
+    );
+    case(
+        r#"kind = "parity_span"
+array = "fam"
+relations = [["0", "1", "1", "-sqrt(2)"]]"#,
+        "fails",
+    );
+    // A fault on a adds b·v_a = 0 to (0, 0, 1, −1): it moves nothing; a fault on c moves it.
+    case(
+        r#"kind = "moves"
+array = "t4"
+failed = ["a"]
+moves = []
+relations = [["0", "0", "1", "-1"]]"#,
+        "holds",
+    );
+    case(
+        r#"kind = "moves"
+array = "t4"
+failed = ["c"]
+moves = []
+relations = [["0", "0", "1", "-1"]]"#,
+        "fails",
+    );
+}
+
+#[test]
+fn fdi_after_removal() {
+    // t5 = e1, e1, e2, e3, e3 without a is t4 (b, c, d, e = e1, e2, e3, e3): its one
+    // relation (0, 0, 1, −1) does not see a fault on b or c, so a further single fault
+    // is not detected.
+    let t5 = |detected: &str| {
+        format!(
+            r#"kind = "fdi"
+array = "t5"
+removed = ["a"]
+k = 1
+detected = "{detected}""#
+        )
+    };
+    case(&t5("no"), "holds");
+    case(&t5("yes"), "fails");
+}
+
+#[test]
+fn bad_relation_claims_are_refused() {
+    refused(
+        r#"kind = "relation"
+array = "t4"
+relations = ["0", "1", "-1"]"#,
+        &["3 coefficients", "4 sensors"],
+    );
+    refused(
+        r#"kind = "relation"
+array = "t4"
+relations = ["s", "0", "0", "0"]"#,
+        &["coefficient 's'"],
+    );
+    refused(
+        r#"kind = "relation"
+array = "t4"
+relations = ["1/0", "0", "0", "0"]"#,
+        &["coefficient '1/0'"],
+    );
+    refused(
+        r#"kind = "relation"
+array = "t4"
+valid = "at"
+relations = ["1", "0", "0", "0"]"#,
+        &["needs an array that depends on α"],
+    );
+    refused(
+        r#"kind = "moves"
+array = "t4"
+failed = ["a"]
+moves = ["v9"]
+relations = ["0", "0", "1", "-1"]"#,
+        &["no relation named 'v9'"],
+    );
+}
+
+/// The ids of §6 and the appendices that `proofs/tm296.toml` must state (docs/claims.md
+/// says why the others are not stated).
+const TM296_EXPRESSED: &[&str] = &[
+    "err.eq57",
+    "err.eq58",
+    "err.eq59",
+    "err.eq60",
+    "err.eq61",
+    "err.eq62",
+    "err.table3.4S-1",
+    "err.table3.4S-2",
+    "err.table3.4S-3",
+    "err.table3.5S",
+    "err.table3.6S-two",
+    "err.three-left",
+    "app1.eq1-2",
+    "app1.eq3",
+    "app1.eq4-5",
+    "app1.eq6-8",
+    "app1.eq9-10",
+];
+
+#[test]
+fn tm296_states_every_appendix_claim() {
+    let c = redimu::claims::user::spec::parse_str(
+        include_str!("../../proofs/tm296.toml"),
+        "proofs/tm296.toml",
+        Path::new("proofs"),
+    )
+    .unwrap();
+    let ids: Vec<&str> = c.claims.iter().map(|c| c.id.as_str()).collect();
+    let app2: Vec<String> = redimu::claims::ledger::CLAIMS
+        .iter()
+        .filter(|c| c.id.starts_with("app2."))
+        .map(|c| c.id.to_string())
+        .collect();
+    assert!(app2.len() >= 30);
+    for id in TM296_EXPRESSED
+        .iter()
+        .map(|s| s.to_string())
+        .chain(app2.into_iter())
+    {
+        assert!(
+            ids.contains(&id.as_str()),
+            "{id} is not in proofs/tm296.toml"
+        );
+    }
+}
+
+/// `redimu check FILE --derive DIR`, then the independent checker on DIR: every
+/// certificate accepted, the kinds beyond unit/gram present, every verdict it decides
+/// equal to the file's.
+fn derived_directory_checks(file: &str, stem: &str, kinds: &[&str]) -> usize {
+    let dir = std::env::temp_dir().join(format!("redimu-derive-{stem}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = redimu(&["check", file, "--json", "--derive", dir.to_str().unwrap()]);
+    assert!(
+        matches!(out.status.code(), Some(0 | 3)),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let results: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let text = std::fs::read_to_string(dir.join(format!("{stem}.md"))).unwrap();
+    for k in kinds {
+        assert!(
+            text.contains(&format!("\"kind\":\"{k}\"")),
+            "{file}: no {k} certificate"
+        );
+    }
+    let verdicts = redimu_check::check_dir(&dir).unwrap_or_else(|e| panic!("{file}: {e}"));
+    for v in &verdicts {
+        let id = v.id.strip_prefix(&format!("{stem}/")).expect("scoped id");
+        let mine = results
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["id"] == id)
+            .unwrap_or_else(|| panic!("{id} not in the file"));
+        assert_eq!(mine["verdict"], v.verdict.as_str(), "{id}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    verdicts.len()
+}
+
+#[test]
+fn the_checker_accepts_the_derived_directories() {
+    let n = derived_directory_checks(
+        "proofs/tm296.toml",
+        "tm296",
+        &["unit", "gram", "er2", "residual", "reliability", "verdict"],
+    );
+    assert!(n >= 30, "only {n} verdicts certified");
+    derived_directory_checks(
+        "proofs/literature.toml",
+        "literature",
+        &["unit", "gram", "er2"],
+    );
+}
+
+/// A seeded xorshift, so that a failing mutation can be replayed from the seed printed.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+/// One random edit of a claims file: a line deleted or doubled, a quoted value or a
+/// number replaced by a hostile one, or a character replaced by TOML punctuation.
+fn mutate(src: &str, rng: &mut Rng) -> String {
+    const VALUES: &[&str] = &[
+        "", "1 +", "7S", "nope", "(", "sqrt(-1)", "1/0", "s/0", "x", "9^99999", "u^-1", "at",
+        "maybe", "er(99)", "0", "-1", "1e400",
+    ];
+    const NUMBERS: &[&str] = &[
+        "-1",
+        "0",
+        "99",
+        "4097",
+        "18446744073709551615",
+        "1.5",
+        "\"3\"",
+    ];
+    const PUNCT: &[char] = &['[', ']', '{', '}', '"', '=', ',', '\n', '#', ' '];
+    let lines: Vec<&str> = src.lines().collect();
+    let i = rng.below(lines.len());
+    let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    match rng.below(5) {
+        0 => {
+            out.remove(i);
+        }
+        1 => out.insert(i, lines[i].to_string()),
+        2 => {
+            let quoted: Vec<usize> = (0..out.len())
+                .filter(|&k| out[k].contains("= \""))
+                .collect();
+            let k = quoted[rng.below(quoted.len())];
+            let at = out[k].find("= \"").unwrap() + 3;
+            let end = out[k][at..].find('"').map_or(out[k].len(), |e| at + e);
+            let v = VALUES[rng.below(VALUES.len())];
+            out[k] = format!("{}{v}{}", &out[k][..at], &out[k][end..]);
+        }
+        3 => {
+            let numbered: Vec<usize> = (0..out.len())
+                .filter(|&k| {
+                    out[k].contains("= ")
+                        && out[k].trim_end().ends_with(|c: char| c.is_ascii_digit())
+                })
+                .collect();
+            if let Some(&k) = numbered.get(rng.below(numbered.len().max(1))) {
+                let at = out[k].rfind("= ").unwrap() + 2;
+                out[k] = format!("{}{}", &out[k][..at], NUMBERS[rng.below(NUMBERS.len())]);
+            }
+        }
+        _ => {
+            let l: Vec<char> = out[i].chars().collect();
+            if !l.is_empty() {
+                let mut l = l;
+                let j = rng.below(l.len());
+                l[j] = PUNCT[rng.below(PUNCT.len())];
+                out[i] = l.into_iter().collect();
+            }
+        }
+    }
+    out.join("\n") + "\n"
+}
+
+/// Seeded mutations of the committed claims files: never a panic, never an internal
+/// error; a refused file is an input error that names the file and, for everything but
+/// a file without claims, the line and column. The mutants of the small file of these
+/// tests that are read are also decided (the committed files' mutants are only read: a
+/// decision of them takes seconds).
+#[test]
+fn mutated_claims_files_are_refused_cleanly() {
+    let seed = 0x5eed_c1a1_u64;
+    eprintln!("mutation seed {seed:#x}");
+    let mut rng = Rng(seed);
+    let tm = include_str!("../../proofs/tm296.toml");
+    let lit = include_str!("../../proofs/literature.toml");
+    let mini = format!(
+        "{ARRAYS}\n[[claim]]\nid = \"x\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"relation\"\narray = \"fam\"\nvalid = \"at\"\nu = [\"1/2\"]\nrelations = [\"0\", \"1\", \"1\", \"-sqrt(2)\"]\n\n[[claim]]\nid = \"y\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"fdi\"\narray = \"t4\"\nremoved = [\"d\"]\nk = 1\ndetected = \"no\"\n\n[[claim]]\nid = \"z\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"er2\"\narray = \"t4\"\nm = 1\nop = \"<\"\nvalue = \"3\"\n"
+    );
+    let mut refused = 0;
+    for round in 0..90 {
+        let (name, src, decide) = match round % 3 {
+            0 => ("proofs/tm296.toml", tm, false),
+            1 => ("proofs/literature.toml", lit, false),
+            _ => ("mini.toml", mini.as_str(), true),
+        };
+        let m = mutate(src, &mut rng);
+        // The stage that refused: false while reading, true while deciding.
+        let stage = std::cell::Cell::new(false);
+        let got = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let spec = redimu::claims::user::spec::parse_str(&m, name, Path::new("proofs"))?;
+            stage.set(true);
+            if decide {
+                redimu::claims::user::check(spec).map(|_| ())
+            } else {
+                Ok(())
+            }
+        }));
+        match got {
+            Err(_) => panic!("round {round} (seed {seed:#x}): panic on\n{m}"),
+            Ok(Ok(())) => {}
+            Ok(Err(Error::Input(msg))) => {
+                refused += 1;
+                assert!(msg.starts_with(name), "round {round}: {msg}");
+                let rest = &msg[name.len()..];
+                let located = rest
+                    .strip_prefix(':')
+                    .and_then(|r| r.split_once(':'))
+                    .is_some_and(|(l, r)| {
+                        l.parse::<usize>().is_ok()
+                            && r.split_once(':')
+                                .is_some_and(|(c, _)| c.parse::<usize>().is_ok())
+                    });
+                // Read: the line and column. Decided (a value that parses but cannot be
+                // evaluated on the array): the claim's id.
+                assert!(
+                    located
+                        || msg.contains("no [[claim]]")
+                        || (stage.get() && msg.contains(": claim '")),
+                    "round {round}: no line and column in {msg}"
+                );
+            }
+            Ok(Err(e)) => panic!("round {round}: not an input error: {e}\n{m}"),
+        }
+    }
+    assert!(refused >= 20, "only {refused} of 90 mutants refused");
 }

@@ -33,25 +33,21 @@ pub struct Evaluated {
     pub validity: Vanishing,
 }
 
-/// Evaluates the relations on an array: v from its expressions (s, c, u are the
-/// family's variables, or the instance's constants), vᵀH and where it vanishes. An
-/// expression that cannot be evaluated (a variable of a fixed array, a division by
-/// zero) is an input error naming the claim.
-pub fn evaluate(claim: &str, a: &ArraySpec, rels: &Relations) -> Result<Vec<Evaluated>> {
-    let bad = |t: &str, e: &dyn std::fmt::Display| {
-        Error::Input(format!(
-            "claim '{claim}': relation coefficient '{t}' on array '{}': {e}",
-            a.id
-        ))
-    };
+/// The values of the relations' coefficients on an array (s, c, u are the family's
+/// variables, or the instance's constants); the text of why one cannot be evaluated (a
+/// variable of a fixed array, a division by zero) or is the zero vector.
+pub fn coefficients(
+    a: &ArraySpec,
+    rels: &Relations,
+) -> std::result::Result<(Vec<Vec<Alpha<Surd>>>, crate::algebra::Tower), String> {
     let konst = |x: &Surd| Alpha::scalar(RatFunc::poly(Poly::constant(x.clone())));
     let mut env = if a.array.is_parametric() {
-        paper_env(a.array.tower.clone(), false)?
+        paper_env(a.array.tower.clone(), false).map_err(|e| e.to_string())?
     } else {
         let mut env = crate::algebra::expr::Env::new(a.array.tower.clone());
         if let Some(u) = &a.u {
-            let (t, s, c) = crate::claims::support::angle_in(claim, u, &a.array.tower)
-                .map_err(|e| Error::Input(e.message))?;
+            let (t, s, c) = crate::claims::support::angle_in(&a.id, u, &a.array.tower)
+                .map_err(|e| e.message)?;
             env.tower = t;
             env.bind("s", konst(&s));
             env.bind("c", konst(&c));
@@ -59,20 +55,38 @@ pub fn evaluate(claim: &str, a: &ArraySpec, rels: &Relations) -> Result<Vec<Eval
         }
         env
     };
-    let h = h_alpha(&a.array);
     let mut out = Vec::new();
     for (name, row) in rels.names.iter().zip(&rels.coefficients) {
         let v = row
             .iter()
-            .map(|t| env.eval_str(t).map_err(|e| bad(t, &e)))
-            .collect::<Result<Vec<Alpha<Surd>>>>()?;
+            .map(|t| {
+                env.eval_str(t).map_err(|e| {
+                    format!(
+                        "relation '{name}', coefficient '{t}' on array '{}': {e}",
+                        a.id
+                    )
+                })
+            })
+            .collect::<std::result::Result<Vec<Alpha<Surd>>, String>>()?;
         if v.iter().all(|x| x.is_zero()) {
-            return Err(Error::Input(format!(
-                "claim '{claim}': relation '{name}' has every coefficient 0"
-            )));
+            return Err(format!("relation '{name}' has every coefficient 0"));
         }
+        out.push(v);
+    }
+    Ok((out, env.tower))
+}
+
+/// Evaluates the relations on an array: v ([`coefficients`]), vᵀH and where it
+/// vanishes. A coefficient that cannot be evaluated is an input error naming the claim
+/// (the reader refuses such a file first, with its line).
+pub fn evaluate(claim: &str, a: &ArraySpec, rels: &Relations) -> Result<Vec<Evaluated>> {
+    let (vs, mut tower) =
+        coefficients(a, rels).map_err(|e| Error::Input(format!("claim '{claim}': {e}")))?;
+    let h = h_alpha(&a.array);
+    let mut out = Vec::new();
+    for (name, v) in rels.names.iter().zip(vs) {
         let res = residual(&h, &v);
-        let validity = common_zeros(&res, &mut env.tower)?;
+        let validity = common_zeros(&res, &mut tower)?;
         out.push(Evaluated {
             name: name.clone(),
             v,

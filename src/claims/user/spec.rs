@@ -809,10 +809,15 @@ fn claim(
                 out
             }
         };
-        Ok(Relations {
+        let rels = Relations {
             names,
             coefficients,
-        })
+        };
+        // Every coefficient must evaluate on every array before anything is decided.
+        for &i in &idx {
+            super::relations::coefficients(&arrays[i], &rels).map_err(|e| at(v.span(), e))?;
+        }
+        Ok(rels)
     };
     let kind = match kind_name {
         "er2" => {
