@@ -742,7 +742,7 @@ fn fdi_claim(
     };
     let unseen: Vec<Value> = row.unseen.iter().take(6).map(|u| json!({"sensors": names(&a.array, &u.sensors), "all": u.all, "directions": u.directions})).collect();
     let confused: Vec<Value> = row.confused.iter().take(6).map(|c| json!({"sensors": names(&a.array, &c.set), "other": names(&a.array, &c.other), "all": c.all, "kernel_basis": c.pairs.iter().map(|(f, g)| json!({"fault": f, "other_fault": g})).collect::<Vec<_>>()})).collect();
-    Outcome::new(
+    let mut out = Outcome::new(
         v,
         Method::Exact,
         format!(
@@ -754,8 +754,15 @@ fn fdi_claim(
             row.unseen.len(),
             row.confused.len()
         ),
-        json!({"k": k, "removed_first": names(&spec.array, removed), "detected": row.detected.as_str(), "isolated": row.isolated.as_str(), "claimed_detected": detected.map(|x| x.as_str()), "claimed_isolated": isolated.map(|x| x.as_str()), "unseen_faults": unseen, "confused_faults": confused, "confused_count": row.confused.len()}),
-    )
+        json!({"k": k, "detected": row.detected.as_str(), "isolated": row.isolated.as_str(), "claimed_detected": detected.map(|x| x.as_str()), "claimed_isolated": isolated.map(|x| x.as_str()), "unseen_faults": unseen, "confused_faults": confused, "confused_count": row.confused.len()}),
+    );
+    if let (false, Value::Object(m)) = (removed.is_empty(), &mut out.evidence) {
+        m.insert(
+            "removed_first".into(),
+            Value::String(names(&spec.array, removed)),
+        );
+    }
+    out
 }
 
 /// E_T² of every single-failure set of a fixed array, exactly.
