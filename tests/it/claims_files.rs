@@ -766,11 +766,7 @@ fn tm296_states_every_appendix_claim() {
         .map(|c| c.id.to_string())
         .collect();
     assert!(app2.len() >= 30);
-    for id in TM296_EXPRESSED
-        .iter()
-        .map(|s| s.to_string())
-        .chain(app2.into_iter())
-    {
+    for id in TM296_EXPRESSED.iter().map(|s| s.to_string()).chain(app2) {
         assert!(
             ids.contains(&id.as_str()),
             "{id} is not in proofs/tm296.toml"

@@ -33,13 +33,13 @@ pub struct Evaluated {
     pub validity: Vanishing,
 }
 
+/// The coefficient vectors of relations on an array, with the tower they live in.
+pub type Values = (Vec<Vec<Alpha<Surd>>>, crate::algebra::Tower);
+
 /// The values of the relations' coefficients on an array (s, c, u are the family's
 /// variables, or the instance's constants); the text of why one cannot be evaluated (a
 /// variable of a fixed array, a division by zero) or is the zero vector.
-pub fn coefficients(
-    a: &ArraySpec,
-    rels: &Relations,
-) -> std::result::Result<(Vec<Vec<Alpha<Surd>>>, crate::algebra::Tower), String> {
+pub fn coefficients(a: &ArraySpec, rels: &Relations) -> std::result::Result<Values, String> {
     let konst = |x: &Surd| Alpha::scalar(RatFunc::poly(Poly::constant(x.clone())));
     let mut env = if a.array.is_parametric() {
         paper_env(a.array.tower.clone(), false).map_err(|e| e.to_string())?
@@ -105,7 +105,8 @@ fn cross_check(a: &ArraySpec, e: &Evaluated) -> Result<f64> {
     let v: Vec<f64> = e.v.iter().map(|x| alpha_f64(x, s, c)).collect();
     let r = crate::numeric::relation_residual(&h_f64(&a.array, s, c), &v)
         .map_err(|x| Error::Inconsistency(format!("relation {}: {x}", e.name)))?;
-    if !(r.abs() < 1e-12) {
+    // NaN fails too.
+    if r.abs().partial_cmp(&1e-12) != Some(std::cmp::Ordering::Less) {
         return Err(Error::Inconsistency(format!(
             "relation {} on {}: vᵀH = 0 exactly but the f64 residual is {r:e}",
             e.name, a.id

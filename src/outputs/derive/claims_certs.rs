@@ -12,7 +12,9 @@
 //! - `verdict` (id `claim:SCOPE/CLAIM`) where the checker has the claim's rule and the rule
 //!   states what the claim states: rule `er2-equals` for `er2` with `=` identically on one
 //!   array, rule `relation` for one relation claimed valid identically on one array (when
-//!   it is not `never`). The file's verdict is written; the checker recomputes it.
+//!   it is not `never`), rule `minimiser` for `minimisers` claiming one u (count 1 or none)
+//!   where one is found, after the `minimum` chain. The file's verdict is written; the
+//!   checker recomputes it.
 //!
 //! `SCOPE` is the claims file's stem, so that no id collides with those of `proofs/`.
 
@@ -30,6 +32,8 @@ use crate::claims::user::spec::{
 };
 use crate::claims::verdict::ClaimResult;
 use crate::error::Result;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
 use serde_json::json;
 use std::collections::HashSet;
 
@@ -79,6 +83,9 @@ impl<'a> ClaimCerts<'a> {
         if let Some(m) = er_m {
             for &a in &c.arrays {
                 self.er2(d, a, m)?;
+                if matches!(c.kind, Kind::Minimisers { .. }) {
+                    self.minimum(d, a, m)?;
+                }
             }
         }
         match &c.kind {
@@ -133,6 +140,57 @@ impl<'a> ClaimCerts<'a> {
             "system": name, "n": n, "m": m, "count": binomial(n, m), "sets": sets,
             "closed_form": f.to_string()}),
         );
+        self.written.insert(id.clone());
+        Ok(Some(id))
+    }
+
+    /// The `minimum` chain of E_R(n,m)² over 0 < u < 1 (`derivative`, `sturm`, a `value`
+    /// per critical point, `minimum`), once per (array, m), as `proofs/` writes it for the
+    /// paper's systems: when E_R² is not constant and every critical point and value is of
+    /// degree ≤ 2 (the checker's numbers). Its id, or `None`.
+    fn minimum(&mut self, d: &mut Doc, a: usize, m: usize) -> Result<Option<String>> {
+        let name = self.name(a);
+        let id = cert::mid("minimum", &name, m);
+        if self.written.contains(&id) {
+            return Ok(Some(id));
+        }
+        if self.er2(d, a, m)?.is_none() {
+            return Ok(None);
+        }
+        let rep = accuracy(&self.file.arrays[a].array)?;
+        let b = &rep.by_failures[m];
+        let (Some(f), Some(min)) = (&b.er2, &b.minimum) else {
+            return Ok(None);
+        };
+        let Some(v) = &min.min_value else {
+            return Ok(None);
+        };
+        if min.constant.is_some()
+            || min
+                .critical
+                .iter()
+                .any(|(u, x)| u.degree() > 2 || x.degree() > 2)
+        {
+            return Ok(None);
+        }
+        let (dc, fp) = cert::derivative(&name, m, f);
+        if fp.numer() != &min.derivative_numerator {
+            return Err(crate::error::Error::Inconsistency(format!(
+                "{name}: the derivative numerator differs from the minimiser's"
+            )));
+        }
+        d.cert(&dc);
+        let (zero, one) = (BigRational::zero(), BigRational::one());
+        let (sc, _) = cert::sturm(&name, m, fp.numer(), &zero, &one)?;
+        d.cert(&sc);
+        let mut values = Vec::new();
+        for (k, (u, x)) in min.critical.iter().enumerate() {
+            let c = cert::value(&name, m, k, &u.to_string(), &x.to_string());
+            values.push(c["id"].as_str().unwrap_or_default().to_string());
+            d.cert(&c);
+        }
+        let mins: Vec<String> = min.minimizers.iter().map(|u| u.to_string()).collect();
+        d.cert(&cert::minimum(&name, m, &values, &mins, &v.to_string()));
         self.written.insert(id.clone());
         Ok(Some(id))
     }
@@ -215,6 +273,45 @@ impl<'a> ClaimCerts<'a> {
                     "er2-equals",
                     r.verdict.as_str(),
                     &[er2, format!("paper:{key}")],
+                ));
+            }
+            // One minimiser claimed, one found (the certified `minimum` lists them all):
+            // the rule "u is a minimiser" is then the claim.
+            Kind::Minimisers {
+                m,
+                count,
+                u: Some(us),
+            } if us.len() == 1 && us[0].degree() <= 2 && count.is_none_or(|k| k == 1) => {
+                let Some(min) = self.minimum(d, a, *m)? else {
+                    return Ok(());
+                };
+                let rep = accuracy(&self.file.arrays[a].array)?;
+                if rep.by_failures[*m]
+                    .minimum
+                    .as_ref()
+                    .is_none_or(|x| x.minimizers.len() != 1)
+                {
+                    return Ok(());
+                }
+                let about = format!("{}:{m}", self.name(a));
+                let (ku, ka) = (format!("{claim}.u"), format!("{claim}.alpha"));
+                d.cert(&cert::printed(
+                    &ku,
+                    "sin²α as the claim states it",
+                    &us[0].to_string(),
+                    &about,
+                ));
+                d.cert(&cert::printed(
+                    &ka,
+                    "α in degrees",
+                    &format!("{:.6}", crate::analyses::minimize::alpha_deg(&us[0])),
+                    &about,
+                ));
+                d.cert(&cert::verdict(
+                    &claim,
+                    "minimiser",
+                    r.verdict.as_str(),
+                    &[min, format!("paper:{ku}"), format!("paper:{ka}")],
                 ));
             }
             Kind::Relation {
