@@ -962,3 +962,36 @@ fn mutated_claims_files_are_refused_cleanly() {
     }
     assert!(refused >= 20, "only {refused} of 90 mutants refused");
 }
+
+#[test]
+fn et2_fails_and_conditional_and_all_conditional() {
+    // fam without a: E_T² = 2 + (1 + 4u(1 − u))/(1 − 2u)² (9 at u = 1/4 by hand), > 3 on
+    // (0, 1) but the pole: "< 3" nowhere. E_T² − 4 = (−1 + 12u − 12u²)/(1 − 2u)², positive
+    // only between the roots (1 ± √(2/3))/2 ≈ 0.092, 0.908: "> 4" on some pieces only.
+    case(
+        r#"kind = "et2"
+array = "fam"
+failed = ["a"]
+op = "<"
+value = "3""#,
+        "fails",
+    );
+    case(
+        r#"kind = "et2"
+array = "fam"
+failed = ["a"]
+op = ">"
+value = "4""#,
+        "conditional",
+    );
+    // A part that holds (t4's parity dimension 1) and one that is conditional (fam loses
+    // rank without a at α = 45°, cases above).
+    case(
+        r#"kind = "all"
+parts = [
+  { kind = "parity_dimension", array = "t4", value = "1" },
+  { kind = "tolerates", array = "fam", k = 1 },
+]"#,
+        "conditional",
+    );
+}
