@@ -712,6 +712,27 @@ array = "t4"
 relations = ["1/0", "0", "0", "0"]"#,
         &["coefficient '1/0'"],
     );
+    // Values that parse but cannot be taken on the array: refused while reading.
+    refused(
+        r#"kind = "er2"
+array = "t4"
+m = 0
+value = "s + 1""#,
+        &["value 's + 1' on array 't4'", "t.toml:"],
+    );
+    refused(
+        r#"kind = "er2"
+array = "fam"
+m = 0
+value = "1/(s-s)""#,
+        &["value '1/(s-s)' on array 'fam'"],
+    );
+    refused(
+        r#"kind = "reliability"
+array = "t4"
+polynomial = "R^(1/2)""#,
+        &["polynomial 'R^(1/2)'"],
+    );
     refused(
         r#"kind = "relation"
 array = "t4"
@@ -948,13 +969,10 @@ fn mutated_claims_files_are_refused_cleanly() {
                             && r.split_once(':')
                                 .is_some_and(|(c, _)| c.parse::<usize>().is_ok())
                     });
-                // Read: the line and column. Decided (a value that parses but cannot be
-                // evaluated on the array): the claim's id.
                 assert!(
-                    located
-                        || msg.contains("no [[claim]]")
-                        || (stage.get() && msg.contains(": claim '")),
-                    "round {round}: no line and column in {msg}"
+                    located || msg.contains("no [[claim]]"),
+                    "round {round} (read: {}): no line and column in {msg}",
+                    !stage.get()
                 );
             }
             Ok(Err(e)) => panic!("round {round}: not an input error: {e}\n{m}"),

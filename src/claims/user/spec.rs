@@ -1163,6 +1163,64 @@ fn claim(
             ));
         }
     };
+    // Every value must evaluate where it is compared before anything is decided, so that
+    // a refusal names its line and column.
+    match &kind {
+        Kind::Compare { value, .. } => {
+            let sp = d.value.as_ref().map_or(kspan.clone(), |v| v.span());
+            for &i in &idx {
+                let a = &arrays[i].array;
+                let r = if a.is_parametric() {
+                    crate::claims::support::paper_function(&id, value)
+                        .map(|_| ())
+                        .map_err(|e| e.message)
+                } else {
+                    let mut t = a.tower.clone();
+                    crate::algebra::parse_surd(value, &mut t)
+                        .map(|_| ())
+                        .map_err(|e| e.to_string())
+                };
+                r.map_err(|e| {
+                    at(
+                        sp.clone(),
+                        format!("value '{value}' on array '{}': {e}", arrays[i].id),
+                    )
+                })?;
+            }
+        }
+        Kind::LowerBound { n, value, .. } => {
+            let sp = d.value.as_ref().map_or(kspan.clone(), |v| v.span());
+            for &k in n {
+                let mut env: crate::algebra::Env<crate::algebra::Surd> =
+                    crate::algebra::Env::new(crate::algebra::Tower::new());
+                env.bind("n", crate::algebra::Surd::int(k as i64));
+                env.eval_str(value)
+                    .map_err(|e| at(sp.clone(), format!("value '{value}' at n = {k}: {e}")))?;
+            }
+        }
+        Kind::Lemma(Lemma::ShermanMorrison) => {
+            if let Some(&i) = idx.iter().find(|&&i| arrays[i].array.is_parametric()) {
+                return Err(at(
+                    kspan,
+                    format!(
+                        "lemma sherman-morrison instantiates on fixed arrays; '{}' depends on α (declare it with u)",
+                        arrays[i].id
+                    ),
+                ));
+            }
+        }
+        Kind::Reliability { polynomial, mttf } => {
+            if let (Some(p), Some(v)) = (polynomial, &d.polynomial) {
+                crate::algebra::parse(p)
+                    .and_then(|e| crate::algebra::expr::eval_poly_q(&e, "R"))
+                    .map_err(|e| at(v.span(), format!("polynomial '{p}': {e}")))?;
+            }
+            if let (Some(t), Some(v)) = (mttf, &d.mttf) {
+                parse_real_alg(t).map_err(|e| at(v.span(), format!("mttf '{t}': {e}")))?;
+            }
+        }
+        _ => {}
+    }
     Ok(ClaimSpec {
         id,
         statement,
