@@ -4,7 +4,18 @@
 use clap::Parser;
 use std::io::Write;
 
+mod stdout_probe;
+
 fn main() {
+    if stdout_probe::was_closed() {
+        // The Rust runtime reopens a closed fd 1 on /dev/null before `main`,
+        // so the result would vanish with status 0: refuse it before any work.
+        eprintln!(
+            "redimu: standard output is closed (fd 1): the result would be lost; \
+             redirect it instead (> FILE, or > /dev/null to discard it)"
+        );
+        std::process::exit(2);
+    }
     let cli = redimu::outputs::cli::Cli::parse();
     match redimu::outputs::cli::run_status(cli) {
         Ok((text, status)) => {

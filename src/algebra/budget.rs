@@ -46,6 +46,86 @@ pub const MAX_EXPR_BYTES: usize = 4096;
 /// Bytes of an array file read by `analyze`.
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
+/// Work budget of the exact analysis of a fixed array: the bits of an exact
+/// E_R(n,m)² before it is reduced (see [`SumMeter`]).
+pub const MAX_SUM_BITS: u64 = 1 << 16;
+
+/// Work budget of a tower number made a real algebraic number (its minimal
+/// polynomial, then its square root): bits × D², D the degree of its tower
+/// (see [`check_tower_value`]).
+pub const MAX_TOWER_VALUE: u64 = 1 << 12;
+
+fn work_over(what: String, limit: u64, unit: &str) -> String {
+    format!("{what}: over the work budget of exact analysis ({limit} {unit}; docs/input.md)")
+}
+
+/// The size of the exact sum E_R(n,m)² = (1/C(n,m)) Σ_S tr adj G_S / det G_S,
+/// charged while the failure sets are swept, before the sum is formed.
+///
+/// Over a common denominator the sum has the denominator ∏ det over the
+/// distinct determinants, so its numerator and denominator have at most
+/// B = Σ_distinct D · bits(det) bits, where a determinant in a tower of degree
+/// D = 2^depth has D rational coordinates and bits(det) is the largest of them
+/// ([`surd_size`]). The sum, its reduction and the minimum of a constant cost
+/// a polynomial in B; B ≤ [`MAX_SUM_BITS`] bounds them, and the sweep stops at
+/// the set that passes it.
+///
+/// ```
+/// use redimu::algebra::{budget::SumMeter, Surd};
+/// use num_rational::BigRational;
+/// let mut m = SumMeter::default();
+/// // 2^40000: a 40001-bit rational determinant, charged twice.
+/// let big = Surd::Rat(BigRational::from_integer(num_bigint::BigInt::from(1) << 40000usize));
+/// assert!(m.charge(&big).is_ok());
+/// assert!(m.charge(&big).unwrap_err().contains("work budget"));
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct SumMeter {
+    charged: u64,
+}
+
+impl SumMeter {
+    /// Charges one distinct determinant `det`; the error text names the
+    /// budget when the total passes [`MAX_SUM_BITS`].
+    pub fn charge(&mut self, det: &Surd) -> std::result::Result<(), String> {
+        let d = 1u64 << det.depth().min(32);
+        self.charged = self
+            .charged
+            .saturating_add(surd_size(det).bits.saturating_mul(d));
+        if self.charged > MAX_SUM_BITS {
+            return Err(work_over(
+                format!(
+                    "the exact E_R² would be a fraction of over {} bits (the distinct det G_S)",
+                    self.charged
+                ),
+                MAX_SUM_BITS,
+                "bits",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Refuses to make a tower number `v` of depth ≥ 1 a real algebraic number
+/// when bits(v) · D² > [`MAX_TOWER_VALUE`]: its minimal polynomial has degree
+/// D and coefficients of about D · bits(v) bits, and isolating and refining the
+/// roots of it (and of p(x²) for √v) costs about the cube of that times D.
+pub fn check_tower_value(v: &Surd) -> std::result::Result<(), String> {
+    let d = 1u64 << v.depth().min(32);
+    let work = surd_size(v).bits.saturating_mul(d * d);
+    if v.depth() > 0 && work > MAX_TOWER_VALUE {
+        return Err(work_over(
+            format!(
+                "the exact E_R² is a number of degree {d} with {}-bit coordinates, {work} bits × degree²",
+                surd_size(v).bits
+            ),
+            MAX_TOWER_VALUE,
+            "bits × degree²",
+        ));
+    }
+    Ok(())
+}
+
 /// The size of an exact value: the largest numerator or denominator in bits,
 /// and the degree in the variable (0 for a constant).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

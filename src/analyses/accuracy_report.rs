@@ -258,15 +258,22 @@ struct SumsByDenominator {
     /// f64 image of det (a hash key; equal elements give equal images) →
     /// the (det, Σ tr) with that image.
     groups: std::collections::HashMap<u64, Vec<(Surd, Surd)>>,
+    /// The work budget, charged with each distinct determinant.
+    meter: crate::algebra::budget::SumMeter,
 }
 
 impl SumsByDenominator {
-    fn add(&mut self, det: Surd, tr: Surd) {
+    /// Adds tr/det; an error text when a new determinant passes the budget.
+    fn add(&mut self, det: Surd, tr: Surd) -> std::result::Result<(), String> {
         let bucket = self.groups.entry(det.to_f64().to_bits()).or_default();
         match bucket.iter_mut().find(|(d, _)| d == &det) {
             Some((_, t)) => *t = t.clone() + &tr,
-            None => bucket.push((det, tr)),
+            None => {
+                self.meter.charge(&det)?;
+                bucket.push((det, tr));
+            }
         }
+        Ok(())
     }
 
     fn total(self) -> crate::algebra::Result<Surd> {
@@ -295,6 +302,16 @@ impl SumsByDenominator {
     }
 }
 
+/// The error of an exact analysis over the work budget: bad input (status 2),
+/// with the way to an answer anyway.
+fn over_budget(arr: &SensorArray, m: usize, why: &str) -> Error {
+    Error::Input(format!(
+        "array '{}' with {m} failed sensors: {why}; give one axis entry as a plain float \
+         (e.g. 0.5 for \"1/2\") to analyse the array in f64, with certified bounds",
+        arr.name
+    ))
+}
+
 fn by_failures_of(
     arr: &SensorArray,
     m: usize,
@@ -317,7 +334,9 @@ fn by_failures_of(
                     never.push(failed);
                     continue;
                 }
-                by_det.add(det, tr);
+                by_det
+                    .add(det, tr)
+                    .map_err(|why| over_budget(arr, m, &why))?;
             }
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
@@ -355,6 +374,8 @@ fn by_failures_of(
             (Some(mm), min_er)
         }
         (None, Some(TowerForm::Value(v))) => {
+            crate::algebra::budget::check_tower_value(v)
+                .map_err(|why| over_budget(arr, m, &why))?;
             let e = crate::algebra::expr::surd_to_real_alg(v, &arr.tower)?.sqrt()?;
             (None, Some(e))
         }

@@ -120,6 +120,32 @@ fn every_hostile_input_has_its_outcome() {
     }
 }
 
+/// A closed standard output (`redimu verify >&-`) is refused before any work,
+/// status 2 with a message; a standard output on /dev/null is not closed.
+#[test]
+fn closed_stdout_is_refused() {
+    let sh = |script: &str| {
+        let t = Instant::now();
+        let out = Command::new("sh")
+            .args(["-c", script, "sh", env!("CARGO_BIN_EXE_redimu")])
+            .output()
+            .expect("sh runs");
+        (out, t.elapsed().as_secs_f64())
+    };
+    let (out, secs) = sh("exec \"$1\" verify >&-");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("standard output is closed"), "{err}");
+    assert!(secs < 5.0, "refused after {secs:.1} s: after the work");
+    let (out, _) = sh("exec \"$1\" accuracy 3S > /dev/null");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// A FIFO as input is refused without blocking; as a target it is left alone;
 /// a symbolic link is not followed over.
 #[test]
@@ -227,25 +253,77 @@ fn a_set_is_written_whole_or_not_at_all() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Peak resident memory of this process so far (VmHWM), in KiB.
-fn peak_kib() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
+/// A child's end: its exit status (`None`: killed by a signal), wall time and
+/// peak resident memory, from `wait4` (its own `ru_maxrss`, in KiB).
+struct Ended {
+    status: Option<i32>,
+    secs: f64,
+    max_rss_kib: u64,
 }
 
-/// The time bound of one mutated file, read and analysed in process.
+/// `struct rusage` of 64-bit Linux: two `timeval`s, then 14 `long`s, the
+/// first of which is `ru_maxrss` (KiB).
+#[repr(C)]
+struct Rusage {
+    _utime: [i64; 2],
+    _stime: [i64; 2],
+    maxrss: i64,
+    _rest: [i64; 13],
+}
+
+extern "C" {
+    fn wait4(pid: i32, status: *mut i32, options: i32, rusage: *mut Rusage) -> i32;
+}
+
+/// Waits for `child` by `wait4` (polling, `WNOHANG`), killing it past `bound`
+/// (then the status is `None` and the time over the bound).
+fn wait_measured(mut child: std::process::Child, started: Instant, bound: Duration) -> Ended {
+    const WNOHANG: i32 = 1;
+    let pid = child.id() as i32;
+    let mut status = 0i32;
+    let mut ru = Rusage {
+        _utime: [0; 2],
+        _stime: [0; 2],
+        maxrss: 0,
+        _rest: [0; 13],
+    };
+    let mut killed = false;
+    loop {
+        // SAFETY: pid is our own unreaped child; status and ru are valid for writes.
+        let r = unsafe { wait4(pid, &mut status, if killed { 0 } else { WNOHANG }, &mut ru) };
+        if r == pid {
+            break;
+        }
+        assert!(r == 0, "wait4 failed: {}", std::io::Error::last_os_error());
+        if started.elapsed() > bound {
+            let _ = child.kill();
+            killed = true;
+        } else {
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+    let exited = status & 0x7f == 0;
+    Ended {
+        status: (exited && !killed).then_some((status >> 8) & 0xff),
+        secs: started.elapsed().as_secs_f64(),
+        max_rss_kib: ru.maxrss.max(0) as u64,
+    }
+}
+
+/// The wall-time bound of one fuzz input (a child is killed past it).
 const CASE_BOUND: Duration = Duration::from_secs(10);
 
-/// The memory bound of the whole in-process run (peak resident set).
-const PEAK_BOUND_KIB: u64 = 2 * 1024 * 1024;
+/// The memory bound of one fuzz input: the child's peak resident set.
+const RSS_BOUND_KIB: u64 = 1024 * 1024;
 
 /// Seeded mutated files (seed 296; REDIMU_FUZZ_SEED, REDIMU_FUZZ_CASES
-/// override), read and analysed in process: no panic, no error that is a
-/// defect (exit status 1), no case over [`CASE_BOUND`], the process under
-/// [`PEAK_BOUND_KIB`]. Prints the figures of docs/robustness.md.
+/// override), each run through the binary (`analyze FILE --json --limit 2000`)
+/// as a child measured by `wait4`: it fails on any panic (status 101), any exit
+/// 1, a status 2 without a message or with something on standard output, a
+/// child over [`CASE_BOUND`] of wall time or [`RSS_BOUND_KIB`] of peak memory.
+/// Prints the figures of docs/robustness.md.
 #[test]
-fn fuzz_in_process_within_bounds() {
+fn fuzz_children_within_bounds() {
     let seed: u64 = std::env::var("REDIMU_FUZZ_SEED")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -253,50 +331,63 @@ fn fuzz_in_process_within_bounds() {
     let cases: u64 = std::env::var("REDIMU_FUZZ_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(3000);
+        .unwrap_or(1000);
     let sources: Vec<String> = SEEDS
         .iter()
         .map(|f| std::fs::read_to_string(data(f)).unwrap())
         .collect();
+    let dir = scratch("fuzz");
+    let (input, out_path, err_path) = (dir.join("fuzz.toml"), dir.join("out"), dir.join("err"));
     let mut g = Gen::from_size_and_seed(64, seed);
-    let (mut refused, mut analysed, mut worst) = (0u64, 0u64, (0.0f64, String::new()));
-    let opts = redimu::analyses::analyze::Options {
-        max_failures: None,
-        sweep: redimu::numeric::sweep::SweepOptions {
-            limit: 2000,
-            seed: 1,
-        },
-        ..Default::default()
-    };
-    for _ in 0..cases {
+    let (mut refused, mut analysed) = (0u64, 0u64);
+    let (mut max_secs, mut max_kib) = (0.0f64, 0u64);
+    let whole = Instant::now();
+    for i in 0..cases {
         let src = &sources[usize::arbitrary_in(&mut g, sources.len())];
         let text = mutate(&mut g, src);
-        let t = Instant::now();
-        let r = std::panic::catch_unwind(|| {
-            let arr = redimu::array::file::parse_str(&text, "fuzz.toml")?;
-            redimu::analyses::analyze::analyze(&arr, &opts).map(|_| ())
-        });
-        let secs = t.elapsed().as_secs_f64();
-        match r {
-            Err(_) => panic!("panic on:\n{text}"),
-            Ok(Err(e)) if e.exit_code() != 2 => panic!("exit {} ({e}) on:\n{text}", e.exit_code()),
-            Ok(Err(_)) => refused += 1,
-            Ok(Ok(())) => analysed += 1,
+        std::fs::write(&input, &text).unwrap();
+        let started = Instant::now();
+        let child = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args(["analyze", "fuzz.toml", "--json", "--limit", "2000"])
+            .current_dir(&dir)
+            .stdin(std::process::Stdio::null())
+            .stdout(std::fs::File::create(&out_path).unwrap())
+            .stderr(std::fs::File::create(&err_path).unwrap())
+            .spawn()
+            .expect("the binary runs");
+        let end = wait_measured(child, started, CASE_BOUND);
+        let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+        let out = std::fs::metadata(&out_path).map_or(0, |m| m.len());
+        let what = format!("case {i} (seed {seed})");
+        assert!(
+            end.secs < CASE_BOUND.as_secs_f64(),
+            "{what}: over {CASE_BOUND:?} on:\n{text}"
+        );
+        assert!(
+            end.max_rss_kib < RSS_BOUND_KIB,
+            "{what}: peak memory {} KiB on:\n{text}",
+            end.max_rss_kib
+        );
+        match end.status {
+            Some(0) => analysed += 1,
+            Some(2) => {
+                assert!(
+                    !err.trim().is_empty() && out == 0,
+                    "{what}: a silent status 2 or stdout on:\n{text}"
+                );
+                refused += 1;
+            }
+            s => panic!("{what}: status {s:?}: {err}\non:\n{text}"),
         }
-        assert!(t.elapsed() < CASE_BOUND, "{secs:.1} s on:\n{text}");
-        if secs > worst.0 {
-            worst = (secs, text.clone());
-        }
+        max_secs = max_secs.max(end.secs);
+        max_kib = max_kib.max(end.max_rss_kib);
     }
-    let peak = peak_kib();
     eprintln!(
-        "fuzz_in_process_within_bounds: seed {seed}: {cases} inputs ({analysed} analysed, {refused} refused with status 2), 0 panics, 0 exit 1, max time {:.3} s, peak memory {} MiB",
-        worst.0,
-        peak.map_or("?".into(), |k| (k / 1024).to_string())
+        "fuzz_children_within_bounds: seed {seed}: {cases} inputs ({analysed} analysed, {refused} refused with status 2), 0 panics, 0 exit 1, max time {max_secs:.3} s, max memory {:.1} MiB (wait4 ru_maxrss), whole run {:.1} s",
+        max_kib as f64 / 1024.0,
+        whole.elapsed().as_secs_f64()
     );
-    if let Some(k) = peak {
-        assert!(k < PEAK_BOUND_KIB, "peak resident memory {k} KiB");
-    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The budget table of docs/input.md is the budget the code enforces.
