@@ -19,6 +19,7 @@
 //! [`AlgebraError::Parse`] at the column of the operation, so a file's message
 //! names its line and column.
 
+use super::alpha::AlphaPoly;
 use super::error::{AlgebraError, Result};
 use super::poly::Poly;
 use super::ratfunc::RatFunc;
@@ -50,10 +51,11 @@ pub const MAX_FILE_BYTES: u64 = 1 << 20;
 /// E_R(n,m)² before it is reduced (see [`SumMeter`]).
 pub const MAX_SUM_BITS: u64 = 1 << 16;
 
-/// Work budget of a tower number made a real algebraic number (its minimal
-/// polynomial, then its square root): bits × D², D the degree of its tower
-/// (see [`check_tower_value`]).
-pub const MAX_TOWER_VALUE: u64 = 1 << 12;
+/// Work budget of a value made a real algebraic number: bits × degree², for a
+/// tower number (degree D of its tower: its minimal polynomial, then its
+/// square root; [`check_tower_value`]) or the minimiser of a rational function
+/// of u (degree + 1; [`check_minimizer`]).
+pub const MAX_ALGEBRAIC_WORK: u64 = 1 << 12;
 
 fn work_over(what: String, limit: u64, unit: &str) -> String {
     format!("{what}: over the work budget of exact analysis ({limit} {unit}; docs/input.md)")
@@ -89,9 +91,25 @@ impl SumMeter {
     /// budget when the total passes [`MAX_SUM_BITS`].
     pub fn charge(&mut self, det: &Surd) -> std::result::Result<(), String> {
         let d = 1u64 << det.depth().min(32);
-        self.charged = self
-            .charged
-            .saturating_add(surd_size(det).bits.saturating_mul(d));
+        self.add(surd_size(det).bits.saturating_mul(d))
+    }
+    /// Charges one determinant of a family (an α-ring element, every set:
+    /// equal ones are not sought): bits · (degree + 1) · D over its four parts.
+    pub fn charge_alpha(&mut self, det: &AlphaPoly<Surd>) -> std::result::Result<(), String> {
+        let mut units = 0u64;
+        for p in det.parts() {
+            let z = poly_size(p);
+            let d = p.coeffs().iter().map(Surd::depth).max().unwrap_or(0);
+            units = units.saturating_add(
+                z.bits
+                    .saturating_mul(z.degree as u64 + 1)
+                    .saturating_mul(1 << d.min(32)),
+            );
+        }
+        self.add(units)
+    }
+    fn add(&mut self, units: u64) -> std::result::Result<(), String> {
+        self.charged = self.charged.saturating_add(units);
         if self.charged > MAX_SUM_BITS {
             return Err(work_over(
                 format!(
@@ -107,19 +125,19 @@ impl SumMeter {
 }
 
 /// Refuses to make a tower number `v` of depth ≥ 1 a real algebraic number
-/// when bits(v) · D² > [`MAX_TOWER_VALUE`]: its minimal polynomial has degree
+/// when bits(v) · D² > [`MAX_ALGEBRAIC_WORK`]: its minimal polynomial has degree
 /// D and coefficients of about D · bits(v) bits, and isolating and refining the
 /// roots of it (and of p(x²) for √v) costs about the cube of that times D.
 pub fn check_tower_value(v: &Surd) -> std::result::Result<(), String> {
     let d = 1u64 << v.depth().min(32);
     let work = surd_size(v).bits.saturating_mul(d * d);
-    if v.depth() > 0 && work > MAX_TOWER_VALUE {
+    if v.depth() > 0 && work > MAX_ALGEBRAIC_WORK {
         return Err(work_over(
             format!(
                 "the exact E_R² is a number of degree {d} with {}-bit coordinates, {work} bits × degree²",
                 surd_size(v).bits
             ),
-            MAX_TOWER_VALUE,
+            MAX_ALGEBRAIC_WORK,
             "bits × degree²",
         ));
     }
@@ -215,4 +233,43 @@ pub fn poly_size(p: &Poly<Surd>) -> Size {
 /// The size of a rational function over the tower.
 pub fn ratfunc_size(f: &RatFunc<Surd>) -> Size {
     poly_size(f.numer()).max(poly_size(f.denom()))
+}
+
+/// Refuses to seek the minimisers of E_R² = `f`(u) when bits(f) · (degree + 1)²
+/// > [`MAX_ALGEBRAIC_WORK`]: they are roots of the numerator of f′, of about
+/// twice the degree and bits, isolated and refined exactly.
+pub fn check_minimizer(f: &RatFunc<super::Q>) -> std::result::Result<(), String> {
+    let z = ratfunc_q_size(f);
+    let k = z.degree as u64 + 1;
+    let work = z.bits.saturating_mul(k * k);
+    if z.degree > 0 && work > MAX_ALGEBRAIC_WORK {
+        return Err(work_over(
+            format!(
+                "the exact E_R²(u) has degree {} and {}-bit coefficients, {work} bits × (degree + 1)²",
+                z.degree, z.bits
+            ),
+            MAX_ALGEBRAIC_WORK,
+            "bits × degree²",
+        ));
+    }
+    Ok(())
+}
+
+/// The size of a rational function over Q.
+pub fn ratfunc_q_size(f: &RatFunc<super::Q>) -> Size {
+    let p = |p: &Poly<super::Q>| {
+        p.coeffs().iter().fold(
+            Size {
+                bits: 0,
+                degree: p.degree().unwrap_or(0),
+            },
+            |s, c| {
+                s.max(Size {
+                    bits: rational_bits(&c.0),
+                    degree: 0,
+                })
+            },
+        )
+    };
+    p(f.numer()).max(p(f.denom()))
 }

@@ -306,7 +306,7 @@ impl SumsByDenominator {
 /// with the way to an answer anyway.
 fn over_budget(arr: &SensorArray, m: usize, why: &str) -> Error {
     Error::Input(format!(
-        "array '{}' with {m} failed sensors: {why}; give one axis entry as a plain float \
+        "array '{}', E_R with m = {m} failed: {why}; give one axis entry as a plain float \
          (e.g. 0.5 for \"1/2\") to analyse the array in f64, with certified bounds",
         arr.name
     ))
@@ -342,12 +342,16 @@ fn by_failures_of(
         }
         None => {
             let mut sum: Alpha<Surd> = Alpha::zero();
+            let mut meter = crate::algebra::budget::SumMeter::default();
             for failed in combinations(n, m) {
                 let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
                 if det.is_zero() {
                     never.push(failed);
                     continue;
                 }
+                meter
+                    .charge_alpha(&det)
+                    .map_err(|why| over_budget(arr, m, &why))?;
                 if parametric {
                     add_singular(&mut singular, &det, &failed)?;
                 }
@@ -368,6 +372,7 @@ fn by_failures_of(
     };
     let (minimum, min_er) = match (&er2, &er2_tower) {
         (Some(f), _) => {
+            crate::algebra::budget::check_minimizer(f).map_err(|why| over_budget(arr, m, &why))?;
             let mm = minimize_unit(f)?;
             let v = mm.constant.clone().or_else(|| mm.min_value.clone());
             let min_er = v.map(|v| v.sqrt()).transpose()?;
