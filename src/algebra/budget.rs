@@ -47,48 +47,56 @@ pub const MAX_EXPR_BYTES: usize = 4096;
 /// Bytes of an array file read by `analyze`.
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
-/// Work budget of the exact analysis of a fixed array: the bits of an exact
-/// E_R(n,m)² before it is reduced (see [`SumMeter`]).
-pub const MAX_SUM_BITS: u64 = 1 << 16;
+/// Work budget of one exact accuracy report: the bits of its exact E_R(n,m)²
+/// sums before they are reduced, over every m (see [`WorkMeter`]).
+pub const MAX_SUM_BITS: u64 = 1 << 17;
 
-/// Work budget of a value made a real algebraic number: bits × degree², for a
-/// tower number (degree D of its tower: its minimal polynomial, then its
-/// square root; [`check_tower_value`]) or the minimiser of a rational function
-/// of u (degree + 1; [`check_minimizer`]).
+/// Work budget of the values of one report made real algebraic numbers:
+/// bits × degree², over every m, for tower numbers (degree D of the tower:
+/// the minimal polynomial, then the square root) and the minimisers of
+/// rational functions of u (degree + 1). See [`WorkMeter`].
 pub const MAX_ALGEBRAIC_WORK: u64 = 1 << 12;
 
 fn work_over(what: String, limit: u64, unit: &str) -> String {
     format!("{what}: over the work budget of exact analysis ({limit} {unit}; docs/input.md)")
 }
 
-/// The size of the exact sum E_R(n,m)² = (1/C(n,m)) Σ_S tr adj G_S / det G_S,
-/// charged while the failure sets are swept, before the sum is formed.
+/// The work of one exact accuracy report, charged while it runs, before the
+/// step each charge bounds.
 ///
-/// Over a common denominator the sum has the denominator ∏ det over the
-/// distinct determinants, so its numerator and denominator have at most
-/// B = Σ_distinct D · bits(det) bits, where a determinant in a tower of degree
-/// D = 2^depth has D rational coordinates and bits(det) is the largest of them
-/// ([`surd_size`]). The sum, its reduction and the minimum of a constant cost
-/// a polynomial in B; B ≤ [`MAX_SUM_BITS`] bounds them, and the sweep stops at
-/// the set that passes it.
+/// **Sums.** E_R(n,m)² = (1/C(n,m)) Σ_S tr adj G_S / det G_S has, over a
+/// common denominator, the denominator ∏ det over the distinct determinants,
+/// so its numerator and denominator have at most B = Σ_distinct D · bits(det)
+/// bits, where a determinant in a tower of degree D = 2^depth has D rational
+/// coordinates and bits(det) is the largest of them ([`surd_size`]). The sum,
+/// its reduction and the minimum of a constant cost a polynomial in B; the
+/// meter adds B over every m and refuses past [`MAX_SUM_BITS`], at the set
+/// that passes it (a family charges every set: bits · (degree + 1) · D).
+///
+/// **Algebraic numbers.** A tower number v of degree D has a minimal
+/// polynomial of degree D with coefficients of about D · bits(v) bits;
+/// isolating and refining its roots (and those of p(x²) for √v) costs about
+/// the cube of that. The minimisers of a rational function f of u are roots
+/// of the numerator of f′. The meter adds bits × D² (or bits(f) ·
+/// (degree + 1)²) before each, and refuses past [`MAX_ALGEBRAIC_WORK`].
 ///
 /// ```
-/// use redimu::algebra::{budget::SumMeter, Surd};
+/// use redimu::algebra::{budget::WorkMeter, Surd};
 /// use num_rational::BigRational;
-/// let mut m = SumMeter::default();
-/// // 2^40000: a 40001-bit rational determinant, charged twice.
-/// let big = Surd::Rat(BigRational::from_integer(num_bigint::BigInt::from(1) << 40000usize));
+/// let mut m = WorkMeter::default();
+/// // 2^70000: a 70001-bit rational determinant, charged twice.
+/// let big = Surd::Rat(BigRational::from_integer(num_bigint::BigInt::from(1) << 70000usize));
 /// assert!(m.charge(&big).is_ok());
 /// assert!(m.charge(&big).unwrap_err().contains("work budget"));
 /// ```
 #[derive(Clone, Debug, Default)]
-pub struct SumMeter {
-    charged: u64,
+pub struct WorkMeter {
+    sum_bits: u64,
+    algebraic: u64,
 }
 
-impl SumMeter {
-    /// Charges one distinct determinant `det`; the error text names the
-    /// budget when the total passes [`MAX_SUM_BITS`].
+impl WorkMeter {
+    /// Charges one distinct determinant `det` of a fixed array.
     pub fn charge(&mut self, det: &Surd) -> std::result::Result<(), String> {
         let d = 1u64 << det.depth().min(32);
         self.add(surd_size(det).bits.saturating_mul(d))
@@ -109,12 +117,12 @@ impl SumMeter {
         self.add(units)
     }
     fn add(&mut self, units: u64) -> std::result::Result<(), String> {
-        self.charged = self.charged.saturating_add(units);
-        if self.charged > MAX_SUM_BITS {
+        self.sum_bits = self.sum_bits.saturating_add(units);
+        if self.sum_bits > MAX_SUM_BITS {
             return Err(work_over(
                 format!(
-                    "the exact E_R² would be a fraction of over {} bits (the distinct det G_S)",
-                    self.charged
+                    "the exact E_R² sums would hold over {} bits (distinct det G_S)",
+                    self.sum_bits
                 ),
                 MAX_SUM_BITS,
                 "bits",
@@ -122,26 +130,46 @@ impl SumMeter {
         }
         Ok(())
     }
-}
-
-/// Refuses to make a tower number `v` of depth ≥ 1 a real algebraic number
-/// when bits(v) · D² > [`MAX_ALGEBRAIC_WORK`]: its minimal polynomial has degree
-/// D and coefficients of about D · bits(v) bits, and isolating and refining the
-/// roots of it (and of p(x²) for √v) costs about the cube of that times D.
-pub fn check_tower_value(v: &Surd) -> std::result::Result<(), String> {
-    let d = 1u64 << v.depth().min(32);
-    let work = surd_size(v).bits.saturating_mul(d * d);
-    if v.depth() > 0 && work > MAX_ALGEBRAIC_WORK {
-        return Err(work_over(
-            format!(
-                "the exact E_R² is a number of degree {d} with {}-bit coordinates, {work} bits × degree²",
-                surd_size(v).bits
-            ),
-            MAX_ALGEBRAIC_WORK,
-            "bits × degree²",
-        ));
+    fn add_algebraic(&mut self, work: u64, what: String) -> std::result::Result<(), String> {
+        self.algebraic = self.algebraic.saturating_add(work);
+        if self.algebraic > MAX_ALGEBRAIC_WORK {
+            return Err(work_over(
+                format!("{what}, {} bits × degree² so far", self.algebraic),
+                MAX_ALGEBRAIC_WORK,
+                "bits × degree²",
+            ));
+        }
+        Ok(())
     }
-    Ok(())
+    /// Charges a tower number `v` of depth ≥ 1 before it is made a real
+    /// algebraic number: bits(v) · D².
+    pub fn check_tower_value(&mut self, v: &Surd) -> std::result::Result<(), String> {
+        if v.depth() == 0 {
+            return Ok(());
+        }
+        let d = 1u64 << v.depth().min(32);
+        let bits = surd_size(v).bits;
+        self.add_algebraic(
+            bits.saturating_mul(d * d),
+            format!("the exact E_R² is a number of degree {d} with {bits}-bit coordinates"),
+        )
+    }
+    /// Charges E_R² = `f`(u) before its minimisers are sought:
+    /// bits(f) · (degree + 1)².
+    pub fn check_minimizer(&mut self, f: &RatFunc<super::Q>) -> std::result::Result<(), String> {
+        let z = ratfunc_q_size(f);
+        if z.degree == 0 {
+            return Ok(());
+        }
+        let k = z.degree as u64 + 1;
+        self.add_algebraic(
+            z.bits.saturating_mul(k * k),
+            format!(
+                "the exact E_R²(u) has degree {} and {}-bit coefficients",
+                z.degree, z.bits
+            ),
+        )
+    }
 }
 
 /// The size of an exact value: the largest numerator or denominator in bits,
@@ -233,26 +261,6 @@ pub fn poly_size(p: &Poly<Surd>) -> Size {
 /// The size of a rational function over the tower.
 pub fn ratfunc_size(f: &RatFunc<Surd>) -> Size {
     poly_size(f.numer()).max(poly_size(f.denom()))
-}
-
-/// Refuses to seek the minimisers of E_R² = `f`(u) when bits(f) · (degree + 1)²
-/// > [`MAX_ALGEBRAIC_WORK`]: they are roots of the numerator of f′, of about
-/// twice the degree and bits, isolated and refined exactly.
-pub fn check_minimizer(f: &RatFunc<super::Q>) -> std::result::Result<(), String> {
-    let z = ratfunc_q_size(f);
-    let k = z.degree as u64 + 1;
-    let work = z.bits.saturating_mul(k * k);
-    if z.degree > 0 && work > MAX_ALGEBRAIC_WORK {
-        return Err(work_over(
-            format!(
-                "the exact E_R²(u) has degree {} and {}-bit coefficients, {work} bits × (degree + 1)²",
-                z.degree, z.bits
-            ),
-            MAX_ALGEBRAIC_WORK,
-            "bits × degree²",
-        ));
-    }
-    Ok(())
 }
 
 /// The size of a rational function over Q.

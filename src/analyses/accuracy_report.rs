@@ -5,6 +5,7 @@
 use super::accuracy::{gram_parts, GramRing};
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
+use crate::algebra::budget::WorkMeter;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
@@ -204,6 +205,8 @@ fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<Acc
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     let fixed = ExactSweep::new(arr, w.map(|w| w.gram));
+    // One work budget for the whole report (docs/input.md).
+    let mut meter = WorkMeter::default();
     for m in 0..=n.saturating_sub(3) {
         by_failures.push(by_failures_of(
             arr,
@@ -212,6 +215,7 @@ fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<Acc
             w,
             with_float,
             fixed.as_ref(),
+            &mut meter,
         )?);
     }
     Ok(AccuracyReport {
@@ -258,18 +262,22 @@ struct SumsByDenominator {
     /// f64 image of det (a hash key; equal elements give equal images) →
     /// the (det, Σ tr) with that image.
     groups: std::collections::HashMap<u64, Vec<(Surd, Surd)>>,
-    /// The work budget, charged with each distinct determinant.
-    meter: crate::algebra::budget::SumMeter,
 }
 
 impl SumsByDenominator {
-    /// Adds tr/det; an error text when a new determinant passes the budget.
-    fn add(&mut self, det: Surd, tr: Surd) -> std::result::Result<(), String> {
+    /// Adds tr/det, charging `meter` with each new determinant; an error text
+    /// when it passes the work budget.
+    fn add(
+        &mut self,
+        det: Surd,
+        tr: Surd,
+        meter: &mut WorkMeter,
+    ) -> std::result::Result<(), String> {
         let bucket = self.groups.entry(det.to_f64().to_bits()).or_default();
         match bucket.iter_mut().find(|(d, _)| d == &det) {
             Some((_, t)) => *t = t.clone() + &tr,
             None => {
-                self.meter.charge(&det)?;
+                meter.charge(&det)?;
                 bucket.push((det, tr));
             }
         }
@@ -306,8 +314,8 @@ impl SumsByDenominator {
 /// with the way to an answer anyway.
 fn over_budget(arr: &SensorArray, m: usize, why: &str) -> Error {
     Error::Input(format!(
-        "array '{}', E_R with m = {m} failed: {why}; give one axis entry as a plain float \
-         (e.g. 0.5 for \"1/2\") to analyse the array in f64, with certified bounds",
+        "array '{}', E_R with m = {m} failed: {why}; give one axis entry as a plain TOML float \
+         (0.5, not \"1/2\") to analyse the array in f64, with certified bounds",
         arr.name
     ))
 }
@@ -319,6 +327,7 @@ fn by_failures_of(
     w: Option<Weights>,
     with_float: bool,
     fixed: Option<&ExactSweep>,
+    meter: &mut WorkMeter,
 ) -> Result<ByFailures> {
     let n = arr.n();
     let mut never = Vec::new();
@@ -335,14 +344,13 @@ fn by_failures_of(
                     continue;
                 }
                 by_det
-                    .add(det, tr)
+                    .add(det, tr, meter)
                     .map_err(|why| over_budget(arr, m, &why))?;
             }
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
         None => {
             let mut sum: Alpha<Surd> = Alpha::zero();
-            let mut meter = crate::algebra::budget::SumMeter::default();
             for failed in combinations(n, m) {
                 let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
                 if det.is_zero() {
@@ -372,14 +380,17 @@ fn by_failures_of(
     };
     let (minimum, min_er) = match (&er2, &er2_tower) {
         (Some(f), _) => {
-            crate::algebra::budget::check_minimizer(f).map_err(|why| over_budget(arr, m, &why))?;
+            meter
+                .check_minimizer(f)
+                .map_err(|why| over_budget(arr, m, &why))?;
             let mm = minimize_unit(f)?;
             let v = mm.constant.clone().or_else(|| mm.min_value.clone());
             let min_er = v.map(|v| v.sqrt()).transpose()?;
             (Some(mm), min_er)
         }
         (None, Some(TowerForm::Value(v))) => {
-            crate::algebra::budget::check_tower_value(v)
+            meter
+                .check_tower_value(v)
                 .map_err(|why| over_budget(arr, m, &why))?;
             let e = crate::algebra::expr::surd_to_real_alg(v, &arr.tower)?.sqrt()?;
             (None, Some(e))

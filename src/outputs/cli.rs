@@ -319,7 +319,8 @@ pub fn run(cli: Cli) -> Result<String> {
                 times,
                 simulate,
             };
-            let r = crate::analyses::analyze::analyze(&arr, &opts)?;
+            let r =
+                crate::analyses::analyze::analyze(&arr, &opts).map_err(|e| in_file(&file, e))?;
             let written = match &csv {
                 Some(dir) => super::csv::write_tables(dir, &super::analyze::csv_tables(&r))?,
                 None => Vec::new(),
@@ -384,7 +385,8 @@ pub fn run(cli: Cli) -> Result<String> {
                         system(b)?;
                     }
                     let arr = crate::array::file::read(&f)?;
-                    let figs = super::file_figures::figures(&f, &arr, &baseline, simulate)?;
+                    let figs = super::file_figures::figures(&f, &arr, &baseline, simulate)
+                        .map_err(|e| in_file(&f, e))?;
                     for why in &figs.skipped {
                         eprintln!("redimu: not drawn: {why}");
                     }
@@ -471,4 +473,14 @@ pub fn optimum_deg(s: &str) -> f64 {
         .and_then(|t| crate::algebra::parse_real_alg(t.u).ok())
         .map(|u| crate::analyses::minimize::alpha_deg(&u))
         .unwrap_or(54.735_610_317_245_35)
+}
+
+/// An input error of the analysis of an array file (over the work budget,
+/// say) names the file, as the reader's errors do.
+fn in_file(path: &std::path::Path, e: Error) -> Error {
+    let p = path.display().to_string();
+    match e {
+        Error::Input(m) if !m.starts_with(&p) => Error::Input(format!("{p}: {m}")),
+        e => e,
+    }
 }

@@ -66,6 +66,12 @@ const CASES: &[Case] = &[
     Case { files: &[], args: &["analyze", "/dev/zero"], status: 2, words: &["/dev/zero", "not a regular file"] },
     Case { files: &[], args: &["analyze", "."], status: 2, words: &["a folder"] },
     Case { files: &[("a.toml", "[[cone]]\nn = 40\nhalf_angle_deg = 50.3\n")], args: &["analyze", "a.toml", "--limit", "18446744073709551615"], status: 2, words: &["--limit", "between 1 and"] },
+    Case { files: &[("a.toml", "[[sensor]]\nname = \"a\"\naxis = [1, 0, 0]\nsigma = \"((2^1000)^1000)^1000\"\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:4:", "over the budget", "bits"] },
+    // Work: accepted values whose exact analysis is over the work budget.
+    Case { files: &[("a.toml", include_str!("../data/budget/exact16_120digits.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: array 'a'", "work budget", "65536 bits", "plain TOML float"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: array 'a'", "degree 16", "work budget", "plain TOML float"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/family6.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: array 'a'", "E_R²(u)", "work budget"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["plot", "a.toml", "--out", "."], status: 2, words: &["a.toml: array 'a'", "work budget"] },
     // Exit statuses.
     Case { files: &[], args: &["parity", "3S", "--simulate"], status: 2, words: &["no parity space"] },
     // Messages: the user's text, their line, Unicode named or accepted.
@@ -90,34 +96,111 @@ const CASES: &[Case] = &[
     Case { files: &[("r", "")], args: &["plot", "--out", "r"], status: 2, words: &["r: is", "not a folder"] },
 ];
 
+/// Runs one case in a fresh folder and checks its outcome: no panic, the
+/// status, the words; a refusal within 10 s, under 400 bytes, nothing on stdout.
+fn check_case(name: &str, files: &[(&str, &str)], args: &[&str], status: i32, words: &[&str]) {
+    let dir = scratch(name);
+    for (name, text) in files {
+        let p = dir.join(name);
+        std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+        std::fs::write(&p, text).unwrap();
+    }
+    let (out, secs) = run_in(&dir, args, Duration::from_secs(60));
+    let err = String::from_utf8_lossy(&out.stderr);
+    let shown: Vec<String> = args.iter().map(|a| cut(a)).collect();
+    assert!(!err.contains("panicked"), "{shown:?} panicked: {err}");
+    assert_eq!(out.status.code(), Some(status), "{shown:?}: {err}");
+    for w in words {
+        assert!(err.contains(w), "{shown:?}: '{w}' not in: {err}");
+    }
+    if status == 2 {
+        assert!(out.stdout.is_empty(), "{shown:?} wrote to stdout");
+        assert!(secs < 10.0, "{shown:?} took {secs:.1} s to refuse");
+        assert!(
+            err.len() < 400,
+            "{shown:?}: a message of {} bytes",
+            err.len()
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// An argument as a failure message shows it: cut to 80 characters.
+fn cut(a: &str) -> String {
+    if a.chars().count() <= 80 {
+        a.to_string()
+    } else {
+        format!(
+            "{}… ({} characters)",
+            a.chars().take(80).collect::<String>(),
+            a.chars().count()
+        )
+    }
+}
+
 #[test]
 fn every_hostile_input_has_its_outcome() {
     for (i, c) in CASES.iter().enumerate() {
-        let dir = scratch(&format!("case{i}"));
-        for (name, text) in c.files {
-            let p = dir.join(name);
-            std::fs::create_dir_all(p.parent().unwrap()).unwrap();
-            std::fs::write(&p, text).unwrap();
-        }
-        let (out, secs) = run_in(&dir, c.args, Duration::from_secs(60));
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(!err.contains("panicked"), "{:?} panicked: {err}", c.args);
-        assert_eq!(out.status.code(), Some(c.status), "{:?}: {err}", c.args);
-        for w in c.words {
-            assert!(err.contains(w), "{:?}: '{w}' not in: {err}", c.args);
-        }
-        if c.status == 2 {
-            assert!(out.stdout.is_empty(), "{:?} wrote to stdout", c.args);
-            assert!(secs < 10.0, "{:?} took {secs:.1} s to refuse", c.args);
-            assert!(
-                err.len() < 400,
-                "{:?}: a message of {} bytes",
-                c.args,
-                err.len()
-            );
-        }
-        let _ = std::fs::remove_dir_all(&dir);
+        check_case(&format!("case{i}"), c.files, c.args, c.status, c.words);
     }
+}
+
+/// The long texts of issue 13, built here: literals of 1000 and 2000 digits,
+/// `0.<1000 zeros>1`, `sqrt` nested 50 times, `--u 1/<1000 nines>`, a 100 KB
+/// entry (quoted cut), and `derive --out` onto a regular file.
+#[test]
+fn long_hostile_texts_are_refused_quickly() {
+    let entry = |e: &str| {
+        format!(
+            "[[sensor]]\nname = \"a\"\naxis = [\"{e}\", 0, 0]\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n"
+        )
+    };
+    let cases: Vec<(String, Vec<&str>)> = vec![
+        (
+            entry(&"7".repeat(1000)),
+            vec!["a.toml:3:", "1000 digits", "over the budget"],
+        ),
+        (
+            entry(&"7".repeat(2000)),
+            vec!["a.toml:3:", "2000 digits", "over the budget"],
+        ),
+        (
+            entry(&format!("0.{}1", "0".repeat(1000))),
+            vec!["a.toml:3:", "digits", "over the budget"],
+        ),
+        (
+            entry(&format!("{}2{}", "sqrt(".repeat(50), ")".repeat(50))),
+            vec!["a.toml:3:", "over the budget", "square roots"],
+        ),
+        (
+            entry(&format!("1+{}", "1".repeat(100_000))),
+            vec!["a.toml:3:", "characters)"],
+        ),
+    ];
+    for (i, (text, words)) in cases.iter().enumerate() {
+        check_case(
+            &format!("long{i}"),
+            &[("a.toml", text)],
+            &["analyze", "a.toml"],
+            2,
+            words,
+        );
+    }
+    let nines = format!("1/{}", "9".repeat(1000));
+    check_case(
+        "nines",
+        &[],
+        &["parity", "6S", "--u", &nines],
+        2,
+        &["--u", "digits"],
+    );
+    check_case(
+        "derive-onto-file",
+        &[("r", "kept")],
+        &["derive", "--out", "r", "--errata", "e.md"],
+        2,
+        &["r: is", "not a folder"],
+    );
 }
 
 /// A closed standard output (`redimu verify >&-`) is refused before any work,
@@ -407,6 +490,10 @@ fn budget_table_in_input_md_is_the_code() {
             "| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"
         ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
+        format!("| bytes of an array file | 1 MiB ({MAX_FILE_BYTES}) |"),
+        format!("| bits of an exact E_R(n,m)² before it is reduced (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
+        format!("| bits × degree² of a value made a real algebraic number (a tower number of E_R², tower degree D; the minimiser of E_R²(u), degree + 1) | {MAX_ALGEBRAIC_WORK} |"),
+        format!("({MAX_SUM_BITS} bits;"),
     ] {
         assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
     }
