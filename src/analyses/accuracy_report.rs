@@ -5,6 +5,7 @@
 use super::accuracy::{gram_parts, GramRing};
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
+use crate::algebra::budget::WorkMeter;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
@@ -204,6 +205,8 @@ fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<Acc
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     let fixed = ExactSweep::new(arr, w.map(|w| w.gram));
+    // One work budget for the whole report (docs/input.md).
+    let mut meter = WorkMeter::default();
     for m in 0..=n.saturating_sub(3) {
         by_failures.push(by_failures_of(
             arr,
@@ -212,6 +215,7 @@ fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<Acc
             w,
             with_float,
             fixed.as_ref(),
+            &mut meter,
         )?);
     }
     Ok(AccuracyReport {
@@ -261,12 +265,23 @@ struct SumsByDenominator {
 }
 
 impl SumsByDenominator {
-    fn add(&mut self, det: Surd, tr: Surd) {
+    /// Adds tr/det, charging `meter` with each new determinant; an error text
+    /// when it passes the work budget.
+    fn add(
+        &mut self,
+        det: Surd,
+        tr: Surd,
+        meter: &mut WorkMeter,
+    ) -> std::result::Result<(), String> {
         let bucket = self.groups.entry(det.to_f64().to_bits()).or_default();
         match bucket.iter_mut().find(|(d, _)| d == &det) {
             Some((_, t)) => *t = t.clone() + &tr,
-            None => bucket.push((det, tr)),
+            None => {
+                meter.charge(&det)?;
+                bucket.push((det, tr));
+            }
         }
+        Ok(())
     }
 
     fn total(self) -> crate::algebra::Result<Surd> {
@@ -295,6 +310,16 @@ impl SumsByDenominator {
     }
 }
 
+/// The error of an exact analysis over the work budget: bad input (status 2),
+/// with the way to an answer anyway.
+fn over_budget(arr: &SensorArray, m: usize, why: &str) -> Error {
+    Error::Input(format!(
+        "array '{}', E_R with m = {m} failed: {why}; give one axis entry as a plain TOML float \
+         (0.5, not \"1/2\") to analyse the array in f64, with certified bounds",
+        arr.name
+    ))
+}
+
 fn by_failures_of(
     arr: &SensorArray,
     m: usize,
@@ -302,6 +327,7 @@ fn by_failures_of(
     w: Option<Weights>,
     with_float: bool,
     fixed: Option<&ExactSweep>,
+    meter: &mut WorkMeter,
 ) -> Result<ByFailures> {
     let n = arr.n();
     let mut never = Vec::new();
@@ -317,7 +343,9 @@ fn by_failures_of(
                     never.push(failed);
                     continue;
                 }
-                by_det.add(det, tr);
+                by_det
+                    .add(det, tr, meter)
+                    .map_err(|why| over_budget(arr, m, &why))?;
             }
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
@@ -329,6 +357,9 @@ fn by_failures_of(
                     never.push(failed);
                     continue;
                 }
+                meter
+                    .charge_alpha(&det)
+                    .map_err(|why| over_budget(arr, m, &why))?;
                 if parametric {
                     add_singular(&mut singular, &det, &failed)?;
                 }
@@ -349,12 +380,18 @@ fn by_failures_of(
     };
     let (minimum, min_er) = match (&er2, &er2_tower) {
         (Some(f), _) => {
+            meter
+                .check_minimizer(f)
+                .map_err(|why| over_budget(arr, m, &why))?;
             let mm = minimize_unit(f)?;
             let v = mm.constant.clone().or_else(|| mm.min_value.clone());
             let min_er = v.map(|v| v.sqrt()).transpose()?;
             (Some(mm), min_er)
         }
         (None, Some(TowerForm::Value(v))) => {
+            meter
+                .check_tower_value(v)
+                .map_err(|why| over_budget(arr, m, &why))?;
             let e = crate::algebra::expr::surd_to_real_alg(v, &arr.tower)?.sqrt()?;
             (None, Some(e))
         }
