@@ -59,10 +59,15 @@ pub fn gram<'a>(axes: impl IntoIterator<Item = &'a [f64; 3]>) -> Sym3 {
         .fold([0.0; 6], |g, a| add(&g, &outer(a, 1.0)))
 }
 
-/// (adj G, det G).
+/// (adj G, det G) over any ring (f64 here; the exact rows of the float path use it
+/// over the integers): the closed form of the module docs, written once.
 #[inline(always)]
-pub fn adj_det(g: &Sym3) -> (Sym3, f64) {
-    let [a, b, c, d, e, f] = *g;
+pub fn adj_det<T>(g: &[T; 6]) -> ([T; 6], T)
+where
+    T: std::ops::Add<Output = T> + std::ops::Sub<Output = T>,
+    for<'x> &'x T: std::ops::Mul<&'x T, Output = T>,
+{
+    let [a, b, c, d, e, f] = g;
     let adj = [
         d * f - e * e,
         c * e - b * f,
@@ -71,7 +76,7 @@ pub fn adj_det(g: &Sym3) -> (Sym3, f64) {
         b * c - a * e,
         a * d - b * b,
     ];
-    let det = a * adj[0] + b * adj[1] + c * adj[2];
+    let det = a * &adj[0] + b * &adj[1] + c * &adj[2];
     (adj, det)
 }
 

@@ -33,7 +33,8 @@ pub struct FloatCheck {
     pub points: usize,
     /// The largest relative difference seen.
     pub max_rel_diff: f64,
-    /// The tolerance it had to meet.
+    /// The largest tolerance it had to meet (the κ-scaled bound of the SVD route, at
+    /// least [`FLOAT_TOLERANCE`]).
     pub tolerance: f64,
     /// Why some comparison was not made (values outside the f64 range).
     pub skipped: Option<String>,
@@ -169,7 +170,8 @@ pub struct AccuracyReport {
     pub by_failures: Vec<ByFailures>,
 }
 
-/// Relative tolerance of the float cross-check.
+/// Least relative tolerance of the float cross-check; where the SVD route's own bound
+/// (κ-scaled, [`numeric::failures::svd_rel_error`]) is wider, that bound is the tolerance.
 pub const FLOAT_TOLERANCE: f64 = 1e-12;
 /// Number of angles of the float cross-check.
 pub const FLOAT_POINTS: usize = 60;
@@ -456,6 +458,7 @@ fn float_check(
     };
     let mut points = 0;
     let mut worst = 0.0f64;
+    let mut tolerance = FLOAT_TOLERANCE;
     let mut skipped = None;
     let fixed = arr.scaled_rows_f64();
     let count = if fixed.is_none() { FLOAT_POINTS } else { 1 };
@@ -499,23 +502,38 @@ fn float_check(
             ));
             continue;
         }
+        // The float route's own error: κ-scaled (numeric::failures::svd_rel_error), plus
+        // the mean of the sets and the rounding of the exact value; never below
+        // FLOAT_TOLERANCE.
+        let k = arr.n() - m;
+        let Some(svd) = numeric::failures::svd_rel_error(fl.max_cond, k) else {
+            skipped = Some(format!(
+                "E_R({},{m}): a set has condition number {:.1e}, past what the SVD route can bound",
+                arr.n(),
+                fl.max_cond
+            ));
+            continue;
+        };
+        let tol = FLOAT_TOLERANCE.max(svd + (fl.sets.len() as f64 + 4.0) * f64::EPSILON);
+        tolerance = tolerance.max(tol);
         let rel = (x - er * er).abs() / (er * er).abs().max(f64::MIN_POSITIVE);
         worst = worst.max(rel);
         points += 1;
-        if rel > FLOAT_TOLERANCE {
+        if rel > tol {
             return Err(Error::Inconsistency(format!(
-                "{}: E_R({},{})² exact {x} and float {} differ by {rel:e} (relative) at α = {deg}°",
+                "{}: E_R({},{})² exact {x} and float {} differ by {rel:e} (relative, tolerance {tol:.1e} for condition number {:.1e}) at α = {deg}°",
                 arr.name,
                 arr.n(),
                 m,
-                er * er
+                er * er,
+                fl.max_cond
             )));
         }
     }
     Ok(FloatCheck {
         points,
         max_rel_diff: worst,
-        tolerance: FLOAT_TOLERANCE,
+        tolerance,
         skipped,
     })
 }

@@ -171,14 +171,24 @@ pub struct AnalyzeReport {
 
 /// M = (HᵀWH)⁻¹HᵀW of unit axes âⱼ with weights wⱼ = 1/σⱼ² (W = diag wⱼ), the weighted
 /// least-squares estimator x̂ = M y; its column j is wⱼ G⁻¹âⱼ with G = Σⱼ wⱼ âⱼâⱼᵀ.
-/// `None` when G is singular (by [`crate::algebra::sym3::inverse`]'s test).
+/// `None` when the axes do not span by the one rank rule ([`crate::algebra::sym3::spans`]
+/// on the *unweighted* Gram matrix: σ never decides rank, so σ = 1e-50 beside σ = 1 still
+/// has an M).
 pub fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {
-    use crate::algebra::sym3::{add, inverse, mul_vec, outer};
+    use crate::algebra::sym3::{add, adj_det, gram, mul_vec, outer, spans};
+    let gu = gram(unit.iter());
+    if !spans(&gu, adj_det(&gu).1) {
+        return None;
+    }
     let g = unit
         .iter()
         .zip(w)
         .fold([0.0; 6], |g, (a, &x)| add(&g, &outer(a, x)));
-    let gi = inverse(&g)?;
+    let (adj, det) = adj_det(&g);
+    if !(det.is_finite() && det > 0.0) {
+        return None;
+    }
+    let gi = adj.map(|x| x / det);
     Some(
         unit.iter()
             .zip(w)
@@ -201,6 +211,16 @@ pub fn exact_accuracy(arr: &UserArray) -> Result<Option<AccuracyReport>> {
 
 /// Analyses an array read by [`crate::array::file::read`].
 pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
+    analyze_with(arr, opts, &mut |_, _| {})
+}
+
+/// [`analyze`], calling `progress(done, total)` after each failure count m of the
+/// float sweep (for a progress bar).
+pub fn analyze_with(
+    arr: &UserArray,
+    opts: &Options,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<AnalyzeReport> {
     let n = arr.n();
     let mmax = opts.max_failures.unwrap_or(n - 3).min(n - 3);
     let mut accuracy = None;
@@ -257,6 +277,7 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
     };
     let mut rows = Vec::with_capacity(mmax + 1);
     for m in 0..=mmax {
+        progress(m, mmax + 1);
         let sw = sweep(&input, m, &opts.sweep);
         let mut row = Row {
             m,
@@ -307,6 +328,7 @@ pub fn analyze(arr: &UserArray, opts: &Options) -> Result<AnalyzeReport> {
         }
         rows.push(row);
     }
+    progress(mmax + 1, mmax + 1);
     let parts = if arr.has_groups() {
         Some(super::part_failures::analyze_parts(arr, &unit, alpha)?)
     } else {

@@ -621,6 +621,7 @@ fn build(
     }
     check_group_rates(cx, &raws, &rates)?;
     let sigma_f64: Vec<f64> = sigma.iter().map(|s| s.to_f64()).collect();
+    check_sigma_ratio(cx, &raws, &sigma_f64)?;
     let file_name = Path::new(&cx.path)
         .file_stem()
         .map(|s| s.to_string_lossy().to_string())
@@ -917,6 +918,50 @@ fn entry_error(cx: &Ctx, r: &Raw, k: usize, t: &str, e: &str) -> Error {
 }
 
 /// A positive constant: σ (default 1) or λ (default 1, rational when `rational`).
+/// The largest ratio σ_max/σⱼ the float path can weigh: its weights (σ_max/σⱼ)² stay
+/// at most 10¹⁰⁰, so that det G_S, a product of three of them, stays inside the f64
+/// range (docs/numeric.md, "Weights").
+pub const SIGMA_RATIO_MAX: f64 = 1e50;
+
+/// Exit 2, at the σ of the sensor concerned, when σ_max/σ_min > [`SIGMA_RATIO_MAX`]
+/// (σ = 1e-320 beside σ = 1, or 1e300 beside 1).
+fn check_sigma_ratio(cx: &Ctx, raws: &[Raw], sigma: &[f64]) -> Result<()> {
+    let pick = |better: fn(f64, f64) -> bool| {
+        (0..sigma.len()).fold(0, |b, j| if better(sigma[j], sigma[b]) { j } else { b })
+    };
+    let (lo, hi) = (pick(|x, y| x < y), pick(|x, y| x > y));
+    let ratio = sigma[hi] / sigma[lo];
+    if ratio <= SIGMA_RATIO_MAX {
+        return Ok(());
+    }
+    let msg = format!(
+        "σ = {:e} of sensor '{}' and σ = {:e} of sensor '{}' differ by a factor {}, \
+         more than {SIGMA_RATIO_MAX:e}: the float path weighs by (σ_max/σ)², which must stay \
+         at most 1e100 so that det G_S (a product of three weights) stays in the f64 range; \
+         give the sensors σ closer together (beside a sensor this much better, the readings \
+         of '{}' carry nothing: leave it out)",
+        sigma[lo],
+        raws[lo].name,
+        sigma[hi],
+        raws[hi].name,
+        if ratio.is_finite() {
+            format!("{ratio:.1e}")
+        } else {
+            "beyond 1e308".to_string()
+        },
+        raws[hi].name
+    );
+    let span = raws[lo]
+        .sigma
+        .as_ref()
+        .or(raws[hi].sigma.as_ref())
+        .map(|v| v.span());
+    Err(match span {
+        Some(sp) => cx.at(sp, msg),
+        None => cx.file(msg),
+    })
+}
+
 fn positive(
     cx: &Ctx,
     v: &Option<Spanned<Value>>,

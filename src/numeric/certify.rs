@@ -28,7 +28,7 @@
 use crate::algebra::sym3::{self, Sym3};
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
+use num_traits::{One, Signed, Zero};
 
 /// The unit roundoff of f64, u = 2⁻⁵³.
 pub const U: f64 = f64::EPSILON / 2.0;
@@ -56,7 +56,13 @@ pub fn gram_error(adds: usize, w_sum: f64) -> f64 {
 
 /// (t̂, bound) with t̂ the f64 value of tr Ĝ⁻¹ by the closed form and |t̂ − tr G⁻¹| ≤
 /// bound for every G with ‖G − Ĝ‖₂ ≤ `delta`; `None` when that cannot be certified
-/// (Ĝ not certainly positive definite, or δ ≥ the lower bound of λ_min).
+/// (Ĝ not certainly positive definite, or δ·F ≥ 1 below).
+///
+/// With F ≥ ‖Ĝ⁻¹‖_F (from adj Ĝ/det Ĝ and their running errors; ‖Ĝ⁻¹‖₂ ≤ F) and
+/// δF < 1: ‖G⁻¹‖_F ≤ F/(1 − δF) (Neumann series), and
+/// |tr G⁻¹ − tr Ĝ⁻¹| = |tr(G⁻¹(Ĝ − G)Ĝ⁻¹)| ≤ ‖G⁻¹‖_F ‖Ĝ − G‖₂ ‖Ĝ⁻¹‖_F ≤ δF²/(1 − δF).
+/// Positive definiteness of Ĝ by Sylvester's criterion, each leading minor above its
+/// own error bound; then G is positive definite too (δ < 1/F ≤ λ_min(Ĝ)).
 #[inline(always)]
 pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
     let [a, b, c, d, e, f] = *g;
@@ -74,100 +80,152 @@ pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
     let e_det = g4 * (a.abs() * abs[0] + b.abs() * abs[1] + c.abs() * abs[2]);
     let tr_adj = adj[0] + adj[3] + adj[5];
     let e_tr = g4 * (abs[0] + abs[3] + abs[5]);
-    if !(det.is_finite() && tr_adj.is_finite()) || det <= e_det {
+    // Sylvester: a > 0, ad − b² > its error, det > its error.
+    if !(det.is_finite() && tr_adj.is_finite()) || a <= 0.0 || adj[5] <= g4 * abs[5] {
+        return None;
+    }
+    if det <= e_det {
         return None;
     }
     let t = tr_adj / det;
     let e_eval = (e_tr + t.abs() * e_det) / (det - e_det) + U * t.abs();
-    let lambda = 1.0 / (t + e_eval);
+    // F ≥ ‖Ĝ⁻¹‖_F: every |adj entry| enlarged by its error, off-diagonal ones twice.
+    let sq = |k: usize| {
+        let x = adj[k].abs() + g4 * abs[k];
+        x * x
+    };
+    let fro2 = sq(0) + sq(3) + sq(5) + 2.0 * (sq(1) + sq(2) + sq(4));
+    let big_f = fro2.sqrt() / (det - e_det) * (1.0 + 16.0 * U);
+    let df = delta * big_f;
     // NaN counts as not below: no bound.
-    if delta.partial_cmp(&lambda) != Some(std::cmp::Ordering::Less) {
+    if df.partial_cmp(&1.0) != Some(std::cmp::Ordering::Less) {
         return None;
     }
-    let e_pert = 3.0 * delta / (lambda * (lambda - delta));
+    let e_pert = delta * big_f * big_f / (1.0 - df);
     let bound = (e_eval + e_pert) * (1.0 + 1.0 / 1048576.0);
     (bound.is_finite() && t > 0.0).then_some((t, bound))
 }
 
-/// The exact Gram rows of a float array: for each sensor, the unit-weight row
-/// xxᵀ/|x|² and the weighted row xxᵀ/(σ²|x|²), over the decimals the input gives.
+/// The exact Gram rows of a float array, over the decimals the input gives, in
+/// integers: row j is xⱼxⱼᵀ/|xⱼ|² = (aᵢaₖ)/Σa² with a = xⱼ·lcm of its denominators,
+/// and its weight 1/σⱼ² = wnumⱼ/wdenⱼ. Sums are kept over one common denominator
+/// without reduction (no gcd: the cost of a sum of k rows grows like k², not with the
+/// gcds of numbers thousands of digits long), and the values are rounded once.
 #[derive(Clone, Debug)]
 pub struct ExactRows {
-    /// xⱼxⱼᵀ/|xⱼ|², packed like [`Sym3`].
-    pub unit: Vec<[BigRational; 6]>,
-    /// 1/σⱼ².
-    pub weight: Vec<BigRational>,
+    /// aᵢaₖ of each row, packed like [`Sym3`].
+    num: Vec<[BigInt; 6]>,
+    /// Σa² of each row.
+    den: Vec<BigInt>,
+    /// 1/σⱼ² as wnum/wden.
+    wnum: Vec<BigInt>,
+    wden: Vec<BigInt>,
 }
 
 impl ExactRows {
     /// From exact axes and exact σ² (each nonzero axis, each positive σ²).
     pub fn new(axes: &[[BigRational; 3]], sigma2: &[BigRational]) -> Option<ExactRows> {
-        let mut unit = Vec::with_capacity(axes.len());
+        use num_integer::Integer;
+        let mut num = Vec::with_capacity(axes.len());
+        let mut den = Vec::with_capacity(axes.len());
         for x in axes {
-            let l2 = &x[0] * &x[0] + &x[1] * &x[1] + &x[2] * &x[2];
+            let l = x.iter().fold(BigInt::one(), |l, q| l.lcm(q.denom()));
+            let a: Vec<BigInt> = x.iter().map(|q| q.numer() * (&l / q.denom())).collect();
+            let l2 = &a[0] * &a[0] + &a[1] * &a[1] + &a[2] * &a[2];
             if l2.is_zero() {
                 return None;
             }
-            let o = |i: usize, k: usize| &x[i] * &x[k] / &l2;
-            unit.push([o(0, 0), o(0, 1), o(0, 2), o(1, 1), o(1, 2), o(2, 2)]);
+            let o = |i: usize, k: usize| &a[i] * &a[k];
+            num.push([o(0, 0), o(0, 1), o(0, 2), o(1, 1), o(1, 2), o(2, 2)]);
+            den.push(l2);
         }
-        let weight = sigma2
-            .iter()
-            .map(|s| (!s.is_zero()).then(|| s.recip()))
-            .collect::<Option<Vec<_>>>()?;
-        Some(ExactRows { unit, weight })
+        if sigma2.iter().any(|s| !s.is_positive()) {
+            return None;
+        }
+        Some(ExactRows {
+            num,
+            den,
+            wnum: sigma2.iter().map(|s| s.denom().clone()).collect(),
+            wden: sigma2.iter().map(|s| s.numer().clone()).collect(),
+        })
     }
 
-    fn gram(&self, kept: &[usize], weighted: bool) -> [BigRational; 6] {
-        let mut g: [BigRational; 6] = std::array::from_fn(|_| BigRational::zero());
+    /// (N, D) with G = N/D the (weighted or unit) Gram matrix of the kept sensors.
+    fn gram(&self, kept: &[usize], weighted: bool) -> ([BigInt; 6], BigInt) {
+        let mut n: [BigInt; 6] = std::array::from_fn(|_| BigInt::zero());
+        let mut d = BigInt::one();
         for &j in kept {
-            for (k, x) in g.iter_mut().enumerate() {
-                if weighted {
-                    *x += &self.unit[j][k] * &self.weight[j];
-                } else {
-                    *x += &self.unit[j][k];
+            let (rn, rd) = if weighted {
+                (
+                    self.num[j].clone().map(|x| x * &self.wnum[j]),
+                    &self.den[j] * &self.wden[j],
+                )
+            } else {
+                (self.num[j].clone(), self.den[j].clone())
+            };
+            if rd == d {
+                for (x, y) in n.iter_mut().zip(rn) {
+                    *x += y;
                 }
+            } else {
+                for (x, y) in n.iter_mut().zip(rn) {
+                    *x = &*x * &rd + y * &d;
+                }
+                d *= rd;
             }
         }
-        g
+        (n, d)
     }
 
-    /// The rank rule of [`sym3::spans`], decided exactly on the decimals.
+    /// The rank rule of [`sym3::spans`], decided exactly on the decimals:
+    /// det G > τ (tr G/3)³ with G = N/D ⇔ 27 det N · τ_den > τ_num (tr N)³.
     pub fn spans(&self, kept: &[usize]) -> bool {
-        let g = self.gram(kept, false);
-        let (_, det) = adj_det_q(&g);
-        let t3 = (&g[0] + &g[3] + &g[5]) / BigRational::from_integer(3.into());
+        let (g, _) = self.gram(kept, false);
+        let (_, det) = sym3::adj_det(&g);
+        let t = &g[0] + &g[3] + &g[5];
         let tol = BigRational::from_float(sym3::DET_RTOL).unwrap_or_default();
-        det > tol * &t3 * &t3 * &t3
+        det * BigInt::from(27) * tol.denom() > tol.numer() * &t * &t * &t
     }
 
-    /// (tr G⁻¹, 9/tr G) of the weighted Gram matrix of the kept sensors, exactly
-    /// (`None` when det G = 0).
-    pub fn inv_trace(&self, kept: &[usize]) -> Option<(BigRational, BigRational)> {
-        let g = self.gram(kept, true);
-        let (adj, det) = adj_det_q(&g);
+    /// [tr G⁻¹/s², its error, (9/tr G)/s², its error] for the weighted Gram matrix G of
+    /// the kept sensors, each the correct rounding of the exact value (error u·|x|, or
+    /// infinite outside the normal f64 range); `None` when det G = 0. With G = N/D:
+    /// tr G⁻¹ = D · tr adj N / det N and 9/tr G = 9D/tr N.
+    pub fn inv_trace_f64(&self, kept: &[usize], s2: &BigRational) -> Option<[f64; 4]> {
+        let (g, d) = self.gram(kept, true);
+        let (adj, det) = sym3::adj_det(&g);
+        if det.is_zero() {
+            return None;
+        }
+        let tr_adj = &adj[0] + &adj[3] + &adj[5];
         let tr = &g[0] + &g[3] + &g[5];
-        (!det.is_zero()).then(|| {
-            (
-                (&adj[0] + &adj[3] + &adj[5]) / det,
-                BigRational::from_integer(9.into()) / tr,
-            )
-        })
+        let ds = &d * s2.denom();
+        let (t, et) = ratio_f64(&ds * tr_adj, det * s2.numer());
+        let (p, ep) = ratio_f64(ds * BigInt::from(9), tr * s2.numer());
+        Some([t, et, p, ep])
     }
 }
 
-fn adj_det_q(g: &[BigRational; 6]) -> ([BigRational; 6], BigRational) {
-    let [a, b, c, d, e, f] = g;
-    let adj = [
-        d * f - e * e,
-        c * e - b * f,
-        b * e - c * d,
-        a * f - c * c,
-        b * c - a * e,
-        a * d - b * b,
-    ];
-    let det = a * &adj[0] + b * &adj[1] + c * &adj[2];
-    (adj, det)
+/// num/den (den ≠ 0, not necessarily reduced) rounded to f64, with its error bound.
+fn ratio_f64(num: BigInt, den: BigInt) -> (f64, f64) {
+    let x = num_traits::ToPrimitive::to_f64(&BigRational::new_raw(num.clone(), den))
+        .unwrap_or(f64::NAN);
+    if x == 0.0 {
+        return (
+            0.0,
+            if num.is_zero() {
+                0.0
+            } else {
+                f64::MIN_POSITIVE
+            },
+        );
+    }
+    if x.is_finite() && x.abs() >= f64::MIN_POSITIVE {
+        // correctly rounded (num-rational's ratio_to_f64): u|x|, 2u allowed.
+        (x, 2.0 * U * x.abs())
+    } else {
+        (x, f64::INFINITY)
+    }
 }
 
 /// A rational to f64 with its error bound (u·|x| for a normal result; the f64 range

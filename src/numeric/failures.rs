@@ -36,6 +36,10 @@ pub struct Failures {
     pub worst: Option<(Vec<usize>, f64)>,
     /// The singular sets (rank < 3), excluded from the mean.
     pub singular: Vec<SingularSet>,
+    /// The largest condition number κ = σ₁/σ₃ of the weighted H_F over the spanning
+    /// sets (1 when there are none): what bounds the float error of E_T² (see
+    /// [`svd_rel_error`]).
+    pub max_cond: f64,
     /// The relative tolerance of the rank test that was used.
     pub rank_rtol: f64,
 }
@@ -104,6 +108,7 @@ fn failures_unit(
     let mut sum2 = 0.0;
     let mut count = 0usize;
     let mut worst: Option<(Vec<usize>, f64)> = None;
+    let mut max_cond = 1.0f64;
     let mut rows = Vec::with_capacity(n);
     for failed in Combinations::new(n, m) {
         rows.clear();
@@ -116,7 +121,10 @@ fn failures_unit(
             }
         }
         let e_t = match solve_rows(unit, &rows, sigma, rank_rtol) {
-            Ok(r) => Some(r.e_t),
+            Ok(r) => {
+                max_cond = max_cond.max(r.singular_values[0] / r.singular_values[2]);
+                Some(r.e_t)
+            }
             Err(NumericError::RankDeficient { rank, .. }) => {
                 singular.push(SingularSet {
                     failed: failed.clone(),
@@ -143,6 +151,35 @@ fn failures_unit(
         e_r,
         worst,
         singular,
+        max_cond,
         rank_rtol,
     })
+}
+
+/// The backward-error constant of the SVD route: the computed E_T² is taken to be
+/// exact for some H_F + E with ‖E‖₂ ≤ `SVD_BACKWARD`·k·u·‖H_F‖₂ (k rows; Householder
+/// bidiagonalisation and the implicit QR/divide-and-conquer steps are backward stable
+/// with a modest constant, and the formation of the rows, each within a few u, is
+/// included). A model, stated (docs/numeric.md), not a proof about faer.
+pub const SVD_BACKWARD: f64 = 16.0;
+
+/// A bound on the relative error of E_T² = tr (H_FᵀH_F)⁻¹ = Σᵢ 1/σᵢ² computed by the SVD
+/// of the k × 3 matrix H_F with condition number κ: with ε = ‖E‖₂ ≤ c·k·u·σ₁ (Weyl:
+/// |σ̃ᵢ − σᵢ| ≤ ε) and r = ε/σ₃ = c·k·u·κ < 1,
+/// |1/σ̃ᵢ² − 1/σᵢ²| ≤ (1/σᵢ²)·r(2 + r)/(1 − r)², so the relative error of the sum is at
+/// most r(2 + r)/(1 − r)², plus (k + 8)·u for assembling it from U, Σ, V.
+/// `None` when r ≥ 1 (no bound).
+///
+/// # Examples
+/// ```
+/// use redimu::numeric::failures::svd_rel_error;
+/// let e = svd_rel_error(1.0, 6).unwrap();
+/// assert!(e > 0.0 && e < 1e-13);
+/// assert!(svd_rel_error(1e4, 7).unwrap() > 1e-12);
+/// assert!(svd_rel_error(1e20, 7).is_none());
+/// ```
+pub fn svd_rel_error(kappa: f64, k: usize) -> Option<f64> {
+    let u = f64::EPSILON / 2.0;
+    let r = SVD_BACKWARD * k as f64 * u * kappa;
+    (r < 1.0).then(|| r * (2.0 + r) / ((1.0 - r) * (1.0 - r)) + (k as f64 + 8.0) * u)
 }

@@ -25,9 +25,12 @@
 //! (at most [`EXACT_BUDGET`] sets per m). The weights are (σ_ref/σⱼ)² with σ_ref the
 //! largest σ, so that no E_T² in units of σ_ref² overflows.
 //!
-//! Past `limit` sets for one m, `limit` failure sets are drawn uniformly (with a
-//! seeded PCG generator, Floyd's algorithm) and the mean and worst are those of the
-//! sample: estimates, with the standard error of [`Sweep::er_standard_error`].
+//! Past `limit` sets for one m, up to `limit` failure sets are drawn uniformly (with a
+//! seeded PCG generator, Floyd's algorithm on the smaller of the failed and the kept
+//! sides) and the mean and worst are those of the sample: estimates, with the
+//! standard error of [`Sweep::er_standard_error`]. Sampling stops early, after at
+//! least [`SAMPLE_MIN`] sets, once that standard error is at most
+//! [`SAMPLE_SE_TARGET`]·E_R.
 //!
 //! # Examples
 //! ```
@@ -68,6 +71,14 @@ pub const EXACT_BUDGET: u64 = 2_000;
 /// The relative accuracy a set's E_T² must reach in f64 before the sweep recomputes it
 /// (first from its kept rows, then exactly).
 pub const REL_TARGET: f64 = 1e-12;
+
+/// A sampled m stops early, after at least this many sets, once the standard error of
+/// its E_R is at most [`SAMPLE_SE_TARGET`]·E_R.
+pub const SAMPLE_MIN: u64 = 10_000;
+/// The relative standard error of a sampled E_R at which sampling stops.
+pub const SAMPLE_SE_TARGET: f64 = 1e-4;
+/// How often (in sets) the stopping rule is looked at.
+const SAMPLE_CHECK: u64 = 1_000;
 
 /// Options of [`sweep`].
 #[derive(Clone, Copy, Debug)]
@@ -219,6 +230,18 @@ impl Sweep {
         let se_mean = (var / k).sqrt();
         Some(self.sigma_ref * se_mean / (2.0 * mean.sqrt()))
     }
+    /// Whether the sample so far estimates E_R (over its spanning sets) with relative
+    /// standard error at most [`SAMPLE_SE_TARGET`]: s/(2·mean·√N) with s the sample
+    /// standard deviation of E_T², mean its mean, N the spanning sets drawn.
+    fn relative_se_reached(&self) -> bool {
+        let k = self.spanning as f64;
+        if self.spanning < 2 {
+            return false;
+        }
+        let mean = self.sum_et2 / k;
+        let var = ((self.sum_sq - k * mean * mean) / (k - 1.0)).max(0.0);
+        (var / k).sqrt() / (2.0 * mean) <= SAMPLE_SE_TARGET
+    }
     /// The 95 % confidence interval of a sampled E_R², [mean ± 1.96 SE], in E_R.
     pub fn er_interval95(&self) -> Option<(f64, f64)> {
         let se = self.er_standard_error()?;
@@ -228,7 +251,7 @@ impl Sweep {
     }
 }
 
-use super::certify::{gamma, gram_error, inv_trace_bound, rational_f64, sqrt_bound, ExactRows, U};
+use super::certify::{gamma, gram_error, inv_trace_bound, sqrt_bound, ExactRows, U};
 use crate::algebra::sym3::{adj_det, outer, spans, sub, trace, Sym3 as G6, DET_RTOL};
 
 /// C(n, m) saturating at u64::MAX.
@@ -304,7 +327,7 @@ impl Acc<'_> {
     }
 
     /// (E_T², its bound, 9/tr G, its bound): the downdate, else the kept rows, else exact.
-    fn value(&mut self, gw: &G6, adds: usize, set: &[usize]) -> [f64; 4] {
+    fn value(&mut self, gw: &G6, adds: usize, w_in: f64, set: &[usize]) -> [f64; 4] {
         let pejsa = |g: &G6, delta: f64| {
             let t = trace(g);
             let b = 9.0 / t;
@@ -324,7 +347,7 @@ impl Acc<'_> {
         let mut best = None;
         let mut direct_pejsa = (f64::NAN, f64::INFINITY);
         if !keeps_clamped {
-            let d = gram_error(adds, self.w_sum);
+            let d = gram_error(adds, w_in);
             best = inv_trace_bound(gw, d);
             if let Some(x) = good(best) {
                 let (b, eb) = pejsa(gw, d);
@@ -355,11 +378,13 @@ impl Acc<'_> {
         }
         if let (Some(x), true) = (self.exact, self.out.exact_sets < EXACT_BUDGET) {
             self.kept_of(set);
-            if let (Some((t, p)), Some(s2)) = (x.inv_trace(&self.kept), &self.sref2_q) {
+            if let Some(r) = self
+                .sref2_q
+                .as_ref()
+                .and_then(|s2| x.inv_trace_f64(&self.kept, s2))
+            {
                 self.out.exact_sets += 1;
-                let (v, e) = rational_f64(&(t / s2));
-                let (b, eb) = rational_f64(&(p / s2));
-                return [v, e, b, eb];
+                return r;
             }
         }
         self.out.loose += 1;
@@ -370,7 +395,9 @@ impl Acc<'_> {
         [t, e, direct_pejsa.0, direct_pejsa.1]
     }
 
-    fn add(&mut self, gw: &G6, gu: &G6, adds: usize, set: &[usize]) {
+    /// One set: `gw`, `gu` formed by `adds` row operations from rows whose weights sum
+    /// to `w_in`.
+    fn add(&mut self, gw: &G6, gu: &G6, adds: usize, w_in: f64, set: &[usize]) {
         self.out.sets += 1;
         if !self.rank(gu, adds, set) {
             self.out.singular_count += 1;
@@ -379,7 +406,7 @@ impl Acc<'_> {
             }
             return;
         }
-        let [t, e, b, eb] = self.value(gw, adds, set);
+        let [t, e, b, eb] = self.value(gw, adds, w_in, set);
         // E_xi² = (G_F⁻¹)ᵢᵢ from the downdated Gram matrix (not certified: see
         // docs/numeric.md).
         let (adj, det) = adj_det(gw);
@@ -484,8 +511,9 @@ pub fn sweep(input: &SweepInput, m: usize, opts: &SweepOptions) -> Sweep {
 fn exhaustive(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, acc: &mut Acc) {
     let n = rows_u.len();
     let adds = n + m;
+    let w_all = acc.w_sum;
     if m == 0 {
-        acc.add(gw, gu, n, &[]);
+        acc.add(gw, gu, n, w_all, &[]);
         return;
     }
     let mut idx: Vec<usize> = (0..m).collect();
@@ -497,7 +525,7 @@ fn exhaustive(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, acc: &mut Acc) {
     }
     loop {
         let (a, b) = part[m];
-        acc.add(&a, &b, adds, &idx);
+        acc.add(&a, &b, adds, w_all, &idx);
         let mut i = m;
         loop {
             if i == 0 {
@@ -522,37 +550,58 @@ fn sampled(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, opts: &SweepOptions, acc: 
     let n = rows_u.len();
     let mut rng =
         Pcg64Mcg::seed_from_u64(opts.seed ^ (m as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    let mut set: Vec<usize> = Vec::with_capacity(m);
+    let mut set: Vec<usize> = Vec::with_capacity(n);
+    let mut picks: Vec<usize> = Vec::with_capacity(n);
     let mut mark = vec![false; n];
-    for _ in 0..opts.limit {
-        // Floyd's algorithm: a uniform m-subset of 0..n.
-        set.clear();
-        for j in n - m..n {
+    // Draw the smaller side: the m failed sensors, or the n − m kept ones.
+    let draw_failed = 2 * m <= n;
+    let k = if draw_failed { m } else { n - m };
+    let least = SAMPLE_MIN.min(opts.limit);
+    for i in 0..opts.limit {
+        if i >= least && i % SAMPLE_CHECK == 0 && acc.out.relative_se_reached() {
+            break;
+        }
+        // Floyd's algorithm: a uniform k-subset of 0..n.
+        picks.clear();
+        for j in n - k..n {
             let t = rng.random_range(0..=j);
             let pick = if mark[t] { j } else { t };
             mark[pick] = true;
-            set.push(pick);
+            picks.push(pick);
         }
-        set.sort_unstable();
-        let (gs, us, adds) = if 2 * m <= n {
+        let (gs, us, adds, w_in) = if draw_failed {
+            picks.sort_unstable();
+            set.clear();
+            set.extend_from_slice(&picks);
             let a = set.iter().fold(*gw, |g, &j| sub(&g, &acc.rows_w[j]));
             let b = set.iter().fold(*gu, |g, &j| sub(&g, &rows_u[j]));
-            (a, b, n + m)
+            (a, b, n + m, acc.w_sum)
         } else {
+            // the failed sensors, in order, without a branch per sensor
+            set.clear();
+            set.resize(n, 0);
+            let mut len = 0;
+            for (j, &kept) in mark.iter().enumerate() {
+                set[len] = j;
+                len += usize::from(!kept);
+            }
+            set.truncate(len);
             let mut s = [0.0; 6];
             let mut t = [0.0; 6];
-            for j in (0..n).filter(|&j| !mark[j]) {
+            let mut w = 0.0;
+            for &j in &picks {
                 for k in 0..6 {
                     s[k] += acc.rows_w[j][k];
                     t[k] += rows_u[j][k];
                 }
+                w += acc.w[j];
             }
-            (s, t, n - m)
+            (s, t, n - m, w)
         };
-        for &j in &set {
+        for &j in &picks {
             mark[j] = false;
         }
-        acc.add(&gs, &us, adds, &set);
+        acc.add(&gs, &us, adds, w_in, &set);
     }
 }
 

@@ -505,8 +505,13 @@ pub fn human(r: &AnalyzeReport) -> String {
     sensors_table(r, &mut s);
     let _ = writeln!(
         s,
-        "failure sets: exhaustive up to {} per m, else {} sampled (seed {}); rank rule: {}",
-        r.options.sweep.limit, r.options.sweep.limit, r.options.sweep.seed, RANK_RULE
+        "failure sets: exhaustive up to {} per m, else up to {} sampled (seed {}; at least {}, stopping once SE(E_R) ≤ {:e}·E_R); rank rule: {}",
+        r.options.sweep.limit,
+        r.options.sweep.limit,
+        r.options.sweep.seed,
+        crate::numeric::sweep::SAMPLE_MIN.min(r.options.sweep.limit),
+        crate::numeric::sweep::SAMPLE_SE_TARGET,
+        RANK_RULE
     );
     let _ = writeln!(
         s,

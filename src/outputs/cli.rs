@@ -319,7 +319,12 @@ pub fn run(cli: Cli) -> Result<String> {
                 times,
                 simulate,
             };
-            let r = crate::analyses::analyze::analyze(&arr, &opts)?;
+            let mut bar = super::progress::Progress::new(0, "failure counts m");
+            let r = crate::analyses::analyze::analyze_with(&arr, &opts, &mut |done, total| {
+                bar.set_len(total as u64);
+                bar.set(done as u64)
+            })?;
+            drop(bar);
             let written = match &csv {
                 Some(dir) => super::csv::write_tables(dir, &super::analyze::csv_tables(&r))?,
                 None => Vec::new(),

@@ -16,6 +16,7 @@ pub mod optimize;
 pub mod options;
 pub mod parity;
 pub mod plot;
+pub mod progress;
 pub mod reliability;
 pub mod rigid;
 pub mod verify;

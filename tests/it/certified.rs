@@ -348,35 +348,101 @@ fn weights_never_decide_rank() {
     assert_eq!(e["reliability"]["mttf"], "7/12");
 }
 
-/// σ = 1e300 on one sensor of a 3-axis array: P(R) = R³, E_T = √(1e600 + 2) ≈ 1e300;
-/// σ = 1e-320: no SVD error.
+/// σ = 1e300 on one sensor of a 3-axis array (P(R) was 0) and σ = 1e-320 (M, E_x and the
+/// bound were NaN): weights (σ_max/σ)² past 1e100 cannot be formed in f64 (det G_S, a
+/// product of three, would overflow), so the file is refused, exit 2, at the σ concerned.
+/// At a ratio of 1e50 (the largest accepted) every figure is finite and right.
 #[test]
 fn extreme_sigma() {
-    for (s, er) in [("1e300", 1e300), ("1e-320", 2f64.sqrt())] {
+    for s in ["1e300", "1e-320"] {
         let t = format!(
             "[[sensor]]\nname=\"x\"\naxis=[1.0,0,0]\nsigma={s}\n[[sensor]]\nname=\"y\"\naxis=[0,1.0,0]\n[[sensor]]\nname=\"z\"\naxis=[0,0,1.0]\n"
         );
-        let v = analyze_ok(&tmp("extreme.toml", &t), &[]);
-        assert_eq!(v["reliability"]["polynomial"], "R^3", "σ = {s}");
-        let got = v["by_failures"][0]["er_f64"].as_f64().unwrap();
-        assert!((got - er).abs() <= 1e-12 * er, "σ = {s}: E_R {got}");
+        let p = tmp("extreme.toml", &t);
+        let out = run(&["analyze", p.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "σ = {s}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("extreme.toml:4:") && err.contains("sensor 'x'") && err.contains("1e50"),
+            "σ = {s}: {err}"
+        );
+        assert!(out.stdout.is_empty(), "σ = {s}: nothing half-written");
+    }
+    for s in ["1e50", "1e-50"] {
+        let t = format!(
+            "[[sensor]]\nname=\"x\"\naxis=[1.0,0,0]\nsigma={s}\n[[sensor]]\nname=\"y\"\naxis=[0,1.0,0]\n[[sensor]]\nname=\"z\"\naxis=[0,0,1.0]\n[[sensor]]\nname=\"w\"\naxis=[1.0,1,1]\n"
+        );
+        let v = analyze_ok(&tmp("extreme_ok.toml", &t), &[]);
+        let row = &v["by_failures"][0];
+        let got = row["er_f64"].as_f64().unwrap();
+        assert!(got.is_finite() && got > 0.0, "σ = {s}: E_R {got}");
+        if s == "1e-50" {
+            // x is known to 1e-50: E_T² = 1e-100 + tr of the (y, z) block's inverse,
+            // (I + ⅓·[[1, 1], [1, 1]])⁻¹, 1 + 3/5.
+            assert!((got - 1.6f64.sqrt()).abs() < 1e-9, "σ = {s}: E_R {got}");
+        }
+        let m = v["m_matrix"].as_array().expect("M of the full set");
+        for c in m {
+            for x in c.as_array().unwrap() {
+                assert!(x.as_f64().is_some_and(f64::is_finite), "σ = {s}: M {c}");
+            }
+        }
     }
 }
 
-/// The exact arrays with extreme σ that exited 1 ("exact and float differ"): the
-/// float sweep now agrees within its certified bound.
+/// The exact arrays with extreme σ that exited 1 ("exact and float differ"): the float
+/// cross-check's tolerance now follows the SVD route's κ-scaled error bound, and the
+/// sweep agrees within its certified bound.
 #[test]
-#[ignore = "not fixed yet: the accuracy report's SVD cross-check (relative 1e-12) still trips at weight ratios 1e4"]
 fn exact_arrays_with_extreme_sigma_agree() {
     let tt = std::fs::read_to_string(data("tetra_triad.toml")).unwrap();
     for s in ["10000", "0.00001"] {
         let t = tt.replace("sigma = 2", &format!("sigma = {s}"));
-        analyze_ok(&tmp("tt.toml", &t), &[]);
+        assert_ne!(t, tt);
+        let v = analyze_ok(&tmp("tt.toml", &t), &[]);
+        assert!(v["by_failures"][0]["er_f64"].is_number());
     }
     let six = std::fs::read_to_string(data("6S.toml")).unwrap();
     let t = six.replacen("name = \"c\"", "name = \"c\"\nsigma = 0.001", 1);
     assert_ne!(t, six);
     analyze_ok(&tmp("6s.toml", &t), &[]);
+}
+
+/// The κ-scaled tolerance of the SVD route: tight for a well-conditioned set, wider in
+/// proportion to κ, and no bound where κ·u·k reaches 1.
+#[test]
+fn svd_tolerance_follows_condition_number() {
+    use redimu::numeric::failures::svd_rel_error;
+    let a = svd_rel_error(1.0, 6).unwrap();
+    let b = svd_rel_error(1e4, 6).unwrap();
+    assert!(a < 1e-13);
+    assert!(b > 1e3 * a && b < 1e5 * a);
+    assert!(svd_rel_error(1e16, 6).is_none());
+}
+
+/// A float cone of 100 well-conditioned axes (the magic angle): the certified f64 bound
+/// suffices for every set of small m (none recomputed exactly), and the sampled m stop
+/// once their standard error is below 1e-4·E_R.
+#[test]
+fn float_cone_of_100_is_certified_in_f64() {
+    let p = tmp(
+        "cone100.toml",
+        "name = \"cone of 100\"\n[[cone]]\nname = \"k\"\nn = 100\nhalf_angle_deg = 54.7356\n",
+    );
+    let v = analyze_ok(&p, &["--max-failures", "6"]);
+    for r in v["by_failures"].as_array().unwrap() {
+        assert_eq!(r["exact_sets"], 0, "m = {}", r["m"]);
+        assert_eq!(r["uncertified_sets"], 0, "m = {}", r["m"]);
+        if r["exhaustive"] == false {
+            let se = r["er_standard_error"].as_f64().unwrap();
+            assert!(
+                se <= 1.0001e-4 * r["er_f64"].as_f64().unwrap(),
+                "m = {}",
+                r["m"]
+            );
+            assert!(r["examined"].as_u64().unwrap() >= 10_000);
+        }
+    }
 }
 
 /// A sampled E_R is an estimate: exit 0 with a standard error and a confidence
