@@ -90,6 +90,22 @@ fn bench(c: &mut Criterion) {
         },
     );
     g.finish();
+    let cone = redimu::array::file::parse_str(
+        "[[cone]]\nname = \"k\"\nn = 100\nhalf_angle_deg = 54.7356\n",
+        "cone100.toml",
+    )
+    .unwrap();
+    let mut g = c.benchmark_group("float");
+    g.sample_size(10).measurement_time(Duration::from_secs(20));
+    g.bench_function(
+        "f64 analyze, a cone of 100 sensors, default options (every m)",
+        |b| {
+            b.iter(|| {
+                redimu::analyses::analyze::analyze(black_box(&cone), &Default::default()).unwrap()
+            })
+        },
+    );
+    g.finish();
 }
 
 criterion_group!(benches, bench);
