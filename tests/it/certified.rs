@@ -420,6 +420,34 @@ fn svd_tolerance_follows_condition_number() {
     assert!(svd_rel_error(1e16, 6).is_none());
 }
 
+/// The whole default run of a float cone of 100 (33 s before issue 12's fix, about 1 s
+/// of CPU now): exit 0, every E_R finite, and nothing on stderr, since the progress bar
+/// is never drawn when stderr is not a terminal.
+#[test]
+fn float_cone_of_100_default_run_is_quiet_on_a_pipe() {
+    let p = tmp(
+        "cone100_all.toml",
+        "name = \"cone of 100\"\n[[cone]]\nname = \"k\"\nn = 100\nhalf_angle_deg = 54.7356\n",
+    );
+    let out = run(&["analyze", p.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v["by_failures"].as_array().unwrap();
+    assert_eq!(rows.len(), 98);
+    for r in rows {
+        assert!(
+            r["er_f64"].as_f64().is_some_and(f64::is_finite),
+            "m = {}",
+            r["m"]
+        );
+    }
+}
+
 /// A float cone of 100 well-conditioned axes (the magic angle): the certified f64 bound
 /// suffices for every set of small m (none recomputed exactly), and the sampled m stop
 /// once their standard error is below 1e-4·E_R.
