@@ -505,7 +505,7 @@ pub fn human(r: &AnalyzeReport) -> String {
     sensors_table(r, &mut s);
     let _ = writeln!(
         s,
-        "failure sets: exhaustive up to {} per m, else up to {} sampled (seed {}; at least {}, stopping once SE(E_R) ≤ {:e}·E_R); rank rule: {}",
+        "failure sets: exhaustive up to {} per m, else up to {} sampled (seed {}), at least {} and stopping once SE(E_R) ≤ {:e}·E_R; rank rule: {}",
         r.options.sweep.limit,
         r.options.sweep.limit,
         r.options.sweep.seed,
