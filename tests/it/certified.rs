@@ -402,10 +402,30 @@ fn exact_arrays_with_extreme_sigma_agree() {
         let v = analyze_ok(&tmp("tt.toml", &t), &[]);
         assert!(v["by_failures"][0]["er_f64"].is_number());
     }
+    // 6S with σ = 0.001 on c: as a family its exact E_R(6,2)²(u) (degree 16, 130-bit
+    // coefficients) is past the work budget of exact analysis (docs/input.md), so it is
+    // refused with the reason and the way round (exit 2, not 1); in f64 at an angle, as
+    // the message says, it is analysed.
     let six = std::fs::read_to_string(data("6S.toml")).unwrap();
     let t = six.replacen("name = \"c\"", "name = \"c\"\nsigma = 0.001", 1);
     assert_ne!(t, six);
-    analyze_ok(&tmp("6s.toml", &t), &[]);
+    let out = run(&["analyze", tmp("6s.toml", &t).to_str().unwrap(), "--json"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("work budget") && err.contains("float"),
+        "{err}"
+    );
+    let f = t
+        .replacen(
+            "axis = [\"s\", \"0\", \"c\"]",
+            "axis = [\"s\", 0.0, \"c\"]",
+            1,
+        )
+        .replacen("name = \"6S\"", "name = \"6S\"\nalpha_deg = 35", 1);
+    assert_ne!(f, t);
+    let v = analyze_ok(&tmp("6s_f64.toml", &f), &[]);
+    assert!(v["by_failures"][2]["er_f64"].is_number());
 }
 
 /// The κ-scaled tolerance of the SVD route: tight for a well-conditioned set, wider in

@@ -229,6 +229,54 @@ fn closed_stdout_is_refused() {
     );
 }
 
+/// A standard output that cannot take the result (a full device) is exit 2 with a
+/// message, not exit 1 or silence.
+#[test]
+fn full_stdout_is_exit_2_with_a_message() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // no /dev/full on this system: nothing to test
+    };
+    let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .arg("verify")
+        .stdout(full)
+        .output()
+        .expect("redimu runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("standard output"), "no message: {err}");
+}
+
+/// A target folder that cannot be created (below /proc, which no user, root
+/// included, can write) is exit 2 naming the path, before any work, nothing written.
+#[test]
+fn an_unwritable_target_folder_is_exit_2_naming_it() {
+    if !Path::new("/proc/self").exists() {
+        return; // no procfs: nothing to test
+    }
+    for args in [
+        &["plot", "--out", "/proc/redimu-figures"][..],
+        &[
+            "derive",
+            "--out",
+            "/proc/redimu-proofs",
+            "--errata",
+            "/proc/redimu-errata.md",
+        ][..],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args(args)
+            .output()
+            .expect("redimu runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("/proc"),
+            "{args:?}: the folder is not named: {err}"
+        );
+        assert!(out.stdout.is_empty(), "{args:?}: output on a refusal");
+    }
+}
+
 /// A FIFO as input is refused without blocking; as a target it is left alone;
 /// a symbolic link is not followed over.
 #[test]

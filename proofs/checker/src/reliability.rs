@@ -210,7 +210,10 @@ pub(crate) fn eq27(c: &Checker, deps: &[String]) -> R<&'static str> {
     for x in cases {
         let (n, m) = (int(s(x, "n")?)?, int(s(x, "m")?)?);
         ensure(m < n && n <= 12, "m ≥ n, or n > 12")?;
-        ensure(!seen.contains(&(n, m)), format!("the case n = {n}, m = {m} twice"))?;
+        ensure(
+            !seen.contains(&(n, m)),
+            format!("the case n = {n}, m = {m} twice"),
+        )?;
         seen.push((n, m));
         let sets: Vec<Vec<usize>> = (0u32..1 << n)
             .filter(|k| k.count_ones() as usize <= m)
