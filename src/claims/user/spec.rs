@@ -649,9 +649,10 @@ fn claim(
             },
         }
     };
-    let failed = |a: usize| -> Result<Vec<usize>> {
+    // The sensors a list names in array `a`, each once, in the order given.
+    let sensors = |a: usize, list: &[Spanned<String>]| -> Result<Vec<usize>> {
         let mut out = Vec::new();
-        for f in d.failed.iter().flatten() {
+        for f in list {
             let j = arrays[a].array.index(f.get_ref()).ok_or_else(|| {
                 at(
                     f.span(),
@@ -666,6 +667,10 @@ fn claim(
             }
             out.push(j);
         }
+        Ok(out)
+    };
+    let failed = |a: usize| -> Result<Vec<usize>> {
+        let mut out = sensors(a, d.failed.as_deref().unwrap_or(&[]))?;
         if arrays[a].array.n() < out.len() + 3 {
             return Err(at(
                 kspan.clone(),
@@ -980,22 +985,7 @@ fn claim(
                 None => Vec::new(),
                 Some(list) => {
                     let a = one_array("fdi with removed")?;
-                    let mut out = Vec::new();
-                    for f in list {
-                        let j = arrays[a].array.index(f.get_ref()).ok_or_else(|| {
-                            at(
-                                f.span(),
-                                format!("array '{}' has no sensor '{}'", arrays[a].id, f.get_ref()),
-                            )
-                        })?;
-                        if out.contains(&j) {
-                            return Err(at(
-                                f.span(),
-                                format!("sensor '{}' named twice", f.get_ref()),
-                            ));
-                        }
-                        out.push(j);
-                    }
+                    let mut out = sensors(a, list)?;
                     out.sort_unstable();
                     out
                 }
