@@ -17,18 +17,9 @@ pub fn was_closed() -> bool {
 
 #[cfg(target_os = "linux")]
 mod probe {
-    use std::os::raw::c_int;
-
-    extern "C" {
-        fn fcntl(fd: c_int, cmd: c_int, ...) -> c_int;
-    }
-
-    /// `F_GETFD` of Linux's `fcntl.h`.
-    const F_GETFD: c_int = 1;
-
     extern "C" fn probe() {
         // SAFETY: fcntl with F_GETFD only reads the descriptor flags of fd 1.
-        let flags = unsafe { fcntl(1, F_GETFD) };
+        let flags = unsafe { libc::fcntl(1, libc::F_GETFD) };
         super::CLOSED.store(flags == -1, std::sync::atomic::Ordering::Relaxed);
     }
 

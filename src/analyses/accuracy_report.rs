@@ -399,28 +399,27 @@ fn by_failures_of(
         }
         _ => (None, None),
     };
-    let float = match (&er2, &er2_tower) {
-        (Some(f), _) if with_float => {
-            let exact = |s: &Q, _: &Q| f.eval(&(s.clone() * s)).map(|v| v.to_f64());
-            Some(float_check(
-                arr,
-                m,
-                &exact,
-                &singular,
-                w.map(|w| w.sigma_f64),
-            )?)
-        }
-        (None, Some(t)) if with_float => {
-            let exact = |s: &Q, c: &Q| t.eval_exact(s, c).map(|v| v.to_f64());
-            Some(float_check(
-                arr,
-                m,
-                &exact,
-                &singular,
-                w.map(|w| w.sigma_f64),
-            )?)
-        }
+    // The exact E_R² at (s, c) that the float route is compared with: the rational
+    // function of u = s², or the α-ring form over the tower.
+    type Exact<'a> = Box<dyn Fn(&Q, &Q) -> crate::algebra::Result<f64> + 'a>;
+    let exact: Option<Exact> = match (&er2, &er2_tower) {
+        (Some(f), _) => Some(Box::new(|s: &Q, _: &Q| {
+            f.eval(&(s.clone() * s)).map(|v| v.to_f64())
+        })),
+        (None, Some(t)) => Some(Box::new(|s: &Q, c: &Q| {
+            t.eval_exact(s, c).map(|v| v.to_f64())
+        })),
         _ => None,
+    };
+    let float = match exact.filter(|_| with_float) {
+        Some(exact) => Some(float_check(
+            arr,
+            m,
+            &*exact,
+            &singular,
+            w.map(|w| w.sigma_f64),
+        )?),
+        None => None,
     };
     Ok(ByFailures {
         m,

@@ -235,7 +235,8 @@ pub fn human(r: &DesignReport) -> String {
     s
 }
 
-fn f(x: Option<f64>) -> Value {
+/// A number, or JSON null where there is none.
+pub(super) fn f(x: Option<f64>) -> Value {
     x.map_or(Value::Null, |v| json!(v))
 }
 

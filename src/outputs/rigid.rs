@@ -1,6 +1,7 @@
 //! `redimu optimize FILE --rigid`: the rigid-triad search as text and JSON, and the
 //! best orientations as an array file of `[[triad]]`s.
 
+use super::optimize::f;
 use crate::analyses::design::rigid::RigidReport;
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -102,10 +103,6 @@ pub fn human(r: &RigidReport) -> String {
         }
     }
     s
-}
-
-fn f(x: Option<f64>) -> Value {
-    x.map_or(Value::Null, |v| json!(v))
 }
 
 /// The JSON document.
