@@ -62,7 +62,11 @@ fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec) {
     ));
     let name = format!("{scope}/{}", a.id);
     d.cert(&cert::axes(&name, &a.array.sensors, &a.array.h));
-    d.cert(&cert::unit(&name));
+    d.cert(&cert::unit(
+        &name,
+        &a.array.sensors,
+        &vec![[true; 3]; a.array.sensors.len()],
+    ));
     let (g, _, _, _) = cert::gram(&name, &a.array.sensors, &[], &a.array.h);
     d.cert(&g);
 }

@@ -14,6 +14,8 @@ use num_traits::{One, Zero};
 use serde_json::Value;
 use std::collections::HashMap;
 
+#[path = "beta.rs"]
+mod beta;
 #[path = "order.rs"]
 mod order;
 #[path = "parity.rs"]
@@ -57,6 +59,8 @@ pub(crate) enum Fact {
     Axes {
         sensors: Vec<String>,
         h: Mat,
+        /// Which components the root gives (the others solved by unit length).
+        given: Vec<[bool; 3]>,
     },
     Printed {
         text: String,
@@ -94,6 +98,11 @@ pub(crate) enum Fact {
         value: Num,
     },
     Rank(crate::rank::Rank),
+    /// Per relation, the zeros w = sin²(β/2) of its conditions in (0, 1)
+    /// (None: every β).
+    Beta {
+        relations: Vec<(String, Option<Vec<Num>>)>,
+    },
     Verdict,
     Done,
 }
@@ -334,7 +343,7 @@ impl<'a> Checker<'a> {
 
     pub(crate) fn axes(&self, deps: &[String]) -> R<(Vec<String>, Mat)> {
         match self.one(deps, "axes")? {
-            Fact::Axes { sensors, h } => Ok((sensors.clone(), h.clone())),
+            Fact::Axes { sensors, h, .. } => Ok((sensors.clone(), h.clone())),
             _ => Err("not axes".into()),
         }
     }
@@ -355,7 +364,14 @@ impl<'a> Checker<'a> {
 
     fn check(&mut self, v: &Value, deps: &[String]) -> R<Fact> {
         match s(v, "kind")? {
-            "axes" => check_axes(v),
+            "axes" => {
+                let b = crate::axes::build(v)?;
+                Ok(Fact::Axes {
+                    sensors: b.sensors,
+                    h: b.h,
+                    given: b.given,
+                })
+            }
             "printed" => {
                 let text = v["expr"].as_str().unwrap_or("").to_string();
                 let value = expr::frac(&text).ok();
@@ -371,8 +387,12 @@ impl<'a> Checker<'a> {
                     about,
                 })
             }
+            // |h_i|² = 1 identically, and the components the root gives and
+            // those unit length solved are the ones listed
             "unit" => {
-                let (_, h) = self.axes(deps)?;
+                let Fact::Axes { sensors, h, given } = self.one(deps, "axes")? else {
+                    return Err("not axes".into());
+                };
                 for (k, r) in h.iter().enumerate() {
                     let len = r.iter().fold(Alpha::default(), |a, x| a.add(&x.mul(x)));
                     ensure(
@@ -380,6 +400,17 @@ impl<'a> Checker<'a> {
                         format!("axis {} is not of unit length", k + 1),
                     )?;
                 }
+                let built = crate::axes::Built {
+                    sensors: sensors.clone(),
+                    h: Vec::new(),
+                    given: given.clone(),
+                };
+                let (g, solved) = crate::axes::components(&built);
+                ensure(strs(&v["given"])? == g, "not the components the root gives")?;
+                ensure(
+                    strs(&v["solved"])? == solved,
+                    "not the components unit length solves",
+                )?;
                 Ok(Fact::Done)
             }
             "gram" => {
@@ -430,6 +461,7 @@ impl<'a> Checker<'a> {
             "residual" => self.check_residual(v, deps),
             "reliability" => self.check_reliability(v, deps),
             "rank" => crate::rank::check_rank(self, v, deps),
+            "beta" => self.check_beta(v, deps),
             "verdict" => self.check_verdict(v, deps),
             k => Err(format!("unknown kind '{k}'")),
         }
@@ -843,6 +875,7 @@ impl<'a> Checker<'a> {
                 }
             }
             r if order::RULES.contains(&r) => self.decide_order(r, v, deps)?,
+            r if beta::RULES.contains(&r) => self.decide_beta(deps)?,
             r if parity::RULES.contains(&r) => self.decide_parity(r, v, deps)?,
             r => crate::rules::decide(self, r, deps)?,
         };
@@ -882,18 +915,6 @@ pub(crate) fn poly_alpha(p: &QPoly) -> Alpha {
     p.0.iter().rev().fold(Alpha::default(), |acc, c| {
         acc.mul(&u).add(&Alpha::num(Num::rat(c.clone())))
     })
-}
-
-fn check_axes(v: &Value) -> R<Fact> {
-    let sensors = strs(&v["sensors"])?;
-    let h = matrix(&v["rows"])?;
-    ensure(h.len() == sensors.len(), "one row per sensor expected")?;
-    ensure(h.iter().all(|r| r.len() == 3), "three columns expected")?;
-    let mut names = sensors.clone();
-    names.sort();
-    names.dedup();
-    ensure(names.len() == sensors.len(), "sensor names repeat")?;
-    Ok(Fact::Axes { sensors, h })
 }
 
 /// The rows left after the named sensors failed.

@@ -4,6 +4,11 @@
 //! product := unary (('*'|'/') unary)*; unary := '-' unary | power;
 //! power := atom ('^' integer)?; atom := integer | name | sqrt(sum) | (sum).
 //! `root(...)` is not accepted: no committed certificate uses it.
+//!
+//! The parser evaluates into any [`Val`]: [`Frac`] (quotients of the α-ring)
+//! for every certificate, and the linear forms of `beta.rs` for the 5S axes
+//! with β as a parameter. Names other than u, R, s, c are looked up in the
+//! constants a root binds ([`frac_with`]).
 
 use crate::poly::QPoly;
 use crate::ring::{Alpha, Frac};
@@ -11,12 +16,58 @@ use crate::tower::{sqrt, Num};
 use num_bigint::BigInt;
 use num_rational::BigRational as Q;
 
-struct P<'a> {
-    s: &'a [u8],
-    i: usize,
+/// A value the parser computes with: a ring with a partial division and a
+/// square root of constants.
+pub trait Val: Sized + Clone {
+    /// An integer.
+    fn int(n: BigInt) -> Self;
+    /// Sum.
+    fn add(&self, o: &Self) -> Result<Self, String>;
+    /// Negation.
+    fn neg(&self) -> Self;
+    /// Product.
+    fn mul(&self, o: &Self) -> Result<Self, String>;
+    /// Quotient.
+    fn div(&self, o: &Self) -> Result<Self, String>;
+    /// √x of a constant x ≥ 0.
+    fn sqrt(&self) -> Result<Self, String>;
 }
 
-impl P<'_> {
+impl Val for Frac {
+    fn int(n: BigInt) -> Frac {
+        Frac::of(Alpha::num(Num::rat(Q::from_integer(n))))
+    }
+    fn add(&self, o: &Frac) -> Result<Frac, String> {
+        Frac::add(self, o)
+    }
+    fn neg(&self) -> Frac {
+        Frac::neg(self)
+    }
+    fn mul(&self, o: &Frac) -> Result<Frac, String> {
+        Frac::mul(self, o)
+    }
+    fn div(&self, o: &Frac) -> Result<Frac, String> {
+        Frac::div(self, o)
+    }
+    fn sqrt(&self) -> Result<Frac, String> {
+        let x = self
+            .whole()
+            .and_then(|a| a.as_num())
+            .ok_or("sqrt of a non-constant")?;
+        Ok(Frac::of(Alpha::num(sqrt(&x)?)))
+    }
+}
+
+/// The value of a name, when it has one.
+pub type Names<'n, V> = &'n dyn Fn(&str) -> Option<V>;
+
+struct P<'a, 'n, V> {
+    s: &'a [u8],
+    i: usize,
+    names: Names<'n, V>,
+}
+
+impl<V: Val> P<'_, '_, V> {
     fn ws(&mut self) {
         while self.i < self.s.len() && self.s[self.i] == b' ' {
             self.i += 1;
@@ -34,7 +85,7 @@ impl P<'_> {
             false
         }
     }
-    fn sum(&mut self) -> Result<Frac, String> {
+    fn sum(&mut self) -> Result<V, String> {
         let mut a = self.product()?;
         loop {
             if self.eat(b'+') {
@@ -46,7 +97,7 @@ impl P<'_> {
             }
         }
     }
-    fn product(&mut self) -> Result<Frac, String> {
+    fn product(&mut self) -> Result<V, String> {
         let mut a = self.unary()?;
         loop {
             if self.eat(b'*') {
@@ -58,7 +109,7 @@ impl P<'_> {
             }
         }
     }
-    fn unary(&mut self) -> Result<Frac, String> {
+    fn unary(&mut self) -> Result<V, String> {
         if self.eat(b'-') {
             return Ok(self.unary()?.neg());
         }
@@ -69,7 +120,7 @@ impl P<'_> {
             if k > 64 {
                 return Err("exponent too large".into());
             }
-            let mut r = Frac::of(Alpha::int(1));
+            let mut r = V::int(1.into());
             for _ in 0..k {
                 r = r.mul(&base)?;
             }
@@ -88,7 +139,7 @@ impl P<'_> {
         }
         Ok(String::from_utf8_lossy(&self.s[st..self.i]).into_owned())
     }
-    fn atom(&mut self) -> Result<Frac, String> {
+    fn atom(&mut self) -> Result<V, String> {
         match self.peek() {
             Some(b'(') => {
                 self.i += 1;
@@ -101,7 +152,7 @@ impl P<'_> {
             Some(c) if c.is_ascii_digit() => {
                 let d = self.digits()?;
                 let n: BigInt = d.parse().map_err(|_| "bad integer")?;
-                Ok(Frac::of(Alpha::num(Num::rat(Q::from_integer(n)))))
+                Ok(V::int(n))
             }
             Some(c) if c.is_ascii_alphabetic() => {
                 let st = self.i;
@@ -117,32 +168,40 @@ impl P<'_> {
                     if !self.eat(b')') {
                         return Err("')' expected after sqrt(".into());
                     }
-                    let x = v
-                        .whole()
-                        .and_then(|a| a.as_num())
-                        .ok_or("sqrt of a non-constant")?;
-                    return Ok(Frac::of(Alpha::num(sqrt(&x)?)));
+                    return v.sqrt();
                 }
-                Alpha::var(&name)
-                    .map(Frac::of)
-                    .ok_or_else(|| format!("unknown name '{name}'"))
+                (self.names)(&name).ok_or_else(|| format!("unknown name '{name}'"))
             }
             _ => Err(format!("unexpected text at column {}", self.i + 1)),
         }
     }
 }
 
-/// Parses an expression into a quotient of α-ring elements.
-pub fn frac(text: &str) -> Result<Frac, String> {
+/// Parses an expression into a value of `V`, names looked up in `names`.
+pub fn eval<V: Val>(text: &str, names: Names<V>) -> Result<V, String> {
     let mut p = P {
         s: text.as_bytes(),
         i: 0,
+        names,
     };
     let v = p.sum().map_err(|e| format!("'{text}': {e}"))?;
     if p.peek().is_some() {
         return Err(format!("'{text}': unexpected text at column {}", p.i + 1));
     }
     Ok(v)
+}
+
+/// Parses an expression into a quotient of α-ring elements (names u, R, s, c).
+pub fn frac(text: &str) -> Result<Frac, String> {
+    eval(text, &|n| Alpha::var(n).map(Frac::of))
+}
+
+/// Like [`frac`], with the constants `consts` bound besides u, R, s, c.
+pub fn frac_with(text: &str, consts: &[(String, Frac)]) -> Result<Frac, String> {
+    eval(text, &|n| match consts.iter().find(|(k, _)| k == n) {
+        Some((_, v)) => Some(v.clone()),
+        None => Alpha::var(n).map(Frac::of),
+    })
 }
 
 /// An element of the α-ring (no division by a non-constant).

@@ -4,6 +4,7 @@
 //! reading of every certificate kind ([`check`]) are its own, deliberately
 //! plain. See README.md for the trusted base.
 
+mod axes;
 pub mod check;
 pub mod expr;
 pub mod inverse;

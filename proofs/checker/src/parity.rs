@@ -20,38 +20,41 @@ mod fdi;
 use fdi::Ability;
 
 /// One relation r of a system with rᵀH, recomputed by its residual certificate.
-struct Relation {
-    name: String,
-    r: Vec<Alpha>,
-    res: Vec<Alpha>,
-    zero: bool,
+pub(super) struct Relation {
+    pub(super) name: String,
+    pub(super) r: Vec<Alpha>,
+    pub(super) res: Vec<Alpha>,
+    pub(super) zero: bool,
 }
 
 /// The exact u of (0, 1) where every component of rᵀH vanishes. A zero of
-/// x = A + B·s + C·c + D·s·c is a root of its norm x·x̄ₛ·x̄_c·x̄ₛ_c, a
-/// polynomial in u; the candidates are the roots in (0, 1) of the gcd of the
-/// norms, solved exactly (degree ≤ 2 after the square-free part) and each
+/// x = A + B·s + C·c + D·s·c is a root of its norm to Q ([`Alpha::norm_q`]),
+/// a polynomial in u; the candidates are the roots in (0, 1) of the gcd of
+/// the norms, solved exactly (degree ≤ 2 after the square-free part and
+/// without the factors u and 1 − u of the ends) and each
 /// tested in the tower.
-fn zeros(xs: &[Alpha]) -> R<Vec<Num>> {
+pub(super) fn zeros(xs: &[Alpha]) -> R<Vec<Num>> {
     let mut g: Option<QPoly> = None;
     for x in xs {
         if x.is_zero()? {
             continue;
         }
-        let norm = x
-            .mul(&x.conj(true, false))
-            .mul(&x.conj(false, true))
-            .mul(&x.conj(true, true));
-        let p = norm
-            .as_qpoly()
-            .ok_or("rᵀH is not over Q: where it vanishes is not decided here")?;
+        let p = x
+            .norm_q()
+            .ok_or("the norm of rᵀH has parts in s, c: where it vanishes is not decided here")?;
         g = Some(match g {
             None => p,
             Some(q) => gcd(&q, &p),
         });
     }
     let g = g.ok_or("rᵀH is identically 0")?;
-    let sf = g.divrem(&gcd(&g, &g.derivative())).0;
+    let mut sf = g.divrem(&gcd(&g, &g.derivative())).0;
+    // the ends u = 0 and u = 1 are no candidates: divide their factors out
+    for end in [Q::from_integer(0.into()), Q::from_integer(1.into())] {
+        if sf.degree() > 0 && sf.eval(&end) == Q::from_integer(0.into()) {
+            sf = sf.divrem(&QPoly(vec![-end, Q::from_integer(1.into())])).0;
+        }
+    }
     if roots_in_unit(&sf) == 0 {
         return Ok(Vec::new());
     }
@@ -136,7 +139,7 @@ fn rank_at_least(m: &[Vec<Alpha>], k: usize) -> R<bool> {
 impl Checker<'_> {
     /// The relations of `sys` the verdict rests on: every residual
     /// certificate of that system in the documents, and at least one.
-    fn relations(&self, deps: &[String], sys: &str) -> R<Vec<Relation>> {
+    pub(super) fn relations(&self, deps: &[String], sys: &str) -> R<Vec<Relation>> {
         let mine = |id: &str| scope(id).split(':').next() == Some(sys);
         let all = self
             .certs

@@ -159,6 +159,26 @@ impl Alpha {
         }
         r
     }
+    /// The norm down to Q: N = x·x̄ₛ·x̄_c·x̄ₛ_c (a polynomial in u over the
+    /// tower), then N·N̄ under g_k → −g_k for the last generator k its
+    /// coefficients use, until they are rational. Every zero of x in
+    /// 0 < u < 1 is a root of it; None when the parts s, c, s·c of N are not 0.
+    pub fn norm_q(&self) -> Option<QPoly> {
+        let n = self
+            .mul(&self.conj(true, false))
+            .mul(&self.conj(false, true))
+            .mul(&self.conj(true, true));
+        if n.parts[1..].iter().any(|p| !p.is_empty()) {
+            return None;
+        }
+        let mut p = n.parts[0].clone();
+        while let Some(k) = p.iter().filter_map(|c| c.top()).max() {
+            let q: UPoly = p.iter().map(|c| c.flip(k)).collect();
+            p = umul(&p, &q);
+        }
+        let c: Option<Vec<Q>> = p.iter().map(|x| x.as_rat()).collect();
+        Some(QPoly(c?).trim())
+    }
     /// Product by a tower constant.
     pub fn scale(&self, x: &Num) -> Alpha {
         self.mul(&Alpha::num(x.clone()))

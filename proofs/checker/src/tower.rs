@@ -263,6 +263,27 @@ impl Num {
     pub fn is_zero(&self) -> Result<bool, String> {
         Ok(self.sign()? == 0)
     }
+    /// The last generator the number uses, if any.
+    pub fn top(&self) -> Option<u32> {
+        self.terms
+            .keys()
+            .filter(|m| **m != 0)
+            .map(|m| 31 - m.leading_zeros())
+            .max()
+    }
+    /// The image under g_k → −g_k. For numbers that use no generator after
+    /// g_k this is a field automorphism of Q(g_0, …, g_k) fixing
+    /// Q(g_0, …, g_(k−1)), since g_k² lies there and g_k does not ([`sqrt`]
+    /// denests first): so x·x̄ lies in the smaller field.
+    pub fn flip(&self, k: u32) -> Num {
+        Num {
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, q)| (*m, if m & (1 << k) != 0 { -q } else { q.clone() }))
+                .collect(),
+        }
+    }
     /// A float near the number (for the printed-degree rules only).
     pub fn to_f64(&self) -> Result<f64, String> {
         let iv = self.enclose(64)?;

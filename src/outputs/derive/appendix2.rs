@@ -100,6 +100,12 @@ fn claim_certs(run: &Run, id: &str, residuals: &[(&str, String)]) -> Result<Stri
             let sys = vec!["4S-1", "4S-2", "4S-3", "5S"];
             ("identically", sys.clone(), of(&sys), String::new())
         }
+        "app2.5S-beta" => (
+            "beta",
+            vec!["5S"],
+            vec!["beta:5S".into(), "paper:app2.5S-beta".into()],
+            beta_certs(&of(&["5S"]))?,
+        ),
         "app2.6S-alpha" => {
             let mut r = of(&["6S"]);
             r.push(six_u.clone());
@@ -139,6 +145,34 @@ fn claim_certs(run: &Run, id: &str, residuals: &[(&str, String)]) -> Result<Stri
         fields,
     )));
     Ok(out)
+}
+
+/// `beta:5S` (the conditions of each 5S relation on β, with β a parameter
+/// of the stated axes, and their zeros w = sin²(β/2)) and the printed root
+/// of the claim: β = 72° (eq 19).
+fn beta_certs(residuals: &[String]) -> Result<String> {
+    let mut arr = crate::array::systems::system("5S")?;
+    let mut rows = Vec::new();
+    for r in crate::paper::parity::relations("5S") {
+        let b = crate::analyses::parity_beta::check_beta(&mut arr, r)?;
+        let (valid, zeros): (&str, Vec<String>) = match &b.validity {
+            Vanishing::Identically => ("every β", Vec::new()),
+            Vanishing::Never => ("never", Vec::new()),
+            Vanishing::At(z) => ("at", z.iter().map(|a| a.u.to_string()).collect()),
+        };
+        rows.push(json!({"relation": b.name, "valid": valid, "zeros": zeros,
+            "conditions": b.conditions.iter().map(|x| x.to_string()).collect::<Vec<_>>()}));
+    }
+    let mut on = vec![cert::axes_id("5S")];
+    on.extend(residuals.iter().cloned());
+    let beta = json!({"kind": "beta", "id": "beta:5S", "rests_on": on, "system": "5S",
+        "half_angle": "s = sin(β/2), c = cos(β/2), u = sin²(β/2)", "relations": rows});
+    let root = cert::printed_fields(
+        "app2.5S-beta",
+        "β the 5S relations are stated for (eq 19)",
+        json!({"degrees": crate::paper::systems::BETA_72.degrees, "about": "5S"}),
+    );
+    Ok(cert::block(&beta) + &cert::block(&root))
 }
 
 /// The paper's FDI statements of a family (`4S`, `5S`, `6S`) as a root:

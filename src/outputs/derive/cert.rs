@@ -10,9 +10,9 @@
 //!
 //! | kind | id | rests on | fields | what the checker does |
 //! |---|---|---|---|---|
-//! | `axes` | `axes:SYS` | — | sensors, rows | parses H |
+//! | `axes` | `axes:SYS` | — | sensors, stated (constants, angle, equal_dots) or rows | builds H from the stated components (silent ones by unit length) or parses the rows |
 //! | `printed` | `paper:KEY` | — | expr | parses the paper's expression |
-//! | `unit` | `unit:SYS` | axes | — | every row of H has squared length 1 |
+//! | `unit` | `unit:SYS` | axes | given, solved | every row of H has squared length 1; the components given and solved |
 //! | `gram` | `gram:SYS:SET` | axes | failed, G, adj, det | recomputes G = HᵀH, adj, det of the rows left |
 //! | `er2` | `er2:SYS:m` | axes | m, sets (failed, det, trace_adj), closed_form | enumerates the sets, recomputes det, tr adj, and Σ tr adj/det = C(n,m)·closed_form |
 //! | `gcd` | `gcd:SYS:m` | er2 | a, b, g, s, t | a, b are the closed form's parts; s·a + t·b = g, g constant |
@@ -22,6 +22,7 @@
 //! | `minimum` | `minimum:SYS:m` | er2, sturm, values | minimizers, value | every critical point valued, the least one, the limits at the ends |
 //! | `residual` | `residual:SYS:REL` | axes | r, residual, valid, at_u | recomputes rᵀH; zero identically or at u |
 //! | `reliability` | `reliability:SYS` | axes | working, polynomial | recomputes which sets span and Σ R^(n−k)(1−R)^k |
+//! | `beta` | `beta:5S` | axes, residuals | relations (conditions, valid, zeros) | the root read with β a parameter: conditions Σ rᵢAᵢₖ = Σ rᵢBᵢₖ = 0 and their zeros |
 //! | `rank` | `rank:SYS` | axes | sets (failed, det, zeros) | every set keeping ≥ 3 sensors: det G, ≢ 0 or not, and every zero 0 < u < 1 |
 //! | `verdict` | `claim:ID` | facts | claim, rule, verdict (and the rule's fields: cases, criterion, reference, systems, …) | decides the claim by its rule from the facts |
 
@@ -52,10 +53,23 @@ pub fn axes_id(system: &str) -> String {
     format!("axes:{system}")
 }
 
-/// `axes`: the root of a system, its input axes as the defining equations give them.
+/// `axes` of a user's array: the root of its chain, its rows as given.
 pub fn axes(system: &str, sensors: &[String], h: &Matrix<AlphaPoly<Surd>>) -> Value {
     json!({"kind": "axes", "id": axes_id(system), "rests_on": [], "system": system,
            "sensors": sensors, "rows": rows(h)})
+}
+
+/// `axes` of a system of the paper: what the paper states, no H. `stated`
+/// has a row per sensor of three components, each `{"expr", "source"}` or
+/// null where the equations are silent; `extra` adds `constants`, `angle`
+/// and `equal_dots` where the paper states them. The checker builds H.
+pub fn axes_stated(system: &str, sensors: &[String], stated: Value, extra: Value) -> Value {
+    let mut v = json!({"kind": "axes", "id": axes_id(system), "rests_on": [], "system": system,
+           "sensors": sensors, "stated": stated});
+    if let (Some(o), Value::Object(f)) = (v.as_object_mut(), extra) {
+        o.extend(f);
+    }
+    v
 }
 
 /// `printed`: a root, a formula or number as the paper prints it, and the
@@ -82,9 +96,23 @@ pub fn printed_fields(key: &str, what: &str, fields: Value) -> Value {
     v
 }
 
-/// `unit`: every axis of the system has length 1.
-pub fn unit(system: &str) -> Value {
-    json!({"kind": "unit", "id": format!("unit:{system}"), "rests_on": [axes_id(system)], "system": system})
+/// `unit`: every axis of the system has length 1; `given[i][k]` says whether
+/// the root gives component x(k+1) of sensor i (else unit length solved it),
+/// listed as `SENSOR:xK` in `given` and `solved`.
+pub fn unit(system: &str, sensors: &[String], given: &[[bool; 3]]) -> Value {
+    let (mut g, mut solved) = (Vec::new(), Vec::new());
+    for (name, row) in sensors.iter().zip(given) {
+        for (k, x) in row.iter().enumerate() {
+            let c = format!("{name}:x{}", k + 1);
+            if *x {
+                g.push(c);
+            } else {
+                solved.push(c);
+            }
+        }
+    }
+    json!({"kind": "unit", "id": format!("unit:{system}"), "rests_on": [axes_id(system)],
+           "system": system, "given": g, "solved": solved})
 }
 
 /// `verdict`: a claim decided by `rule` from the certificates it rests on.

@@ -38,6 +38,70 @@ fn rank(name: &str) -> Result<Value> {
     )
 }
 
+/// `axes:SYS`: what §3 states of a system's axes (the root of its chain):
+/// per sensor and body axis the printed expression with its source, or null
+/// where the equations are silent; for 5S the constants of β = 72° (eq 19)
+/// and for 4S No3 and 5S the equal dot products of eqs (8) and (12).
+fn stated_root(name: &str) -> Result<Value> {
+    use crate::paper::systems::{self as paper, BETA_72};
+    let info = paper::system(name)
+        .ok_or_else(|| Error::Inconsistency(format!("no system {name}")))?;
+    let n = info.sensors.len();
+    let idx = |s: &str| info.sensors.iter().position(|x| *x == s);
+    let mut stated = vec![vec![Value::Null; 3]; n];
+    let mut put = |sensor: &str, k: usize, expr: &str, source: String| -> Result<()> {
+        let i = idx(sensor)
+            .ok_or_else(|| Error::Inconsistency(format!("{name} has no sensor {sensor}")))?;
+        stated[i][k] = json!({"expr": expr, "source": source});
+        Ok(())
+    };
+    let mut extra = json!({});
+    if let Some(def) = paper::SKEWED.iter().find(|d| d.system == name) {
+        for a in def.prose_axes {
+            for (k, x) in a.axis.iter().enumerate() {
+                put(a.sensor, k, x, format!("prose, {}", info.section))?;
+            }
+        }
+        for d in def.equations {
+            put(d.sensor, d.axis as usize - 1, d.expr, format!("eq ({})", d.equation))?;
+        }
+        if let Some(e) = def.equal_dots {
+            let pairs: Vec<[&str; 2]> = e.pairs.iter().map(|(a, b)| [*a, *b]).collect();
+            extra["equal_dots"] = json!({"equation": e.equation, "pairs": pairs});
+        }
+        if name == "5S" {
+            extra["angle"] = json!({"symbol": "β", "degrees": BETA_72.degrees, "source": "eq (19)"});
+            extra["constants"] = json!([
+                {"name": "cb", "means": "cos β", "value": BETA_72.cb},
+                {"name": "sb", "means": "sin β", "value": BETA_72.sb},
+                {"name": "ch", "means": "cos(β/2)", "value": BETA_72.ch},
+                {"name": "sh", "means": "sin(β/2)", "value": BETA_72.sh},
+            ]);
+        }
+    } else {
+        let orth = paper::ORTHOGONAL
+            .iter()
+            .find(|o| o.system == name)
+            .ok_or_else(|| Error::Inconsistency(format!("no axes of {name}")))?;
+        for a in orth.axes {
+            for (k, x) in a.axis.iter().enumerate() {
+                put(a.sensor, k, x, format!("Fig. {}, {}", info.figure, info.section))?;
+            }
+        }
+    }
+    let sensors: Vec<String> = info.sensors.iter().map(|s| s.to_string()).collect();
+    Ok(cert::axes_stated(name, &sensors, json!(stated), extra))
+}
+
+/// Which components of each row §3 states (the others unit length solves).
+fn given_components(name: &str) -> Result<Vec<[bool; 3]>> {
+    let g = crate::array::systems::given_axes(name)?;
+    Ok(g.rows
+        .iter()
+        .map(|r| [r[0].is_some(), r[1].is_some(), r[2].is_some()])
+        .collect())
+}
+
 /// The number of failures a skewed system is said to survive (§3).
 fn tolerated_count(name: &str) -> Result<usize> {
     match crate::paper::systems::system(name).map(|s| s.tolerance) {
@@ -157,7 +221,7 @@ fn tolerance_table(d: &mut Doc, run: &Run, name: &str, max_m: usize) -> Result<(
 pub fn document(run: &Run) -> Result<String> {
     let mut d = Doc::new(
         "§3 Geometry of the arrays",
-        "Each skewed array is built from the dot products of its defining equations (eqs 1–22), each missing component fixed by unit length; the orthogonal arrays are the body axes. Entries are polynomials in $s = \\sin\\alpha$, $c = \\cos\\alpha$ (5S also uses the constants of $\\beta = 72°$). Each array is followed by its `axes` certificate (the root of every chain of certificates about it) a `unit` certificate (every row has squared length 1) and a `rank` certificate (every failure set that keeps three sensors, its $\\det G$ and the angles $0 < u < 1$ where it vanishes).",
+        "Each skewed array is built from the dot products of its defining equations (eqs 1–22), each missing component fixed by unit length; the orthogonal arrays are the body axes. Entries are polynomials in $s = \\sin\\alpha$, $c = \\cos\\alpha$ (5S also uses the constants of $\\beta = 72°$). Each array is followed by its `axes` certificate (the root of every chain of certificates about it: what the paper states, per sensor and body axis the printed expression and its equation, or nothing where the equations are silent, from which the checker builds $H$ itself), a `unit` certificate (every row has squared length 1; which components were given and which solved by unit length) and a `rank` certificate (every failure set that keeps three sensors, its $\\det G$ and the angles $0 < u < 1$ where it vanishes).",
     );
     d.h(2, "The ten arrays");
     for name in SYSTEM_NAMES {
@@ -169,8 +233,8 @@ pub fn document(run: &Run) -> Result<String> {
             matrix(&arr.h),
             lens.iter().map(|x| x.tex()).collect::<Vec<_>>().join(", ")
         ));
-        d.cert(&cert::axes(name, &arr.sensors, &arr.h));
-        d.cert(&cert::unit(name));
+        d.cert(&stated_root(name)?);
+        d.cert(&cert::unit(name, &arr.sensors, &given_components(name)?));
         d.cert(&rank(name)?);
     }
     d.h(2, "The claims");
