@@ -8,7 +8,9 @@
 //! listed set, root, case, system or statement dropped or duplicated, a root interval moved, a link of
 //! `rests_on` redirected to another certificate of the same kind, a root input
 //! (`axes`, `printed`) changed, a zero of a `rank` set dropped or added, a
-//! verdict changed.
+//! verdict changed; of a stated `axes` root also a stated component made
+//! silent, a silent one stated, an equal-dots pair changed (its constants'
+//! values and β's degrees are values like any other).
 
 use crate::check::Checker;
 use crate::expr;
@@ -84,16 +86,62 @@ fn differs(a: &str, b: &str) -> bool {
     }
 }
 
-/// Whether the mutated row of an `axes` root is the old row reversed (a sensor
-/// turned round): G = HᵀH, every det, the spanning sets and unit lengths are
-/// unchanged by it, so it is no change of what is certified.
-fn reversed_row(old: &Value, new: &Value, path: &[Value]) -> bool {
-    let k = path.get(1).and_then(|x| x.as_u64()).unwrap_or(0) as usize;
-    let (a, b) = (&old["rows"][k], &new["rows"][k]);
-    (0..3).all(|j| match (a[j].as_str(), b[j].as_str()) {
-        (Some(x), Some(y)) => !differs(&format!("-({x})"), y),
-        _ => false,
-    })
+/// Whether the H the checker builds from a mutated `axes` root is the old H
+/// with some rows reversed (sensors turned round): G = HᵀH, every det, the
+/// spanning sets and unit lengths are unchanged by it, so it is no change
+/// of what is certified. A root that no longer builds is a change.
+fn rows_reversed(old: &Value, new: &Value) -> bool {
+    let (Ok(a), Ok(b)) = (crate::axes::build(old), crate::axes::build(new)) else {
+        return false;
+    };
+    a.h.len() == b.h.len()
+        && a.h.iter().zip(&b.h).all(|(x, y)| {
+            let same = |sign: bool| {
+                x.iter().zip(y).all(|(p, q)| {
+                    let q = if sign { q.neg() } else { q.clone() };
+                    p.sub(&q).is_zero().unwrap_or(false)
+                })
+            };
+            same(false) || same(true)
+        })
+}
+
+/// A mutation of what a stated `axes` root says: a stated component made
+/// silent, a silent one stated, or a pair of its equal dot products changed
+/// to one whose dot product differs.
+fn mutate_stated(old: &Value, rng: &mut Rng) -> Option<(String, Value)> {
+    let mut v = old.clone();
+    let n = v["stated"].as_array()?.len();
+    if rng.below(2) == 0 || v["equal_dots"].is_null() {
+        let (i, k) = (rng.below(n), rng.below(3));
+        let cell = &mut v["stated"][i][k];
+        let what = if cell.is_null() {
+            let e = ["0", "s", "c", "1/2"][rng.below(4)];
+            *cell = serde_json::json!({"expr": e, "source": "tampered"});
+            "a silent component stated"
+        } else {
+            *cell = Value::Null;
+            "a stated component made silent"
+        };
+        return Some((format!("axes: {what}"), v));
+    }
+    let built = crate::axes::build(old).ok()?;
+    let pairs = v["equal_dots"]["pairs"].as_array_mut()?;
+    let j = rng.below(pairs.len());
+    let dot = |p: &Value| -> Option<crate::ring::Alpha> {
+        let idx = |x: &Value| built.sensors.iter().position(|y| x == y.as_str());
+        let (a, b) = (idx(&p[0])?, idx(&p[1])?);
+        Some((0..3).fold(crate::ring::Alpha::default(), |acc, k| {
+            acc.add(&built.h[a][k].mul(&built.h[b][k]))
+        }))
+    };
+    let before = dot(&pairs[j])?;
+    pairs[j][1] = Value::from(built.sensors[rng.below(n)].clone());
+    let after = dot(&pairs[j])?;
+    if before.sub(&after).is_zero().unwrap_or(true) {
+        return None;
+    }
+    Some(("axes: an equal-dots pair changed".into(), v))
 }
 
 /// Roots of p in the closed interval [lo, hi].
@@ -133,6 +181,24 @@ fn same_roots(old: &Value, new: &Value) -> bool {
         })
 }
 
+/// Whether two `printed` roots state the same (everything but their id and
+/// description equal: the Table 3 u and the u of §7 about one E_R, say): a
+/// link moved from one to the other is no change of the mathematics.
+fn same_statement(certs: &[Cert], a: &str, b: &str) -> bool {
+    let body = |id: &str| {
+        certs.iter().find(|c| c.v["id"] == id).map(|c| {
+            let mut v = c.v.clone();
+            if let Some(o) = v.as_object_mut() {
+                o.remove("id");
+                o.remove("what");
+            }
+            v
+        })
+    };
+    let (x, y) = (body(a), body(b));
+    x.is_some() && x == y && x.as_ref().is_some_and(|v| v["kind"] == "printed")
+}
+
 /// One mutation of certificate `i`; None when the chosen one does not apply.
 fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
     let mut v = certs[i].v.clone();
@@ -166,7 +232,7 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
                 return None;
             }
             *at(&mut v, path) = Value::String(new);
-            if kind == "axes" && reversed_row(&certs[i].v, &v, path) {
+            if kind == "axes" && rows_reversed(&certs[i].v, &v) {
                 return None;
             }
             if kind == "sturm" && same_roots(&certs[i].v, &v) {
@@ -193,6 +259,10 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
                 "cases",
                 "systems",
                 "statements",
+                "stated",
+                "relations",
+                "given",
+                "solved",
             ]
             .into_iter()
             .find(|k| v[*k].as_array().is_some_and(|a| !a.is_empty()))?;
@@ -239,9 +309,14 @@ fn mutate(certs: &[Cert], i: usize, rng: &mut Rng) -> Option<(String, Value)> {
             if others.is_empty() {
                 return None;
             }
-            v["rests_on"][k] = Value::from(others[rng.below(others.len())]);
+            let new = others[rng.below(others.len())];
+            if same_statement(certs, old, new) {
+                return None;
+            }
+            v["rests_on"][k] = Value::from(new);
             Some((format!("{kind}: a link redirected"), v))
         }
+        7 if kind == "axes" && v.get("stated").is_some() => mutate_stated(&certs[i].v, rng),
         7 if kind == "rank" => {
             let sets = v["sets"].as_array_mut()?;
             let k = rng.below(sets.len());

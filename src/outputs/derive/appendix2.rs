@@ -132,8 +132,8 @@ fn claim_certs(run: &Run, id: &str, residuals: &[(&str, String)]) -> Result<Stri
         },
     };
     rests.dedup();
-    let fields = if rule == "need-angle" {
-        json!({"system": "6S"})
+    let fields = if rule == "need-angle" || rule == "beta" {
+        json!({"system": systems[0]})
     } else {
         json!({"systems": systems})
     };
