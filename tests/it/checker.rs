@@ -133,26 +133,137 @@ fn the_trusted_base_line_count_in_the_checker_readme_is_current() {
     );
 }
 
-/// Claims of §6, §7 and Appendix 2 the checker does not decide yet, with why.
-const NOT_DECIDED: &[&str] = &[
-    // β = 72° as a parameter of the 5S axes: no root carries the β-family
-    "app2.5S-beta",
-];
-
 #[test]
-fn the_checker_decides_every_claim_of_sections_6_7_and_appendix_2() {
+fn the_checker_decides_every_claim_of_the_ledger() {
     let verdicts = redimu_check::check_dir(&root().join("proofs")).unwrap();
     let decided: Vec<&str> = verdicts.iter().map(|v| v.id.as_str()).collect();
-    let mut missing = Vec::new();
-    for r in verify(None).unwrap() {
-        let part = ["err.", "concl.", "app2."]
-            .iter()
-            .any(|p| r.id.starts_with(p));
-        if part && !decided.contains(&r.id.as_str()) {
-            missing.push(r.id.clone());
+    let missing: Vec<String> = verify(None)
+        .unwrap()
+        .into_iter()
+        .map(|r| r.id)
+        .filter(|id| !decided.contains(&id.as_str()))
+        .collect();
+    assert!(missing.is_empty(), "claims not decided: {missing:?}");
+    assert_eq!(decided.len(), 87);
+}
+
+/// The certificates of `proofs/` with one leaf of certificate `id` replaced.
+fn with_leaf(
+    id: &str,
+    path: &[serde_json::Value],
+    value: serde_json::Value,
+) -> Vec<redimu_check::Cert> {
+    let mut all = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let i = all.iter().position(|c| c.v["id"] == id).unwrap();
+    let leaf = path.iter().fold(&mut all[i].v, |v, p| match p {
+        serde_json::Value::String(k) => &mut v[k.as_str()],
+        p => &mut v[p.as_u64().unwrap() as usize],
+    });
+    *leaf = value;
+    all
+}
+
+/// The roots of the paper's arrays are what §3 states; the checker builds H
+/// from them. A changed stated expression, a constant of β = 72° changed, a
+/// silent component that unit length cannot fix, a broken eq (12) and a
+/// wrong list of solved components are each rejected, naming the certificate.
+#[test]
+fn a_changed_stated_root_is_rejected() {
+    use serde_json::json;
+    let stated = |i: u64, k: u64| [json!("stated"), i.into(), k.into()];
+    let cases: Vec<(Vec<redimu_check::Cert>, &str, &str)> = vec![
+        // 5S sensor a: x1 = s (eq 14) becomes s·cb: unit length fails downstream
+        (
+            with_leaf(
+                "axes:5S",
+                &[stated(0, 0).to_vec(), vec![json!("expr")]].concat(),
+                json!("s*cb"),
+            ),
+            "",
+            "",
+        ),
+        // sin β taken negative: not sin 72°
+        (
+            with_leaf(
+                "axes:5S",
+                &[json!("constants"), 1.into(), json!("value")],
+                json!("-sqrt((5+sqrt(5))/8)"),
+            ),
+            "axes:5S",
+            "sb is not sin β",
+        ),
+        // sensor a's x1 made silent: 1 − c² ≠ 0 cannot fix two components
+        (
+            with_leaf("axes:5S", &stated(0, 0), json!(null)),
+            "axes:5S",
+            "not fixed by unit length",
+        ),
+        // eq (12) with the pair (a, c): a·c ≠ a·b
+        (
+            with_leaf(
+                "axes:5S",
+                &[json!("equal_dots"), json!("pairs"), 0.into(), 1.into()],
+                json!("c"),
+            ),
+            "axes:5S",
+            "equal dot products",
+        ),
+        // the x2 component of a in 4S-2 is solved, not given
+        (
+            with_leaf("unit:4S-2", &[json!("solved")], json!([])),
+            "unit:4S-2",
+            "unit length solves",
+        ),
+    ];
+    for (k, (certs, id, what)) in cases.into_iter().enumerate() {
+        let f = redimu_check::check_certs(&certs).expect_err(&format!("case {k} accepted"));
+        if !id.is_empty() {
+            assert_eq!(f.id, id, "case {k}: {f}");
+            assert!(f.what.contains(what), "case {k}: {f}");
         }
     }
-    assert_eq!(missing, NOT_DECIDED, "claims of §6, §7, App. 2 not decided");
+}
+
+/// `app2.5S-beta` is decided from the stated 5S components with β as a
+/// parameter: the common zeros of each relation's conditions are exactly
+/// sin²(β/2) = (5 − √5)/8; printed as β = 60°, the rule says `fails`.
+#[test]
+fn the_beta_rule_finds_72_degrees_and_no_other() {
+    let certs = redimu_check::read_dir(&root().join("proofs")).unwrap();
+    let beta = certs.iter().find(|c| c.v["id"] == "beta:5S").unwrap();
+    for r in beta.v["relations"].as_array().unwrap() {
+        assert_eq!(r["zeros"], serde_json::json!(["5/8 - 1/8*sqrt(5)"]), "{r}");
+    }
+    let mut all = with_leaf(
+        "paper:app2.5S-beta",
+        &[serde_json::json!("degrees")],
+        "60".into(),
+    );
+    let f = redimu_check::check_certs(&all).unwrap_err();
+    assert_eq!(f.id, "claim:app2.5S-beta", "{f}");
+    assert!(f.what.contains("is 'fails' by the rule"), "{f}");
+    let k = all
+        .iter()
+        .position(|c| c.v["id"] == "claim:app2.5S-beta")
+        .unwrap();
+    all[k].v["verdict"] = "fails".into();
+    let v = redimu_check::check_certs(&all).unwrap();
+    assert_eq!(
+        v.iter().find(|v| v.id == "app2.5S-beta").unwrap().verdict,
+        "fails"
+    );
+    // a listed zero moved to the conjugate (5 + √5)/8 (β = 144°) is rejected
+    let moved = with_leaf(
+        "beta:5S",
+        &[
+            serde_json::json!("relations"),
+            0.into(),
+            serde_json::json!("zeros"),
+            0.into(),
+        ],
+        "5/8 + 1/8*sqrt(5)".into(),
+    );
+    assert_eq!(redimu_check::check_certs(&moved).unwrap_err().id, "beta:5S");
 }
 
 #[test]

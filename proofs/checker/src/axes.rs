@@ -45,10 +45,16 @@ pub(crate) fn build(v: &Value) -> R<Built> {
         let given = vec![[true; 3]; h.len()];
         return Ok(Built { sensors, h, given });
     }
-    ensure(v.get("rows").is_none(), "a root gives rows or stated, not both")?;
+    ensure(
+        v.get("rows").is_none(),
+        "a root gives rows or stated, not both",
+    )?;
     let consts = constants(v)?;
     let stated = v["stated"].as_array().ok_or("stated: a list expected")?;
-    ensure(stated.len() == sensors.len(), "one stated row per sensor expected")?;
+    ensure(
+        stated.len() == sensors.len(),
+        "one stated row per sensor expected",
+    )?;
     let (mut h, mut given) = (Vec::new(), Vec::new());
     for (row, name) in stated.iter().zip(&sensors) {
         let row = row.as_array().ok_or("a stated row: a list expected")?;
@@ -149,7 +155,10 @@ fn constants(v: &Value) -> R<Vec<(String, Frac)>> {
         .find(|c| c["means"] == "cos β")
         .ok_or("no constant means cos β")?;
     let x = value(cos)?;
-    ensure(is_cos_of(&x, degrees)?, format!("cos β is not cos {degrees}°"))?;
+    ensure(
+        is_cos_of(&x, degrees)?,
+        format!("cos β is not cos {degrees}°"),
+    )?;
     let one = Num::int(1);
     let half = Q::new(1.into(), 2.into());
     let mut out: Vec<(String, Frac)> = Vec::new();

@@ -123,7 +123,10 @@ type Split = (Alpha, Alpha);
 fn split_rows(root: &Value) -> R<Vec<[Split; 3]>> {
     let mut consts: Vec<(String, Lin)> = Vec::new();
     for c in arr(root, "constants")? {
-        consts.push((s(c, "name")?.to_string(), Lin::pure(half_angle(s(c, "means")?)?)));
+        consts.push((
+            s(c, "name")?.to_string(),
+            Lin::pure(half_angle(s(c, "means")?)?),
+        ));
     }
     let names = |n: &str| -> Option<Lin> {
         let one = Frac::of(Alpha::int(1));
@@ -200,10 +203,14 @@ impl Checker<'_> {
             let mut conds = Vec::new();
             for k in 0..3 {
                 for part in 0..2 {
-                    conds.push(rows.iter().zip(&r).fold(Alpha::default(), |acc, (row, ri)| {
-                        let x = if part == 0 { &row[k].0 } else { &row[k].1 };
-                        acc.add(&x.scale(ri))
-                    }));
+                    conds.push(
+                        rows.iter()
+                            .zip(&r)
+                            .fold(Alpha::default(), |acc, (row, ri)| {
+                                let x = if part == 0 { &row[k].0 } else { &row[k].1 };
+                                acc.add(&x.scale(ri))
+                            }),
+                    );
                 }
             }
             let printed = super::strs(&e["conditions"])?;
@@ -267,9 +274,11 @@ impl Checker<'_> {
         let mut all = true;
         for (_, z) in relations {
             all &= match z {
-                Some(z) if z.len() == 1 => {
-                    is_cos_of(&Num::int(1).sub(&z[0].scale(&num_rational::BigRational::from_integer(2.into()))), degrees)?
-                }
+                Some(z) if z.len() == 1 => is_cos_of(
+                    &Num::int(1)
+                        .sub(&z[0].scale(&num_rational::BigRational::from_integer(2.into()))),
+                    degrees,
+                )?,
                 _ => false,
             };
         }

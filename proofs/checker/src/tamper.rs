@@ -40,9 +40,29 @@ impl Rng {
 
 const LABELS: &[&str] = &[
     // names (of systems, sensors, formulas): labels, see docs/robustness.md
-    "kind", "id", "system", "what", "claim", "rule", "var", "relation", "valid", "verdict", "about",
-    "failed", "sensors", "working", "rests_on", "pairs", "source", "means", "name", "symbol",
-    "half_angle", "given", "solved",
+    "kind",
+    "id",
+    "system",
+    "what",
+    "claim",
+    "rule",
+    "var",
+    "relation",
+    "valid",
+    "verdict",
+    "about",
+    "failed",
+    "sensors",
+    "working",
+    "rests_on",
+    "pairs",
+    "source",
+    "means",
+    "name",
+    "symbol",
+    "half_angle",
+    "given",
+    "solved",
 ];
 
 /// Paths (keys and indices) to the string leaves that hold mathematics.

@@ -44,8 +44,8 @@ fn rank(name: &str) -> Result<Value> {
 /// and for 4S No3 and 5S the equal dot products of eqs (8) and (12).
 fn stated_root(name: &str) -> Result<Value> {
     use crate::paper::systems::{self as paper, BETA_72};
-    let info = paper::system(name)
-        .ok_or_else(|| Error::Inconsistency(format!("no system {name}")))?;
+    let info =
+        paper::system(name).ok_or_else(|| Error::Inconsistency(format!("no system {name}")))?;
     let n = info.sensors.len();
     let idx = |s: &str| info.sensors.iter().position(|x| *x == s);
     let mut stated = vec![vec![Value::Null; 3]; n];
@@ -63,14 +63,20 @@ fn stated_root(name: &str) -> Result<Value> {
             }
         }
         for d in def.equations {
-            put(d.sensor, d.axis as usize - 1, d.expr, format!("eq ({})", d.equation))?;
+            put(
+                d.sensor,
+                d.axis as usize - 1,
+                d.expr,
+                format!("eq ({})", d.equation),
+            )?;
         }
         if let Some(e) = def.equal_dots {
             let pairs: Vec<[&str; 2]> = e.pairs.iter().map(|(a, b)| [*a, *b]).collect();
             extra["equal_dots"] = json!({"equation": e.equation, "pairs": pairs});
         }
         if name == "5S" {
-            extra["angle"] = json!({"symbol": "β", "degrees": BETA_72.degrees, "source": "eq (19)"});
+            extra["angle"] =
+                json!({"symbol": "β", "degrees": BETA_72.degrees, "source": "eq (19)"});
             extra["constants"] = json!([
                 {"name": "cb", "means": "cos β", "value": BETA_72.cb},
                 {"name": "sb", "means": "sin β", "value": BETA_72.sb},
@@ -85,7 +91,12 @@ fn stated_root(name: &str) -> Result<Value> {
             .ok_or_else(|| Error::Inconsistency(format!("no axes of {name}")))?;
         for a in orth.axes {
             for (k, x) in a.axis.iter().enumerate() {
-                put(a.sensor, k, x, format!("Fig. {}, {}", info.figure, info.section))?;
+                put(
+                    a.sensor,
+                    k,
+                    x,
+                    format!("Fig. {}, {}", info.figure, info.section),
+                )?;
             }
         }
     }
