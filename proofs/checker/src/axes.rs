@@ -200,3 +200,35 @@ pub(crate) fn components(b: &Built) -> (Vec<String>, Vec<String>) {
     }
     (given, solved)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn num(t: &str) -> Num {
+        expr::num(t).expect("parses")
+    }
+
+    #[test]
+    fn cos_72_is_told_from_cos_144_and_cos_60() {
+        assert!(is_cos_of(&num("(sqrt(5)-1)/4"), "72").expect("decided"));
+        // cos 144° also has T_5 = 1, but is negative
+        assert!(!is_cos_of(&num("(-1-sqrt(5))/4"), "72").expect("decided"));
+        assert!(!is_cos_of(&num("1/2"), "72").expect("decided"));
+        assert!(is_cos_of(&num("1/2"), "60").expect("decided"));
+        assert!(is_cos_of(&num("1/2"), "45").is_err());
+    }
+
+    #[test]
+    fn a_silent_component_is_solved_only_when_unit_length_forces_zero() {
+        let root = |x3: &str| {
+            serde_json::json!({"sensors": ["a"], "stated": [[{"expr": "s", "source": "t"}, null,
+                {"expr": x3, "source": "t"}]]})
+        };
+        let b = build(&root("c")).expect("s² + c² = 1");
+        assert_eq!(components(&b).1, vec!["a:x2".to_string()]);
+        assert!(b.h[0][1].is_zero().expect("decided"));
+        let e = build(&root("c/2")).err().expect("refused");
+        assert!(e.contains("not fixed by unit length"), "{e}");
+    }
+}

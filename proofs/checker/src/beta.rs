@@ -285,3 +285,40 @@ impl Checker<'_> {
         Ok(super::word(all))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lin(t: &str) -> Result<Lin, String> {
+        let names = |n: &str| -> Option<Lin> {
+            let one = Frac::of(Alpha::int(1));
+            match n {
+                "s" => Some(Lin {
+                    p: zero(),
+                    a: one,
+                    b: zero(),
+                }),
+                "c" => Some(Lin {
+                    p: zero(),
+                    a: zero(),
+                    b: one,
+                }),
+                "cb" => half_angle("cos β").ok().map(Lin::pure),
+                _ => None,
+            }
+        };
+        expr::eval(t, &names)
+    }
+
+    #[test]
+    fn entries_split_as_sin_alpha_a_plus_cos_alpha_b() {
+        // s·cb = sin α·(1 − 2w)
+        let e = lin("-s*cb").expect("linear");
+        let want = expr::alpha("2*u - 1").expect("parses");
+        assert!(same_alpha(e.a.whole().as_ref().expect("whole"), &want).expect("decided"));
+        assert!(!nonzero(&e.b).expect("decided") && !nonzero(&e.p).expect("decided"));
+        // a product of sin α and cos α is no linear form
+        assert!(lin("s*c").is_err());
+    }
+}
