@@ -80,25 +80,9 @@ pub fn given_axes(name: &str) -> Result<GivenAxes> {
             .position(|x| x == s)
             .expect("sensor of the system")
     };
-    if let Some(def) = paper::SKEWED.iter().find(|d| d.system == name) {
-        for a in def.prose_axes {
-            for (k, text) in a.axis.iter().enumerate() {
-                rows[idx(a.sensor)][k] = Some(entry(&mut env, text)?);
-            }
-        }
-        for d in def.equations {
-            rows[idx(d.sensor)][d.axis as usize - 1] = Some(entry(&mut env, d.expr)?);
-        }
-    } else {
-        let orth = paper::ORTHOGONAL
-            .iter()
-            .find(|o| o.system == name)
-            .expect("every system is skewed or orthogonal");
-        for a in orth.axes {
-            for (k, text) in a.axis.iter().enumerate() {
-                rows[idx(a.sensor)][k] = Some(entry(&mut env, text)?);
-            }
-        }
+    let stated = paper::stated_components(name).expect("every system states its axes");
+    for x in stated {
+        rows[idx(x.sensor)][x.axis] = Some(entry(&mut env, x.expr)?);
     }
     Ok(GivenAxes {
         sensors,

@@ -452,6 +452,62 @@ pub const ORTHOGONAL: &[OrthogonalAxes] = &[
     },
 ];
 
+/// Where the paper states one component of an axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    /// A numbered defining equation of §3.
+    Equation(u32),
+    /// The prose of the system's subsection (4S No1's a, b, c).
+    Prose,
+    /// The system's figure (the orthogonal systems).
+    Figure,
+}
+
+/// One component the paper states: i_sensor · i_x{axis + 1} = `expr`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StatedComponent {
+    /// The sensor.
+    pub sensor: &'static str,
+    /// The body axis, 0-based (x1 → 0).
+    pub axis: usize,
+    /// The value as printed.
+    pub expr: &'static str,
+    /// Where it is stated.
+    pub source: Source,
+}
+
+/// Every component the paper states for system `id` (prose or figure axes
+/// first, then the numbered equations in order); `None` for an unknown id.
+/// The one walk over [`SKEWED`] and [`ORTHOGONAL`] that both the build of H
+/// and the checker's roots use.
+pub fn stated_components(id: &str) -> Option<Vec<StatedComponent>> {
+    let whole = |axes: &'static [StatedAxis], source: Source| {
+        axes.iter().flat_map(move |a| {
+            a.axis
+                .iter()
+                .enumerate()
+                .map(move |(axis, expr)| StatedComponent {
+                    sensor: a.sensor,
+                    axis,
+                    expr,
+                    source,
+                })
+        })
+    };
+    if let Some(def) = SKEWED.iter().find(|d| d.system == id) {
+        let mut out: Vec<StatedComponent> = whole(def.prose_axes, Source::Prose).collect();
+        out.extend(def.equations.iter().map(|d| StatedComponent {
+            sensor: d.sensor,
+            axis: d.axis as usize - 1,
+            expr: d.expr,
+            source: Source::Equation(d.equation),
+        }));
+        return Some(out);
+    }
+    let orth = ORTHOGONAL.iter().find(|o| o.system == id)?;
+    Some(whole(orth.axes, Source::Figure).collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -49,56 +49,35 @@ fn stated_root(name: &str) -> Result<Value> {
     let n = info.sensors.len();
     let idx = |s: &str| info.sensors.iter().position(|x| *x == s);
     let mut stated = vec![vec![Value::Null; 3]; n];
-    let mut put = |sensor: &str, k: usize, expr: &str, source: String| -> Result<()> {
-        let i = idx(sensor)
-            .ok_or_else(|| Error::Inconsistency(format!("{name} has no sensor {sensor}")))?;
-        stated[i][k] = json!({"expr": expr, "source": source});
-        Ok(())
-    };
+    let components = paper::stated_components(name)
+        .ok_or_else(|| Error::Inconsistency(format!("no axes of {name}")))?;
+    for x in components {
+        let i = idx(x.sensor)
+            .ok_or_else(|| Error::Inconsistency(format!("{name} has no sensor {}", x.sensor)))?;
+        let source = match x.source {
+            paper::Source::Equation(k) => format!("eq ({k})"),
+            paper::Source::Prose => format!("prose, {}", info.section),
+            paper::Source::Figure => format!("Fig. {}, {}", info.figure, info.section),
+        };
+        stated[i][x.axis] = json!({"expr": x.expr, "source": source});
+    }
     let mut extra = json!({});
-    if let Some(def) = paper::SKEWED.iter().find(|d| d.system == name) {
-        for a in def.prose_axes {
-            for (k, x) in a.axis.iter().enumerate() {
-                put(a.sensor, k, x, format!("prose, {}", info.section))?;
-            }
-        }
-        for d in def.equations {
-            put(
-                d.sensor,
-                d.axis as usize - 1,
-                d.expr,
-                format!("eq ({})", d.equation),
-            )?;
-        }
-        if let Some(e) = def.equal_dots {
-            let pairs: Vec<[&str; 2]> = e.pairs.iter().map(|(a, b)| [*a, *b]).collect();
-            extra["equal_dots"] = json!({"equation": e.equation, "pairs": pairs});
-        }
-        if name == "5S" {
-            extra["angle"] =
-                json!({"symbol": "β", "degrees": BETA_72.degrees, "source": "eq (19)"});
-            extra["constants"] = json!([
-                {"name": "cb", "means": "cos β", "value": BETA_72.cb},
-                {"name": "sb", "means": "sin β", "value": BETA_72.sb},
-                {"name": "ch", "means": "cos(β/2)", "value": BETA_72.ch},
-                {"name": "sh", "means": "sin(β/2)", "value": BETA_72.sh},
-            ]);
-        }
-    } else {
-        let orth = paper::ORTHOGONAL
-            .iter()
-            .find(|o| o.system == name)
-            .ok_or_else(|| Error::Inconsistency(format!("no axes of {name}")))?;
-        for a in orth.axes {
-            for (k, x) in a.axis.iter().enumerate() {
-                put(
-                    a.sensor,
-                    k,
-                    x,
-                    format!("Fig. {}, {}", info.figure, info.section),
-                )?;
-            }
-        }
+    if let Some(e) = paper::SKEWED
+        .iter()
+        .find(|d| d.system == name)
+        .and_then(|d| d.equal_dots)
+    {
+        let pairs: Vec<[&str; 2]> = e.pairs.iter().map(|(a, b)| [*a, *b]).collect();
+        extra["equal_dots"] = json!({"equation": e.equation, "pairs": pairs});
+    }
+    if name == "5S" {
+        extra["angle"] = json!({"symbol": "β", "degrees": BETA_72.degrees, "source": "eq (19)"});
+        extra["constants"] = json!([
+            {"name": "cb", "means": "cos β", "value": BETA_72.cb},
+            {"name": "sb", "means": "sin β", "value": BETA_72.sb},
+            {"name": "ch", "means": "cos(β/2)", "value": BETA_72.ch},
+            {"name": "sh", "means": "sin(β/2)", "value": BETA_72.sh},
+        ]);
     }
     let sensors: Vec<String> = info.sensors.iter().map(|s| s.to_string()).collect();
     Ok(cert::axes_stated(name, &sensors, json!(stated), extra))
