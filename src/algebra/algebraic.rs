@@ -16,6 +16,7 @@
 
 use super::error::{AlgebraError, Result};
 use super::field::Ring;
+use super::modular::NoSmallFactors;
 use super::poly::Poly;
 use super::rational::{fmt_rational, Q};
 use super::roots::RootInterval;
@@ -78,36 +79,72 @@ fn int_poly(c: &[BigInt]) -> Poly<Q> {
 }
 
 /// The fraction with the smallest denominator in [lo, hi] (lo ≤ hi).
+///
+/// For 0 < lo: the integer ⌈lo⌉ when it is ≤ hi, else f + 1/x with f = ⌊lo⌋
+/// and x the simplest fraction in [1/(hi − f), 1/(lo − f)]: the continued
+/// fraction f₀ + 1/(f₁ + 1/(… + 1/n)), built on integer numerators and
+/// denominators (no gcd until the end).
 pub fn simplest_between(lo: &BigRational, hi: &BigRational) -> BigRational {
     if lo.is_positive() {
-        let n = lo.ceil();
-        if &n <= hi {
-            return n;
-        }
-        let f = lo.floor();
-        let inner = simplest_between(&(hi - &f).recip(), &(lo - &f).recip());
-        f + inner.recip()
+        simplest_positive(lo, hi)
     } else if hi.is_negative() {
-        -simplest_between(&-hi.clone(), &-lo.clone())
+        -simplest_positive(&-hi.clone(), &-lo.clone())
     } else {
         BigRational::zero()
     }
 }
 
+fn simplest_positive(lo: &BigRational, hi: &BigRational) -> BigRational {
+    // [a/b, c/d] with every part positive.
+    let (mut a, mut b) = (lo.numer().clone(), lo.denom().clone());
+    let (mut c, mut d) = (hi.numer().clone(), hi.denom().clone());
+    let mut terms = Vec::new();
+    let last = loop {
+        let (f, r) = a.div_rem(&b);
+        let n = if r.is_zero() { f.clone() } else { &f + 1 };
+        if &n * &d <= c {
+            break n;
+        }
+        terms.push(f.clone());
+        // [1/(c/d − f), 1/(a/b − f)] = [d/(c − f·d), b/(a − f·b)].
+        let (na, nb) = (d.clone(), &c - &f * &d);
+        let (nc, nd) = (b.clone(), r);
+        (a, b, c, d) = (na, nb, nc, nd);
+    };
+    let (mut num, mut den) = (last, BigInt::one());
+    for f in terms.into_iter().rev() {
+        (num, den) = (&f * &num + &den, num);
+    }
+    BigRational::new(num, den)
+}
+
 /// What [`RealAlg::reduce`] learns about each root of one square-free
 /// polynomial, computed once for all its roots.
-struct RootCache {
+pub(crate) struct RootCache {
     rational: Vec<std::cell::OnceCell<Option<BigRational>>>,
     approx: Vec<std::cell::OnceCell<BigRational>>,
+    small_factors: std::cell::OnceCell<NoSmallFactors>,
 }
 
 impl RootCache {
-    fn new(n: usize) -> Self {
+    pub(crate) fn new(n: usize) -> Self {
         RootCache {
             rational: (0..n).map(|_| std::cell::OnceCell::new()).collect(),
             approx: (0..n).map(|_| std::cell::OnceCell::new()).collect(),
+            small_factors: std::cell::OnceCell::new(),
         }
     }
+}
+
+/// The square-free part of a nonconstant `p` and isolating intervals of its real
+/// roots, increasing; [`RealAlg::reduce_root`] makes one of them a [`RealAlg`].
+pub(crate) fn isolated_roots(p: &Poly<Q>) -> Result<(Poly<Q>, Vec<RootInterval>)> {
+    if p.is_constant() {
+        return Err(AlgebraError::ConstantPolynomial);
+    }
+    let sf = p.squarefree_part();
+    let ivs = sf.isolate_squarefree_roots();
+    Ok((sf, ivs))
 }
 
 impl RealAlg {
@@ -145,7 +182,7 @@ impl RealAlg {
             return Err(AlgebraError::ConstantPolynomial);
         }
         let sf = p.squarefree_part();
-        let mut ivs = sf.isolate_real_roots()?;
+        let mut ivs = sf.isolate_squarefree_roots();
         let mut keep = Vec::new();
         let (root_at_lo, root_at_hi) = (sf.sign_at(lo) == 0, sf.sign_at(hi) == 0);
         for (i, iv) in ivs.iter_mut().enumerate() {
@@ -183,11 +220,7 @@ impl RealAlg {
 
     /// Every distinct real root of `p`, in increasing order.
     pub fn roots_of(p: &Poly<Q>) -> Result<Vec<RealAlg>> {
-        if p.is_constant() {
-            return Err(AlgebraError::ConstantPolynomial);
-        }
-        let sf = p.squarefree_part();
-        let ivs = sf.isolate_real_roots()?;
+        let (sf, ivs) = isolated_roots(p)?;
         let cache = RootCache::new(ivs.len());
         Ok((0..ivs.len())
             .map(|i| RealAlg::reduce(&sf, &ivs, i, &cache))
@@ -242,7 +275,22 @@ impl RealAlg {
         ))
     }
 
-    fn reduce_no(sf: &Poly<Q>, iv: &RootInterval) -> RealAlg {
+    /// Root `i` of the square-free `sf` (isolated by `ivs`, [`isolated_roots`]) as
+    /// [`Self::roots_of`] gives it, reduced alone (`cache` serves the other roots of
+    /// the same `sf`).
+    pub(crate) fn reduce_root(
+        sf: &Poly<Q>,
+        ivs: &[RootInterval],
+        i: usize,
+        cache: &RootCache,
+    ) -> RealAlg {
+        RealAlg::reduce(sf, ivs, i, cache)
+    }
+
+    /// The root of the square-free `sf` in `iv`, not reduced (its polynomial is
+    /// `sf`, not certified minimal): for comparisons and refinement before the
+    /// reduction of the one root that is kept.
+    pub(crate) fn reduce_no(sf: &Poly<Q>, iv: &RootInterval) -> RealAlg {
         RealAlg {
             poly: sf.clone(),
             iv: iv.clone(),
@@ -267,8 +315,26 @@ impl RealAlg {
         // The same roots with integer coefficients: exact signs without gcds.
         let sf = &int_poly(&ints);
         let lc = ints.last().expect("nonconstant").abs();
+        let degree = sf.degree().expect("nonconstant");
+        if degree <= 2 {
+            return Self::reduce_small(&ints, iv);
+        }
+        // Primes that prove there is no factor of degree 1 (or 2) spare the search.
+        let none = *cache
+            .small_factors
+            .get_or_init(|| super::modular::no_small_factors(&ints));
+        if none.quadratic {
+            return RealAlg {
+                poly: int_poly(&ints),
+                iv: iv.clone(),
+                minimal: degree <= 4,
+            };
+        }
         let fine = BigRational::new(BigInt::one(), &lc * &lc * BigInt::from(2));
         let rational_root = |j: usize| -> Option<BigRational> {
+            if none.linear {
+                return None;
+            }
             cache.rational[j]
                 .get_or_init(|| {
                     let r = sf.refine(&ivs[j], &fine);
@@ -282,14 +348,6 @@ impl RealAlg {
         };
         if let Some(r) = rational_root(i) {
             return RealAlg::from_rational(&r);
-        }
-        let degree = sf.degree().expect("nonconstant");
-        if degree == 2 {
-            return RealAlg {
-                poly: int_poly(&ints),
-                iv: iv.clone(),
-                minimal: true,
-            };
         }
         // Approximations of every real root close enough that lc(θ + z) and
         // lc·θz round to the right integers: |error| ≤ ε/2 with
@@ -344,6 +402,34 @@ impl RealAlg {
             poly: int_poly(&primitive_integer(&rest)),
             iv: iv.clone(),
             minimal: d <= 4,
+        }
+    }
+
+    /// [`Self::reduce`] of the root in the isolating `iv` (not a point) of a square-free
+    /// `c₀ + c₁x (+ c₂x²)` with primitive integer `ints`: −c₀/c₁; for degree 2 a
+    /// rational root exactly when the discriminant c₁² − 4c₂c₀ is a square k²,
+    /// (−c₁ ± k)/(2c₂), the one inside `iv`; else the quadratic, minimal.
+    fn reduce_small(ints: &[BigInt], iv: &RootInterval) -> RealAlg {
+        if ints.len() == 2 {
+            return RealAlg::from_rational(&BigRational::new(-ints[0].clone(), ints[1].clone()));
+        }
+        let (c0, c1, c2) = (&ints[0], &ints[1], &ints[2]);
+        let disc = c1 * c1 - BigInt::from(4) * c2 * c0;
+        let k = disc.sqrt();
+        if &k * &k == disc {
+            let den = BigInt::from(2) * c2;
+            let r = BigRational::new(-c1 - &k, den.clone());
+            let r = if iv.lo < r && r < iv.hi {
+                r
+            } else {
+                BigRational::new(-c1 + k, den)
+            };
+            return RealAlg::from_rational(&r);
+        }
+        RealAlg {
+            poly: int_poly(ints),
+            iv: iv.clone(),
+            minimal: true,
         }
     }
 
@@ -475,6 +561,7 @@ impl RealAlg {
             _ => {}
         }
         let (mut a, mut b) = (self.iv.clone(), other.iv.clone());
+        let g = self.poly.gcd(&other.poly);
         loop {
             if a.hi < b.lo {
                 return Ordering::Less;
@@ -484,7 +571,6 @@ impl RealAlg {
             }
             let lo = a.lo.clone().max(b.lo.clone());
             let hi = a.hi.clone().min(b.hi.clone());
-            let g = self.poly.gcd(&other.poly);
             if !g.is_constant()
                 && lo < hi
                 && g.count_roots(&lo, &hi).unwrap_or(0) > 0

@@ -8,7 +8,7 @@
 //! isolating intervals of θ, until the enclosure meets exactly one of R's
 //! (disjoint) isolating intervals.
 
-use super::algebraic::RealAlg;
+use super::algebraic::{isolated_roots, RealAlg, RootCache};
 use super::error::{AlgebraError, Result};
 use super::field::{Field, Ring};
 use super::interval::Interval;
@@ -67,17 +67,26 @@ impl RealAlg {
             vs.push(resultant(p, &g).div(&lc)?);
         }
         let r = interpolate(&ys, &vs)?;
-        let candidates = RealAlg::roots_of(&r)?;
-        self.identify(&candidates, |x| enclose_poly(n, x).div(&enclose_poly(d, x)))
+        // Identify f(θ) among R's isolated roots first, then reduce that one only.
+        let (sf, ivs) = isolated_roots(&r)?;
+        let candidates: Vec<RealAlg> = ivs.iter().map(|iv| RealAlg::reduce_no(&sf, iv)).collect();
+        let i = self.identify(&candidates, |x| enclose_poly(n, x).div(&enclose_poly(d, x)))?;
+        Ok(RealAlg::reduce_root(
+            &sf,
+            &ivs,
+            i,
+            &RootCache::new(ivs.len()),
+        ))
     }
 
     /// Which of `candidates` (distinct, from one polynomial) is g(θ), given a
-    /// rigorous enclosure of g over an interval (`None` where it cannot enclose).
+    /// rigorous enclosure of g over an interval (`None` where it cannot enclose):
+    /// its index.
     fn identify(
         &self,
         candidates: &[RealAlg],
         enclose: impl Fn(&Interval) -> Option<Interval>,
-    ) -> Result<RealAlg> {
+    ) -> Result<usize> {
         let mut theta = self.clone();
         let mut cands: Vec<RealAlg> = candidates.to_vec();
         for _ in 0..400 {
@@ -90,7 +99,7 @@ impl RealAlg {
                     })
                     .collect();
                 if hits.len() == 1 {
-                    return Ok(candidates[hits[0]].clone());
+                    return Ok(hits[0]);
                 }
                 if hits.is_empty() {
                     return Err(AlgebraError::Domain {
@@ -145,17 +154,26 @@ impl RealAlg {
         let p = self.poly();
         let x2 = Poly::new(vec![Q::zero(), Q::zero(), Q::one()]);
         let q = p.compose(&x2);
-        let roots = RealAlg::roots_of(&q)?;
-        let positive: Vec<RealAlg> = roots
-            .into_iter()
-            .filter(|r| r.cmp(&zero) == std::cmp::Ordering::Greater)
+        let (sf, ivs) = isolated_roots(&q)?;
+        let positive: Vec<usize> = (0..ivs.len())
+            .filter(|&i| RealAlg::reduce_no(&sf, &ivs[i]).cmp(&zero) == std::cmp::Ordering::Greater)
             .collect();
-        self.identify(&positive, |x| {
+        let candidates: Vec<RealAlg> = positive
+            .iter()
+            .map(|&i| RealAlg::reduce_no(&sf, &ivs[i]))
+            .collect();
+        let k = self.identify(&candidates, |x| {
             if !x.lo.is_positive() {
                 return None;
             }
             Some(enclose_sqrt(x))
-        })
+        })?;
+        Ok(RealAlg::reduce_root(
+            &sf,
+            &ivs,
+            positive[k],
+            &RootCache::new(ivs.len()),
+        ))
     }
 }
 

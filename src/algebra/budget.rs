@@ -51,11 +51,10 @@ pub const MAX_FILE_BYTES: u64 = 1 << 20;
 /// sums before they are reduced, over every m (see [`WorkMeter`]).
 pub const MAX_SUM_BITS: u64 = 1 << 17;
 
-/// Work budget of the values of one report made real algebraic numbers:
-/// bits × degree², over every m, for tower numbers (degree D of the tower:
-/// the minimal polynomial, then the square root) and the minimisers of
-/// rational functions of u (degree + 1). See [`WorkMeter`].
-pub const MAX_ALGEBRAIC_WORK: u64 = 1 << 12;
+/// Work budget of the values of one report made real algebraic numbers, over every
+/// m, in work units of about 1 ms each on the machine of `docs/robustness.md`: the
+/// cost models of [`WorkMeter`], fitted to a grid of measured inputs there.
+pub const MAX_ALGEBRAIC_WORK: u64 = 20_000;
 
 fn work_over(what: String, limit: u64, unit: &str) -> String {
     format!("{what}: over the work budget of exact analysis ({limit} {unit}; docs/input.md)")
@@ -73,12 +72,21 @@ fn work_over(what: String, limit: u64, unit: &str) -> String {
 /// meter adds B over every m and refuses past [`MAX_SUM_BITS`], at the set
 /// that passes it (a family charges every set: bits · (degree + 1) · D).
 ///
-/// **Algebraic numbers.** A tower number v of degree D has a minimal
-/// polynomial of degree D with coefficients of about D · bits(v) bits;
-/// isolating and refining its roots (and those of p(x²) for √v) costs about
-/// the cube of that. The minimisers of a rational function f of u are roots
-/// of the numerator of f′. The meter adds bits × D² (or bits(f) ·
-/// (degree + 1)²) before each, and refuses past [`MAX_ALGEBRAIC_WORK`].
+/// **Algebraic numbers**, in work units (about 1 ms each, measured on a grid of
+/// (bits, degree) in `docs/robustness.md`), charged before each step of the
+/// minimiser and of a square root, from the sizes it is about to work on, and
+/// refused past [`MAX_ALGEBRAIC_WORK`]:
+/// * the roots of the numerator of f′ (degree D ≤ 2d − 1 and B ≤ 2b + 2·log₂(d + 1)
+///   bits for f of degree d with b-bit coefficients; their Sturm chain, isolation and
+///   the search for factors of degree 1 and 2, which bisects to about 2B bits):
+///   B²·D³ / 1.2·10⁶ ([`Self::check_minimizer`]);
+/// * f(θ) at each critical point θ of degree k, for f with b-bit coefficients (k + 1
+///   resultants and the roots of a polynomial of degree k with about k·b-bit
+///   coefficients): b^1.75·k⁵ / 1.25·10⁵ ([`Self::check_value_at`]);
+/// * √v for v of degree k with β-bit coefficients (the roots of p(x²), degree 2k):
+///   β²·(2k)³ / 7.7·10⁵ ([`Self::check_sqrt`]); a tower number of tower degree D with
+///   b-bit coordinates is charged so, with k = D and β = D·b, before its minimal
+///   polynomial and root ([`Self::check_tower_value`]).
 ///
 /// ```
 /// use redimu::algebra::{budget::WorkMeter, Surd};
@@ -89,13 +97,56 @@ fn work_over(what: String, limit: u64, unit: &str) -> String {
 /// assert!(m.charge(&big).is_ok());
 /// assert!(m.charge(&big).unwrap_err().contains("work budget"));
 /// ```
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct WorkMeter {
     sum_bits: u64,
     algebraic: u64,
+    max_sum_bits: u64,
+    max_algebraic: u64,
+    place: Option<String>,
+    refusal: Option<String>,
+}
+
+impl Default for WorkMeter {
+    /// The meter of the documented budget.
+    fn default() -> Self {
+        WorkMeter {
+            sum_bits: 0,
+            algebraic: 0,
+            max_sum_bits: MAX_SUM_BITS,
+            max_algebraic: MAX_ALGEBRAIC_WORK,
+            place: None,
+            refusal: None,
+        }
+    }
 }
 
 impl WorkMeter {
+    /// A meter that counts but never refuses: for measuring the cost of inputs past
+    /// the budget (benches, `docs/robustness.md`), never for a user's input.
+    pub fn unlimited() -> Self {
+        WorkMeter {
+            max_sum_bits: u64::MAX,
+            max_algebraic: u64::MAX,
+            ..WorkMeter::default()
+        }
+    }
+    /// The meter of an input at `place` (a file's line, or the file as a whole),
+    /// which a refusal names first.
+    pub fn at(self, place: String) -> Self {
+        WorkMeter {
+            place: Some(place),
+            ..self
+        }
+    }
+    /// The place of [`Self::at`].
+    pub fn place(&self) -> Option<&str> {
+        self.place.as_deref()
+    }
+    /// The work charged so far: (bits of sums, algebraic units).
+    pub fn charged(&self) -> (u64, u64) {
+        (self.sum_bits, self.algebraic)
+    }
     /// Charges one distinct determinant `det` of a fixed array.
     pub fn charge(&mut self, det: &Surd) -> std::result::Result<(), String> {
         let d = 1u64 << det.depth().min(32);
@@ -118,7 +169,7 @@ impl WorkMeter {
     }
     fn add(&mut self, units: u64) -> std::result::Result<(), String> {
         self.sum_bits = self.sum_bits.saturating_add(units);
-        if self.sum_bits > MAX_SUM_BITS {
+        if self.sum_bits > self.max_sum_bits {
             return Err(work_over(
                 format!(
                     "the exact E_R² sums would hold over {} bits (distinct det G_S)",
@@ -130,19 +181,33 @@ impl WorkMeter {
         }
         Ok(())
     }
-    fn add_algebraic(&mut self, work: u64, what: String) -> std::result::Result<(), String> {
+    fn add_algebraic(&mut self, work: f64, what: String) -> std::result::Result<(), String> {
+        // Saturating: a model value past u64 is past every budget.
+        let work = if work.is_finite() && work < u64::MAX as f64 {
+            work.ceil() as u64
+        } else {
+            u64::MAX
+        };
         self.algebraic = self.algebraic.saturating_add(work);
-        if self.algebraic > MAX_ALGEBRAIC_WORK {
-            return Err(work_over(
-                format!("{what}, {} bits × degree² so far", self.algebraic),
-                MAX_ALGEBRAIC_WORK,
-                "bits × degree²",
-            ));
+        if self.algebraic > self.max_algebraic {
+            let why = work_over(
+                format!("{what}: {} work units so far", self.algebraic),
+                self.max_algebraic,
+                "work units of about 1 ms",
+            );
+            self.refusal = Some(why.clone());
+            return Err(why);
         }
         Ok(())
     }
-    /// Charges a tower number `v` of depth ≥ 1 before it is made a real
-    /// algebraic number: bits(v) · D².
+    /// The refusal of the last charge past the budget, if one was refused: for a
+    /// caller whose charge ran inside a computation that reports only that it stopped.
+    pub fn refusal(&self) -> Option<&str> {
+        self.refusal.as_deref()
+    }
+    /// Charges a tower number `v` of depth ≥ 1 before it is made a real algebraic
+    /// number and its square root is taken: [`Self::check_sqrt`]'s model with k = D,
+    /// β = D·bits(v).
     pub fn check_tower_value(&mut self, v: &Surd) -> std::result::Result<(), String> {
         if v.depth() == 0 {
             return Ok(());
@@ -150,26 +215,79 @@ impl WorkMeter {
         let d = 1u64 << v.depth().min(32);
         let bits = surd_size(v).bits;
         self.add_algebraic(
-            bits.saturating_mul(d * d),
+            sqrt_model(d as f64 * bits as f64, d as f64),
             format!("the exact E_R² is a number of degree {d} with {bits}-bit coordinates"),
         )
     }
-    /// Charges E_R² = `f`(u) before its minimisers are sought:
-    /// bits(f) · (degree + 1)².
+    /// Charges the roots of the numerator of f′, before the critical points of
+    /// E_R² = `f`(u) are sought: B²·D³ / 1.2·10⁶, with the sizes of N′D − ND′ for
+    /// f = N/D of degree d and b-bit coefficients bounded without computing it
+    /// (D = 2d − 1, B = 2b + 2·log₂(d + 1)).
     pub fn check_minimizer(&mut self, f: &RatFunc<super::Q>) -> std::result::Result<(), String> {
         let z = ratfunc_q_size(f);
         if z.degree == 0 {
             return Ok(());
         }
-        let k = z.degree as u64 + 1;
+        let d = (2 * z.degree - 1) as f64;
+        let b = 2.0 * z.bits as f64 + 2.0 * ((z.degree + 1) as f64).log2().ceil();
         self.add_algebraic(
-            z.bits.saturating_mul(k * k),
+            b * b * d * d * d / 1.2e6,
             format!(
                 "the exact E_R²(u) has degree {} and {}-bit coefficients",
                 z.degree, z.bits
             ),
         )
     }
+    /// Charges f(θ) at a critical point θ of degree k: b^1.75·k⁵ / 1.25·10⁵ for `f`
+    /// with b-bit coefficients.
+    pub fn check_value_at(
+        &mut self,
+        f: &RatFunc<super::Q>,
+        theta: &super::RealAlg,
+    ) -> std::result::Result<(), String> {
+        let b = ratfunc_q_size(f).bits as f64;
+        let k = theta.degree();
+        if k <= 1 {
+            return Ok(());
+        }
+        self.add_algebraic(
+            b.powf(1.75) * (k as f64).powi(5) / 1.25e5,
+            format!("E_R²(u) with {b}-bit coefficients at a critical point of degree {k}"),
+        )
+    }
+    /// Charges √v: β²·(2k)³ / 7.7·10⁵ for v of degree k with β-bit coefficients.
+    pub fn check_sqrt(&mut self, v: &super::RealAlg) -> std::result::Result<(), String> {
+        let k = v.degree();
+        if k <= 1 {
+            return Ok(());
+        }
+        let beta = q_poly_size(v.poly()).bits;
+        self.add_algebraic(
+            sqrt_model(beta as f64, k as f64),
+            format!("the square root of a number of degree {k} with {beta}-bit coefficients"),
+        )
+    }
+}
+
+/// The model of √v: β²·(2k)³ / 7.7·10⁵ work units.
+fn sqrt_model(beta: f64, k: f64) -> f64 {
+    beta * beta * (2.0 * k).powi(3) / 7.7e5
+}
+
+/// The size of a polynomial over Q.
+pub fn q_poly_size(p: &Poly<super::Q>) -> Size {
+    p.coeffs().iter().fold(
+        Size {
+            bits: 0,
+            degree: p.degree().unwrap_or(0),
+        },
+        |s, c| {
+            s.max(Size {
+                bits: rational_bits(&c.0),
+                degree: 0,
+            })
+        },
+    )
 }
 
 /// The size of an exact value: the largest numerator or denominator in bits,
@@ -265,19 +383,5 @@ pub fn ratfunc_size(f: &RatFunc<Surd>) -> Size {
 
 /// The size of a rational function over Q.
 pub fn ratfunc_q_size(f: &RatFunc<super::Q>) -> Size {
-    let p = |p: &Poly<super::Q>| {
-        p.coeffs().iter().fold(
-            Size {
-                bits: 0,
-                degree: p.degree().unwrap_or(0),
-            },
-            |s, c| {
-                s.max(Size {
-                    bits: rational_bits(&c.0),
-                    degree: 0,
-                })
-            },
-        )
-    };
-    p(f.numer()).max(p(f.denom()))
+    q_poly_size(f.numer()).max(q_poly_size(f.denom()))
 }

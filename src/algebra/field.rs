@@ -74,6 +74,16 @@ pub trait Field: Ring {
     fn div(&self, other: &Self) -> Result<Self> {
         Ok(self.clone() * &other.inv()?)
     }
+
+    /// c·rem(a, b) for some c > 0 of the field, for polynomials a, b (coefficients
+    /// lowest degree first, b nonzero), when the field has one cheaper than the
+    /// remainder itself: what the Euclidean chain of a gcd and a Sturm chain need,
+    /// since both keep a step's roots and signs under a positive factor. `None` (the
+    /// default): use the remainder. [`super::Q`] gives a primitive integer
+    /// pseudo-remainder, which no fraction of the chain has to reduce.
+    fn chain_rem(_a: &[Self], _b: &[Self]) -> Option<Vec<Self>> {
+        None
+    }
 }
 
 /// Conversion to the nearest float, with a bound on the relative error.

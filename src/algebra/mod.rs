@@ -30,6 +30,7 @@ pub mod interval;
 pub mod interval_sign;
 pub mod linear;
 pub mod matrix;
+pub mod modular;
 pub mod poly;
 pub mod ratfunc;
 pub mod rational;

@@ -217,9 +217,12 @@ impl<F: Field> Poly<F> {
     pub fn gcd(&self, other: &Poly<F>) -> Poly<F> {
         let (mut a, mut b) = (self.clone(), other.clone());
         while !b.is_zero() {
-            let r = a.divrem(&b).expect("b is nonzero").1;
+            let r = match F::chain_rem(a.coeffs(), b.coeffs()) {
+                Some(c) => Poly::new(c),
+                None => a.divrem(&b).expect("b is nonzero").1.monic(),
+            };
             a = b;
-            b = r.monic();
+            b = r;
         }
         a.monic()
     }

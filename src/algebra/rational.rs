@@ -142,6 +142,67 @@ impl Field for Q {
             Ok(Q(self.0.recip()))
         }
     }
+
+    /// With A = L·a and B = M·b integer (L, M > 0 the lcms of the denominators)
+    /// and l = |lc B|: each step r ← l·r − sign(lc B)·t·x^(k−deg B)·B removes the
+    /// leading term t·x^k, so the end is l^j·L·rem(a, b) for some j ≥ 0; divided by
+    /// the (positive) gcd of its coefficients.
+    fn chain_rem(a: &[Q], b: &[Q]) -> Option<Vec<Q>> {
+        let (mut r, b) = (integer_multiple(a), integer_multiple(b));
+        let db = b.len().checked_sub(1)?;
+        let l = b[db].abs();
+        let neg = b[db].is_negative();
+        while r.len() > db {
+            let t = r.pop().unwrap_or_default();
+            if t.is_zero() {
+                continue;
+            }
+            let t = if neg { -t } else { t };
+            let k = r.len() - db;
+            for x in r.iter_mut() {
+                *x *= &l;
+            }
+            for (j, bj) in b[..db].iter().enumerate() {
+                r[k + j] -= &t * bj;
+            }
+        }
+        while r.last().is_some_and(Zero::is_zero) {
+            r.pop();
+        }
+        let g = r
+            .iter()
+            .fold(BigInt::zero(), |g, x| num_integer::Integer::gcd(&g, x));
+        Some(
+            r.into_iter()
+                .map(|x| {
+                    Q(BigRational::from_integer(if g.is_one() {
+                        x
+                    } else {
+                        x / &g
+                    }))
+                })
+                .collect(),
+        )
+    }
+}
+
+/// L·p for L > 0 the lcm of the denominators of `p`: integers.
+fn integer_multiple(p: &[Q]) -> Vec<BigInt> {
+    let mut l = BigInt::one();
+    for c in p {
+        if !c.0.denom().is_one() {
+            l = num_integer::Integer::lcm(&l, c.0.denom());
+        }
+    }
+    p.iter()
+        .map(|c| {
+            if l.is_one() {
+                c.0.numer().clone()
+            } else {
+                c.0.numer() * (&l / c.0.denom())
+            }
+        })
+        .collect()
 }
 
 impl ToF64 for Q {

@@ -3,7 +3,8 @@
 //! exact bisection to any width.
 //!
 //! Sturm's theorem: for square-free p with Sturm chain p₀ = p, p₁ = p′,
-//! p_{k+1} = −rem(p_{k−1}, p_k), the number of distinct real roots in
+//! p_{k+1} = −rem(p_{k−1}, p_k) (or any positive multiple of it, [`Field::chain_rem`]),
+//! the number of distinct real roots in
 //! (a, b] is V(a) − V(b), where V counts sign changes along the chain.
 
 use super::error::{AlgebraError, Result};
@@ -67,12 +68,12 @@ impl<F: OrderedField> Poly<F> {
         let mut seq = vec![self.clone()];
         let mut next = self.derivative();
         while !next.is_zero() {
-            let r = seq
-                .last()
-                .expect("nonempty")
-                .divrem(&next)
-                .expect("nonzero divisor")
-                .1;
+            let last = seq.last().expect("nonempty");
+            // A positive multiple of the remainder keeps every sign of the chain.
+            let r = match F::chain_rem(last.coeffs(), next.coeffs()) {
+                Some(c) => Poly::new(c),
+                None => last.divrem(&next).expect("nonzero divisor").1,
+            };
             seq.push(next);
             next = -r;
         }
@@ -117,7 +118,14 @@ impl<F: OrderedField> Poly<F> {
         if self.is_constant() {
             return Err(AlgebraError::ConstantPolynomial);
         }
-        let p = self.squarefree_part();
+        Ok(self.squarefree_part().isolate_squarefree_roots())
+    }
+
+    /// [`Self::isolate_real_roots`] of a nonconstant `self` that is square-free
+    /// already (as [`Poly::squarefree_part`] returns it), without computing that
+    /// part again.
+    pub fn isolate_squarefree_roots(&self) -> Vec<RootInterval> {
+        let p = self;
         let seq = p.sturm_sequence();
         let b = p.root_bound();
         let mut out = Vec::new();
@@ -143,7 +151,7 @@ impl<F: OrderedField> Poly<F> {
             stack.push((lo, mid, vlo, vmid));
         }
         out.sort_by(|x, y| x.lo.cmp(&y.lo));
-        Ok(out)
+        out
     }
 
     /// From (lo, hi] holding exactly one root of the square-free `self`, an
@@ -172,28 +180,55 @@ impl<F: OrderedField> Poly<F> {
 
     /// Bisects an isolating interval of the square-free `self` until it is
     /// no wider than `width` (or the root is found exactly).
+    ///
+    /// The points of the bisection are lo + L·t/2^k (L = hi − lo), held as the
+    /// integers A·2^k + B·t over D·2^k (lo = a/b, L = l/e: A = a·e, B = l·b,
+    /// D = b·e), so that no step reduces a fraction; the ends are reduced once,
+    /// at the end. The intervals are those of halving (lo + hi)/2 step by step.
     pub fn refine(&self, iv: &RootInterval, width: &BigRational) -> RootInterval {
-        let mut iv = iv.clone();
-        if iv.is_exact() {
-            return iv;
+        if iv.is_exact() || iv.width() <= *width {
+            return iv.clone();
         }
         let slo = self.sign_at(&iv.lo);
-        while iv.width() > *width {
-            let mid = (&iv.lo + &iv.hi) * half();
-            let s = self.sign_at(&mid);
+        let l = iv.width();
+        let (a, b) = (iv.lo.numer(), iv.lo.denom());
+        let (big_a, big_b, d) = (a * l.denom(), l.numer() * b, b * l.denom());
+        let point = |t: &BigInt, k: usize| -> BigRational {
+            BigRational::new_raw((&big_a << k) + &big_b * t, &d << k)
+        };
+        if !width.is_positive() {
+            return iv.clone();
+        }
+        // k steps: the least k with L/2^k ≤ width, that is X ≤ Y·2^k.
+        let x = l.numer() * width.denom();
+        let y = width.numer() * l.denom();
+        let mut k = x.bits().saturating_sub(y.bits()) as usize;
+        while (&y << k) < x {
+            k += 1;
+        }
+        while k > 0 && (&y << (k - 1)) >= x {
+            k -= 1;
+        }
+        let mut t = BigInt::zero();
+        for j in 1..=k {
+            let mid = &t * 2 + 1;
+            let s = self.sign_at(&point(&mid, j));
             if s == 0 {
+                let x = point(&mid, j);
+                let x = BigRational::new(x.numer().clone(), x.denom().clone());
                 return RootInterval {
-                    lo: mid.clone(),
-                    hi: mid,
+                    lo: x.clone(),
+                    hi: x,
                 };
             }
-            if s == slo {
-                iv.lo = mid;
-            } else {
-                iv.hi = mid;
-            }
+            t = if s == slo { mid } else { &t * 2 };
         }
-        iv
+        let lo = point(&t, k);
+        let hi = point(&(&t + 1), k);
+        RootInterval {
+            lo: BigRational::new(lo.numer().clone(), lo.denom().clone()),
+            hi: BigRational::new(hi.numer().clone(), hi.denom().clone()),
+        }
     }
 
     /// The root in an isolating interval as an f64, refined to a relative

@@ -365,6 +365,21 @@ impl Field for Surd {
             }
         }
     }
+
+    /// Where every coefficient is rational: [`super::Q`]'s primitive integer
+    /// pseudo-remainder (a positive multiple of the remainder); else none.
+    fn chain_rem(a: &[Surd], b: &[Surd]) -> Option<Vec<Surd>> {
+        let q = |p: &[Surd]| -> Option<Vec<super::Q>> {
+            p.iter()
+                .map(|x| match x {
+                    Surd::Rat(r) => Some(super::Q(r.clone())),
+                    Surd::Ext(_) => None,
+                })
+                .collect()
+        };
+        let r = super::Q::chain_rem(&q(a)?, &q(b)?)?;
+        Some(r.into_iter().map(|x| Surd::Rat(x.0)).collect())
+    }
 }
 
 impl ToF64 for Surd {

@@ -4,8 +4,9 @@
 
 use super::accuracy::{gram_parts, GramRing};
 use super::exact_sweep::ExactSweep;
-use super::minimize::{alpha_deg, minimize_unit, Minimum};
+use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
 use crate::algebra::budget::WorkMeter;
+use crate::algebra::AlgebraError;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
@@ -203,12 +204,23 @@ pub fn accuracy_weighted(arr: &SensorArray, w: Option<Weights>) -> Result<Accura
 }
 
 fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<AccuracyReport> {
+    // One work budget for the whole report (docs/input.md).
+    accuracy_metered(arr, w, with_float, &mut WorkMeter::default())
+}
+
+/// [`accuracy_weighted`] (with or without the float cross-check) charged to `meter`:
+/// the documented budget is [`WorkMeter::default`]; measurements of inputs past it use
+/// [`WorkMeter::unlimited`] and read [`WorkMeter::charged`].
+pub fn accuracy_metered(
+    arr: &SensorArray,
+    w: Option<Weights>,
+    with_float: bool,
+    meter: &mut WorkMeter,
+) -> Result<AccuracyReport> {
     let n = arr.n();
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     let fixed = ExactSweep::new(arr, w.map(|w| w.gram));
-    // One work budget for the whole report (docs/input.md).
-    let mut meter = WorkMeter::default();
     for m in 0..=n.saturating_sub(3) {
         by_failures.push(by_failures_of(
             arr,
@@ -217,7 +229,7 @@ fn report(arr: &SensorArray, w: Option<Weights>, with_float: bool) -> Result<Acc
             w,
             with_float,
             fixed.as_ref(),
-            &mut meter,
+            meter,
         )?);
     }
     Ok(AccuracyReport {
@@ -314,9 +326,10 @@ impl SumsByDenominator {
 
 /// The error of an exact analysis over the work budget: bad input (status 2),
 /// with the way to an answer anyway.
-fn over_budget(arr: &SensorArray, m: usize, why: &str) -> Error {
+fn over_budget(arr: &SensorArray, m: usize, why: &str, place: Option<&str>) -> Error {
+    let place = place.map(|p| format!("{p}: ")).unwrap_or_default();
     Error::Input(format!(
-        "array '{}', E_R with m = {m} failed: {why}; give one axis entry as a plain TOML float \
+        "{place}array '{}', E_R with m = {m} failed: {why}; give one axis entry as a plain TOML float \
          (0.5, not \"1/2\") to analyse the array in f64, with certified bounds",
         arr.name
     ))
@@ -347,7 +360,7 @@ fn by_failures_of(
                 }
                 by_det
                     .add(det, tr, meter)
-                    .map_err(|why| over_budget(arr, m, &why))?;
+                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
             }
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
@@ -361,7 +374,7 @@ fn by_failures_of(
                 }
                 meter
                     .charge_alpha(&det)
-                    .map_err(|why| over_budget(arr, m, &why))?;
+                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
                 if parametric {
                     add_singular(&mut singular, &det, &failed)?;
                 }
@@ -384,16 +397,34 @@ fn by_failures_of(
         (Some(f), _) => {
             meter
                 .check_minimizer(f)
-                .map_err(|why| over_budget(arr, m, &why))?;
-            let mm = minimize_unit(f)?;
+                .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+            let found = minimize_unit_with(f, &mut |r| {
+                meter
+                    .check_value_at(f, r)
+                    .map_err(|message| AlgebraError::Domain { message })
+            });
+            let mm = match found {
+                Ok(mm) => mm,
+                Err(e) => {
+                    return Err(match meter.refusal() {
+                        Some(why) => over_budget(arr, m, why, meter.place()),
+                        None => e.into(),
+                    })
+                }
+            };
             let v = mm.constant.clone().or_else(|| mm.min_value.clone());
+            if let Some(v) = &v {
+                meter
+                    .check_sqrt(v)
+                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+            }
             let min_er = v.map(|v| v.sqrt()).transpose()?;
             (Some(mm), min_er)
         }
         (None, Some(TowerForm::Value(v))) => {
             meter
                 .check_tower_value(v)
-                .map_err(|why| over_budget(arr, m, &why))?;
+                .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
             let e = crate::algebra::expr::surd_to_real_alg(v, &arr.tower)?.sqrt()?;
             (None, Some(e))
         }

@@ -7,7 +7,7 @@
 //! efficiency bound/E; the reliability polynomial and MTTF; the parity
 //! dimension, detection and isolation, and the column index.
 
-use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
+use super::accuracy_report::{accuracy_metered, weighted_gram_parts, AccuracyReport, Weights};
 use super::at_angle::{eval, At};
 use super::fdi::{fdi, Ability};
 use super::minimize::alpha_deg;
@@ -15,6 +15,7 @@ use super::mission::Mission;
 use super::parity_float::{simulate_axes, SimOptions};
 use super::reliability::{report_for_array, ReliabilityReport};
 use super::reliability_poly::{from_working_sizes, mttf};
+use crate::algebra::budget::WorkMeter;
 use crate::algebra::{linear, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
 use crate::array::failure_sets::survivors;
 use crate::array::file::UserArray;
@@ -201,12 +202,26 @@ pub fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {
 /// `None` for an f64 array.
 pub fn exact_accuracy(arr: &UserArray) -> Result<Option<AccuracyReport>> {
     let Some(e) = &arr.exact else { return Ok(None) };
+    exact_accuracy_metered(arr, &mut WorkMeter::default().at(e.work_place.clone()))
+}
+
+/// [`exact_accuracy`] charged to `meter` ([`accuracy_metered`]).
+pub fn exact_accuracy_metered(
+    arr: &UserArray,
+    meter: &mut WorkMeter,
+) -> Result<Option<AccuracyReport>> {
+    let Some(e) = &arr.exact else { return Ok(None) };
     let unit = e.weights.iter().all(|w| w == &Surd::one());
     let w = Weights {
         gram: &e.weights,
         sigma_f64: &arr.sigma_f64,
     };
-    Ok(Some(accuracy_weighted(&e.array, (!unit).then_some(w))?))
+    Ok(Some(accuracy_metered(
+        &e.array,
+        (!unit).then_some(w),
+        true,
+        meter,
+    )?))
 }
 
 /// Analyses an array read by [`crate::array::file::read`].

@@ -88,6 +88,16 @@ fn roots_in_unit(p: &Poly<Q>) -> Result<Vec<RealAlg>> {
 /// assert_eq!(m.min_value.unwrap().to_string(), "6");
 /// ```
 pub fn minimize_unit(f: &RatFunc<Q>) -> Result<Minimum> {
+    minimize_unit_with(f, &mut |_| Ok(()))
+}
+
+/// [`minimize_unit`], calling `before_value(θ)` before f is evaluated at each
+/// critical point θ (the work meter's charge, [`crate::algebra::budget::WorkMeter`]);
+/// an error from it stops the search.
+pub fn minimize_unit_with(
+    f: &RatFunc<Q>,
+    before_value: &mut dyn FnMut(&RealAlg) -> Result<()>,
+) -> Result<Minimum> {
     let fp = f.derivative();
     let at_zero = limit_at_zero(f)?;
     let at_one = limit_at_zero(&RatFunc::new(reflect(f.numer()), reflect(f.denom()))?)?;
@@ -108,6 +118,7 @@ pub fn minimize_unit(f: &RatFunc<Q>) -> Result<Minimum> {
     let dn = fp.numer().clone();
     let mut critical = Vec::new();
     for r in roots_in_unit(&dn)? {
+        before_value(&r)?;
         let v = r.eval_ratfunc(f)?;
         critical.push((r, v));
     }

@@ -51,7 +51,9 @@
 use super::generators::{self, Value};
 use super::sensor_array::{is_constant, parse_entry, SensorArray};
 use crate::algebra::budget;
-use crate::algebra::{parse_surd, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q};
+use crate::algebra::{
+    parse_surd, AlphaPoly, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q,
+};
 use crate::error::{quote, Error, Result};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -164,6 +166,62 @@ pub struct ExactPart {
     pub weights: Vec<Surd>,
     /// σⱼ exactly.
     pub sigma: Vec<Surd>,
+    /// Where a refusal for work points (`work_place`): `FILE:LINE:COL: sensor 'c':
+    /// sigma, …` when one entry is the cause, else `FILE: the array as a whole …`.
+    pub work_place: String,
+}
+
+/// An entry is named as the cause of the work when its exact value has at least
+/// this many times the bits of every other entry of the file.
+pub const CAUSE_FACTOR: u64 = 4;
+
+/// The place a refusal for work names: the work grows with the bits of the entries
+/// (`docs/robustness.md`), so the entry (an axis entry or a σ) whose exact value has
+/// the most bits, when it has at least [`CAUSE_FACTOR`] times the bits of every
+/// other, at its line and column; otherwise the file and "the array as a whole".
+fn work_place(cx: &Ctx, raws: &[Raw], h: &[Vec<AlphaPoly<Surd>>], sigma: &[Surd]) -> String {
+    // (bits, span, what) of every entry the user wrote.
+    let mut entries: Vec<(u64, std::ops::Range<usize>, String)> = Vec::new();
+    for (j, r) in raws.iter().enumerate() {
+        for (k, x) in h[j].iter().enumerate() {
+            let bits = x
+                .parts()
+                .iter()
+                .map(|p| budget::poly_size(p).bits)
+                .max()
+                .unwrap_or(0);
+            let what = match r.generated {
+                None => format!("sensor '{}': axis entry {}", r.name, k + 1),
+                Some(g) => format!("sensor '{}' of the {g} here", r.name),
+            };
+            entries.push((bits, r.spans[k].clone(), what));
+        }
+        if let Some(v) = &r.sigma {
+            let bits = budget::surd_size(&sigma[j]).bits;
+            entries.push((bits, v.span(), format!("sensor '{}': sigma", r.name)));
+        }
+    }
+    let Some(top) = (0..entries.len()).max_by_key(|&i| entries[i].0) else {
+        return format!("{}: the array as a whole", cx.path);
+    };
+    let rest = (0..entries.len())
+        .filter(|&i| i != top)
+        .map(|i| entries[i].0)
+        .max()
+        .unwrap_or(0);
+    let (bits, span, what) = &entries[top];
+    if *bits >= CAUSE_FACTOR * rest.max(1) {
+        let (l, c) = line_col(cx.src, span.start);
+        format!(
+            "{}:{l}:{c}: {what}, the entry that makes the work ({bits}-bit numbers; every other entry at most {rest})",
+            cx.path
+        )
+    } else {
+        format!(
+            "{}: the array as a whole (no one entry makes the work)",
+            cx.path
+        )
+    }
 }
 
 /// An array read from a file.
@@ -639,6 +697,7 @@ fn build(
             }
             h.push(row);
         }
+        let work_place = work_place(cx, &raws, &h, &sigma);
         let array = SensorArray {
             name: name.clone(),
             sensors: sensors.clone(),
@@ -697,6 +756,7 @@ fn build(
                 array,
                 weights,
                 sigma,
+                work_place,
             }),
             parametric,
             alpha_deg,
