@@ -191,9 +191,9 @@ impl WorkMeter {
         self.algebraic = self.algebraic.saturating_add(work);
         if self.algebraic > self.max_algebraic {
             let why = work_over(
-                format!("{what}: {} work units so far", self.algebraic),
+                format!("{what}: {} units so far", self.algebraic),
                 self.max_algebraic,
-                "work units of about 1 ms",
+                "units of about 1 ms",
             );
             self.refusal = Some(why.clone());
             return Err(why);

@@ -167,7 +167,8 @@ pub struct ExactPart {
     /// σⱼ exactly.
     pub sigma: Vec<Surd>,
     /// Where a refusal for work points (`work_place`): `FILE:LINE:COL: sensor 'c':
-    /// sigma, …` when one entry is the cause, else `FILE: the array as a whole …`.
+    /// sigma makes the work …` when one entry is the cause, else `FILE: the array as
+    /// a whole makes the work`.
     pub work_place: String,
 }
 
@@ -213,7 +214,7 @@ fn work_place(cx: &Ctx, raws: &[Raw], h: &[Vec<AlphaPoly<Surd>>], sigma: &[Surd]
     if *bits >= CAUSE_FACTOR * rest.max(1) {
         let (l, c) = line_col(cx.src, span.start);
         format!(
-            "{}:{l}:{c}: {what}, the entry that makes the work ({bits}-bit numbers; every other entry at most {rest})",
+            "{}:{l}:{c}: {what} makes the work ({bits} bits; other entries ≤ {rest})",
             cx.path
         )
     } else {

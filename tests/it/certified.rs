@@ -402,20 +402,36 @@ fn exact_arrays_with_extreme_sigma_agree() {
         let v = analyze_ok(&tmp("tt.toml", &t), &[]);
         assert!(v["by_failures"][0]["er_f64"].is_number());
     }
-    // 6S with σ = 0.001 on c: as a family its exact E_R(6,2)²(u) (degree 16, 130-bit
-    // coefficients) is past the work budget of exact analysis (docs/input.md), so it is
-    // refused with the reason and the way round (exit 2, not 1); in f64 at an angle, as
-    // the message says, it is analysed.
+    // 6S with σ = 0.001 on c, a family: its exact E_R(6,2)²(u) (degree 16, 130-bit
+    // coefficients) is within the work budget (docs/input.md), exit 0. Its minimisers
+    // are u = (5 ∓ √5)/10, and the f64 sweep at the chosen angle (the minimiser) agrees
+    // with the exact minimum within the sweep's certified bound.
     let six = std::fs::read_to_string(data("6S.toml")).unwrap();
     let t = six.replacen("name = \"c\"", "name = \"c\"\nsigma = 0.001", 1);
     assert_ne!(t, six);
-    let out = run(&["analyze", tmp("6s.toml", &t).to_str().unwrap(), "--json"]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("work budget") && err.contains("float"),
-        "{err}"
+    let v = analyze_ok(&tmp("6s.toml", &t), &[]);
+    let row = &v["accuracy"]["by_failures"][2];
+    let u: Vec<&str> = row["minimizers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["u"].as_str().unwrap())
+        .collect();
+    assert_eq!(u, ["(5 - sqrt(5))/10", "(5 + sqrt(5))/10"], "{row}");
+    assert_eq!(
+        row["min_er"].as_str(),
+        Some("sqrt(286000516000316000076000006)/11000008000001")
     );
+    let exact = row["min_er_f64"].as_f64().unwrap();
+    let alpha = v["alpha_deg"].as_f64().unwrap();
+    assert!((alpha - row["minimizers"][0]["alpha_deg"].as_f64().unwrap()).abs() < 1e-12);
+    let sweep = &v["by_failures"][2];
+    let (f, bound) = (
+        sweep["er_f64"].as_f64().unwrap(),
+        sweep["er_bound"].as_f64().unwrap(),
+    );
+    assert!((f - exact).abs() <= bound, "{f} vs {exact} (bound {bound})");
+    // The same file in f64 at an angle (one entry a plain float) is analysed too.
     let f = t
         .replacen(
             "axis = [\"s\", \"0\", \"c\"]",

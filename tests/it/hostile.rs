@@ -68,10 +68,12 @@ const CASES: &[Case] = &[
     Case { files: &[("a.toml", "[[cone]]\nn = 40\nhalf_angle_deg = 50.3\n")], args: &["analyze", "a.toml", "--limit", "18446744073709551615"], status: 2, words: &["--limit", "between 1 and"] },
     Case { files: &[("a.toml", "[[sensor]]\nname = \"a\"\naxis = [1, 0, 0]\nsigma = \"((2^1000)^1000)^1000\"\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:4:", "over the budget", "bits"] },
     // Work: accepted values whose exact analysis is over the work budget.
-    Case { files: &[("a.toml", include_str!("../data/budget/exact16_120digits.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: array 'a'", "work budget", "131072 bits", "plain TOML float"] },
-    Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: array 'a'", "degree 16", "work budget", "plain TOML float"] },
-    Case { files: &[("a.toml", include_str!("../data/budget/family6.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: array 'a'", "E_R²(u)", "work budget"] },
-    Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["plot", "a.toml", "--out", "."], status: 2, words: &["a.toml: array 'a'", "work budget"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/exact16_120digits.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: the array as a whole", "array 'a'", "work budget", "131072 bits", "plain TOML float"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: the array as a whole", "degree 16", "work budget", "units of about 1 ms", "plain TOML float"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/6S_sigma_tiny.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:12:9: sensor 'c': sigma makes the work", "E_R²(u)", "work budget", "units of about 1 ms"] },
+    Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["plot", "a.toml", "--out", "."], status: 2, words: &["a.toml: the array as a whole", "work budget"] },
+    // Within the budget since the minimiser was made cheaper (27 s, then refused, before).
+    Case { files: &[("a.toml", include_str!("../data/budget/family6.toml"))], args: &["analyze", "a.toml"], status: 0, words: &[] },
     // Exit statuses.
     Case { files: &[], args: &["parity", "3S", "--simulate"], status: 2, words: &["no parity space"] },
     // Messages: the user's text, their line, Unicode named or accepted.
@@ -540,7 +542,7 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
         format!("| bytes of an array file | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
-        format!("| bits × degree² of the values of one report made real algebraic numbers, over every m (a tower number of E_R², tower degree D; the minimiser of E_R²(u), degree + 1) | {MAX_ALGEBRAIC_WORK} |"),
+        format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
         format!("({MAX_SUM_BITS} bits;"),
     ] {
         assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
