@@ -29,7 +29,10 @@ const PRIMES: usize = 40;
 const FIRST_PRIME: u64 = 1009;
 
 fn is_prime(n: u64) -> bool {
-    n >= 2 && (2..).take_while(|d| d * d <= n).all(|d| n % d != 0)
+    n >= 2
+        && (2..)
+            .take_while(|d| d * d <= n)
+            .all(|d| !n.is_multiple_of(d))
 }
 
 /// Tries [`PRIMES`] primes p ∤ lc on the integer coefficients `c` (lowest degree
