@@ -53,3 +53,91 @@ fn root_with_equal_bounds_names_the_rational_root() {
     );
     assert!(parse_real_alg("root(3*x - 1, 1/2, 1/2)").is_err());
 }
+
+/// The minimiser's speed-ups (issue 13) must not change a result. `simplest_between`
+/// (now a continued fraction on integers): the fraction with the least denominator
+/// in [lo, hi], checked against every denominator below it, on a seeded set of
+/// intervals of both signs and of points.
+#[test]
+fn simplest_between_has_the_least_denominator() {
+    use redimu::algebra::algebraic::simplest_between;
+    let mut x: u64 = 296;
+    let mut next = |m: i64| {
+        x = x
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((x >> 33) as i64 % m) - m / 2
+    };
+    for _ in 0..400 {
+        let (a, b) = (
+            q(next(2000), 1 + next(600).abs()),
+            q(next(2000), 1 + next(600).abs()),
+        );
+        let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+        let s = simplest_between(&lo, &hi);
+        assert!(lo <= s && s <= hi, "{s} outside [{lo}, {hi}]");
+        let d: i64 = s.denom().try_into().unwrap();
+        for e in 1..d {
+            let e = BigInt::from(e);
+            // the least numerator with n/e ≥ lo
+            let n = (lo.clone() * BigRational::from_integer(e.clone())).ceil();
+            assert!(
+                n / BigRational::from_integer(e.clone()) > hi,
+                "[{lo}, {hi}]: a denominator {e} below {s}'s"
+            );
+        }
+    }
+}
+
+/// `Poly::refine` (now on integers over D·2^k) gives the intervals of halving
+/// (lo + hi)/2 step by step, as before.
+#[test]
+fn refine_is_plain_bisection() {
+    let half = q(1, 2);
+    for (c, lo, hi) in [
+        (vec![-2, 0, 1], q(1, 1), q(2, 1)),
+        (vec![-2, 0, 0, 1], q(-3, 1), q(3, 1)),
+        (vec![1, -7, 0, 3], q(1, 3), q(2, 3)),
+        (vec![-1, 0, 0, 0, 0, 4], q(1, 7), q(5, 3)),
+    ] {
+        let p: Poly<Q> = Poly::from_ints(&c);
+        let iv = redimu::algebra::RootInterval { lo, hi };
+        for k in [1i64, 3, 40, 200] {
+            let w = q(1, 1) / BigRational::from_integer(BigInt::from(2).pow(k as u32));
+            let got = p.refine(&iv, &w);
+            let mut want = iv.clone();
+            let slo = p.sign_at(&want.lo);
+            while want.width() > w {
+                let mid = (&want.lo + &want.hi) * &half;
+                match p.sign_at(&mid) {
+                    0 => {
+                        want = redimu::algebra::RootInterval {
+                            lo: mid.clone(),
+                            hi: mid,
+                        };
+                        break;
+                    }
+                    s if s == slo => want.lo = mid,
+                    _ => want.hi = mid,
+                }
+            }
+            assert_eq!(got, want, "{c:?} to 2^-{k}");
+        }
+    }
+}
+
+/// `no_small_factors` proves only what holds: (x² − 2)(x³ − 3x − 1)·x has a
+/// rational root, so no prime may prove otherwise; x⁵ − x − 1 (irreducible) has
+/// neither factor.
+#[test]
+fn modular_proofs_hold() {
+    use redimu::algebra::modular::no_small_factors;
+    let ints = |c: &[i64]| c.iter().map(|&x| BigInt::from(x)).collect::<Vec<_>>();
+    let p = Poly::<Q>::from_ints(&[-2, 0, 1]) * &Poly::from_ints(&[-1, -3, 0, 1]);
+    let p = p * &Poly::from_ints(&[0, 1]);
+    let c: Vec<BigInt> = p.coeffs().iter().map(|x| x.0.to_integer()).collect();
+    let r = no_small_factors(&c);
+    assert!(!r.linear && !r.quadratic);
+    let r = no_small_factors(&ints(&[-1, -1, 0, 0, 0, 1]));
+    assert!(r.linear && r.quadratic);
+}
