@@ -4,15 +4,16 @@
 //!
 //! **The bound** (docs/numeric.md states the model). Let Ĝ be the f64 Gram matrix and
 //! G the exact one of the input's decimals, with ‖G − Ĝ‖₂ ≤ δ (from [`gram_error`]).
-//! The closed form t̂ = fl(tr adj Ĝ / det Ĝ) is evaluated with running error bounds
-//! (each 2×2 minor and the determinant within γ₄ of the sum of the absolute values of
-//! their terms, γₖ = ku/(1 − ku), u = 2⁻⁵³), giving |t̂ − tr Ĝ⁻¹| ≤ e. Then
-//! λ_min(Ĝ) ≥ λ := 1/(t̂ + e) (as tr Ĝ⁻¹ ≥ 1/λ_min) and, when δ < λ,
+//! The closed forms t̂ = fl(tr adj Ĝ / det Ĝ) and x̂ᵢ = fl((adj Ĝ)ᵢᵢ / det Ĝ) are
+//! evaluated with running error bounds (each 2×2 minor and the determinant within γ₄
+//! of the sum of the absolute values of their terms, γₖ = ku/(1 − ku), u = 2⁻⁵³). With
+//! Fᵢ ≥ ‖Ĝ⁻¹eᵢ‖₂, F² = ΣFᵢ² and δF < 1 ([`inv_bound`]),
 //!
-//! |tr G⁻¹ − tr Ĝ⁻¹| ≤ 3 ‖G⁻¹ − Ĝ⁻¹‖₂ ≤ 3 δ / (λ (λ − δ)),
+//! |(G⁻¹)ᵢᵢ − (Ĝ⁻¹)ᵢᵢ| ≤ δFᵢ²/(1 − δF),   |tr G⁻¹ − tr Ĝ⁻¹| ≤ δF²/(1 − δF),
 //!
-//! so |t̂ − tr G⁻¹| ≤ e + 3δ/(λ(λ − δ)), enlarged by 1 + 2⁻²⁰ for the rounding of the
-//! bound itself. Where δ ≥ λ the set is not certified in f64.
+//! so E_T² = tr G⁻¹ and each E_xi² = (G⁻¹)ᵢᵢ of a set are certified by one
+//! computation; each bound is enlarged by 1 + 2⁻²⁰ for its own rounding. Where δF ≥ 1
+//! the set is not certified in f64.
 //!
 //! # Examples
 //! ```
@@ -54,17 +55,52 @@ pub fn gram_error(adds: usize, w_sum: f64) -> f64 {
     3.0 * gamma(adds as f64 + 2.0 * AXIS_ERR_U + 8.0) * w_sum
 }
 
+/// A value with its absolute error bound: |value − exact| ≤ bound.
+pub type Bounded = (f64, f64);
+
+/// tr Ĝ⁻¹ and the diagonal (Ĝ⁻¹)ᵢᵢ of a 3×3 Gram matrix, each with a bound against
+/// the exact G (from [`inv_bound`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InvBound {
+    /// tr G⁻¹ (E_T² of a set).
+    pub trace: Bounded,
+    /// (G⁻¹)ᵢᵢ, i = 1, 2, 3 (E_xi² of a set).
+    pub diag: [Bounded; 3],
+}
+
+/// The packed indices of column i of a symmetric 3×3 matrix.
+const COLUMNS: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+/// The packed indices of the diagonal.
+const DIAG: [usize; 3] = [0, 3, 5];
+
 /// (t̂, bound) with t̂ the f64 value of tr Ĝ⁻¹ by the closed form and |t̂ − tr G⁻¹| ≤
 /// bound for every G with ‖G − Ĝ‖₂ ≤ `delta`; `None` when that cannot be certified
-/// (Ĝ not certainly positive definite, or δ·F ≥ 1 below).
-///
-/// With F ≥ ‖Ĝ⁻¹‖_F (from adj Ĝ/det Ĝ and their running errors; ‖Ĝ⁻¹‖₂ ≤ F) and
-/// δF < 1: ‖G⁻¹‖_F ≤ F/(1 − δF) (Neumann series), and
-/// |tr G⁻¹ − tr Ĝ⁻¹| = |tr(G⁻¹(Ĝ − G)Ĝ⁻¹)| ≤ ‖G⁻¹‖_F ‖Ĝ − G‖₂ ‖Ĝ⁻¹‖_F ≤ δF²/(1 − δF).
-/// Positive definiteness of Ĝ by Sylvester's criterion, each leading minor above its
-/// own error bound; then G is positive definite too (δ < 1/F ≤ λ_min(Ĝ)).
+/// (the trace of [`inv_bound`]).
 #[inline(always)]
 pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
+    inv_bound(g, delta).map(|b| b.trace)
+}
+
+/// tr Ĝ⁻¹ and (Ĝ⁻¹)ᵢᵢ by the closed forms tr adj Ĝ/det Ĝ and (adj Ĝ)ᵢᵢ/det Ĝ, each with
+/// a bound against every G with ‖G − Ĝ‖₂ ≤ `delta`; `None` when that cannot be
+/// certified (Ĝ not certainly positive definite, or δ·F ≥ 1 below).
+///
+/// Evaluation: each entry of adj Ĝ and det Ĝ within γ₄ of the sum of the absolute
+/// values of its terms, so a quotient x̂ = a/det is within (e_a + |x̂| e_det)/(det − e_det)
+/// + u|x̂| of the quotient of the exact-in-Ĝ values.
+///
+/// Perturbation: with Fᵢ ≥ ‖Ĝ⁻¹eᵢ‖₂ (column i of adj Ĝ/det Ĝ, its entries enlarged by
+/// their running errors), F² = ΣFᵢ² ≥ ‖Ĝ⁻¹‖_F ≥ ‖Ĝ⁻¹‖₂ and δF < 1: ‖G⁻¹‖₂ ≤ F/(1 − δF)
+/// (Neumann series), ‖G⁻¹eᵢ‖₂ ≤ Fᵢ/(1 − δF), and since G⁻¹ − Ĝ⁻¹ = G⁻¹(Ĝ − G)Ĝ⁻¹,
+///
+/// |(G⁻¹)ᵢᵢ − (Ĝ⁻¹)ᵢᵢ| = |eᵢᵀG⁻¹(Ĝ − G)Ĝ⁻¹eᵢ| ≤ δFᵢ²/(1 − δF),
+///
+/// and for the trace, the sum over i: δF²/(1 − δF). Positive definiteness of Ĝ by
+/// Sylvester's criterion, each leading minor above its own error bound; then G is
+/// positive definite too (δ < 1/F ≤ λ_min(Ĝ)). Every bound is enlarged by 1 + 2⁻²⁰ for
+/// its own rounding.
+#[inline(always)]
+pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
     let [a, b, c, d, e, f] = *g;
     let (adj, det) = sym3::adj_det(g);
     // |terms| of each minor.
@@ -87,23 +123,34 @@ pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
     if det <= e_det {
         return None;
     }
-    let t = tr_adj / det;
-    let e_eval = (e_tr + t.abs() * e_det) / (det - e_det) + U * t.abs();
-    // F ≥ ‖Ĝ⁻¹‖_F: every |adj entry| enlarged by its error, off-diagonal ones twice.
+    let quotient = |x: f64, e_x: f64| {
+        let q = x / det;
+        (q, (e_x + q.abs() * e_det) / (det - e_det) + U * q.abs())
+    };
+    // Fᵢ² ≥ ‖Ĝ⁻¹eᵢ‖²: every |adj entry| enlarged by its error.
     let sq = |k: usize| {
         let x = adj[k].abs() + g4 * abs[k];
         x * x
     };
-    let fro2 = sq(0) + sq(3) + sq(5) + 2.0 * (sq(1) + sq(2) + sq(4));
-    let big_f = fro2.sqrt() / (det - e_det) * (1.0 + 16.0 * U);
+    let scale = ((1.0 + 16.0 * U) / (det - e_det)).powi(2);
+    let col2 = COLUMNS.map(|col| col.iter().map(|&k| sq(k)).sum::<f64>() * scale);
+    let big_f = (col2[0] + col2[1] + col2[2]).sqrt();
     let df = delta * big_f;
     // NaN counts as not below: no bound.
     if df.partial_cmp(&1.0) != Some(std::cmp::Ordering::Less) {
         return None;
     }
+    let round = 1.0 + 1.0 / 1048576.0;
+    let (t, e_eval) = quotient(tr_adj, e_tr);
     let e_pert = delta * big_f * big_f / (1.0 - df);
-    let bound = (e_eval + e_pert) * (1.0 + 1.0 / 1048576.0);
-    (bound.is_finite() && t > 0.0).then_some((t, bound))
+    let trace = (t, (e_eval + e_pert) * round);
+    let diag = std::array::from_fn(|i| {
+        let k = DIAG[i];
+        let (x, e_x) = quotient(adj[k], g4 * abs[k]);
+        (x, (e_x + delta * col2[i] / (1.0 - df)) * round)
+    });
+    let ok = trace.1.is_finite() && t > 0.0 && diag.iter().all(|&(x, e)| e.is_finite() && x > 0.0);
+    ok.then_some(InvBound { trace, diag })
 }
 
 /// The exact Gram rows of a float array, over the decimals the input gives, in
@@ -187,11 +234,12 @@ impl ExactRows {
         det * BigInt::from(27) * tol.denom() > tol.numer() * &t * &t * &t
     }
 
-    /// [tr G⁻¹/s², its error, (9/tr G)/s², its error] for the weighted Gram matrix G of
-    /// the kept sensors, each the correct rounding of the exact value (error u·|x|, or
-    /// infinite outside the normal f64 range); `None` when det G = 0. With G = N/D:
-    /// tr G⁻¹ = D · tr adj N / det N and 9/tr G = 9D/tr N.
-    pub fn inv_trace_f64(&self, kept: &[usize], s2: &BigRational) -> Option<[f64; 4]> {
+    /// The figures of the weighted Gram matrix G of the kept sensors, in units of s²:
+    /// tr G⁻¹, (G⁻¹)ᵢᵢ and 9/tr G, each the correct rounding of the exact value (error
+    /// u·|x|, or infinite outside the normal f64 range); `None` when det G = 0. With
+    /// G = N/D: tr G⁻¹ = D · tr adj N / det N, (G⁻¹)ᵢᵢ = D · (adj N)ᵢᵢ / det N and
+    /// 9/tr G = 9D/tr N.
+    pub fn figures(&self, kept: &[usize], s2: &BigRational) -> Option<SetFigures> {
         let (g, d) = self.gram(kept, true);
         let (adj, det) = sym3::adj_det(&g);
         if det.is_zero() {
@@ -200,10 +248,25 @@ impl ExactRows {
         let tr_adj = &adj[0] + &adj[3] + &adj[5];
         let tr = &g[0] + &g[3] + &g[5];
         let ds = &d * s2.denom();
-        let (t, et) = ratio_f64(&ds * tr_adj, det * s2.numer());
-        let (p, ep) = ratio_f64(ds * BigInt::from(9), tr * s2.numer());
-        Some([t, et, p, ep])
+        let den = det * s2.numer();
+        let diag = DIAG.map(|k| ratio_f64(&ds * &adj[k], den.clone()));
+        let trace = ratio_f64(&ds * tr_adj, den);
+        let pejsa = ratio_f64(ds * BigInt::from(9), tr * s2.numer());
+        Some(SetFigures {
+            inv: InvBound { trace, diag },
+            pejsa,
+        })
     }
+}
+
+/// The certified figures of one failure set: E_T² = tr G⁻¹ and E_xi² = (G⁻¹)ᵢᵢ with
+/// their bounds, and the Pejsa bound 9/tr G with its bound.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetFigures {
+    /// tr G⁻¹ and (G⁻¹)ᵢᵢ.
+    pub inv: InvBound,
+    /// 9/tr G.
+    pub pejsa: Bounded,
 }
 
 /// num/den (den ≠ 0, not necessarily reduced) rounded to f64, with its error bound.

@@ -18,9 +18,9 @@
 //! det ≤ [`SWEEP_DET_RTOL`] · (tr / 3)³. Where the f64 value lies within the rule's
 //! error band the rule is decided exactly on the input's decimals ([`ExactRows`]).
 //!
-//! Certified values: every E_T² carries the rigorous bound of
-//! [`super::certify::inv_trace_bound`]. A set whose downdated bound exceeds
-//! [`REL_TARGET`]·E_T² is recomputed from its kept rows (no cancellation against the
+//! Certified values: every E_T² and E_xi² carries the rigorous bound of
+//! [`super::certify::inv_bound`]. A set whose downdated bound exceeds
+//! [`REL_TARGET`] times its value (E_T² or any E_xi²) is recomputed from its kept rows (no cancellation against the
 //! failed ones), and, if still too wide, exactly in rationals on the input's decimals
 //! (at most [`EXACT_BUDGET`] sets per m). The weights are (σ_ref/σⱼ)² with σ_ref the
 //! largest σ, so that no E_T² in units of σ_ref² overflows.
@@ -127,8 +127,15 @@ pub struct Sweep {
     pub sum_et2: f64,
     /// Σ E_xi² (i = 1, 2, 3) over the spanning sets.
     pub sum_ex2: [f64; 3],
+    /// Σ of the certified absolute error bounds of those E_xi² (∞ if one is not
+    /// certified).
+    pub sum_ex2_err: [f64; 3],
     /// The largest E_xi² over the spanning sets, per axis (each from its own set).
     pub worst_ex2: [f64; 3],
+    /// The certified bound of the set that gave [`Sweep::worst_ex2`].
+    pub worst_ex2_err: [f64; 3],
+    /// The largest E_xi² + its bound over the spanning sets: no exact E_xi² exceeds it.
+    pub worst_ex2_hi: [f64; 3],
     /// Σ of the certified absolute error bounds of those E_T² (∞ if one is not certified).
     pub sum_err: f64,
     /// Σ (E_T²)², for the standard error of a sampled mean.
@@ -169,14 +176,40 @@ impl Sweep {
     /// (RMS E_x1, E_x2, E_x3) = √(mean (G_F⁻¹)ᵢᵢ) over all sets, `None` when some set
     /// is singular.
     pub fn ex_rms(&self) -> Option<[f64; 3]> {
+        self.ex_rms_certified().map(|x| x.map(|v| v.0))
+    }
+    /// [`Sweep::ex_rms`] with certified absolute error bounds, by the rule of
+    /// [`Sweep::er`]: the mean of values each within its bound, plus the sum's rounding,
+    /// then [`sqrt_bound`].
+    pub fn ex_rms_certified(&self) -> Option<[Bounded; 3]> {
         (self.singular_count == 0 && self.sets > 0).then(|| {
-            self.sum_ex2
-                .map(|x| self.sigma_ref * (x / self.sets as f64).sqrt())
+            std::array::from_fn(|i| self.rms_of(self.sum_ex2[i], self.sum_ex2_err[i], self.sets))
         })
     }
     /// (worst E_x1, E_x2, E_x3) = √(max (G_F⁻¹)ᵢᵢ) over the spanning sets.
     pub fn ex_worst(&self) -> Option<[f64; 3]> {
-        (self.spanning > 0).then(|| self.worst_ex2.map(|x| self.sigma_ref * x.sqrt()))
+        self.ex_worst_certified().map(|x| x.map(|v| v.0))
+    }
+    /// [`Sweep::ex_worst`] with certified absolute error bounds: with x̂ⱼ ± eⱼ per set,
+    /// the exact max lies in [max x̂ⱼ − e_(argmax), max (x̂ⱼ + eⱼ)].
+    pub fn ex_worst_certified(&self) -> Option<[Bounded; 3]> {
+        (self.spanning > 0).then(|| {
+            std::array::from_fn(|i| {
+                let x = self.worst_ex2[i];
+                let e = self.worst_ex2_err[i].max(self.worst_ex2_hi[i] - x);
+                let (r, er) = sqrt_bound(x, e * (1.0 + 2.0 * U));
+                (self.sigma_ref * r, self.sigma_ref * er * (1.0 + 4.0 * U))
+            })
+        })
+    }
+    /// σ_ref·√(sum/k) with its bound, from Σ of k values and Σ of their bounds.
+    fn rms_of(&self, sum: f64, sum_err: f64, k: u64) -> Bounded {
+        let k = k as f64;
+        let mean = sum / k;
+        // the sum's own rounding: (sets)·u·Σ.
+        let e = sum_err / k + gamma(k + 2.0) * mean;
+        let (r, er) = sqrt_bound(mean, e);
+        (self.sigma_ref * r, self.sigma_ref * er * (1.0 + 4.0 * U))
     }
     /// Mean E_T² over the spanning sets only.
     pub fn mean_et2_spanning(&self) -> Option<f64> {
@@ -190,13 +223,8 @@ impl Sweep {
     }
     /// √(mean 9 / tr G_F) and its certified absolute error bound.
     pub fn bound(&self) -> Option<(f64, f64)> {
-        (self.spanning > 0).then(|| {
-            let k = self.spanning as f64;
-            let mean = self.sum_bound2 / k;
-            let e = self.sum_bound2_err / k + gamma(k + 2.0) * mean;
-            let (r, er) = sqrt_bound(mean, e);
-            (self.sigma_ref * r, self.sigma_ref * er * (1.0 + 4.0 * U))
-        })
+        (self.spanning > 0)
+            .then(|| self.rms_of(self.sum_bound2, self.sum_bound2_err, self.spanning))
     }
     /// E_R = √(mean E_T²) and its certified absolute error bound (arithmetic only; a
     /// sampled E_R also has the statistical error of [`Sweep::er_standard_error`]).
@@ -205,12 +233,7 @@ impl Sweep {
         if self.singular_count > 0 || self.sets == 0 {
             return None;
         }
-        let k = self.sets as f64;
-        let mean = self.sum_et2 / k;
-        // the sum's own rounding: (sets)·u·Σ.
-        let e = self.sum_err / k + gamma(k + 2.0) * mean;
-        let (r, er) = sqrt_bound(mean, e);
-        Some((self.sigma_ref * r, self.sigma_ref * er * (1.0 + 4.0 * U)))
+        Some(self.rms_of(self.sum_et2, self.sum_err, self.sets))
     }
     /// The worst E_T and its certified bound.
     pub fn worst_et(&self) -> Option<(f64, f64)> {
@@ -251,7 +274,9 @@ impl Sweep {
     }
 }
 
-use super::certify::{gamma, gram_error, inv_trace_bound, sqrt_bound, ExactRows, U};
+use super::certify::{
+    gamma, gram_error, inv_bound, sqrt_bound, Bounded, ExactRows, InvBound, SetFigures, U,
+};
 use crate::algebra::sym3::{adj_det, outer, spans, sub, trace, Sym3 as G6, DET_RTOL};
 
 /// C(n, m) saturating at u64::MAX.
@@ -326,8 +351,10 @@ impl Acc<'_> {
         spans(&g, adj_det(&g).1)
     }
 
-    /// (E_T², its bound, 9/tr G, its bound): the downdate, else the kept rows, else exact.
-    fn value(&mut self, gw: &G6, adds: usize, w_in: f64, set: &[usize]) -> [f64; 4] {
+    /// The certified figures of one set (E_T², E_xi², 9/tr G): the downdate, else the
+    /// kept rows, else exact. A route is taken when E_T² and every E_xi² are within
+    /// [`REL_TARGET`] of their values.
+    fn value(&mut self, gw: &G6, adds: usize, w_in: f64, set: &[usize]) -> SetFigures {
         let pejsa = |g: &G6, delta: f64| {
             let t = trace(g);
             let b = 9.0 / t;
@@ -343,16 +370,18 @@ impl Acc<'_> {
             self.kept_of(set);
             self.kept.iter().any(|&j| self.clamped[j])
         };
-        let good = |r: Option<(f64, f64)>| r.filter(|&(t, e)| e <= REL_TARGET * t);
-        let mut best = None;
+        let tight = |(x, e): Bounded| e <= REL_TARGET * x;
+        let good =
+            |r: Option<InvBound>| r.filter(|b| tight(b.trace) && b.diag.iter().all(|&d| tight(d)));
+        let mut best: Option<InvBound> = None;
         let mut direct_pejsa = (f64::NAN, f64::INFINITY);
         if !keeps_clamped {
             let d = gram_error(adds, w_in);
-            best = inv_trace_bound(gw, d);
+            best = inv_bound(gw, d);
             if let Some(x) = good(best) {
-                let (b, eb) = pejsa(gw, d);
-                if eb <= REL_TARGET * b {
-                    return [x.0, x.1, b, eb];
+                let p = pejsa(gw, d);
+                if tight(p) {
+                    return SetFigures { inv: x, pejsa: p };
                 }
             }
             self.out.recomputed += 1;
@@ -366,13 +395,16 @@ impl Acc<'_> {
                 ws += self.w[j];
             }
             let d = gram_error(self.kept.len(), ws);
-            let direct = inv_trace_bound(&g, d);
+            let direct = inv_bound(&g, d);
             direct_pejsa = pejsa(&g, d);
             if let Some(x) = good(direct) {
-                return [x.0, x.1, direct_pejsa.0, direct_pejsa.1];
+                return SetFigures {
+                    inv: x,
+                    pejsa: direct_pejsa,
+                };
             }
             best = match (best, direct) {
-                (Some(a), Some(b)) => Some(if a.1 <= b.1 { a } else { b }),
+                (Some(a), Some(b)) => Some(if a.trace.1 <= b.trace.1 { a } else { b }),
                 (a, b) => a.or(b),
             };
         }
@@ -381,18 +413,25 @@ impl Acc<'_> {
             if let Some(r) = self
                 .sref2_q
                 .as_ref()
-                .and_then(|s2| x.inv_trace_f64(&self.kept, s2))
+                .and_then(|s2| x.figures(&self.kept, s2))
             {
                 self.out.exact_sets += 1;
                 return r;
             }
         }
         self.out.loose += 1;
-        let (t, e) = best.unwrap_or_else(|| {
+        let inv = best.unwrap_or_else(|| {
             let (adj, det) = adj_det(gw);
-            ((adj[0] + adj[3] + adj[5]) / det, f64::INFINITY)
+            let loose = |x: f64| (x / det, f64::INFINITY);
+            InvBound {
+                trace: loose(adj[0] + adj[3] + adj[5]),
+                diag: [loose(adj[0]), loose(adj[3]), loose(adj[5])],
+            }
         });
-        [t, e, direct_pejsa.0, direct_pejsa.1]
+        SetFigures {
+            inv,
+            pejsa: direct_pejsa,
+        }
     }
 
     /// One set: `gw`, `gu` formed by `adds` row operations from rows whose weights sum
@@ -406,14 +445,23 @@ impl Acc<'_> {
             }
             return;
         }
-        let [t, e, b, eb] = self.value(gw, adds, w_in, set);
-        // E_xi² = (G_F⁻¹)ᵢᵢ from the downdated Gram matrix (not certified: see
-        // docs/numeric.md).
-        let (adj, det) = adj_det(gw);
-        for (i, k) in [0, 3, 5].into_iter().enumerate() {
-            let x = adj[k] / det;
-            self.out.sum_ex2[i] += x;
-            self.out.worst_ex2[i] = self.out.worst_ex2[i].max(x);
+        let SetFigures {
+            inv: InvBound {
+                trace: (t, e),
+                diag,
+            },
+            pejsa: (b, eb),
+        } = self.value(gw, adds, w_in, set);
+        // E_xi² = (G_F⁻¹)ᵢᵢ, certified with E_T² by the same route.
+        for (i, (x, ex)) in diag.into_iter().enumerate() {
+            let o = &mut self.out;
+            o.sum_ex2[i] += x;
+            o.sum_ex2_err[i] += ex;
+            if x > o.worst_ex2[i] {
+                o.worst_ex2[i] = x;
+                o.worst_ex2_err[i] = ex;
+            }
+            o.worst_ex2_hi[i] = o.worst_ex2_hi[i].max(x + ex);
         }
         self.out.sum_bound2_err += eb;
         self.out.spanning += 1;
@@ -471,7 +519,10 @@ pub fn sweep(input: &SweepInput, m: usize, opts: &SweepOptions) -> Sweep {
             sigma_ref: sref,
             sum_et2: 0.0,
             sum_ex2: [0.0; 3],
+            sum_ex2_err: [0.0; 3],
             worst_ex2: [0.0; 3],
+            worst_ex2_err: [0.0; 3],
+            worst_ex2_hi: [0.0; 3],
             sum_err: 0.0,
             sum_sq: 0.0,
             sum_bound2: 0.0,

@@ -52,7 +52,9 @@ pub fn json(r: &AnalyzeReport) -> Value {
                 "efficiency": b.efficiency(),
                 "worst_efficiency": b.worst_efficiency(),
                 "ex_rms_f64": b.sweep.ex_rms(),
+                "ex_rms_bound": b.sweep.ex_rms_certified().map(|x| x.map(|v| v.1)),
                 "ex_worst_f64": b.sweep.ex_worst(),
+                "ex_worst_bound": b.sweep.ex_worst_certified().map(|x| x.map(|v| v.1)),
                 "er2_at": r.options.at.as_ref().filter(|a| a.exact).and(b.er2_at.as_ref()).map(|x| x.to_string()),
                 "er_at_f64": b.er2_at.as_ref().map(|x| x.to_f64().sqrt()),
                 "singular_count": b.sweep.singular_count,
@@ -104,7 +106,7 @@ pub fn json(r: &AnalyzeReport) -> Value {
             "seed": r.options.sweep.seed,
             "det_rtol": SWEEP_DET_RTOL,
             "rank_rule": RANK_RULE,
-            "bounds": "er_bound and worst_et_bound are rigorous absolute error bounds of er_f64 and worst_et_f64 against exact arithmetic on the input (docs/numeric.md); a sampled row (exhaustive false) is an estimate with er_standard_error and er_ci95",
+            "bounds": "er_bound, worst_et_bound, ex_rms_bound and ex_worst_bound are rigorous absolute error bounds of er_f64, worst_et_f64, ex_rms_f64 and ex_worst_f64 against exact arithmetic on the input (docs/numeric.md); a sampled row (exhaustive false) is an estimate with er_standard_error and er_ci95 (its ex_rms_f64 too, over the sets drawn)",
         },
         "by_failures": rows,
         "reliability": reliability,
@@ -515,7 +517,7 @@ pub fn human(r: &AnalyzeReport) -> String {
     );
     let _ = writeln!(
         s,
-        "every E_R and E_T digit printed is certified against exact arithmetic on the input (docs/numeric.md); the per-axis E_x are not"
+        "every E_R, E_T and E_x digit printed is certified against exact arithmetic on the input (docs/numeric.md)"
     );
     let unit_sigma = a.sigma_f64.iter().all(|&x| x == 1.0);
     let bound_label = if unit_sigma {
@@ -577,25 +579,29 @@ pub fn human(r: &AnalyzeReport) -> String {
             cert(b.sweep.bound()),
             ratio(b.sweep.bound(), b.sweep.er())
         );
-        if let (Some(rms), Some(worst)) = (b.sweep.ex_rms(), b.sweep.ex_worst()) {
-            let _ = writeln!(
-                s,
-                "  E_x1, E_x2, E_x3: RMS {}, {}, {}   worst {}, {}, {}",
-                opt(Some(rms[0])),
-                opt(Some(rms[1])),
-                opt(Some(rms[2])),
-                opt(Some(worst[0])),
-                opt(Some(worst[1])),
-                opt(Some(worst[2]))
-            );
-        } else if let Some(worst) = b.sweep.ex_worst() {
-            let _ = writeln!(
-                s,
-                "  E_x1, E_x2, E_x3: worst over the spanning sets {}, {}, {}",
-                opt(Some(worst[0])),
-                opt(Some(worst[1])),
-                opt(Some(worst[2]))
-            );
+        let three = |x: [(f64, f64); 3]| x.map(|v| cert(Some(v))).join(", ");
+        match (b.sweep.ex_rms_certified(), b.sweep.ex_worst_certified()) {
+            (Some(rms), Some(worst)) => {
+                let _ = writeln!(
+                    s,
+                    "  E_x1, E_x2, E_x3: RMS {}{}   worst {}",
+                    three(rms),
+                    if b.sweep.exhaustive {
+                        ""
+                    } else {
+                        " (over the sets drawn)"
+                    },
+                    three(worst)
+                );
+            }
+            (None, Some(worst)) => {
+                let _ = writeln!(
+                    s,
+                    "  E_x1, E_x2, E_x3: worst over the spanning sets {}",
+                    three(worst)
+                );
+            }
+            _ => {}
         }
         if let Some((set, _)) = &b.sweep.worst {
             let _ = writeln!(

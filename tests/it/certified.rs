@@ -1,4 +1,4 @@
-//! Certified float output (issue 12): every E_R, worst E_T and Pejsa bound that
+//! Certified float output (issue 12): every E_R, worst E_T, Pejsa bound and E_x that
 //! `analyze` prints for a float array is compared with exact rational arithmetic on the
 //! same decimals, written here independently of the library (a 3×3 rational adjugate).
 //! The inputs of the issue each as a regression test with its right outcome.
@@ -73,9 +73,13 @@ impl Reference {
         let t = (&g[0] + &g[3] + &g[5]) / Q::from_integer(3.into());
         det > Q::from_float(1e-10).unwrap() * &t * &t * &t
     }
-    fn et2(&self, kept: &[usize]) -> Q {
-        let (tr, det) = Self::parts(&self.gram(kept, true));
-        tr / det
+    /// (E_T², [E_x1², E_x2², E_x3²]) = (tr adj G, (adj G)ᵢᵢ)/det G.
+    fn et2_ex2(&self, kept: &[usize]) -> (Q, [Q; 3]) {
+        let g = self.gram(kept, true);
+        let (tr, det) = Self::parts(&g);
+        let [a, b, c, d, e, f] = &g;
+        let diag = [d * f - e * e, a * f - c * c, a * d - b * b].map(|x| x / &det);
+        (tr / det, diag)
     }
     fn pejsa2(&self, kept: &[usize]) -> Q {
         let g = self.gram(kept, true);
@@ -202,6 +206,8 @@ fn check_array(axes: &[[f64; 3]], sigma: &[f64], max_sets: u64) -> Result<(), St
         let mut singular = 0u64;
         let mut spanning = 0u64;
         let mut worst: Option<(Vec<usize>, Q)> = None;
+        let mut ex_sum: [Q; 3] = std::array::from_fn(|_| Q::zero());
+        let mut ex_max: [Q; 3] = std::array::from_fn(|_| Q::zero());
         for f in subsets(n, m) {
             let kept: Vec<usize> = (0..n).filter(|j| !f.contains(j)).collect();
             if !refr.spans(&kept) {
@@ -209,8 +215,14 @@ fn check_array(axes: &[[f64; 3]], sigma: &[f64], max_sets: u64) -> Result<(), St
                 continue;
             }
             spanning += 1;
-            let t = refr.et2(&kept);
+            let (t, ex2) = refr.et2_ex2(&kept);
             pej += refr.pejsa2(&kept);
+            for (i, x) in ex2.into_iter().enumerate() {
+                if x > ex_max[i] {
+                    ex_max[i] = x.clone();
+                }
+                ex_sum[i] += x;
+            }
             if row.sweep.worst.as_ref().is_some_and(|w| w.0 == f) {
                 worst = Some((f.clone(), t.clone()));
             }
@@ -242,7 +254,32 @@ fn check_array(axes: &[[f64; 3]], sigma: &[f64], max_sets: u64) -> Result<(), St
                 ));
             }
         }
+        let ex_worst = sw.ex_worst_certified().unwrap();
+        for (i, &(v, b)) in ex_worst.iter().enumerate() {
+            if b.is_finite()
+                && (!sqrt_within(&ex_max[i], v, b) || !printed_rounds(&ex_max[i], &fmt9(v, b)))
+            {
+                return Err(format!(
+                    "m = {m}: worst E_x{} {v} ± {b:e}, printed {}",
+                    i + 1,
+                    fmt9(v, b)
+                ));
+            }
+        }
         if singular == 0 {
+            let k = Q::from_integer(BigInt::from(spanning));
+            for (i, &(v, b)) in sw.ex_rms_certified().unwrap().iter().enumerate() {
+                let mean = &ex_sum[i] / &k;
+                if b.is_finite()
+                    && (!sqrt_within(&mean, v, b) || !printed_rounds(&mean, &fmt9(v, b)))
+                {
+                    return Err(format!(
+                        "m = {m}: RMS E_x{} {v} ± {b:e}, printed {}",
+                        i + 1,
+                        fmt9(v, b)
+                    ));
+                }
+            }
             let mean = sum / Q::from_integer(BigInt::from(spanning));
             let (v, b) = sw.er().unwrap();
             let printed = fmt9(v, b);
@@ -255,7 +292,8 @@ fn check_array(axes: &[[f64; 3]], sigma: &[f64], max_sets: u64) -> Result<(), St
 }
 
 /// The seeded property of issue 12: ill-conditioned float arrays (nearly coplanar,
-/// nearly parallel, σ over 12 decades); every E_R, worst E_T and Pejsa bound within its
+/// nearly parallel, σ over 12 decades); every E_R, worst E_T, Pejsa bound, RMS and
+/// worst E_x1…E_x3 within its
 /// certified bound of the exact value on the same decimals, and every printed digit
 /// the correct rounding. REDIMU_CERT_SEED and REDIMU_CERT_CASES override.
 #[test]
