@@ -46,15 +46,22 @@ impl At {
     }
 }
 
+/// `--alpha DEG` checked: DEG in (0°, 90°), else a usage error (exit status 2).
+pub fn check_degrees(d: f64) -> Result<f64> {
+    if d.is_finite() && d > 0.0 && d < 90.0 {
+        Ok(d)
+    } else {
+        Err(Error::Usage(format!(
+            "--alpha {d}: the angle must be in (0, 90) degrees"
+        )))
+    }
+}
+
 /// Resolves `arg` (exit status 2 for an angle outside (0°, 90°) or a bad expression).
 pub fn resolve(arg: &AngleArg, tower: &mut Tower) -> Result<At> {
     match arg {
         AngleArg::Degrees(d) => {
-            if !(d.is_finite() && *d > 0.0 && *d < 90.0) {
-                return Err(Error::Usage(format!(
-                    "--alpha {d}: the angle must be in (0, 90) degrees"
-                )));
-            }
+            check_degrees(*d)?;
             let s = d.to_radians().sin();
             let q = BigRational::from_float(s * s)
                 .ok_or_else(|| Error::Usage(format!("--alpha {d}: sin²α is not finite")))?;

@@ -52,12 +52,8 @@ pub enum Command {
     Parity {
         /// 3S 4S-1 4S-2 4S-3 5S 6S O4 O5 O6-1 O6-2 (any case)
         system: String,
-        /// At one angle in degrees (checked in f64).
-        #[arg(long, value_name = "DEG", conflicts_with = "u")]
-        alpha: Option<f64>,
-        /// At one angle given exactly by u = sin²α.
-        #[arg(long, value_name = "EXPR")]
-        u: Option<String>,
+        #[command(flatten)]
+        angle: AngleArgs,
         /// Also run the Monte Carlo study of detection and isolation (at --alpha, else at
         /// the paper's optimum α).
         #[arg(long)]
@@ -268,8 +264,7 @@ pub fn run(cli: Cli) -> Result<String> {
         }
         Command::Parity {
             system: s,
-            alpha,
-            u,
+            angle,
             simulate,
             seed,
             sim,
@@ -280,7 +275,7 @@ pub fn run(cli: Cli) -> Result<String> {
             } else {
                 None
             };
-            parity(&system_name(&s), alpha, u, opts, json)
+            parity(&system_name(&s), angle.parity_at()?, opts, json)
         }
         Command::Analyze {
             file,
@@ -411,26 +406,17 @@ pub fn run(cli: Cli) -> Result<String> {
 
 fn parity(
     s: &str,
-    alpha: Option<f64>,
-    u: Option<String>,
+    at: crate::analyses::parity::At,
     simulate: Option<crate::analyses::parity_float::SimOptions>,
     json: bool,
 ) -> Result<String> {
     use crate::analyses::parity::{is_internal, At};
     use crate::analyses::parity_float::simulate_at;
     let arr = system(s)?;
-    if let Some(d) = alpha {
-        if !(d.is_finite() && d > 0.0 && d < 90.0) {
-            return Err(Error::Usage(format!(
-                "--alpha {d}: the angle must be in (0, 90) degrees"
-            )));
-        }
-    }
-    let given_u = u.is_some();
-    let at = match (alpha, u) {
-        (Some(d), _) => At::Degrees(d),
-        (None, Some(e)) => At::U(e),
-        _ => At::Generic,
+    let given_u = matches!(at, At::U(_));
+    let alpha = match at {
+        At::Degrees(d) => Some(d),
+        _ => None,
     };
     let r = crate::analyses::parity::report(s, at).map_err(|e| {
         if is_internal(&e) {

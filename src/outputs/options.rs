@@ -2,7 +2,8 @@
 //! exit status 2): the angle of a family (`--alpha`, `--u`), mission times (`--t`), and
 //! the Monte Carlo study (`--trials`, `--pfa`, `--bias`, `--sigma`).
 
-use crate::analyses::at_angle::AngleArg;
+use crate::analyses::at_angle::{self, AngleArg};
+use crate::analyses::parity;
 use crate::analyses::parity_float::{SimOptions, DEFAULT_P_FA, DEFAULT_TRIALS};
 use crate::error::{Error, Result};
 
@@ -14,7 +15,9 @@ pub const MAX_VALUES: usize = 1000;
 /// `--alpha DEG | --u EXPR`: a one-parameter family at one angle.
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct AngleArgs {
-    /// Evaluate the family at α in degrees (u = sin²α rounded to f64, then used exactly).
+    /// At α in degrees, in (0, 90): accuracy, reliability and analyze take u = sin²α
+    /// rounded to f64 as the exact rational it is; parity reads α at the precision typed
+    /// (± half its last decimal; docs/numeric.md).
     #[arg(
         long,
         value_name = "DEG",
@@ -35,6 +38,18 @@ impl AngleArgs {
             (None, Some(e)) => Some(AngleArg::U(e.clone())),
             _ => None,
         }
+    }
+}
+
+impl AngleArgs {
+    /// Where `parity` is done: at the angle given (α checked once, by
+    /// [`at_angle::check_degrees`]), else for α as a variable.
+    pub fn parity_at(&self) -> Result<parity::At> {
+        Ok(match self.arg() {
+            Some(AngleArg::Degrees(d)) => parity::At::Degrees(at_angle::check_degrees(d)?),
+            Some(AngleArg::U(e)) => parity::At::U(e),
+            None => parity::At::Generic,
+        })
     }
 }
 

@@ -19,21 +19,17 @@
 //! `SCOPE` is the claims file's stem, so that no id collides with those of `proofs/`.
 
 use super::cert;
+use super::er_certs;
 use super::Doc;
 use crate::algebra::alpha_zeros::Vanishing;
-use crate::algebra::Ring;
-use crate::analyses::accuracy::gram_parts;
 use crate::analyses::accuracy_report::accuracy;
 use crate::analyses::reliability::report_for_array;
-use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::claims::user::relations::evaluate;
 use crate::claims::user::spec::{
     ClaimSpec, ClaimsFile, Kind, Lemma, Objective, Op, Place, Quantity, Relations, Validity,
 };
 use crate::claims::verdict::ClaimResult;
 use crate::error::Result;
-use num_rational::BigRational;
-use num_traits::{One, Zero};
 use serde_json::json;
 use std::collections::HashSet;
 
@@ -123,23 +119,10 @@ impl<'a> ClaimCerts<'a> {
         let Some(f) = rep.by_failures.get(m).and_then(|b| b.er2.clone()) else {
             return Ok(None);
         };
-        let n = arr.n();
-        let mut sets = Vec::new();
-        for failed in combinations(n, m) {
-            let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
-            if det.is_zero() {
-                return Ok(None);
-            }
-            let names: Vec<&str> = failed.iter().map(|&i| arr.sensors[i].as_str()).collect();
-            sets.push(
-                json!({"failed": names, "det": det.fmt_u(), "trace_adj": adj.trace().fmt_u()}),
-            );
-        }
-        d.cert(
-            &json!({"kind": "er2", "id": id, "rests_on": [cert::axes_id(&name)],
-            "system": name, "n": n, "m": m, "count": binomial(n, m), "sets": sets,
-            "closed_form": f.to_string()}),
-        );
+        let Some(sets) = er_certs::er_sets(arr, m) else {
+            return Ok(None);
+        };
+        d.cert(&er_certs::er2(&name, arr, m, &sets, &f));
         self.written.insert(id.clone());
         Ok(Some(id))
     }
@@ -162,35 +145,19 @@ impl<'a> ClaimCerts<'a> {
         let (Some(f), Some(min)) = (&b.er2, &b.minimum) else {
             return Ok(None);
         };
-        let Some(v) = &min.min_value else {
+        if min.constant.is_some() {
+            return Ok(None);
+        }
+        let chain = er_certs::minimum_chain(&name, m, f, min)?;
+        let Some(minimum) = &chain.minimum else {
             return Ok(None);
         };
-        if min.constant.is_some()
-            || min
-                .critical
-                .iter()
-                .any(|(u, x)| u.degree() > 2 || x.degree() > 2)
-        {
-            return Ok(None);
+        d.cert(&chain.derivative);
+        d.cert(&chain.sturm);
+        for c in &chain.values {
+            d.cert(c);
         }
-        let (dc, fp) = cert::derivative(&name, m, f);
-        if fp.numer() != &min.derivative_numerator {
-            return Err(crate::error::Error::Inconsistency(format!(
-                "{name}: the derivative numerator differs from the minimiser's"
-            )));
-        }
-        d.cert(&dc);
-        let (zero, one) = (BigRational::zero(), BigRational::one());
-        let (sc, _) = cert::sturm(&name, m, fp.numer(), &zero, &one)?;
-        d.cert(&sc);
-        let mut values = Vec::new();
-        for (k, (u, x)) in min.critical.iter().enumerate() {
-            let c = cert::value(&name, m, k, &u.to_string(), &x.to_string());
-            values.push(c["id"].as_str().unwrap_or_default().to_string());
-            d.cert(&c);
-        }
-        let mins: Vec<String> = min.minimizers.iter().map(|u| u.to_string()).collect();
-        d.cert(&cert::minimum(&name, m, &values, &mins, &v.to_string()));
+        d.cert(minimum);
         self.written.insert(id.clone());
         Ok(Some(id))
     }

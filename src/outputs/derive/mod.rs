@@ -14,6 +14,7 @@ pub mod appendix1;
 pub mod appendix2;
 pub mod cert;
 pub mod claims_certs;
+pub mod er_certs;
 pub mod errata;
 pub mod latex;
 pub mod s3_geometry;

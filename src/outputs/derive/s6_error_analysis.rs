@@ -2,12 +2,13 @@
 //! the derivative's numerator, its roots in (0, 1), and the minimisers.
 
 use super::cert;
+use super::er_certs;
 use super::latex::{real_alg, set_name, Tex};
 use super::{m, Doc, Run};
 use crate::algebra::{Alpha, Field, RatFunc, Ring, Surd, Q};
-use crate::analyses::accuracy::{as_rational_function, gram_parts, GramRing};
+use crate::analyses::accuracy::{as_rational_function, GramRing};
 use crate::analyses::minimize::{alpha_deg, Limit};
-use crate::array::failure_sets::{binomial, combinations, survivors};
+use crate::array::failure_sets::binomial;
 use crate::array::systems::SKEWED_NAMES;
 use crate::claims::ledger::CLAIMS;
 use crate::claims::support::paper_function;
@@ -15,8 +16,6 @@ use crate::error::{Error, Result};
 use crate::paper::formulas::{
     EQ57_ES_SQUARED, ER_FORMULAS, OPTIMAL_SOLIDS, SELECTIONS, TABLE3, TABLE3_6S_BOTH_U,
 };
-use num_rational::BigRational;
-use num_traits::{One, Zero};
 use serde_json::{json, Value};
 
 /// The anchor of a system's section.
@@ -54,25 +53,20 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
         d.h(3, &format!("{name}: E_R({n},{mm})"));
         let mut rows = Vec::new();
         let mut sum: Alpha<Surd> = Alpha::zero();
-        let mut sets = Vec::new();
-        for failed in combinations(n, mm) {
-            let (det, adj) = gram_parts(&arr.h, &survivors(n, &failed));
-            if det.is_zero() {
-                return Err(Error::Inconsistency(format!(
-                    "{name}: the failure set {failed:?} never spans"
-                )));
-            }
-            let tr = adj.trace();
-            let et2 = tr.to_frac() * &det.to_frac().inv()?;
+        let Some(sets) = er_certs::er_sets(&arr, mm) else {
+            return Err(Error::Inconsistency(format!(
+                "{name}: a failure set of {mm} sensors never spans"
+            )));
+        };
+        for set in &sets {
+            let et2 = set.trace_adj.to_frac() * &set.det.to_frac().inv()?;
             sum = sum + &et2;
             rows.push(vec![
-                set_name(&arr.sensors, &failed),
-                m(&det.tex()),
-                m(&tr.tex()),
+                set_name(&arr.sensors, &set.failed),
+                m(&set.det.tex()),
+                m(&set.trace_adj.tex()),
                 m(&et2_tex(&et2)),
             ]);
-            let names: Vec<&str> = failed.iter().map(|&i| arr.sensors[i].as_str()).collect();
-            sets.push(json!({"failed": names, "det": det.fmt_u(), "trace_adj": tr.fmt_u()}));
         }
         let k = binomial(n, mm);
         let sets_text = if mm == 0 {
@@ -109,8 +103,7 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
             },
             f.tex()
         ));
-        d.cert(&json!({"kind": "er2", "id": cert::mid("er2", name, mm), "rests_on": [cert::axes_id(name)],
-            "system": name, "n": n, "m": mm, "count": k, "sets": sets, "closed_form": f.to_string()}));
+        d.cert(&er_certs::er2(name, &arr, mm, &sets, &f));
         let (gc, g) = cert::gcd(name, mm, f.numer(), f.denom());
         if !g.is_constant() {
             return Err(Error::Inconsistency(format!(
@@ -135,28 +128,20 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
             ));
             continue;
         }
-        let (dc, fp) = cert::derivative(name, mm, &f);
-        if fp.numer() != &min.derivative_numerator {
-            return Err(Error::Inconsistency(format!(
-                "{name}: derivative numerator differs"
-            )));
-        }
+        let chain = er_certs::minimum_chain(name, mm, &f, min)?;
+        let fp = &chain.f_prime;
         d.p(&format!(
             "The derivative in $u$ is $N(u)/D(u)$ with $D = {}$ and numerator",
             fp.denom().tex()
         ));
         d.math(&format!("N(u) = {}", fp.numer().tex()));
-        d.cert(&dc);
-        let (zero, one) = (BigRational::zero(), BigRational::one());
-        let (sc, ivs) = cert::sturm(name, mm, fp.numer(), &zero, &one)?;
+        d.cert(&chain.derivative);
         d.p(&format!(
             "Its roots in $0 < u < 1$, isolated by Sturm's theorem ({} of them; sign changes of the Sturm chain at each end in the certificate):",
-            ivs.len()
+            chain.roots
         ));
-        d.cert(&sc);
+        d.cert(&chain.sturm);
         let mut crit = Vec::new();
-        let mut values = Vec::new();
-        let mut value_certs = Vec::new();
         for (u, v) in &min.critical {
             let iv = u.interval();
             let is_min = min.minimizers.iter().any(|x| x == u);
@@ -175,13 +160,8 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                     String::new()
                 },
             ]);
-            if u.degree() <= 2 && v.degree() <= 2 {
-                let c = cert::value(name, mm, values.len(), &u.to_string(), &v.to_string());
-                values.push(c["id"].as_str().unwrap_or_default().to_string());
-                value_certs.push(c);
-            }
         }
-        for c in &value_certs {
+        for c in &chain.values {
             d.cert(c);
         }
         d.table(
@@ -205,9 +185,8 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                 )
             }
         ));
-        if let (Some(v), true) = (&min.min_value, values.len() == min.critical.len()) {
-            let mins: Vec<String> = min.minimizers.iter().map(|u| u.to_string()).collect();
-            d.cert(&cert::minimum(name, mm, &values, &mins, &v.to_string()));
+        if let Some(c) = &chain.minimum {
+            d.cert(c);
         }
         match (&min.min_value, &b.min_er) {
             (Some(v), Some(e)) => d.p(&format!(
