@@ -73,7 +73,7 @@ impl RealAlg {
 
     /// Which of `candidates` (distinct, from one polynomial) is g(θ), given a
     /// rigorous enclosure of g over an interval (`None` where it cannot enclose).
-    fn identify(
+    pub(crate) fn identify(
         &self,
         candidates: &[RealAlg],
         enclose: impl Fn(&Interval) -> Option<Interval>,

@@ -172,6 +172,37 @@ impl WorkMeter {
     }
 }
 
+impl WorkMeter {
+    /// Charges E_R² = `f`(u) with tower coefficients (depth L) before its minimisers are
+    /// sought ([`crate::analyses::minimize_tower`]), or refuses without charging: the norm down to Q multiplies degree and bits by 2^L, so bits(f) · 2^L ·
+    /// (2^L (degree + 1))², the rule of [`WorkMeter::check_minimizer`] on the norm.
+    pub fn check_tower_minimizer(&mut self, f: &RatFunc<Surd>) -> std::result::Result<(), String> {
+        let z = ratfunc_size(f);
+        let depth = f
+            .numer()
+            .coeffs()
+            .iter()
+            .chain(f.denom().coeffs())
+            .map(Surd::depth)
+            .max()
+            .unwrap_or(0);
+        let l = 1u64 << depth.min(16);
+        let k = l.saturating_mul(z.degree as u64 + 1);
+        // Charged only when within the budget: a refused minimiser is skipped, and the
+        // work after it is still metered from what was really done.
+        let mut trial = self.clone();
+        trial.add_algebraic(
+            z.bits.saturating_mul(l).saturating_mul(k.saturating_mul(k)),
+            format!(
+                "the exact E_R²(u) has degree {}, {}-bit coefficients and {} level(s) of square roots",
+                z.degree, z.bits, depth
+            ),
+        )?;
+        *self = trial;
+        Ok(())
+    }
+}
+
 /// The size of an exact value: the largest numerator or denominator in bits,
 /// and the degree in the variable (0 for a constant).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

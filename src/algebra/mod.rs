@@ -37,6 +37,7 @@ pub mod resultant;
 pub mod roots;
 pub mod sym3;
 pub mod tower;
+pub mod tower_eval;
 pub mod tower_roots;
 pub mod unit_sign;
 

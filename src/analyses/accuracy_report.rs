@@ -59,6 +59,9 @@ pub struct ByFailures {
     pub never_spanning: Vec<Vec<usize>>,
     /// Minimisers over α ∈ (0°, 90°) (for a parametric array).
     pub minimum: Option<Minimum>,
+    /// Why [`Self::minimum`] was not sought for an E_R² with tower coefficients (past
+    /// the work budget of exact analysis).
+    pub minimum_skipped: Option<String>,
     /// min E_R = √(min E_R²), or the constant E_R.
     pub min_er: Option<RealAlg>,
     /// Angles where some failure set of this size loses rank.
@@ -380,6 +383,7 @@ fn by_failures_of(
     } else {
         (None, None)
     };
+    let mut minimum_skipped = None;
     let (minimum, min_er) = match (&er2, &er2_tower) {
         (Some(f), _) => {
             meter
@@ -390,6 +394,21 @@ fn by_failures_of(
             let min_er = v.map(|v| v.sqrt()).transpose()?;
             (Some(mm), min_er)
         }
+        // Tower coefficients: minimised exactly within the work budget; past it the
+        // report keeps E_R² and says why there is no minimiser (no exit: E_R² itself is
+        // computed).
+        (None, Some(TowerForm::Even(f))) if parametric => match meter.check_tower_minimizer(f) {
+            Ok(()) => {
+                let mm = super::minimize_tower::minimize_tower(f, &arr.tower)?;
+                let v = mm.constant.clone().or_else(|| mm.min_value.clone());
+                let min_er = v.map(|v| v.sqrt()).transpose()?;
+                (Some(mm), min_er)
+            }
+            Err(why) => {
+                minimum_skipped = Some(why);
+                (None, None)
+            }
+        },
         (None, Some(TowerForm::Value(v))) => {
             meter
                 .check_tower_value(v)
@@ -428,6 +447,7 @@ fn by_failures_of(
         er2_tower: er2_tower.as_ref().map(TowerForm::keep),
         never_spanning: never,
         minimum: if parametric { minimum } else { None },
+        minimum_skipped,
         min_er,
         singular,
         float,

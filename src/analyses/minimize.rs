@@ -111,30 +111,7 @@ pub fn minimize_unit(f: &RatFunc<Q>) -> Result<Minimum> {
         let v = r.eval_ratfunc(f)?;
         critical.push((r, v));
     }
-    let mut best: Option<RealAlg> = None;
-    for (_, v) in &critical {
-        if best.as_ref().is_none_or(|b| v.cmp(b) == Ordering::Less) {
-            best = Some(v.clone());
-        }
-    }
-    let boundary_below = |b: &Option<RealAlg>| {
-        [&at_zero, &at_one].iter().any(|l| match (l, b) {
-            (Limit::Finite(x), Some(b)) => x.cmp(b) == Ordering::Less,
-            (Limit::Finite(_), None) => true,
-            _ => false,
-        })
-    };
-    let (minimizers, min_value) = if boundary_below(&best) {
-        (Vec::new(), None)
-    } else {
-        let b = best.clone();
-        let ms = critical
-            .iter()
-            .filter(|(_, v)| b.as_ref().is_some_and(|b| v.cmp(b) == Ordering::Equal))
-            .map(|(u, _)| u.clone())
-            .collect();
-        (ms, b)
-    };
+    let (minimizers, min_value) = global_minimizers(&critical, &at_zero, &at_one);
     Ok(Minimum {
         constant: None,
         minimizers,
@@ -145,6 +122,37 @@ pub fn minimize_unit(f: &RatFunc<Q>) -> Result<Minimum> {
         at_one,
         poles,
     })
+}
+
+/// The global minimisers among the critical points (u, f(u)) and the least value, by
+/// exact comparison: the critical points of least value, unless a finite limit at an
+/// end of (0, 1) is smaller still (or there is no critical point and some limit is
+/// finite), when the infimum is not attained (no minimiser, no value).
+pub fn global_minimizers(
+    critical: &[(RealAlg, RealAlg)],
+    at_zero: &Limit,
+    at_one: &Limit,
+) -> (Vec<RealAlg>, Option<RealAlg>) {
+    let mut best: Option<RealAlg> = None;
+    for (_, v) in critical {
+        if best.as_ref().is_none_or(|b| v.cmp(b) == Ordering::Less) {
+            best = Some(v.clone());
+        }
+    }
+    let boundary_below = [at_zero, at_one].iter().any(|l| match (l, &best) {
+        (Limit::Finite(x), Some(b)) => x.cmp(b) == Ordering::Less,
+        (Limit::Finite(_), None) => true,
+        _ => false,
+    });
+    if boundary_below {
+        return (Vec::new(), None);
+    }
+    let ms = critical
+        .iter()
+        .filter(|(_, v)| best.as_ref().is_some_and(|b| v.cmp(b) == Ordering::Equal))
+        .map(|(u, _)| u.clone())
+        .collect();
+    (ms, best)
 }
 
 /// α in degrees for u = sin²α: asin(√u)·180/π.

@@ -16,6 +16,7 @@ pub mod design;
 pub mod exact_sweep;
 pub mod fdi;
 pub mod minimize;
+pub mod minimize_tower;
 pub mod mission;
 pub mod parity;
 pub mod parity_beta;

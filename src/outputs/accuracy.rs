@@ -45,6 +45,27 @@ pub fn tower_note(t: TowerKind) -> &'static str {
     }
 }
 
+/// The minimisers of a non-constant E_R(n,m)² and the minimum, as text.
+fn minimum_lines(out: &mut String, b: &ByFailures, m: &crate::analyses::minimize::Minimum) {
+    if m.minimizers.is_empty() {
+        let _ = writeln!(
+            out,
+            "  no minimum in (0°, 90°): the infimum is approached at an end"
+        );
+    }
+    for u in &m.minimizers {
+        let _ = writeln!(
+            out,
+            "  minimiser    u = {u} = {}   α = {:.4}°",
+            dec(u.to_f64()),
+            alpha_deg(u)
+        );
+    }
+    if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
+        let _ = writeln!(out, "  minimum      E_R = {t} = {}", dec(x.to_f64()));
+    }
+}
+
 /// The JSON document of the contract.
 pub fn json(r: &AccuracyReport) -> Value {
     let rows: Vec<Value> = r
@@ -102,6 +123,9 @@ pub fn json(r: &AccuracyReport) -> Value {
             if let Some(t) = &b.er2_tower {
                 row["er2_coefficients"] = json!(tower_note(t.kind));
             }
+            if let Some(why) = &b.minimum_skipped {
+                row["minimizers_not_computed"] = json!(why);
+            }
             row
         })
         .collect();
@@ -142,8 +166,16 @@ pub fn human(r: &AccuracyReport) -> String {
             (None, Some(t)) => {
                 let _ = writeln!(out, "  E_R({n},{})²  = {}", b.m, t.text);
                 let _ = writeln!(out, "  coefficients {}", tower_note(t.kind));
-                if let Some(x) = &b.min_er {
-                    let _ = writeln!(out, "  constant     E_R = {x} = {}", dec(x.to_f64()));
+                match (&b.minimum, &b.minimum_skipped) {
+                    (Some(m), _) => minimum_lines(&mut out, b, m),
+                    (None, Some(why)) => {
+                        let _ = writeln!(out, "  minimisers   not sought: {why}");
+                    }
+                    (None, None) => {
+                        if let Some(x) = &b.min_er {
+                            let _ = writeln!(out, "  constant     E_R = {x} = {}", dec(x.to_f64()));
+                        }
+                    }
                 }
             }
             (None, None) => {
@@ -166,23 +198,7 @@ pub fn human(r: &AccuracyReport) -> String {
                         let _ = writeln!(out, "  constant     E_R = {t} = {}", dec(x.to_f64()));
                     }
                 } else if let Some(m) = &b.minimum {
-                    if m.minimizers.is_empty() {
-                        let _ = writeln!(
-                            out,
-                            "  no minimum in (0°, 90°): the infimum is approached at an end"
-                        );
-                    }
-                    for u in &m.minimizers {
-                        let _ = writeln!(
-                            out,
-                            "  minimiser    u = {u} = {}   α = {:.4}°",
-                            dec(u.to_f64()),
-                            alpha_deg(u)
-                        );
-                    }
-                    if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
-                        let _ = writeln!(out, "  minimum      E_R = {t} = {}", dec(x.to_f64()));
-                    }
+                    minimum_lines(&mut out, b, m);
                 }
             }
         }

@@ -144,3 +144,59 @@ fn fixed_route_matches_the_generic_route() {
         }
     }
 }
+
+/// A family whose E_R² has coefficients in Q(√2) (tests/data/tower_family.toml): the
+/// minimiser of E_R(5,0) over the tower, exact (a root of a degree-8 polynomial over Q),
+/// against the f64 sweep at that angle and on a grid of angles (an independent route);
+/// the larger m are past the work budget of the tower minimiser and say so, exit 0.
+#[test]
+fn tower_coefficient_family_has_exact_minimisers() {
+    let v = analyze_json("tower_family.toml");
+    let acc = &v["accuracy"]["by_failures"];
+    let row = &acc[0];
+    assert!(row["er2_coefficients"].is_string(), "{row}");
+    let mins = row["minimizers"].as_array().unwrap();
+    assert_eq!(mins.len(), 1, "{row}");
+    let u = parse_real_alg(mins[0]["u"].as_str().unwrap()).unwrap();
+    let alpha = mins[0]["alpha_deg"].as_f64().unwrap();
+    assert!((u.to_f64() - mins[0]["u_f64"].as_f64().unwrap()).abs() < 1e-15);
+    let min_er = parse_real_alg(row["min_er"].as_str().unwrap())
+        .unwrap()
+        .to_f64();
+    assert!((min_er - row["min_er_f64"].as_f64().unwrap()).abs() < 1e-14);
+    // The analysis at no --alpha takes this minimiser's angle.
+    assert!((v["alpha_deg"].as_f64().unwrap() - alpha).abs() < 1e-12);
+    let er_at = |deg: f64| -> f64 {
+        let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args([
+                "analyze",
+                data("tower_family.toml").to_str().unwrap(),
+                "--alpha",
+                &deg.to_string(),
+                "--max-failures",
+                "0",
+                "--json",
+            ])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0));
+        let w: Value = serde_json::from_slice(&out.stdout).unwrap();
+        w["by_failures"][0]["er_f64"].as_f64().unwrap()
+    };
+    assert!((er_at(alpha) - min_er).abs() < 1e-12 * min_er);
+    for k in 1..30 {
+        let deg = 3.0 * k as f64;
+        assert!(
+            er_at(deg) >= min_er,
+            "E_R at {deg}° below the exact minimum {min_er}"
+        );
+    }
+    for r in &acc.as_array().unwrap()[1..] {
+        assert!(
+            r["minimizers_not_computed"]
+                .as_str()
+                .is_some_and(|w| w.contains("work budget")),
+            "{r}"
+        );
+    }
+}
