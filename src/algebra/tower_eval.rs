@@ -27,7 +27,7 @@ use super::tower_roots::norm_to_q;
 /// an error when D vanishes at one of them.
 ///
 /// ```
-/// use redimu::algebra::{parse_real_alg, parse_surd, Poly, RatFunc, Surd, Tower};
+/// use redimu::algebra::{parse_real_alg, parse_surd, Poly, RatFunc, Ring, Surd, Tower};
 /// use redimu::algebra::tower_eval::values_at_roots;
 /// let mut t = Tower::new();
 /// let r2 = parse_surd("sqrt(2)", &mut t).unwrap();

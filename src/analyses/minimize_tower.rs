@@ -47,7 +47,7 @@ fn roots_in_unit(p: &Poly<Surd>) -> Result<Vec<RealAlg>> {
 /// (it vanishes at every critical point, and at their conjugates).
 ///
 /// ```
-/// use redimu::algebra::{parse_surd, Poly, RatFunc, Surd, Tower};
+/// use redimu::algebra::{parse_surd, Poly, RatFunc, Ring, Surd, Tower};
 /// use redimu::analyses::minimize_tower::minimize_tower;
 /// let mut t = Tower::new();
 /// let r2 = parse_surd("sqrt(2)", &mut t).unwrap();
