@@ -232,6 +232,9 @@ fn bad_usage_exits_2_with_a_message_and_no_output() {
     usage_error(&["parity", "6S", "--alpha", "95"]);
     usage_error(&["parity", "6S", "--alpha", "95", "--json"]);
     usage_error(&["parity", "6S", "--alpha", "0"]);
+    // one parser of --alpha for every command: a negative angle is read, then refused
+    usage_error(&["parity", "6S", "--alpha", "-5"]);
+    usage_error(&["accuracy", "6S", "--alpha", "-5"]);
     usage_error(&["parity", "6S", "--u", "2"]);
     usage_error(&["parity", "6S", "--u", "1/2", "--alpha", "30"]);
     usage_error(&["verify", "--only", "no.such.claim"]);
