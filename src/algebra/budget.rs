@@ -290,6 +290,50 @@ pub fn q_poly_size(p: &Poly<super::Q>) -> Size {
     )
 }
 
+impl WorkMeter {
+    /// Charges E_R² = `f`(u) with tower coefficients (depth L) before its minimisers are
+    /// sought ([`crate::analyses::minimize_tower`]), or refuses without charging. The
+    /// norm down to Q multiplies degree and bits by 2^L, so [`Self::check_minimizer`]'s
+    /// model B²·D³ / 1.2·10⁶ is taken with D = 2·2^L·d − 1 and B = 2·2^L·b +
+    /// 2·log₂(2^L(d + 1)), times [`TOWER_MINIMIZER_FACTOR`] for the resultants over the
+    /// tower (calibrated on two inputs only: `docs/robustness.md`).
+    pub fn check_tower_minimizer(&mut self, f: &RatFunc<Surd>) -> std::result::Result<(), String> {
+        let z = ratfunc_size(f);
+        if z.degree == 0 {
+            return Ok(());
+        }
+        let depth = f
+            .numer()
+            .coeffs()
+            .iter()
+            .chain(f.denom().coeffs())
+            .map(Surd::depth)
+            .max()
+            .unwrap_or(0);
+        let l = f64::from(1u32 << depth.min(16));
+        let d = 2.0 * l * z.degree as f64 - 1.0;
+        let b = 2.0 * l * z.bits as f64 + 2.0 * (l * (z.degree + 1) as f64).log2().ceil();
+        // Charged only when within the budget: a refused minimiser is skipped, and the
+        // work after it is still metered from what was really done.
+        let mut trial = self.clone();
+        trial.add_algebraic(
+            TOWER_MINIMIZER_FACTOR * b * b * d * d * d / 1.2e6,
+            format!(
+                "the exact E_R²(u) has degree {}, {}-bit coefficients and {} level(s) of square roots",
+                z.degree, z.bits, depth
+            ),
+        )?;
+        *self = trial;
+        Ok(())
+    }
+}
+
+/// How much dearer the minimiser over a tower is than the rational one on the norm
+/// of its E_R² (one resultant over the tower, interpolated, then its norm): measured
+/// 0.08 s for degree 3 with 7-bit coefficients over Q(√2) (the model on the norm: 1.3
+/// units) and over 100 s for degree 10 with 27 bits (688 units).
+pub const TOWER_MINIMIZER_FACTOR: f64 = 150.0;
+
 /// The size of an exact value: the largest numerator or denominator in bits,
 /// and the degree in the variable (0 for a constant).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

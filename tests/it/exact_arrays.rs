@@ -144,3 +144,80 @@ fn fixed_route_matches_the_generic_route() {
         }
     }
 }
+
+/// A family whose E_R² has coefficients in Q(√2) (tests/data/tower_family.toml): the
+/// minimiser of E_R(5,0) over the tower, exact (a root of a degree-8 polynomial over Q),
+/// against the f64 sweep at that angle and on a grid of angles (an independent route);
+/// m = 1 is past the work budget of the tower minimiser and says so, exit 0.
+#[test]
+fn tower_coefficient_family_has_exact_minimisers() {
+    let v = analyze_json("tower_family.toml");
+    let acc = &v["accuracy"]["by_failures"];
+    let row = &acc[0];
+    assert!(row["er2_coefficients"].is_string(), "{row}");
+    let mins = row["minimizers"].as_array().unwrap();
+    assert_eq!(mins.len(), 1, "{row}");
+    let u = parse_real_alg(mins[0]["u"].as_str().unwrap()).unwrap();
+    let alpha = mins[0]["alpha_deg"].as_f64().unwrap();
+    assert!((u.to_f64() - mins[0]["u_f64"].as_f64().unwrap()).abs() < 1e-15);
+    let min_er = parse_real_alg(row["min_er"].as_str().unwrap())
+        .unwrap()
+        .to_f64();
+    assert!((min_er - row["min_er_f64"].as_f64().unwrap()).abs() < 1e-14);
+    // The analysis at no --alpha takes this minimiser's angle.
+    assert!((v["alpha_deg"].as_f64().unwrap() - alpha).abs() < 1e-12);
+    let er_at = |deg: f64| -> f64 {
+        let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args([
+                "analyze",
+                data("tower_family.toml").to_str().unwrap(),
+                "--alpha",
+                &deg.to_string(),
+                "--max-failures",
+                "0",
+                "--json",
+            ])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0));
+        let w: Value = serde_json::from_slice(&out.stdout).unwrap();
+        w["by_failures"][0]["er_f64"].as_f64().unwrap()
+    };
+    assert!((er_at(alpha) - min_er).abs() < 1e-12 * min_er);
+    for k in 1..30 {
+        let deg = 3.0 * k as f64;
+        assert!(
+            er_at(deg) >= min_er,
+            "E_R at {deg}° below the exact minimum {min_er}"
+        );
+    }
+    // m = 1 (degree 10, 27 bits over Q(√2)) is past the tower minimiser's budget and
+    // says so; m = 2 (degree 6) is within it, and its minimum is the f64 sweep's there.
+    let r1 = &acc[1];
+    assert!(
+        r1["minimizers_not_computed"]
+            .as_str()
+            .is_some_and(|w| w.contains("work budget")),
+        "{r1}"
+    );
+    let r2 = &acc[2];
+    let m2 = r2["minimizers"].as_array().unwrap();
+    assert!(!m2.is_empty(), "{r2}");
+    let min2 = parse_real_alg(r2["min_er"].as_str().unwrap())
+        .unwrap()
+        .to_f64();
+    let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args([
+            "analyze",
+            data("tower_family.toml").to_str().unwrap(),
+            "--alpha",
+            &m2[0]["alpha_deg"].as_f64().unwrap().to_string(),
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let w: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f2 = w["by_failures"][2]["er_f64"].as_f64().unwrap();
+    assert!((f2 - min2).abs() < 1e-12 * min2, "{f2} against {min2}");
+}
