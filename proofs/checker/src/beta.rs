@@ -60,6 +60,24 @@ impl Lin {
     }
 }
 
+/// s = sin α and c = cos α as linear forms; `None` for any other name.
+fn sin_cos_alpha(n: &str) -> Option<Lin> {
+    let one = Frac::of(Alpha::int(1));
+    match n {
+        "s" => Some(Lin {
+            p: zero(),
+            a: one,
+            b: zero(),
+        }),
+        "c" => Some(Lin {
+            p: zero(),
+            a: zero(),
+            b: one,
+        }),
+        _ => None,
+    }
+}
+
 impl Val for Lin {
     fn int(n: BigInt) -> Lin {
         Lin::pure(Frac::int(n))
@@ -129,20 +147,7 @@ fn split_rows(root: &Value) -> R<Vec<[Split; 3]>> {
         ));
     }
     let names = |n: &str| -> Option<Lin> {
-        let one = Frac::of(Alpha::int(1));
-        match n {
-            "s" => Some(Lin {
-                p: zero(),
-                a: one,
-                b: zero(),
-            }),
-            "c" => Some(Lin {
-                p: zero(),
-                a: zero(),
-                b: one,
-            }),
-            _ => consts.iter().find(|(k, _)| k == n).map(|(_, v)| v.clone()),
-        }
+        sin_cos_alpha(n).or_else(|| consts.iter().find(|(k, _)| k == n).map(|(_, v)| v.clone()))
     };
     let whole = |f: &Frac| f.whole().ok_or("an entry divides by a function of β");
     let mut rows = Vec::new();
@@ -292,20 +297,9 @@ mod tests {
 
     fn lin(t: &str) -> Result<Lin, String> {
         let names = |n: &str| -> Option<Lin> {
-            let one = Frac::of(Alpha::int(1));
             match n {
-                "s" => Some(Lin {
-                    p: zero(),
-                    a: one,
-                    b: zero(),
-                }),
-                "c" => Some(Lin {
-                    p: zero(),
-                    a: zero(),
-                    b: one,
-                }),
                 "cb" => half_angle("cos β").ok().map(Lin::pure),
-                _ => None,
+                _ => sin_cos_alpha(n),
             }
         };
         expr::eval(t, &names)
