@@ -15,6 +15,7 @@
 //! * [`interval`], [`resultant`]: rational interval arithmetic, resultants,
 //!   interpolation;
 //! * [`expr`]: the exact expression syntax, parsed and evaluated;
+//! * [`tower_int`]: fraction-free tower arithmetic (integer coordinates, no gcd) for sweeps;
 //! * [`budget`]: the one budget on the size of exact values read from a user.
 
 pub mod algebraic;
@@ -37,6 +38,7 @@ pub mod resultant;
 pub mod roots;
 pub mod sym3;
 pub mod tower;
+pub mod tower_int;
 pub mod tower_roots;
 pub mod unit_sign;
 

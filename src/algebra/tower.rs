@@ -478,6 +478,18 @@ impl Tower {
         out
     }
 
+    /// The adjoined roots r₁, r₂, … from the bottom up (r_k = √d_k > 0).
+    pub fn roots(&self) -> Vec<Surd> {
+        let mut out = Vec::new();
+        let mut l = self.top.clone();
+        while let Some(level) = l {
+            out.push(Surd::mk(&level, Surd::zero(), Surd::one()));
+            l = level.parent.clone();
+        }
+        out.reverse();
+        out
+    }
+
     /// Adjoins √d as a new level. Refused, with an error that says why, when
     /// d ≤ 0 or when d is already a square in the tower.
     ///

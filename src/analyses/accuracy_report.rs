@@ -6,6 +6,7 @@ use super::accuracy::{gram_parts, GramRing};
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit, Minimum};
 use crate::algebra::budget::WorkMeter;
+use crate::algebra::tower_int::IntElem;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
@@ -259,40 +260,52 @@ pub fn weighted_gram_parts(
 /// determinants are added first (a symmetric array has few distinct ones),
 /// and each distinct determinant is inverted once, so the fractions of the
 /// sum, whose exact size is what costs, are formed once per denominator.
-#[derive(Default)]
-struct SumsByDenominator {
-    /// f64 image of det (a hash key; equal elements give equal images) →
-    /// the (det, Σ tr) with that image.
-    groups: std::collections::HashMap<u64, Vec<(Surd, Surd)>>,
+///
+/// The sweep's integer images are the keys (det Ĝ = D³ det G, tr adj Ĝ = D² tr adj G,
+/// [`ExactSweep`]): equal determinants are equal integer vectors, found by hashing,
+/// and the numerators of a group are added without a gcd.
+struct SumsByDenominator<'a> {
+    sweep: &'a ExactSweep,
+    /// det Ĝ → (det G, Σ tr adj Ĝ).
+    groups: std::collections::HashMap<IntElem, (Surd, IntElem)>,
 }
 
-impl SumsByDenominator {
-    /// Adds tr/det, charging `meter` with each new determinant; an error text
-    /// when it passes the work budget.
+impl<'a> SumsByDenominator<'a> {
+    fn new(sweep: &'a ExactSweep) -> Self {
+        SumsByDenominator {
+            sweep,
+            groups: Default::default(),
+        }
+    }
+
+    /// Adds tr/det, charging `meter` with each new determinant (det G, the tower
+    /// number); an error text when it passes the work budget.
     fn add(
         &mut self,
-        det: Surd,
-        tr: Surd,
+        det: IntElem,
+        tr: IntElem,
         meter: &mut WorkMeter,
     ) -> std::result::Result<(), String> {
-        let bucket = self.groups.entry(det.to_f64().to_bits()).or_default();
-        match bucket.iter_mut().find(|(d, _)| d == &det) {
-            Some((_, t)) => *t = t.clone() + &tr,
+        let b = self.sweep.basis();
+        match self.groups.get_mut(&det) {
+            Some((_, t)) => *t = b.add(t, &tr),
             None => {
-                meter.charge(&det)?;
-                bucket.push((det, tr));
+                let d = self.sweep.det_surd(&det);
+                meter.charge(&d)?;
+                self.groups.insert(det, (d, tr));
             }
         }
         Ok(())
     }
 
     fn total(self) -> crate::algebra::Result<Surd> {
-        let mut terms: Vec<(Surd, Surd)> = self.groups.into_values().flatten().collect();
+        let sweep = self.sweep;
+        let mut terms: Vec<(Surd, IntElem)> = self.groups.into_values().collect();
         // A fixed order, so that the result does not depend on the hash.
         terms.sort_by(|a, b| crate::algebra::OrderedField::cmp_exact(&a.0, &b.0));
         let mut level = Vec::with_capacity(terms.len());
         for (det, tr) in terms {
-            level.push(tr * &det.inv()?);
+            level.push(sweep.adj_trace_surd(&tr) * &det.inv()?);
         }
         // Pairwise, so that each addition joins fractions of similar size:
         // the gcds that reduce them cost the square of their length, and a
@@ -338,17 +351,16 @@ fn by_failures_of(
     let sum: Alpha<Surd> = match fixed {
         // A fixed array: numbers of the tower, G_S downdated exactly.
         Some(sw) => {
-            let mut by_det = SumsByDenominator::default();
-            for failed in combinations(n, m) {
-                let (det, tr) = sw.parts_without(&failed);
-                if det.is_zero() {
-                    never.push(failed);
-                    continue;
+            let mut by_det = SumsByDenominator::new(sw);
+            sw.for_each(m, &mut |failed, g| {
+                let (det, tr) = sw.det_adj_trace(g);
+                if sw.basis().is_zero(&det) {
+                    never.push(failed.to_vec());
+                    return Ok(());
                 }
-                by_det
-                    .add(det, tr, meter)
-                    .map_err(|why| over_budget(arr, m, &why))?;
-            }
+                by_det.add(det, tr, meter)
+            })
+            .map_err(|why| over_budget(arr, m, &why))?;
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
         None => {

@@ -15,60 +15,77 @@
 //!
 //! Over the α-ring the same quantities cost polynomial arithmetic in u for
 //! every set ([`super::accuracy::gram_parts`]); for a fixed array they are
-//! numbers, and this is the route the accuracy report and the geometric
-//! reliability take for them.
+//! numbers, and this is the route the accuracy report, the geometric
+//! reliability and the detection/isolation by ranks ([`super::fdi_ranks`]) take.
+//!
+//! **Fraction-free.** The entries are integers: every Pⱼ = P̂ⱼ/D with one
+//! common denominator D and P̂ⱼ of integer coordinates on the scaled basis of
+//! [`IntBasis`], so sums and products never take a gcd, and
+//!
+//! det G_S = det Ĝ_S / D³,  tr adj G_S = tr adj Ĝ_S / D²,  E_T² = D·tr adj Ĝ_S / det Ĝ_S.
+//!
+//! **A stack of partial downdates.** [`ExactSweep::for_each`] visits the sets of
+//! one size depth first in lexicographic order of the failed sensors, each
+//! node one packed subtraction from its parent (G − Σ_{j∈prefix} Pⱼ), so a set
+//! costs about one packed addition; past m > n/2 it builds the kept sets up
+//! from 0 instead (the shorter side), in the order that keeps the failed sets
+//! lexicographic.
+//!
+//! **Rank.** G_S is positive semidefinite with rank G_S = rank H_S (wⱼ > 0), and
+//! its invariants are e₃ = det G_S, e₂ = tr adj G_S (the sum of the principal
+//! 2×2 minors) and e₁ = tr G_S of its eigenvalues, all ≥ 0: rank 3 iff det ≠ 0,
+//! else 2 iff tr adj ≠ 0, else 1 iff tr ≠ 0, else 0 ([`ExactSweep::rank`]).
 
+use crate::algebra::tower_int::{IntBasis, IntElem};
 use crate::algebra::{Ring, Surd};
+use crate::array::failure_sets::survivors;
 use crate::array::SensorArray;
+use num_bigint::BigInt;
 
-/// A packed symmetric 3×3 matrix over the tower: (xx, xy, xz, yy, yz, zz).
-pub type Sym3Exact = [Surd; 6];
+/// A packed symmetric 3×3 matrix of integer tower coordinates: (xx, xy, xz, yy, yz, zz).
+pub type Sym3Int = [IntElem; 6];
 
-/// The outer products of a fixed exact array and their sum.
+/// The outer products of a fixed exact array, scaled to integers, and their sum.
 #[derive(Clone, Debug)]
 pub struct ExactSweep {
-    outer: Vec<Sym3Exact>,
-    full: Sym3Exact,
-}
-
-fn add(a: &Sym3Exact, b: &Sym3Exact) -> Sym3Exact {
-    std::array::from_fn(|k| a[k].clone() + &b[k])
-}
-
-fn sub(a: &Sym3Exact, b: &Sym3Exact) -> Sym3Exact {
-    std::array::from_fn(|k| a[k].clone() - &b[k])
-}
-
-/// (det G, tr adj G) of a packed symmetric G, in closed form.
-pub fn det_adj_trace(g: &Sym3Exact) -> (Surd, Surd) {
-    let [a, b, c, d, e, f] = g;
-    let a0 = d.clone() * f - &(e.clone() * e);
-    let a1 = c.clone() * e - &(b.clone() * f);
-    let a2 = b.clone() * e - &(c.clone() * d);
-    let a3 = a.clone() * f - &(c.clone() * c);
-    let a5 = a.clone() * d - &(b.clone() * b);
-    let det = a.clone() * &a0 + &(b.clone() * &a1) + &(c.clone() * &a2);
-    (det, a0 + &a3 + &a5)
+    basis: IntBasis,
+    /// D, with Pⱼ = P̂ⱼ/D.
+    den: BigInt,
+    outer: Vec<Sym3Int>,
+    full: Sym3Int,
 }
 
 impl ExactSweep {
     /// The sweep of `arr` with Gram weights `w` (`None`: unit weights), or
-    /// `None` when some entry of H depends on α.
+    /// `None` when some entry of H depends on α (or lies outside the array's tower).
     pub fn new(arr: &SensorArray, w: Option<&[Surd]>) -> Option<ExactSweep> {
         if arr.is_parametric() {
             return None;
         }
-        let outer: Vec<Sym3Exact> = (0..arr.n())
-            .map(|j| {
-                let h: [Surd; 3] = std::array::from_fn(|k| arr.h.get(j, k).parts()[0].coeff(0));
-                let wj = w.map_or(Surd::one(), |w| w[j].clone());
-                let wh: [Surd; 3] = std::array::from_fn(|k| h[k].clone() * &wj);
-                [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)].map(|(r, c)| wh[r].clone() * &h[c])
-            })
+        let basis = IntBasis::new(&arr.tower)?;
+        let mut rational = Vec::with_capacity(arr.n());
+        for j in 0..arr.n() {
+            let h: [Surd; 3] = std::array::from_fn(|k| arr.h.get(j, k).parts()[0].coeff(0));
+            let wj = w.map_or(Surd::one(), |w| w[j].clone());
+            let wh: [Surd; 3] = std::array::from_fn(|k| h[k].clone() * &wj);
+            let p = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)]
+                .map(|(r, c)| basis.coords(&(wh[r].clone() * &h[c])));
+            let p: Option<Vec<_>> = p.into_iter().collect();
+            rational.push(p?);
+        }
+        let den = basis.common_denominator(rational.iter().flatten());
+        let outer: Vec<Sym3Int> = rational
+            .iter()
+            .map(|p| std::array::from_fn(|k| basis.scale(&p[k], &den)))
             .collect();
-        let zero: Sym3Exact = std::array::from_fn(|_| Surd::zero());
-        let full = outer.iter().fold(zero, |g, p| add(&g, p));
-        Some(ExactSweep { outer, full })
+        let zero: Sym3Int = std::array::from_fn(|_| basis.zero());
+        let full = outer.iter().fold(zero, |g, p| add(&basis, &g, p));
+        Some(ExactSweep {
+            basis,
+            den,
+            outer,
+            full,
+        })
     }
 
     /// The number of sensors.
@@ -76,25 +93,177 @@ impl ExactSweep {
         self.outer.len()
     }
 
-    /// G_S for the sensors left after `failed` (sorted indices) fail.
-    pub fn gram_without(&self, failed: &[usize]) -> Sym3Exact {
+    /// The basis the integer coordinates are on.
+    pub fn basis(&self) -> &IntBasis {
+        &self.basis
+    }
+
+    /// Ĝ_S = D·G_S for the sensors left after `failed` (sorted indices) fail:
+    /// G − Σ_{j∉S} Pⱼ or Σ_{j∈S} Pⱼ, the shorter.
+    pub fn gram_without(&self, failed: &[usize]) -> Sym3Int {
         let n = self.n();
+        let b = &self.basis;
         if 2 * failed.len() <= n {
             failed
                 .iter()
-                .fold(self.full.clone(), |g, &j| sub(&g, &self.outer[j]))
+                .fold(self.full.clone(), |g, &j| sub(b, &g, &self.outer[j]))
         } else {
-            let zero: Sym3Exact = std::array::from_fn(|_| Surd::zero());
-            crate::array::failure_sets::survivors(n, failed)
+            let zero: Sym3Int = std::array::from_fn(|_| b.zero());
+            survivors(n, failed)
                 .iter()
-                .fold(zero, |g, &j| add(&g, &self.outer[j]))
+                .fold(zero, |g, &j| add(b, &g, &self.outer[j]))
         }
     }
 
-    /// (det G_S, tr adj G_S) after `failed` fail.
-    pub fn parts_without(&self, failed: &[usize]) -> (Surd, Surd) {
-        det_adj_trace(&self.gram_without(failed))
+    /// (det Ĝ, tr adj Ĝ) of a packed Ĝ, in closed form:
+    /// for G = [[a, b, c], [b, d, e], [c, e, f]],
+    /// tr adj G = (df − e²) + (af − c²) + (ad − b²),
+    /// det G = a(df − e²) − b(bf − ce) + c(be − cd).
+    pub fn det_adj_trace(&self, g: &Sym3Int) -> (IntElem, IntElem) {
+        let bs = &self.basis;
+        let [a, b, c, d, _, f] = g;
+        let (a0, a1, a2) = self.cofactors(g);
+        let a3 = bs.sub(&bs.mul(a, f), &bs.mul(c, c));
+        let a5 = bs.sub(&bs.mul(a, d), &bs.mul(b, b));
+        let det = bs.add(&bs.add(&bs.mul(a, &a0), &bs.mul(b, &a1)), &bs.mul(c, &a2));
+        (det, bs.add(&bs.add(&a0, &a3), &a5))
     }
+
+    /// The first row of adj Ĝ: (df − e², ce − bf, be − cd).
+    fn cofactors(&self, g: &Sym3Int) -> (IntElem, IntElem, IntElem) {
+        let bs = &self.basis;
+        let [_, b, c, d, e, f] = g;
+        (
+            bs.sub(&bs.mul(d, f), &bs.mul(e, e)),
+            bs.sub(&bs.mul(c, e), &bs.mul(b, f)),
+            bs.sub(&bs.mul(b, e), &bs.mul(c, d)),
+        )
+    }
+
+    /// det Ĝ alone (the reliability needs no trace).
+    pub fn det(&self, g: &Sym3Int) -> IntElem {
+        let bs = &self.basis;
+        let (a0, a1, a2) = self.cofactors(g);
+        bs.add(
+            &bs.add(&bs.mul(&g[0], &a0), &bs.mul(&g[1], &a1)),
+            &bs.mul(&g[2], &a2),
+        )
+    }
+
+    /// rank G_S = rank H_S from the invariants of Ĝ (module comment).
+    pub fn rank(&self, g: &Sym3Int) -> usize {
+        let bs = &self.basis;
+        let (det, tr_adj) = self.det_adj_trace(g);
+        if !bs.is_zero(&det) {
+            3
+        } else if !bs.is_zero(&tr_adj) {
+            2
+        } else if !bs.is_zero(&bs.add(&bs.add(&g[0], &g[3]), &g[5])) {
+            1
+        } else {
+            0
+        }
+    }
+
+    /// det G_S = det Ĝ/D³ as a tower number.
+    pub fn det_surd(&self, det: &IntElem) -> Surd {
+        let d3 = &self.den * &self.den * &self.den;
+        self.basis.to_surd(det, &d3)
+    }
+
+    /// tr adj G_S = tr adj Ĝ/D² as a tower number.
+    pub fn adj_trace_surd(&self, tr: &IntElem) -> Surd {
+        self.basis.to_surd(tr, &(&self.den * &self.den))
+    }
+
+    /// (det G_S, tr adj G_S) after `failed` fail, as tower numbers.
+    pub fn parts_without(&self, failed: &[usize]) -> (Surd, Surd) {
+        let (d, t) = self.det_adj_trace(&self.gram_without(failed));
+        (self.det_surd(&d), self.adj_trace_surd(&t))
+    }
+
+    /// Calls `visit(failed, Ĝ_S)` for every set of `m` failed sensors, in
+    /// lexicographic order, by the stack of partial downdates (module comment);
+    /// the first error stops the sweep and is returned.
+    pub fn for_each<E>(
+        &self,
+        m: usize,
+        visit: &mut dyn FnMut(&[usize], &Sym3Int) -> Result<(), E>,
+    ) -> Result<(), E> {
+        let n = self.n();
+        if m > n {
+            return Ok(());
+        }
+        let mut chosen = Vec::with_capacity(n);
+        if 2 * m <= n {
+            if m == 0 {
+                return visit(&[], &self.full);
+            }
+            self.downdates(0, m, &self.full, &mut chosen, visit)
+        } else {
+            let zero: Sym3Int = std::array::from_fn(|_| self.basis.zero());
+            if m == n {
+                return visit(&(0..n).collect::<Vec<_>>(), &zero);
+            }
+            self.updates(0, n - m, &zero, &mut chosen, visit)
+        }
+    }
+
+    /// Failed sets in lexicographic order: each level subtracts one Pⱼ.
+    fn downdates<E>(
+        &self,
+        start: usize,
+        left: usize,
+        g: &Sym3Int,
+        chosen: &mut Vec<usize>,
+        visit: &mut dyn FnMut(&[usize], &Sym3Int) -> Result<(), E>,
+    ) -> Result<(), E> {
+        for j in start..=self.n() - left {
+            let g2 = sub(&self.basis, g, &self.outer[j]);
+            chosen.push(j);
+            let r = if left == 1 {
+                visit(chosen, &g2)
+            } else {
+                self.downdates(j + 1, left - 1, &g2, chosen, visit)
+            };
+            chosen.pop();
+            r?;
+        }
+        Ok(())
+    }
+
+    /// Kept sets in decreasing lexicographic order, which is increasing
+    /// lexicographic order of their complements, the failed sets.
+    fn updates<E>(
+        &self,
+        start: usize,
+        left: usize,
+        g: &Sym3Int,
+        chosen: &mut Vec<usize>,
+        visit: &mut dyn FnMut(&[usize], &Sym3Int) -> Result<(), E>,
+    ) -> Result<(), E> {
+        for j in (start..=self.n() - left).rev() {
+            let g2 = add(&self.basis, g, &self.outer[j]);
+            chosen.push(j);
+            let r = if left == 1 {
+                let failed = survivors(self.n(), chosen);
+                visit(&failed, &g2)
+            } else {
+                self.updates(j + 1, left - 1, &g2, chosen, visit)
+            };
+            chosen.pop();
+            r?;
+        }
+        Ok(())
+    }
+}
+
+fn add(b: &IntBasis, x: &Sym3Int, y: &Sym3Int) -> Sym3Int {
+    std::array::from_fn(|k| b.add(&x[k], &y[k]))
+}
+
+fn sub(b: &IntBasis, x: &Sym3Int, y: &Sym3Int) -> Sym3Int {
+    std::array::from_fn(|k| b.sub(&x[k], &y[k]))
 }
 
 #[cfg(test)]
@@ -113,6 +282,43 @@ mod tests {
             let (d, t) = sw.parts_without(&failed);
             assert_eq!(det.parts()[0].coeff(0), d, "{failed:?}");
             assert_eq!(adj.trace().parts()[0].coeff(0), t, "{failed:?}");
+        }
+    }
+
+    #[test]
+    fn the_stack_visits_every_set_in_order_with_its_gram_matrix() {
+        // 5S at a fixed angle is not fixed; O6-1 is, and 4 + 6 sensors of
+        // a file cover both sides of m = n/2.
+        for arr in [system("O6-1").unwrap(), system("O4").unwrap()] {
+            let sw = ExactSweep::new(&arr, None).unwrap();
+            let n = arr.n();
+            for m in 0..=n {
+                let mut seen = Vec::new();
+                sw.for_each(m, &mut |failed, g| {
+                    assert_eq!(g, &sw.gram_without(failed), "{failed:?}");
+                    seen.push(failed.to_vec());
+                    Ok::<(), ()>(())
+                })
+                .unwrap();
+                let all: Vec<_> = crate::array::failure_sets::combinations(n, m).collect();
+                assert_eq!(seen, all, "m = {m}");
+            }
+        }
+    }
+
+    #[test]
+    fn ranks_from_the_invariants() {
+        // O6-1: two orthogonal triads; a single axis has rank 1, two distinct
+        // ones rank 2, and the rank of the kept axes is what linear::rank says.
+        let arr = system("O6-1").unwrap();
+        let sw = ExactSweep::new(&arr, None).unwrap();
+        let h = arr.h.map(|x| x.parts()[0].coeff(0));
+        for m in 0..arr.n() {
+            for failed in crate::array::failure_sets::combinations(arr.n(), m) {
+                let keep = crate::array::failure_sets::survivors(arr.n(), &failed);
+                let expect = crate::algebra::linear::rank(&h.select_rows(&keep));
+                assert_eq!(sw.rank(&sw.gram_without(&failed)), expect, "{failed:?}");
+            }
         }
     }
 }
