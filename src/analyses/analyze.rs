@@ -9,7 +9,9 @@
 
 use super::accuracy_report::{accuracy_weighted, weighted_gram_parts, AccuracyReport, Weights};
 use super::at_angle::{eval, At};
+use super::exact_sweep::ExactSweep;
 use super::fdi::{fdi, Ability};
+use super::fdi_ranks::fdi_by_ranks;
 use super::minimize::alpha_deg;
 use super::mission::Mission;
 use super::parity_float::{simulate_axes, SimOptions};
@@ -111,16 +113,7 @@ pub struct Reliability {
     pub working_sets: u64,
 }
 
-/// Detection/isolation of k failures.
-#[derive(Clone, Debug)]
-pub struct FdiSummary {
-    /// k.
-    pub k: usize,
-    /// Detected.
-    pub detected: Ability,
-    /// Isolated.
-    pub isolated: Ability,
-}
+pub use super::fdi::FdiSummary;
 
 /// The parity part.
 #[derive(Clone, Debug)]
@@ -538,25 +531,35 @@ fn parity_part(arr: &UserArray, unit: &[[f64; 3]]) -> std::result::Result<Parity
         let pb = parity_basis(unit, DEFAULT_RANK_RTOL).map_err(|e| e.to_string())?;
         Some(column_separation(&pb.v).map_err(|e| e.to_string())?)
     };
-    if let (Some(e), false, true) = (&arr.exact, arr.parametric, n <= 10) {
-        let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
-        let v = linear::nullspace(&h.transpose());
+    if let (Some(e), false) = (&arr.exact, arr.parametric) {
         let kmax = dimension.min(if n <= 8 { 3 } else { 2 });
-        let rows = fdi(&v, n, kmax);
+        // Exact: from the ranks of sets of rows of H (the sweep's exact invariants), or
+        // from V = ker Hᵀ over the tower where that route does not apply.
+        let by_ranks = ExactSweep::new(&e.array, None).and_then(|sw| fdi_by_ranks(&sw, kmax));
+        let fdi = match by_ranks {
+            Some(rows) => rows,
+            None if n <= 10 => {
+                let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
+                let v = linear::nullspace(&h.transpose());
+                fdi(&v, n, kmax).iter().map(FdiSummary::from).collect()
+            }
+            None => return float_fdi(dimension, columns),
+        };
         return Ok(Parity {
             dimension,
-            fdi: rows
-                .iter()
-                .map(|r| FdiSummary {
-                    k: r.k,
-                    detected: r.detected,
-                    isolated: r.isolated,
-                })
-                .collect(),
+            fdi,
             fdi_method: format!("exact, k ≤ {kmax}"),
             columns,
         });
     }
+    float_fdi(dimension, columns)
+}
+
+/// The f64 rule for k = 1 from the column index.
+fn float_fdi(
+    dimension: usize,
+    columns: Option<ColumnSeparation>,
+) -> std::result::Result<Parity, String> {
     let fdi = match &columns {
         None => vec![],
         Some(c) => {

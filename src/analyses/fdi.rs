@@ -52,7 +52,7 @@ impl Ability {
     }
     /// The ability of a set with failing faults: `No` when almost all of its faults
     /// fail (`all`), else `Conditional` (a lower-dimensional set of them).
-    fn failing(all: bool) -> Ability {
+    pub(crate) fn failing(all: bool) -> Ability {
         if all {
             Ability::No
         } else {
@@ -107,6 +107,27 @@ pub struct FdiRow {
     pub unseen: Vec<Unseen>,
     /// The confused pairs of sets.
     pub confused: Vec<Confusion>,
+}
+
+/// The verdicts of an [`FdiRow`] without its evidence.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FdiSummary {
+    /// k.
+    pub k: usize,
+    /// Detected.
+    pub detected: Ability,
+    /// Isolated.
+    pub isolated: Ability,
+}
+
+impl From<&FdiRow> for FdiSummary {
+    fn from(r: &FdiRow) -> FdiSummary {
+        FdiSummary {
+            k: r.k,
+            detected: r.detected,
+            isolated: r.isolated,
+        }
+    }
 }
 
 fn columns<F: Field>(v: &[Vec<F>], set: &[usize], sign: i64) -> Vec<Vec<F>> {

@@ -4,7 +4,8 @@
 //!
 //! Parity (Appendix 2): [`parity`] (basis, relations, span, eq 3, and
 //! [`parity::report`]), [`parity_beta`] (5S with β a parameter), [`fdi`]
-//! (detection, isolation, column index), [`parity_float`] (float
+//! (detection, isolation, column index), [`fdi_ranks`] (the same decisions
+//! of a fixed exact array from ranks of rows of H), [`parity_float`] (float
 //! cross-check and Monte Carlo glue), [`parity_report`] (the report).
 
 pub mod accuracy;
@@ -15,6 +16,7 @@ pub mod blocks;
 pub mod design;
 pub mod exact_sweep;
 pub mod fdi;
+pub mod fdi_ranks;
 pub mod minimize;
 pub mod mission;
 pub mod parity;

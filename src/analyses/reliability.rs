@@ -89,15 +89,32 @@ pub fn geometric(arr: &SensorArray) -> Result<Geometric> {
     let n = arr.n();
     let mut sets = Vec::new();
     let mut unsupported = Vec::new();
-    // A fixed array: det G_S in the tower by exact downdates.
+    // A fixed array: det G_S in the tower by the exact sweep's stack of downdates.
     let fixed = ExactSweep::new(arr, None);
     for m in 0..=n.saturating_sub(3) {
-        for failed in combinations(n, m) {
+        let mut dets = Vec::new();
+        match &fixed {
+            Some(sw) => {
+                let Ok(()) = sw.for_each(m, &mut |failed, g| {
+                    let d = sw.det(g);
+                    let det = if sw.basis().is_zero(&d) {
+                        Surd::zero()
+                    } else {
+                        sw.det_surd(&d)
+                    };
+                    dets.push((failed.to_vec(), AlphaPoly::scalar(Poly::constant(det))));
+                    Ok::<(), std::convert::Infallible>(())
+                });
+            }
+            None => {
+                for failed in combinations(n, m) {
+                    let det = arr.h.select_rows(&survivors(n, &failed)).gram().det();
+                    dets.push((failed, det));
+                }
+            }
+        }
+        for (failed, gram_det) in dets {
             let kept = survivors(n, &failed);
-            let gram_det = match &fixed {
-                Some(sw) => AlphaPoly::scalar(Poly::constant(sw.parts_without(&failed).0)),
-                None => arr.h.select_rows(&kept).gram().det(),
-            };
             let spans = !gram_det.is_zero();
             let singular_u = if spans && arr.is_parametric() {
                 singular_angles(&gram_det).unwrap_or_else(|why| {

@@ -9,6 +9,7 @@ mod claims_files;
 mod cli;
 mod docs;
 mod exact_arrays;
+mod exact_fdi;
 mod figures;
 mod groups;
 mod hostile;
