@@ -307,21 +307,7 @@ impl<'a> SumsByDenominator<'a> {
         for (det, tr) in terms {
             level.push(sweep.adj_trace_surd(&tr) * &det.inv()?);
         }
-        // Pairwise, so that each addition joins fractions of similar size:
-        // the gcds that reduce them cost the square of their length, and a
-        // running sum would pay for the whole length at every term.
-        while level.len() > 1 {
-            let mut next = Vec::with_capacity(level.len().div_ceil(2));
-            let mut it = level.into_iter();
-            while let Some(a) = it.next() {
-                next.push(match it.next() {
-                    Some(b) => a + &b,
-                    None => a,
-                });
-            }
-            level = next;
-        }
-        Ok(level.pop().unwrap_or_else(Surd::zero))
+        Ok(pairwise_sum(level).unwrap_or_else(Surd::zero))
     }
 }
 
@@ -364,7 +350,11 @@ fn by_failures_of(
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
         None => {
-            let mut sum: Alpha<Surd> = Alpha::zero();
+            // Equal determinants (a symmetric array has many) share their singular
+            // angles and one fraction: their numerators are added first, and the
+            // distinct fractions are summed pairwise ([`pairwise_sum`]).
+            let mut groups: Vec<(AlphaPoly<Surd>, AlphaPoly<Surd>, Vec<RealAlg>)> = Vec::new();
+            let mut by_image: std::collections::HashMap<u64, Vec<usize>> = Default::default();
             for failed in combinations(n, m) {
                 let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
                 if det.is_zero() {
@@ -374,12 +364,33 @@ fn by_failures_of(
                 meter
                     .charge_alpha(&det)
                     .map_err(|why| over_budget(arr, m, &why))?;
-                if parametric {
-                    add_singular(&mut singular, &det, &failed)?;
-                }
-                sum = sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
+                // A hash key: equal elements have equal f64 images at one angle.
+                let bucket = by_image
+                    .entry(det.eval_alpha_f64(0.7).to_bits())
+                    .or_default();
+                let g = match bucket.iter().find(|&&g| groups[g].0 == det) {
+                    Some(&g) => {
+                        groups[g].1 = groups[g].1.clone() + &adj.trace();
+                        g
+                    }
+                    None => {
+                        let zeros = if parametric {
+                            quadrant_zeros(&det)?
+                        } else {
+                            Vec::new()
+                        };
+                        groups.push((det, adj.trace(), zeros));
+                        bucket.push(groups.len() - 1);
+                        groups.len() - 1
+                    }
+                };
+                add_singular(&mut singular, &groups[g].2, &failed);
             }
-            sum
+            let mut terms = Vec::with_capacity(groups.len());
+            for (det, tr, _) in groups {
+                terms.push(tr.to_frac() * &det.to_frac().inv()?);
+            }
+            pairwise_sum(terms).unwrap_or_else(Alpha::zero)
         }
     };
     singular.sort_by(|a, b| a.u.cmp(&b.u));
@@ -446,22 +457,37 @@ fn by_failures_of(
     })
 }
 
-fn add_singular(
-    out: &mut Vec<SingularAngle>,
-    det: &crate::algebra::AlphaPoly<Surd>,
-    failed: &[usize],
-) -> Result<()> {
-    for u in quadrant_zeros(det)? {
-        match out.iter_mut().find(|a| a.u.cmp(&u) == Ordering::Equal) {
+/// Records that the set `failed` loses rank at the angles `zeros` (the
+/// [`quadrant_zeros`] of its determinant).
+fn add_singular(out: &mut Vec<SingularAngle>, zeros: &[RealAlg], failed: &[usize]) {
+    for u in zeros {
+        match out.iter_mut().find(|a| a.u.cmp(u) == Ordering::Equal) {
             Some(a) => a.sets.push(failed.to_vec()),
             None => out.push(SingularAngle {
-                alpha_deg: alpha_deg(&u),
-                u,
+                alpha_deg: alpha_deg(u),
+                u: u.clone(),
                 sets: vec![failed.to_vec()],
             }),
         }
     }
-    Ok(())
+}
+
+/// The sum of `terms` added pairwise, so that each addition joins fractions of
+/// similar size: the gcds that reduce them cost the square of their length, and
+/// a running sum would pay for the whole length at every term. `None` when empty.
+fn pairwise_sum<T: for<'a> std::ops::Add<&'a T, Output = T>>(mut level: Vec<T>) -> Option<T> {
+    while level.len() > 1 {
+        let mut next = Vec::with_capacity(level.len().div_ceil(2));
+        let mut it = level.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => a + &b,
+                None => a,
+            });
+        }
+        level = next;
+    }
+    level.pop()
 }
 
 /// Compares E_R(n,m)² with faer's least squares at [`FLOAT_POINTS`] angles
