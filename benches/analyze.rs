@@ -76,13 +76,18 @@ fn bench(c: &mut Criterion) {
     let arr = redimu::array::file::read(std::path::Path::new(path)).unwrap();
     let mut g = c.benchmark_group("exact");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
-    g.bench_function("exact analyze, 8 exact sensors (oct8.toml), every m", |b| {
-        b.iter(|| redimu::analyses::analyze::analyze(black_box(&arr), &Default::default()).unwrap())
-    });
+    g.bench_function(
+        "exact analyze, 8 exact sensors (oct8.toml), every m, reliability, exact FDI k <= 3",
+        |b| {
+            b.iter(|| {
+                redimu::analyses::analyze::analyze(black_box(&arr), &Default::default()).unwrap()
+            })
+        },
+    );
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/ico_dodeca16.toml");
     let arr16 = redimu::array::file::read(std::path::Path::new(path)).unwrap();
     g.bench_function(
-        "exact analyze, 16 exact sensors (ico_dodeca16.toml), every m",
+        "exact analyze, 16 exact sensors (ico_dodeca16.toml), every m, reliability, exact FDI k <= 2",
         |b| {
             b.iter(|| {
                 redimu::analyses::analyze::analyze(black_box(&arr16), &Default::default()).unwrap()

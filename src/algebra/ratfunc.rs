@@ -54,6 +54,51 @@ impl<F: Field> RatFunc<F> {
         }
         Ok(RatFunc { num: n, den: d })
     }
+    /// Σ `terms` over the least common multiple L of their denominators, reduced
+    /// once: the numerators of equal denominators are added first, then
+    /// L = lcm(L, dᵢ) = L·dᵢ/gcd(L, dᵢ) denominator by denominator (a gcd against
+    /// one small dᵢ, no gcd of two large fractions), N = Σ nᵢ·(L/dᵢ) by exact
+    /// divisions, and N/L in lowest terms. The same value as adding one by one.
+    ///
+    /// ```
+    /// use redimu::algebra::{Q, RatFunc, Ring};
+    /// let u = RatFunc::<Q>::x();
+    /// let one = RatFunc::<Q>::one();
+    /// // 1/u + 1/(u + 1) + 1/(u(u + 1)) = (2u + 2)/(u(u + 1)) = 2/u
+    /// let terms = vec![
+    ///     one.div_exact(&u).unwrap(),
+    ///     one.div_exact(&(u.clone() + &one)).unwrap(),
+    ///     one.div_exact(&(u.clone() * &(u.clone() + &one))).unwrap(),
+    /// ];
+    /// let by_one = terms.iter().fold(RatFunc::zero(), |a, t| a + t);
+    /// assert_eq!(RatFunc::sum(terms).unwrap(), by_one);
+    /// assert_eq!(by_one.to_string(), "2/u");
+    /// ```
+    pub fn sum(terms: Vec<RatFunc<F>>) -> Result<Self> {
+        let mut groups: Vec<(Poly<F>, Poly<F>)> = Vec::new();
+        for t in terms {
+            if t.num.is_zero() {
+                continue;
+            }
+            match groups.iter_mut().find(|(d, _)| d == &t.den) {
+                Some((_, n)) => *n = n.clone() + &t.num,
+                None => groups.push((t.den, t.num)),
+            }
+        }
+        let mut l = Poly::constant(F::one());
+        for (d, _) in &groups {
+            if !l.divrem(d)?.1.is_zero() {
+                let g = l.gcd(d);
+                l = l * &div_out(d.clone(), &g);
+            }
+        }
+        let mut num = Poly::zero();
+        for (d, n) in groups {
+            num = num + &(n * &div_out(l.clone(), &d));
+        }
+        RatFunc::new(num, l)
+    }
+
     /// A polynomial as a rational function.
     pub fn poly(p: Poly<F>) -> Self {
         RatFunc {

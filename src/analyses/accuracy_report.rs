@@ -351,8 +351,7 @@ fn by_failures_of(
         }
         None => {
             // Equal determinants (a symmetric array has many) share their singular
-            // angles and one fraction: their numerators are added first, and the
-            // distinct fractions are summed pairwise ([`pairwise_sum`]).
+            // angles and one fraction: their numerators are added first.
             let mut groups: Vec<(AlphaPoly<Surd>, AlphaPoly<Surd>, Vec<RealAlg>)> = Vec::new();
             let mut by_image: std::collections::HashMap<u64, Vec<usize>> = Default::default();
             for failed in combinations(n, m) {
@@ -386,11 +385,17 @@ fn by_failures_of(
                 };
                 add_singular(&mut singular, &groups[g].2, &failed);
             }
-            let mut terms = Vec::with_capacity(groups.len());
+            // Each part of the α-field sum over the lcm of its denominators
+            // (RatFunc::sum: one gcd per small denominator, one reduction).
+            let mut parts: [Vec<RatFunc<Surd>>; 4] = Default::default();
             for (det, tr, _) in groups {
-                terms.push(tr.to_frac() * &det.to_frac().inv()?);
+                let t = tr.to_frac() * &det.to_frac().inv()?;
+                for (k, p) in t.parts().iter().enumerate() {
+                    parts[k].push(p.clone());
+                }
             }
-            pairwise_sum(terms).unwrap_or_else(Alpha::zero)
+            let [a0, a1, a2, a3] = parts.map(RatFunc::sum);
+            Alpha::new(a0?, a1?, a2?, a3?)
         }
     };
     singular.sort_by(|a, b| a.u.cmp(&b.u));

@@ -69,11 +69,7 @@ pub fn fdi_by_ranks(sweep: &ExactSweep, kmax: usize) -> Option<Vec<FdiSummary>> 
     if r.of(0) != 3 {
         return None;
     }
-    Some(
-        (1..=kmax.min(n))
-            .map(|k| fdi_k(&mut r, n, k))
-            .collect(),
-    )
+    Some((1..=kmax.min(n)).map(|k| fdi_k(&mut r, n, k)).collect())
 }
 
 fn fdi_k(r: &mut Ranks, n: usize, k: usize) -> FdiSummary {

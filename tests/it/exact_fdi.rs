@@ -146,7 +146,12 @@ fn sixteen_exact_axes_are_detected_and_isolated_for_two_failures() {
     let p = rep.parity.unwrap();
     assert_eq!(p.fdi_method, "exact, k ≤ 2");
     for r in &p.fdi {
-        assert_eq!((r.detected, r.isolated), (Ability::Yes, Ability::Yes), "k = {}", r.k);
+        assert_eq!(
+            (r.detected, r.isolated),
+            (Ability::Yes, Ability::Yes),
+            "k = {}",
+            r.k
+        );
     }
     assert_eq!(p.fdi.len(), 2);
     assert_eq!(by_parity_matrix(&e.array, 1)[..], p.fdi[..1]);
