@@ -61,6 +61,9 @@ fn by_ranks(arr: &SensorArray, kmax: usize) -> Option<Vec<FdiSummary>> {
 /// has not, the rank route declines.
 #[test]
 fn ranks_decide_as_the_parity_matrix_does() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    // Cases where some k is not `yes`: the property must meet them.
+    static FAILING: AtomicUsize = AtomicUsize::new(0);
     check("fdi ranks = parity matrix", 60, 40, |d: &mut Draws| {
         let n = 4 + d.below(5) as usize;
         let rows: Vec<[i64; 3]> = (0..n)
@@ -78,12 +81,19 @@ fn ranks_decide_as_the_parity_matrix_does() {
             Some(mine) => {
                 ensure(full_rank, || format!("{rows:?}: decided at rank < 3"))?;
                 let theirs = by_parity_matrix(&arr, kmax);
+                if mine
+                    .iter()
+                    .any(|r| r.detected != Ability::Yes || r.isolated != Ability::Yes)
+                {
+                    FAILING.fetch_add(1, Ordering::Relaxed);
+                }
                 ensure(mine == theirs, || {
                     format!("{rows:?}: ranks {mine:?}, parity matrix {theirs:?}")
                 })
             }
         }
     });
+    assert!(FAILING.load(Ordering::Relaxed) > 0, "no case with a failing k");
 }
 
 /// `tests/data/plane9_tri3.toml` (n = 12): nine axes in a plane and a, b, c off
