@@ -72,7 +72,7 @@ impl<F: Field> RatFunc<F> {
     /// ];
     /// let by_one = terms.iter().fold(RatFunc::zero(), |a, t| a + t);
     /// assert_eq!(RatFunc::sum(terms).unwrap(), by_one);
-    /// assert_eq!(by_one.to_string(), "2/u");
+    /// assert_eq!(by_one.to_string(), "2/(u)");
     /// ```
     pub fn sum(terms: Vec<RatFunc<F>>) -> Result<Self> {
         let mut groups: Vec<(Poly<F>, Poly<F>)> = Vec::new();
