@@ -93,7 +93,10 @@ fn ranks_decide_as_the_parity_matrix_does() {
             }
         }
     });
-    assert!(FAILING.load(Ordering::Relaxed) > 0, "no case with a failing k");
+    assert!(
+        FAILING.load(Ordering::Relaxed) > 0,
+        "no case with a failing k"
+    );
 }
 
 /// `tests/data/plane9_tri3.toml` (n = 12): nine axes in a plane and a, b, c off
