@@ -45,6 +45,9 @@ use num_bigint::BigInt;
 /// A packed symmetric 3×3 matrix of integer tower coordinates: (xx, xy, xz, yy, yz, zz).
 pub type Sym3Int = [IntElem; 6];
 
+/// What [`ExactSweep::for_each`] calls for each set: (failed sensors, Ĝ_S).
+pub type Visit<'a, E> = dyn FnMut(&[usize], &Sym3Int) -> Result<(), E> + 'a;
+
 /// The outer products of a fixed exact array, scaled to integers, and their sum.
 #[derive(Clone, Debug)]
 pub struct ExactSweep {
@@ -185,11 +188,7 @@ impl ExactSweep {
     /// Calls `visit(failed, Ĝ_S)` for every set of `m` failed sensors, in
     /// lexicographic order, by the stack of partial downdates (module comment);
     /// the first error stops the sweep and is returned.
-    pub fn for_each<E>(
-        &self,
-        m: usize,
-        visit: &mut dyn FnMut(&[usize], &Sym3Int) -> Result<(), E>,
-    ) -> Result<(), E> {
+    pub fn for_each<E>(&self, m: usize, visit: &mut Visit<'_, E>) -> Result<(), E> {
         let n = self.n();
         if m > n {
             return Ok(());
@@ -216,7 +215,7 @@ impl ExactSweep {
         left: usize,
         g: &Sym3Int,
         chosen: &mut Vec<usize>,
-        visit: &mut dyn FnMut(&[usize], &Sym3Int) -> Result<(), E>,
+        visit: &mut Visit<'_, E>,
     ) -> Result<(), E> {
         for j in start..=self.n() - left {
             let g2 = sub(&self.basis, g, &self.outer[j]);
@@ -240,7 +239,7 @@ impl ExactSweep {
         left: usize,
         g: &Sym3Int,
         chosen: &mut Vec<usize>,
-        visit: &mut dyn FnMut(&[usize], &Sym3Int) -> Result<(), E>,
+        visit: &mut Visit<'_, E>,
     ) -> Result<(), E> {
         for j in (start..=self.n() - left).rev() {
             let g2 = add(&self.basis, g, &self.outer[j]);
