@@ -142,7 +142,8 @@ fn a_plane_of_nine_and_three_is_not_isolated_for_two_failures() {
 /// span (the exact sweep finds no singular set for m ≤ 4), so a fault on at
 /// most four sensors that V does not see would be Hx with x orthogonal to
 /// twelve spanning axes, x = 0: one and two failures are detected and
-/// isolated. The parity-matrix route agrees for k = 1.
+/// isolated. The parity-matrix route (7140 null spaces of 13 × 4 matrices over
+/// Q(√5) for k = 2) says the same.
 #[test]
 fn sixteen_exact_axes_are_detected_and_isolated_for_two_failures() {
     let arr = read(&data("ico_dodeca16.toml")).unwrap();
@@ -167,7 +168,7 @@ fn sixteen_exact_axes_are_detected_and_isolated_for_two_failures() {
         );
     }
     assert_eq!(p.fdi.len(), 2);
-    assert_eq!(by_parity_matrix(&e.array, 1)[..], p.fdi[..1]);
+    assert_eq!(by_parity_matrix(&e.array, 2), p.fdi);
     // rank H = 3 is what the rank route rests on.
     assert_eq!(linear::rank(&h_of(&e.array)), 3);
 }
