@@ -58,7 +58,8 @@ impl<F: Field> RatFunc<F> {
     /// once: the numerators of equal denominators are added first, then
     /// L = lcm(L, dᵢ) = L·dᵢ/gcd(L, dᵢ) denominator by denominator (a gcd against
     /// one small dᵢ, no gcd of two large fractions), N = Σ nᵢ·(L/dᵢ) by exact
-    /// divisions, and N/L in lowest terms. The same value as adding one by one.
+    /// divisions, and N/L brought to lowest terms piece by piece (no gcd of N and
+    /// L themselves). The same value as adding one by one.
     ///
     /// ```
     /// use redimu::algebra::{Q, RatFunc, Ring};
@@ -85,18 +86,47 @@ impl<F: Field> RatFunc<F> {
                 None => groups.push((t.den, t.num)),
             }
         }
+        // L = ∏ pieces, each piece dᵢ/gcd(L, dᵢ) of one small denominator.
         let mut l = Poly::constant(F::one());
+        let mut pieces = Vec::new();
         for (d, _) in &groups {
             if !l.divrem(d)?.1.is_zero() {
-                let g = l.gcd(d);
-                l = l * &div_out(d.clone(), &g);
+                let piece = div_out(d.clone(), &l.gcd(d));
+                l = l * &piece;
+                pieces.push(piece);
             }
         }
         let mut num = Poly::zero();
         for (d, n) in groups {
             num = num + &(n * &div_out(l.clone(), &d));
         }
-        RatFunc::new(num, l)
+        if num.is_zero() {
+            return Ok(RatFunc::zero());
+        }
+        // Lowest terms without a gcd of N and L: a common irreducible factor
+        // divides some piece, so cancel gcd(N mod p, p) piece by piece until a
+        // whole pass cancels nothing.
+        loop {
+            let mut cancelled = false;
+            for p in pieces.iter_mut().filter(|p| !p.is_constant()) {
+                let r = num.divrem(p)?.1;
+                let g = if r.is_zero() { p.clone() } else { r.gcd(p) };
+                if !g.is_constant() {
+                    num = div_out(num, &g);
+                    l = div_out(l, &g);
+                    *p = div_out(p.clone(), &g);
+                    cancelled = true;
+                }
+            }
+            if !cancelled {
+                break;
+            }
+        }
+        let k = l.lead().expect("nonzero").inv()?;
+        Ok(RatFunc {
+            num: num.scale(&k),
+            den: l.scale(&k),
+        })
     }
 
     /// A polynomial as a rational function.
