@@ -90,8 +90,10 @@ impl<F: Field> RatFunc<F> {
         let mut l = Poly::constant(F::one());
         let mut pieces = Vec::new();
         for (d, _) in &groups {
-            if !l.divrem(d)?.1.is_zero() {
-                let piece = div_out(d.clone(), &l.gcd(d));
+            let r = l.divrem(d)?.1;
+            if !r.is_zero() {
+                // gcd(L, d) = gcd(d, L mod d): two small polynomials.
+                let piece = div_out(d.clone(), &d.gcd(&r));
                 l = l * &piece;
                 pieces.push(piece);
             }
