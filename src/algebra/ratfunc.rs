@@ -54,6 +54,83 @@ impl<F: Field> RatFunc<F> {
         }
         Ok(RatFunc { num: n, den: d })
     }
+    /// Σ `terms` over the least common multiple L of their denominators, reduced
+    /// once: the numerators of equal denominators are added first, then
+    /// L = lcm(L, dᵢ) = L·dᵢ/gcd(L, dᵢ) denominator by denominator (a gcd against
+    /// one small dᵢ, no gcd of two large fractions), N = Σ nᵢ·(L/dᵢ) by exact
+    /// divisions, and N/L brought to lowest terms piece by piece (no gcd of N and
+    /// L themselves). The same value as adding one by one.
+    ///
+    /// ```
+    /// use redimu::algebra::{Q, RatFunc, Ring};
+    /// let u = RatFunc::<Q>::x();
+    /// let one = RatFunc::<Q>::one();
+    /// // 1/u + 1/(u + 1) + 1/(u(u + 1)) = (2u + 2)/(u(u + 1)) = 2/u
+    /// let terms = vec![
+    ///     one.div_exact(&u).unwrap(),
+    ///     one.div_exact(&(u.clone() + &one)).unwrap(),
+    ///     one.div_exact(&(u.clone() * &(u.clone() + &one))).unwrap(),
+    /// ];
+    /// let by_one = terms.iter().fold(RatFunc::zero(), |a, t| a + t);
+    /// assert_eq!(RatFunc::sum(terms).unwrap(), by_one);
+    /// assert_eq!(by_one.to_string(), "2/(u)");
+    /// ```
+    pub fn sum(terms: Vec<RatFunc<F>>) -> Result<Self> {
+        let mut groups: Vec<(Poly<F>, Poly<F>)> = Vec::new();
+        for t in terms {
+            if t.num.is_zero() {
+                continue;
+            }
+            match groups.iter_mut().find(|(d, _)| d == &t.den) {
+                Some((_, n)) => *n = n.clone() + &t.num,
+                None => groups.push((t.den, t.num)),
+            }
+        }
+        // L = ∏ pieces, each piece dᵢ/gcd(L, dᵢ) of one small denominator.
+        let mut l = Poly::constant(F::one());
+        let mut pieces = Vec::new();
+        for (d, _) in &groups {
+            let r = l.divrem(d)?.1;
+            if !r.is_zero() {
+                // gcd(L, d) = gcd(d, L mod d): two small polynomials.
+                let piece = div_out(d.clone(), &d.gcd(&r));
+                l = l * &piece;
+                pieces.push(piece);
+            }
+        }
+        let mut num = Poly::zero();
+        for (d, n) in groups {
+            num = num + &(n * &div_out(l.clone(), &d));
+        }
+        if num.is_zero() {
+            return Ok(RatFunc::zero());
+        }
+        // Lowest terms without a gcd of N and L: a common irreducible factor
+        // divides some piece, so cancel gcd(N mod p, p) piece by piece until a
+        // whole pass cancels nothing.
+        loop {
+            let mut cancelled = false;
+            for p in pieces.iter_mut().filter(|p| !p.is_constant()) {
+                let r = num.divrem(p)?.1;
+                let g = if r.is_zero() { p.clone() } else { r.gcd(p) };
+                if !g.is_constant() {
+                    num = div_out(num, &g);
+                    l = div_out(l, &g);
+                    *p = div_out(p.clone(), &g);
+                    cancelled = true;
+                }
+            }
+            if !cancelled {
+                break;
+            }
+        }
+        let k = l.lead().expect("nonzero").inv()?;
+        Ok(RatFunc {
+            num: num.scale(&k),
+            den: l.scale(&k),
+        })
+    }
+
     /// A polynomial as a rational function.
     pub fn poly(p: Poly<F>) -> Self {
         RatFunc {

@@ -7,6 +7,7 @@ use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
 use crate::algebra::budget::WorkMeter;
 use crate::algebra::AlgebraError;
+use crate::algebra::tower_int::IntElem;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
@@ -274,56 +275,54 @@ pub fn weighted_gram_parts(
 /// determinants are added first (a symmetric array has few distinct ones),
 /// and each distinct determinant is inverted once, so the fractions of the
 /// sum, whose exact size is what costs, are formed once per denominator.
-#[derive(Default)]
-struct SumsByDenominator {
-    /// f64 image of det (a hash key; equal elements give equal images) →
-    /// the (det, Σ tr) with that image.
-    groups: std::collections::HashMap<u64, Vec<(Surd, Surd)>>,
+///
+/// The sweep's integer images are the keys (det Ĝ = D³ det G, tr adj Ĝ = D² tr adj G,
+/// [`ExactSweep`]): equal determinants are equal integer vectors, found by hashing,
+/// and the numerators of a group are added without a gcd.
+struct SumsByDenominator<'a> {
+    sweep: &'a ExactSweep,
+    /// det Ĝ → (det G, Σ tr adj Ĝ).
+    groups: std::collections::HashMap<IntElem, (Surd, IntElem)>,
 }
 
-impl SumsByDenominator {
-    /// Adds tr/det, charging `meter` with each new determinant; an error text
-    /// when it passes the work budget.
+impl<'a> SumsByDenominator<'a> {
+    fn new(sweep: &'a ExactSweep) -> Self {
+        SumsByDenominator {
+            sweep,
+            groups: Default::default(),
+        }
+    }
+
+    /// Adds tr/det, charging `meter` with each new determinant (det G, the tower
+    /// number); an error text when it passes the work budget.
     fn add(
         &mut self,
-        det: Surd,
-        tr: Surd,
+        det: IntElem,
+        tr: IntElem,
         meter: &mut WorkMeter,
     ) -> std::result::Result<(), String> {
-        let bucket = self.groups.entry(det.to_f64().to_bits()).or_default();
-        match bucket.iter_mut().find(|(d, _)| d == &det) {
-            Some((_, t)) => *t = t.clone() + &tr,
+        let b = self.sweep.basis();
+        match self.groups.get_mut(&det) {
+            Some((_, t)) => *t = b.add(t, &tr),
             None => {
-                meter.charge(&det)?;
-                bucket.push((det, tr));
+                let d = self.sweep.det_surd(&det);
+                meter.charge(&d)?;
+                self.groups.insert(det, (d, tr));
             }
         }
         Ok(())
     }
 
     fn total(self) -> crate::algebra::Result<Surd> {
-        let mut terms: Vec<(Surd, Surd)> = self.groups.into_values().flatten().collect();
+        let sweep = self.sweep;
+        let mut terms: Vec<(Surd, IntElem)> = self.groups.into_values().collect();
         // A fixed order, so that the result does not depend on the hash.
         terms.sort_by(|a, b| crate::algebra::OrderedField::cmp_exact(&a.0, &b.0));
         let mut level = Vec::with_capacity(terms.len());
         for (det, tr) in terms {
-            level.push(tr * &det.inv()?);
+            level.push(sweep.adj_trace_surd(&tr) * &det.inv()?);
         }
-        // Pairwise, so that each addition joins fractions of similar size:
-        // the gcds that reduce them cost the square of their length, and a
-        // running sum would pay for the whole length at every term.
-        while level.len() > 1 {
-            let mut next = Vec::with_capacity(level.len().div_ceil(2));
-            let mut it = level.into_iter();
-            while let Some(a) = it.next() {
-                next.push(match it.next() {
-                    Some(b) => a + &b,
-                    None => a,
-                });
-            }
-            level = next;
-        }
-        Ok(level.pop().unwrap_or_else(Surd::zero))
+        Ok(pairwise_sum(level).unwrap_or_else(Surd::zero))
     }
 }
 
@@ -354,21 +353,23 @@ fn by_failures_of(
     let sum: Alpha<Surd> = match fixed {
         // A fixed array: numbers of the tower, G_S downdated exactly.
         Some(sw) => {
-            let mut by_det = SumsByDenominator::default();
-            for failed in combinations(n, m) {
-                let (det, tr) = sw.parts_without(&failed);
-                if det.is_zero() {
-                    never.push(failed);
-                    continue;
+            let mut by_det = SumsByDenominator::new(sw);
+            sw.for_each(m, &mut |failed, g| {
+                let (det, tr) = sw.det_adj_trace(g);
+                if sw.basis().is_zero(&det) {
+                    never.push(failed.to_vec());
+                    return Ok(());
                 }
-                by_det
-                    .add(det, tr, meter)
-                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-            }
+                by_det.add(det, tr, meter)
+            })
+            .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
             Alpha::scalar(RatFunc::constant(by_det.total()?))
         }
         None => {
-            let mut sum: Alpha<Surd> = Alpha::zero();
+            // Equal determinants (a symmetric array has many) share their singular
+            // angles and one fraction: their numerators are added first.
+            let mut groups: Vec<(AlphaPoly<Surd>, AlphaPoly<Surd>, Vec<RealAlg>)> = Vec::new();
+            let mut by_image: std::collections::HashMap<u64, Vec<usize>> = Default::default();
             for failed in combinations(n, m) {
                 let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
                 if det.is_zero() {
@@ -378,12 +379,39 @@ fn by_failures_of(
                 meter
                     .charge_alpha(&det)
                     .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-                if parametric {
-                    add_singular(&mut singular, &det, &failed)?;
-                }
-                sum = sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
+                // A hash key: equal elements have equal f64 images at one angle.
+                let bucket = by_image
+                    .entry(det.eval_alpha_f64(0.7).to_bits())
+                    .or_default();
+                let g = match bucket.iter().find(|&&g| groups[g].0 == det) {
+                    Some(&g) => {
+                        groups[g].1 = groups[g].1.clone() + &adj.trace();
+                        g
+                    }
+                    None => {
+                        let zeros = if parametric {
+                            quadrant_zeros(&det)?
+                        } else {
+                            Vec::new()
+                        };
+                        groups.push((det, adj.trace(), zeros));
+                        bucket.push(groups.len() - 1);
+                        groups.len() - 1
+                    }
+                };
+                add_singular(&mut singular, &groups[g].2, &failed);
             }
-            sum
+            // Each part of the α-field sum over the lcm of its denominators
+            // (RatFunc::sum: one gcd per small denominator, one reduction).
+            let mut parts: [Vec<RatFunc<Surd>>; 4] = Default::default();
+            for (det, tr, _) in groups {
+                let t = tr.to_frac() * &det.to_frac().inv()?;
+                for (k, p) in t.parts().iter().enumerate() {
+                    parts[k].push(p.clone());
+                }
+            }
+            let [a0, a1, a2, a3] = parts.map(RatFunc::sum);
+            Alpha::new(a0?, a1?, a2?, a3?)
         }
     };
     singular.sort_by(|a, b| a.u.cmp(&b.u));
@@ -485,22 +513,37 @@ fn by_failures_of(
     })
 }
 
-fn add_singular(
-    out: &mut Vec<SingularAngle>,
-    det: &crate::algebra::AlphaPoly<Surd>,
-    failed: &[usize],
-) -> Result<()> {
-    for u in quadrant_zeros(det)? {
-        match out.iter_mut().find(|a| a.u.cmp(&u) == Ordering::Equal) {
+/// Records that the set `failed` loses rank at the angles `zeros` (the
+/// [`quadrant_zeros`] of its determinant).
+fn add_singular(out: &mut Vec<SingularAngle>, zeros: &[RealAlg], failed: &[usize]) {
+    for u in zeros {
+        match out.iter_mut().find(|a| a.u.cmp(u) == Ordering::Equal) {
             Some(a) => a.sets.push(failed.to_vec()),
             None => out.push(SingularAngle {
-                alpha_deg: alpha_deg(&u),
-                u,
+                alpha_deg: alpha_deg(u),
+                u: u.clone(),
                 sets: vec![failed.to_vec()],
             }),
         }
     }
-    Ok(())
+}
+
+/// The sum of `terms` added pairwise, so that each addition joins fractions of
+/// similar size: the gcds that reduce them cost the square of their length, and
+/// a running sum would pay for the whole length at every term. `None` when empty.
+fn pairwise_sum<T: for<'a> std::ops::Add<&'a T, Output = T>>(mut level: Vec<T>) -> Option<T> {
+    while level.len() > 1 {
+        let mut next = Vec::with_capacity(level.len().div_ceil(2));
+        let mut it = level.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => a + &b,
+                None => a,
+            });
+        }
+        level = next;
+    }
+    level.pop()
 }
 
 /// Compares E_R(n,m)² with faer's least squares at [`FLOAT_POINTS`] angles
