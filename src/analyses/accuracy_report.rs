@@ -6,8 +6,8 @@ use super::accuracy::{gram_parts, GramRing};
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
 use crate::algebra::budget::WorkMeter;
-use crate::algebra::AlgebraError;
 use crate::algebra::tower_int::IntElem;
+use crate::algebra::AlgebraError;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
