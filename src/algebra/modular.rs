@@ -35,7 +35,7 @@ fn is_prime(n: u64) -> bool {
             .all(|d| !n.is_multiple_of(d))
 }
 
-/// Tries [`PRIMES`] primes p ∤ lc on the integer coefficients `c` (lowest degree
+/// Tries 40 primes p ∤ lc on the integer coefficients `c` (lowest degree
 /// first, nonzero leading coefficient).
 pub fn no_small_factors(c: &[BigInt]) -> NoSmallFactors {
     let mut out = NoSmallFactors::default();

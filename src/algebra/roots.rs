@@ -3,7 +3,7 @@
 //! exact bisection to any width.
 //!
 //! Sturm's theorem: for square-free p with Sturm chain p₀ = p, p₁ = p′,
-//! p_{k+1} = −rem(p_{k−1}, p_k) (or any positive multiple of it, [`Field::chain_rem`]),
+//! p_{k+1} = −rem(p_{k−1}, p_k) (or any positive multiple of it, [`crate::algebra::Field::chain_rem`]),
 //! the number of distinct real roots in
 //! (a, b] is V(a) − V(b), where V counts sign changes along the chain.
 

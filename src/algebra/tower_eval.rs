@@ -4,7 +4,7 @@
 //! For A over the tower K = Q(√d₁)…(√d_L), square-free, and f = N/D over K with D ≠ 0
 //! at the roots of A, the values f(θ) at the roots θ of A are the roots of
 //!
-//! R(y) = ∏_{A(θ')=0} (N(θ') − y·D(θ')) = res_u(A, N − y·D)/lc(A)^deg(N − yD) ∈ K[y],
+//! R(y) = ∏_{A(θ')=0} (N(θ') − y·D(θ')) = res_u(A, N − y·D)/lc(A)^deg(N − yD) ∈ K\[y\],
 //!
 //! a polynomial of degree at most deg A in y, recovered from its values at deg A + 1
 //! integers (each resultant over K). Its norm down to Q ([`norm_to_q`]) vanishes at
