@@ -10,12 +10,12 @@
 
 use super::algebraic::{isolated_roots, RealAlg, RootCache};
 use super::error::{AlgebraError, Result};
-use super::field::{Field, Ring};
+use super::field::Ring;
 use super::interval::Interval;
 use super::poly::Poly;
 use super::ratfunc::RatFunc;
 use super::rational::Q;
-use super::resultant::{interpolate, resultant};
+use super::resultant::value_polynomial;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -52,21 +52,7 @@ impl RealAlg {
             return Ok(RealAlg::from_rational(&v));
         }
         let p = self.poly();
-        let k = p.degree().expect("nonconstant");
-        let mut ys = Vec::with_capacity(k + 1);
-        let mut vs = Vec::with_capacity(k + 1);
-        for j in 0..=k as i64 {
-            let y = Q::int(j);
-            // ∏ g(θ') = res(p, g)/lc(p)^deg g, whatever the degree of g.
-            let g = n.clone() - &d.scale(&y);
-            let lc = p
-                .lead()
-                .expect("nonconstant")
-                .pow(g.degree().unwrap_or(0) as u32);
-            ys.push(y);
-            vs.push(resultant(p, &g).div(&lc)?);
-        }
-        let r = interpolate(&ys, &vs)?;
+        let r = value_polynomial(p, n, d)?;
         // Identify f(θ) among R's isolated roots first, then reduce that one only.
         let (sf, ivs) = isolated_roots(&r)?;
         let candidates: Vec<RealAlg> = ivs.iter().map(|iv| RealAlg::reduce_no(&sf, iv)).collect();

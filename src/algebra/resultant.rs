@@ -63,3 +63,24 @@ pub fn interpolate<F: Field>(xs: &[F], ys: &[F]) -> Result<Poly<F>> {
     }
     Ok(p)
 }
+
+/// The polynomial whose roots are the values N(θ)/D(θ) at the roots θ of `a`
+/// (nonconstant, over any field): R(y) = ∏_{a(θ)=0} (N(θ) − y·D(θ)) =
+/// res(a, N − y·D)/lc(a)^deg(N − y·D), whatever the degree of N − y·D,
+/// interpolated from y = 0, 1, …, deg a.
+pub fn value_polynomial<F: Field>(a: &Poly<F>, n: &Poly<F>, d: &Poly<F>) -> Result<Poly<F>> {
+    let k = a.degree().unwrap_or(0);
+    let lead = a.lead().ok_or_else(|| AlgebraError::Domain {
+        message: "the value polynomial of the zero polynomial".into(),
+    })?;
+    let mut ys = Vec::with_capacity(k + 1);
+    let mut vs = Vec::with_capacity(k + 1);
+    for j in 0..=k as i64 {
+        let y = F::from_int(j);
+        let g = n.clone() - &d.scale(&y);
+        let lc = lead.pow(g.degree().unwrap_or(0) as u32);
+        ys.push(y);
+        vs.push(resultant(a, &g).div(&lc)?);
+    }
+    interpolate(&ys, &vs)
+}

@@ -16,10 +16,9 @@
 use super::algebraic::RealAlg;
 use super::alpha_zeros::enclose_surd;
 use super::error::{AlgebraError, Result};
-use super::field::{Field, Ring};
 use super::poly::Poly;
 use super::ratfunc::RatFunc;
-use super::resultant::{interpolate, resultant};
+use super::resultant::value_polynomial;
 use super::tower::Surd;
 use super::tower_roots::norm_to_q;
 
@@ -46,18 +45,7 @@ pub fn values_at_roots(
         return Ok(Vec::new());
     }
     let (n, d) = (f.numer(), f.denom());
-    let k = a.degree().unwrap_or(0);
-    let lead = a.lead().expect("a polynomial with roots is nonzero");
-    let mut ys = Vec::with_capacity(k + 1);
-    let mut vs = Vec::with_capacity(k + 1);
-    for j in 0..=k as i64 {
-        let y = Surd::from_int(j);
-        let g = n.clone() - &d.scale(&y);
-        let lc = lead.pow(g.degree().unwrap_or(0) as u32);
-        ys.push(y);
-        vs.push(resultant(a, &g).div(&lc)?);
-    }
-    let r = interpolate(&ys, &vs)?;
+    let r = value_polynomial(a, n, d)?;
     if r.is_zero() {
         return Err(AlgebraError::Domain {
             message: "a tower rational function at one of its poles".into(),
