@@ -544,6 +544,7 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
         format!("({MAX_SUM_BITS} bits;"),
+        format!("times {TOWER_MINIMIZER_FACTOR} for the"),
     ] {
         assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
     }
