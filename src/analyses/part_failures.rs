@@ -8,8 +8,13 @@
 //! * **Accuracy**: E_T(F)² = tr G_S(F)⁻¹ (weighted, as for sensors) and
 //!   E_R(K,m)² = (1/C(K,m)) Σ_{|F|=m} E_T(F)², for m = 0 … the largest m at which
 //!   some set of m failed parts still leaves three independent axes. Exact (a
-//!   rational function of u) for an exact array, with the f64 value beside it;
-//!   the two must agree (exit 1 otherwise).
+//!   rational function of u) for an exact array. The f64 E_R and worst E_T carry
+//!   the certified bounds of the sensor sweep, by the same routes
+//!   ([`crate::numeric::sweep::sweep_sets`]: the bound of
+//!   [`crate::numeric::certify::inv_bound`] on each set's kept rows, and exact
+//!   rationals on a float array's decimals where it is too wide); singular sets by
+//!   the one rank rule ([`crate::numeric::sweep::kept_spans`]). For an exact array
+//!   the certified f64 E_R must hold the exact one (exit 1 otherwise).
 //! * **Reliability**: part p survives to t with probability e^{−λ_p t}. With
 //!   w(T) = 1 when the sensors of the surviving parts T span three axes,
 //!   P(t) = Σ_T c_T e^{−λ_T t}, λ_T = Σ_{p∈T} λ_p, with the Möbius coefficients
@@ -44,7 +49,9 @@ use crate::array::failure_sets::combinations;
 use crate::array::file::UserArray;
 use crate::array::parts::{kept_sensors, Part};
 use crate::error::{Error, Result};
+use crate::numeric::certify::{Bounded, ExactRows, U};
 use crate::numeric::parity::column_rank;
+use crate::numeric::sweep::{kept_spans, sweep_sets, Sweep, SweepInput};
 use crate::numeric::{parity_basis, DEFAULT_RANK_RTOL};
 
 /// Most parts (reliability enumerates all 2^K sets of surviving parts).
@@ -62,14 +69,23 @@ pub struct PartRow {
     pub sets: usize,
     /// E_R² exactly (a function of u for a parametric array), when no set is singular.
     pub er2: Option<String>,
-    /// E_R in f64, when no set is singular.
+    /// E_R in f64, when no set is singular (the value of [`PartRow::er`]).
     pub er_f64: Option<f64>,
-    /// The worst E_T (f64) and its failed parts.
+    /// E_R with its certified absolute error bound ([`Sweep::er`]), when no set is
+    /// singular.
+    pub er: Option<Bounded>,
+    /// The worst E_T² (f64) and its failed parts.
     pub worst: Option<(Vec<usize>, f64)>,
+    /// The worst E_T with its certified absolute error bound ([`Sweep::worst_et`]).
+    pub worst_et: Option<Bounded>,
     /// Its E_T² exactly (exact arrays that do not depend on α).
     pub worst_et2: Option<String>,
-    /// The sets of failed parts after which three axes are not spanned.
+    /// The sets of failed parts after which three axes are not spanned (the first
+    /// [`crate::numeric::sweep::SINGULAR_LISTED`]).
     pub singular: Vec<Vec<usize>>,
+    /// The certified sweep over the sets of failed parts (its sets in sensors): the
+    /// counts of sets recomputed exactly, left uncertified or ranked in f64 only.
+    pub sweep: Sweep,
 }
 
 /// Reliability over part failures.
@@ -137,12 +153,28 @@ pub fn analyze_parts(
         )));
     }
     let n = arr.n();
-    // w(T) for every mask T of surviving parts.
+    // The exact rows of a float array's decimals: the rank rule inside its error band
+    // and the sets whose f64 bound is too wide are decided on them.
+    let exact_rows = arr
+        .decimals
+        .as_ref()
+        .and_then(|d| ExactRows::new(&d.axes, &d.sigma2));
+    let float = FloatInput {
+        unit,
+        sigma: &arr.sigma_f64,
+        exact: exact_rows.as_ref(),
+    };
+    // w(T) for every mask T of surviving parts: exact for an exact array, else the
+    // one rank rule as the sweep decides it.
     let full = 1usize << k;
     let works: Vec<bool> = (0..full)
         .map(|mask| {
             let failed: Vec<usize> = (0..k).filter(|p| mask >> p & 1 == 0).collect();
-            arr.kept_spans(&kept_sensors(&parts, n, &failed))
+            let keep = kept_sensors(&parts, n, &failed);
+            match (&arr.exact, &arr.unit_axes) {
+                (None, Some(u)) => kept_spans(u, &keep, float.exact).0,
+                _ => arr.kept_spans(&keep),
+            }
         })
         .collect();
     let mmax = (0..=k)
@@ -151,7 +183,7 @@ pub fn analyze_parts(
         .unwrap_or(0);
     let mut rows = Vec::with_capacity(mmax + 1);
     for m in 0..=mmax {
-        rows.push(row(arr, &parts, unit, alpha_deg, m)?);
+        rows.push(row(arr, &parts, &float, alpha_deg, m)?);
     }
     let reliability = reliability(arr, &parts, &works)?;
     let fdi = fdi(arr, &parts, unit);
@@ -163,19 +195,23 @@ pub fn analyze_parts(
     }))
 }
 
+/// The f64 figures' input: unit axes at the α of the report, σ, and a float array's
+/// exact rows.
+struct FloatInput<'a> {
+    unit: &'a [[f64; 3]],
+    sigma: &'a [f64],
+    exact: Option<&'a ExactRows>,
+}
+
 fn row(
     arr: &UserArray,
     parts: &[Part],
-    unit: &[[f64; 3]],
+    float: &FloatInput,
     alpha_deg: Option<f64>,
     m: usize,
 ) -> Result<PartRow> {
     let n = arr.n();
-    let w = arr.weights_f64();
     let mut sets = 0;
-    let mut sum = 0.0;
-    let mut singular = Vec::new();
-    let mut worst: Option<(Vec<usize>, f64)> = None;
     let mut exact_sum: Alpha<Surd> = Alpha::zero();
     let exact_weights = arr.exact.as_ref().map(|e| {
         let unit_w = e.weights.iter().all(|x| x == &Surd::one());
@@ -185,12 +221,11 @@ fn row(
         })
     });
     let mut exact_singular = false;
+    // The failed sensors of each set of failed parts, for the certified sweep.
+    let mut failed_sensors: Vec<Vec<usize>> = Vec::new();
     for failed in combinations(parts.len(), m) {
         sets += 1;
         let keep = kept_sensors(parts, n, &failed);
-        let g = keep.iter().fold([0.0; 6], |g, &j| {
-            sym3::add(&g, &sym3::outer(&unit[j], w[j]))
-        });
         if let (Some(e), Some(wt)) = (&arr.exact, exact_weights) {
             let (det, adj) = weighted_gram_parts(&e.array, &keep, wt);
             if det.is_zero() {
@@ -199,31 +234,56 @@ fn row(
                 exact_sum = exact_sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
             }
         }
-        match sym3::inv_trace(&g) {
-            Some((t, _)) => {
-                sum += t;
-                if worst.as_ref().is_none_or(|(_, x)| t > *x) {
-                    worst = Some((failed.clone(), t));
-                }
+        let mut lost = Vec::with_capacity(n - keep.len());
+        let mut kept = keep.iter().peekable();
+        for j in 0..n {
+            if kept.peek() == Some(&&j) {
+                kept.next();
+            } else {
+                lost.push(j);
             }
-            None => singular.push(failed),
         }
+        failed_sensors.push(lost);
     }
-    let er_f64 = singular.is_empty().then(|| (sum / sets as f64).sqrt());
+    // The f64 figures, each certified: the sweep's routes over these sets.
+    let input = SweepInput {
+        unit: float.unit,
+        sigma: float.sigma,
+        exact: float.exact,
+    };
+    let sw = sweep_sets(&input, m, failed_sensors.iter().map(Vec::as_slice));
+    let part_of = |lost: &[usize]| -> Vec<usize> {
+        let mut ps: Vec<usize> = parts
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.sensors.iter().any(|j| lost.binary_search(j).is_ok()))
+            .map(|(i, _)| i)
+            .collect();
+        ps.dedup();
+        ps
+    };
+    let singular: Vec<Vec<usize>> = sw.singular.iter().map(|s| part_of(s)).collect();
+    let worst = sw
+        .worst
+        .as_ref()
+        .map(|(s, t)| (part_of(s), sw.sigma_ref * sw.sigma_ref * t));
+    let er = sw.er();
     let mut er2 = None;
     if arr.exact.is_some() && !exact_singular {
         let mean = exact_sum.div(&Alpha::from_int(sets as i64))?;
         let f = as_rational_function(&mean, &format!("E_R over {m} failed part(s)"))?;
+        // The exact value in f64: within 2u for a constant; evaluated in f64 at α else.
         let x = match (constant_value(&f), alpha_deg) {
-            (Some(q), _) => Some(q.to_f64()),
-            (None, Some(d)) => Some(f.eval_f64(d.to_radians().sin().powi(2))),
+            (Some(q), _) => Some((q.to_f64(), 0.0)),
+            (None, Some(d)) => Some((f.eval_f64(d.to_radians().sin().powi(2)), 1e-8)),
             (None, None) => None,
         };
-        if let (Some(x), Some(y)) = (x, er_f64) {
-            if (x - y * y).abs() > 1e-8 * x.abs().max(1.0) {
+        if let (Some((x, rel)), Some((y, e))) = (x, er) {
+            // The certified f64 E_R must hold the exact one (as the sensor rows).
+            let r = x.sqrt();
+            if (r - y).abs() > e + 4.0 * U * r + rel * r.max(1.0) {
                 return Err(Error::Inconsistency(format!(
-                    "E_R² over {m} failed part(s): exact {x} and f64 {} differ",
-                    y * y
+                    "E_R over {m} failed part(s): exact {r} and the certified f64 {y} ± {e:e} differ"
                 )));
             }
         }
@@ -242,10 +302,13 @@ fn row(
         m,
         sets,
         er2,
-        er_f64,
+        er_f64: er.map(|x| x.0),
+        er,
         worst,
+        worst_et: sw.worst_et(),
         worst_et2,
         singular,
+        sweep: sw,
     })
 }
 

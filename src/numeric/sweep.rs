@@ -318,6 +318,8 @@ struct Acc<'a> {
     sref2_q: Option<num_rational::BigRational>,
     mark: Vec<bool>,
     kept: Vec<usize>,
+    /// Whether each set's Gram matrices are formed from its kept rows ([`sweep_sets`]).
+    from_kept: bool,
 }
 
 impl Acc<'_> {
@@ -334,13 +336,8 @@ impl Acc<'_> {
     /// The rank rule on the unweighted Gram `gu` (formed with `adds` row operations):
     /// the f64 verdict when it is outside the rule's error band, else exact.
     fn rank(&mut self, gu: &G6, adds: usize, set: &[usize]) -> bool {
-        let (_, det) = adj_det(gu);
-        let t = trace(gu);
-        let thr = DET_RTOL * (t / 3.0).powi(3);
-        let d = gram_error(adds, self.unit.len() as f64);
-        let margin = 4.0 * (3.0 * d + gamma(8.0) * t) * t * t;
-        if (det - thr).abs() > margin {
-            return spans(gu, det);
+        if let Some(v) = spans_outside_band(gu, adds, self.unit.len()) {
+            return v;
         }
         self.kept_of(set);
         if let Some(x) = self.exact {
@@ -384,29 +381,34 @@ impl Acc<'_> {
                     return SetFigures { inv: x, pejsa: p };
                 }
             }
-            self.out.recomputed += 1;
-            self.kept_of(set);
-            let mut g = [0.0; 6];
-            let mut ws = 0.0;
-            for &j in &self.kept {
-                for (gk, r) in g.iter_mut().zip(&self.rows_w[j]) {
-                    *gk += r;
+            if self.from_kept {
+                // `gw` was formed from the kept rows: no second route in f64.
+                direct_pejsa = pejsa(gw, d);
+            } else {
+                self.out.recomputed += 1;
+                self.kept_of(set);
+                let mut g = [0.0; 6];
+                let mut ws = 0.0;
+                for &j in &self.kept {
+                    for (gk, r) in g.iter_mut().zip(&self.rows_w[j]) {
+                        *gk += r;
+                    }
+                    ws += self.w[j];
                 }
-                ws += self.w[j];
-            }
-            let d = gram_error(self.kept.len(), ws);
-            let direct = inv_bound(&g, d);
-            direct_pejsa = pejsa(&g, d);
-            if let Some(x) = good(direct) {
-                return SetFigures {
-                    inv: x,
-                    pejsa: direct_pejsa,
+                let d = gram_error(self.kept.len(), ws);
+                let direct = inv_bound(&g, d);
+                direct_pejsa = pejsa(&g, d);
+                if let Some(x) = good(direct) {
+                    return SetFigures {
+                        inv: x,
+                        pejsa: direct_pejsa,
+                    };
+                }
+                best = match (best, direct) {
+                    (Some(a), Some(b)) => Some(if a.trace.1 <= b.trace.1 { a } else { b }),
+                    (a, b) => a.or(b),
                 };
             }
-            best = match (best, direct) {
-                (Some(a), Some(b)) => Some(if a.trace.1 <= b.trace.1 { a } else { b }),
-                (a, b) => a.or(b),
-            };
         }
         if let (Some(x), true) = (self.exact, self.out.exact_sets < EXACT_BUDGET) {
             self.kept_of(set);
@@ -488,66 +490,45 @@ impl Acc<'_> {
     }
 }
 
+/// The rank rule of [`spans`] on an unweighted Gram matrix `gu` of unit rows, formed in
+/// f64 by `adds` row operations from `n` rows: `Some(verdict)` when det − τ(tr/3)³ lies
+/// outside its error band (4(3δ + γ₈ tr) tr², δ of [`gram_error`]), so the f64 verdict
+/// is the exact one; `None` inside it (decide exactly, [`ExactRows::spans`]).
+#[inline(always)]
+pub fn spans_outside_band(gu: &G6, adds: usize, n: usize) -> Option<bool> {
+    let (_, det) = adj_det(gu);
+    let t = trace(gu);
+    let thr = DET_RTOL * (t / 3.0).powi(3);
+    let d = gram_error(adds, n as f64);
+    let margin = 4.0 * (3.0 * d + gamma(8.0) * t) * t * t;
+    ((det - thr).abs() > margin).then(|| spans(gu, det))
+}
+
+/// Whether the sensors `kept` span by the one rank rule, decided as the sweep decides
+/// it: in f64 from their unit rows outside the rule's error band, exactly on the input's
+/// decimals inside it (the f64 verdict where there are no exact rows). `(verdict,
+/// decided exactly or outside the band)`.
+pub fn kept_spans(unit: &[[f64; 3]], kept: &[usize], exact: Option<&ExactRows>) -> (bool, bool) {
+    if kept.len() < 3 {
+        return (false, true);
+    }
+    let gu = crate::algebra::sym3::gram(kept.iter().map(|&j| &unit[j]));
+    if let Some(v) = spans_outside_band(&gu, kept.len(), unit.len()) {
+        return (v, true);
+    }
+    match exact {
+        Some(x) => (x.spans(kept), true),
+        None => (spans(&gu, adj_det(&gu).1), false),
+    }
+}
+
 /// E_T² over the m-failure sets, each with a certified bound (module docs).
 /// `input.unit` must hold unit vectors and `input.sigma` positive finite σ of the same
 /// length.
 pub fn sweep(input: &SweepInput, m: usize, opts: &SweepOptions) -> Sweep {
-    let unit = input.unit;
-    let n = unit.len();
-    let (sref, w, clamped) = scaled_weights(input.sigma);
-    let rows_w: Vec<G6> = unit.iter().zip(&w).map(|(a, &x)| outer(a, x)).collect();
-    let rows_u: Vec<G6> = unit.iter().map(|a| outer(a, 1.0)).collect();
-    let sum = |rows: &[G6]| {
-        let mut g = [0.0; 6];
-        for r in rows {
-            for k in 0..6 {
-                g[k] += r[k];
-            }
-        }
-        g
-    };
-    let gw = sum(&rows_w);
-    let gu = sum(&rows_u);
+    let n = input.unit.len();
     let total = binomial_sat(n, m);
-    let sref2_q = num_rational::BigRational::from_float(sref).map(|q| &q * &q);
-    let mut acc = Acc {
-        out: Sweep {
-            m,
-            sets: 0,
-            exhaustive: total <= opts.limit,
-            spanning: 0,
-            sigma_ref: sref,
-            sum_et2: 0.0,
-            sum_ex2: [0.0; 3],
-            sum_ex2_err: [0.0; 3],
-            worst_ex2: [0.0; 3],
-            worst_ex2_err: [0.0; 3],
-            worst_ex2_hi: [0.0; 3],
-            sum_err: 0.0,
-            sum_sq: 0.0,
-            sum_bound2: 0.0,
-            sum_bound2_err: 0.0,
-            worst: None,
-            worst_err: 0.0,
-            worst_bound2: 0.0,
-            singular_count: 0,
-            singular: Vec::new(),
-            recomputed: 0,
-            exact_sets: 0,
-            loose: 0,
-            rank_undecided: 0,
-        },
-        unit,
-        w_sum: w.iter().sum(),
-        any_clamped: clamped.iter().any(|&c| c),
-        w,
-        clamped,
-        rows_w,
-        exact: input.exact,
-        sref2_q,
-        mark: vec![false; n],
-        kept: Vec::with_capacity(n),
-    };
+    let (mut acc, rows_u, gw, gu) = Acc::new(input, m, total <= opts.limit);
     if m > n {
         return acc.out;
     }
@@ -557,6 +538,108 @@ pub fn sweep(input: &SweepInput, m: usize, opts: &SweepOptions) -> Sweep {
         sampled(&rows_u, &gw, &gu, m, opts, &mut acc);
     }
     acc.out
+}
+
+/// The same figures over a given list of failure sets (each a sorted list of failed
+/// sensors), every one examined: for failures that are not every m-subset of the
+/// sensors, such as the failures of whole parts ([`crate::array::parts`]). Each set's
+/// Gram matrices are formed from its kept rows (no downdate), then certified by the
+/// same routes as [`sweep`] (the rank rule decided exactly in its error band, the bound
+/// of [`super::certify::inv_bound`], the exact rationals where that is too wide).
+/// `m` labels the result.
+pub fn sweep_sets<'s>(
+    input: &SweepInput,
+    m: usize,
+    sets: impl IntoIterator<Item = &'s [usize]>,
+) -> Sweep {
+    let (mut acc, rows_u, _, _) = Acc::new(input, m, true);
+    acc.from_kept = true;
+    let n = rows_u.len();
+    let mut failed = vec![false; n];
+    for set in sets {
+        failed.iter_mut().for_each(|x| *x = false);
+        for &j in set {
+            failed[j] = true;
+        }
+        let mut gw = [0.0; 6];
+        let mut gu = [0.0; 6];
+        let mut w_in = 0.0;
+        let mut adds = 0;
+        for j in (0..n).filter(|&j| !failed[j]) {
+            for k in 0..6 {
+                gw[k] += acc.rows_w[j][k];
+                gu[k] += rows_u[j][k];
+            }
+            w_in += acc.w[j];
+            adds += 1;
+        }
+        acc.add(&gw, &gu, adds, w_in, set);
+    }
+    acc.out
+}
+
+impl<'a> Acc<'a> {
+    /// The accumulator of one sweep, with the unit rows and the full weighted and
+    /// unweighted Gram matrices.
+    fn new(input: &SweepInput<'a>, m: usize, exhaustive: bool) -> (Acc<'a>, Vec<G6>, G6, G6) {
+        let unit = input.unit;
+        let n = unit.len();
+        let (sref, w, clamped) = scaled_weights(input.sigma);
+        let rows_w: Vec<G6> = unit.iter().zip(&w).map(|(a, &x)| outer(a, x)).collect();
+        let rows_u: Vec<G6> = unit.iter().map(|a| outer(a, 1.0)).collect();
+        let sum = |rows: &[G6]| {
+            let mut g = [0.0; 6];
+            for r in rows {
+                for k in 0..6 {
+                    g[k] += r[k];
+                }
+            }
+            g
+        };
+        let gw = sum(&rows_w);
+        let gu = sum(&rows_u);
+        let sref2_q = num_rational::BigRational::from_float(sref).map(|q| &q * &q);
+        let acc = Acc {
+            out: Sweep {
+                m,
+                sets: 0,
+                exhaustive,
+                spanning: 0,
+                sigma_ref: sref,
+                sum_et2: 0.0,
+                sum_ex2: [0.0; 3],
+                sum_ex2_err: [0.0; 3],
+                worst_ex2: [0.0; 3],
+                worst_ex2_err: [0.0; 3],
+                worst_ex2_hi: [0.0; 3],
+                sum_err: 0.0,
+                sum_sq: 0.0,
+                sum_bound2: 0.0,
+                sum_bound2_err: 0.0,
+                worst: None,
+                worst_err: 0.0,
+                worst_bound2: 0.0,
+                singular_count: 0,
+                singular: Vec::new(),
+                recomputed: 0,
+                exact_sets: 0,
+                loose: 0,
+                rank_undecided: 0,
+            },
+            unit,
+            w_sum: w.iter().sum(),
+            any_clamped: clamped.iter().any(|&c| c),
+            w,
+            clamped,
+            rows_w,
+            exact: input.exact,
+            sref2_q,
+            mark: vec![false; n],
+            kept: Vec::with_capacity(n),
+            from_kept: false,
+        };
+        (acc, rows_u, gw, gu)
+    }
 }
 
 fn exhaustive(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, acc: &mut Acc) {

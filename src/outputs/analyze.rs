@@ -168,12 +168,20 @@ fn parts_json(r: &AnalyzeReport, p: &PartReport) -> Value {
             "m": b.m,
             "sets": b.sets,
             "er2": b.er2,
-            "er_f64": b.er_f64,
-            "worst_et_f64": b.worst.as_ref().map(|w| w.1.sqrt()),
+            "er_f64": b.er.map(|x| x.0),
+            "er_bound": b.er.map(|x| x.1),
+            "worst_et_f64": b.worst_et.map(|x| x.0),
+            "worst_et_bound": b.worst_et.map(|x| x.1),
             "worst_set": b.worst.as_ref().map(|w| part_names(p, &w.0)),
             "worst_et2": b.worst_et2,
+            "recomputed_sets": b.sweep.recomputed,
+            "exact_sets": b.sweep.exact_sets,
+            "uncertified_sets": b.sweep.loose,
+            "rank_undecided_sets": b.sweep.rank_undecided,
+            "singular_count": b.sweep.singular_count,
             "singular_sets": b.singular.iter().map(|s| part_names(p, s)).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
+        "bounds": "er_bound and worst_et_bound are rigorous absolute error bounds of er_f64 and worst_et_f64 against exact arithmetic on the input (docs/numeric.md), by the routes of the sensor rows (recomputed_sets, exact_sets, uncertified_sets, rank_undecided_sets as there)",
         "reliability": {
             "polynomial": rel.polynomial.as_ref().map(|q| q.fmt_var("R")),
             "lambda": rel.lambda.as_ref().map(|l| l.to_string()),
@@ -234,16 +242,16 @@ failure groups: {} part{} ({}{})",
             if b.m == 1 { "" } else { "s" },
             b.sets,
             if b.sets == 1 { "" } else { "s" },
-            opt(b.er_f64),
+            cert(b.er),
             b.er2
                 .as_ref()
                 .map_or(String::new(), |e| format!(", E_R² = {e}"))
         );
-        if let Some((set, t)) = &b.worst {
+        if let Some((set, _)) = &b.worst {
             let _ = writeln!(
                 s,
-                "    worst E_T = {:.9} (failed: {}){}",
-                t.sqrt(),
+                "    worst E_T = {} (failed: {}){}",
+                cert(b.worst_et),
                 part_joined(p, set),
                 b.worst_et2
                     .as_ref()
@@ -254,8 +262,13 @@ failure groups: {} part{} ({}{})",
             let l: Vec<String> = b.singular.iter().map(|x| part_joined(p, x)).collect();
             let _ = writeln!(
                 s,
-                "    fewer than three axes left after losing: {}",
-                l.join("; ")
+                "    fewer than three axes left after losing: {}{}",
+                l.join("; "),
+                if (b.singular.len() as u64) < b.sweep.singular_count {
+                    format!(" … ({} sets)", b.sweep.singular_count)
+                } else {
+                    String::new()
+                }
             );
         }
     }
@@ -282,9 +295,9 @@ failure groups: {} part{} ({}{})",
     }
     let _ = writeln!(
         s,
-        "  MTTF = {} t0 ≈ {:.9} t0   ({} of {} sets of surviving parts work; {})",
+        "  MTTF = {} t0 ≈ {} t0   ({} of {} sets of surviving parts work; {})",
         rel.mttf,
-        crate::algebra::ToF64::to_f64(&rel.mttf),
+        super::exact_text::exact_dec(&rel.mttf, 9),
         rel.working,
         1usize << p.parts.len(),
         rel.method
@@ -428,10 +441,6 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
     out
 }
 
-fn opt(x: Option<f64>) -> String {
-    x.map_or("—".into(), |v| format!("{v:.9}"))
-}
-
 /// The rank rule, as printed.
 pub const RANK_RULE: &str =
     "a set spans when det G > 1e-10·(tr G/3)³ for the unweighted Gram G = Σ âⱼâⱼᵀ of its kept unit axes";
@@ -552,7 +561,7 @@ pub fn human(r: &AnalyzeReport) -> String {
                     let _ = writeln!(
                         s,
                         "  at this α: E_R² = {x} = {}",
-                        crate::outputs::exact_text::dec(x.to_f64())
+                        crate::outputs::exact_text::exact_dec(x, 6)
                     );
                 }
                 Some(x) => {
@@ -641,9 +650,9 @@ pub fn human(r: &AnalyzeReport) -> String {
             }
             let _ = writeln!(
                 s,
-                "MTTF = {} t0 ≈ {:.9} t0   ({})",
+                "MTTF = {} t0 ≈ {} t0   ({})",
                 rel.mttf,
-                crate::algebra::ToF64::to_f64(&rel.mttf),
+                super::exact_text::exact_dec(&rel.mttf, 9),
                 rel.method
             );
             if !r.p_at.is_empty() {

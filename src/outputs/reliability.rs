@@ -75,13 +75,18 @@ pub fn human(r: &ReliabilityReport) -> String {
             if same { "equal" } else { "different" }
         );
     }
-    let _ = writeln!(o, "  MTTF = {} t0 ≈ {:.6} t0", r.mttf, r.mttf.to_f64());
+    let _ = writeln!(
+        o,
+        "  MTTF = {} t0 ≈ {} t0",
+        r.mttf,
+        super::exact_text::exact_dec(&r.mttf, 6)
+    );
     if r.derivation == Derivation::BlockModel {
         let _ = writeln!(
             o,
-            "  MTTF with every output combined (geometry) = {} t0 ≈ {:.6} t0",
+            "  MTTF with every output combined (geometry) = {} t0 ≈ {} t0",
             r.geometric_mttf,
-            r.geometric_mttf.to_f64()
+            super::exact_text::exact_dec(&r.geometric_mttf, 6)
         );
     }
     let list = |working: bool| -> String {
@@ -306,7 +311,11 @@ impl<'a> Extra<'a> {
                     " (as at generic α)"
                 }
             );
-            let _ = writeln!(o, "  MTTF there = {m} t0 ≈ {:.6} t0", m.to_f64());
+            let _ = writeln!(
+                o,
+                "  MTTF there = {m} t0 ≈ {} t0",
+                super::exact_text::exact_dec(m, 6)
+            );
             if let Some((u, d)) = &self.near {
                 let _ = writeln!(
                     o,

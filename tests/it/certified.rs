@@ -326,6 +326,202 @@ fn printed_figures_are_certified() {
         .quickcheck(prop as fn(u64) -> TestResult);
 }
 
+/// `toml_of` with failure groups: sensor j in group `g{k}` for `groups[j] = Some(k)`.
+fn toml_of_groups(axes: &[[f64; 3]], sigma: &[f64], groups: &[Option<u8>]) -> String {
+    let mut s = String::new();
+    for (j, (a, sg)) in axes.iter().zip(sigma).enumerate() {
+        s += &format!(
+            "[[sensor]]\nname = \"s{j}\"\naxis = [{:?}, {:?}, {:?}]\nsigma = {:?}\n",
+            a[0], a[1], a[2], sg
+        );
+        if let Some(k) = groups[j] {
+            s += &format!("group = \"g{k}\"\n");
+        }
+    }
+    s
+}
+
+/// The part rows of `analyze` (E_R over m failed parts and the worst E_T) against exact
+/// rationals on the same decimals: the singular sets by the rank rule, and each printed
+/// figure within its bound and the correct rounding. `Ok(false)` when the file is
+/// refused (exit 2: the whole array or every part failure loses rank).
+fn check_parts(axes: &[[f64; 3]], sigma: &[f64], groups: &[Option<u8>]) -> Result<bool, String> {
+    let text = toml_of_groups(axes, sigma, groups);
+    let Ok(arr) = parse_str(&text, "prop.toml") else {
+        return Ok(false);
+    };
+    let rep = analyze(&arr, &Options::default()).map_err(|e| format!("analyze: {e}"))?;
+    let Some(Ok(pr)) = &rep.parts else {
+        return Err("no part analysis".into());
+    };
+    // The report's parts are the groups written (and each ungrouped sensor alone).
+    let n = axes.len();
+    for p in &pr.parts {
+        let g = groups[p.sensors[0]];
+        let want: Vec<usize> = match g {
+            Some(k) => (0..n).filter(|&j| groups[j] == Some(k)).collect(),
+            None => vec![p.sensors[0]],
+        };
+        if p.sensors != want {
+            return Err(format!(
+                "part {}: sensors {:?}, written {want:?}",
+                p.name, p.sensors
+            ));
+        }
+    }
+    let refr = Reference::new(axes, sigma);
+    let k = pr.parts.len();
+    for row in &pr.rows {
+        let m = row.m;
+        EXACT_ROUTE.fetch_add(row.sweep.exact_sets, std::sync::atomic::Ordering::Relaxed);
+        let mut sum = Q::zero();
+        let mut singular = 0u64;
+        let mut worst = None;
+        for f in subsets(k, m) {
+            let kept: Vec<usize> = (0..n)
+                .filter(|j| !f.iter().any(|&p| pr.parts[p].sensors.contains(j)))
+                .collect();
+            if kept.len() < 3 || !refr.spans(&kept) {
+                singular += 1;
+                continue;
+            }
+            let (t, _) = refr.et2_ex2(&kept);
+            if row.worst.as_ref().is_some_and(|w| w.0 == f) {
+                worst = Some(t.clone());
+            }
+            sum += t;
+        }
+        if row.sweep.singular_count != singular {
+            return Err(format!(
+                "{m} failed parts: {} singular sets, exactly {singular}",
+                row.sweep.singular_count
+            ));
+        }
+        if let Some(t) = &worst {
+            let (v, b) = row.worst_et.unwrap();
+            if b.is_finite() && (!sqrt_within(t, v, b) || !printed_rounds(t, &fmt9(v, b))) {
+                return Err(format!(
+                    "{m} failed parts: worst E_T {v} ± {b:e}, printed {}",
+                    fmt9(v, b)
+                ));
+            }
+        } else if row.worst.is_some() {
+            return Err(format!(
+                "{m} failed parts: the worst set is not a spanning one"
+            ));
+        }
+        match (singular, row.er) {
+            (0, Some((v, b))) => {
+                let mean = sum / Q::from_integer(BigInt::from(row.sets));
+                let printed = fmt9(v, b);
+                if b.is_finite() && (!sqrt_within(&mean, v, b) || !printed_rounds(&mean, &printed))
+                {
+                    return Err(format!(
+                        "{m} failed parts: E_R {v} ± {b:e}, printed {printed}"
+                    ));
+                }
+            }
+            (0, None) => return Err(format!("{m} failed parts: no E_R, none singular")),
+            (_, Some(_)) => return Err(format!("{m} failed parts: E_R with singular sets")),
+            (_, None) => {}
+        }
+    }
+    Ok(true)
+}
+
+/// Sets of part rows that the exact route decided (the property must reach it).
+static EXACT_ROUTE: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// The property of [`printed_figures_are_certified`] over failures of whole parts: the
+/// same ill-conditioned arrays (nearly coplanar, nearly parallel, σ over 12 decades)
+/// with their sensors in failure groups (docs/input.md), every printed part figure
+/// (E_R over m failed parts, worst E_T) within its bound of the exact value on the same
+/// decimals and each digit the correct rounding. REDIMU_CERT_SEED and
+/// REDIMU_CERT_CASES override.
+#[test]
+fn printed_part_figures_are_certified() {
+    let seed: u64 = std::env::var("REDIMU_CERT_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(296);
+    let cases: u64 = std::env::var("REDIMU_CERT_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60);
+    eprintln!("printed_part_figures_are_certified: seed {seed}, {cases} cases");
+    static CHECKED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    fn prop(case: u64) -> TestResult {
+        let mut g = Gen::from_size_and_seed(8, case ^ 0x9a27);
+        let (axes, sigma) = arbitrary_array(&mut g);
+        // each sensor alone, or in one of two groups
+        let mut groups: Vec<Option<u8>> = (0..axes.len())
+            .map(
+                |_| match <u8 as quickcheck::Arbitrary>::arbitrary(&mut g) % 4 {
+                    0 | 1 => None,
+                    k => Some(k - 2),
+                },
+            )
+            .collect();
+        if groups.iter().all(Option::is_none) {
+            groups[0] = Some(0);
+        }
+        match check_parts(&axes, &sigma, &groups) {
+            Ok(checked) => {
+                if checked {
+                    CHECKED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                }
+                TestResult::passed()
+            }
+            Err(e) => {
+                eprintln!(
+                    "case {case}: {e}\n{}",
+                    toml_of_groups(&axes, &sigma, &groups)
+                );
+                TestResult::failed()
+            }
+        }
+    }
+    QuickCheck::new()
+        .rng(Gen::from_size_and_seed(100, seed))
+        .tests(cases)
+        .quickcheck(prop as fn(u64) -> TestResult);
+    let checked = CHECKED.load(std::sync::atomic::Ordering::Relaxed);
+    let exact = EXACT_ROUTE.load(std::sync::atomic::Ordering::Relaxed);
+    eprintln!(
+        "printed_part_figures_are_certified: {checked} of {cases} arrays analysed, \
+         {exact} sets by the exact route"
+    );
+    assert!(
+        checked * 2 >= cases,
+        "only {checked} of {cases} arrays were accepted"
+    );
+    assert!(cases < 20 || exact > 0, "no set reached the exact route");
+}
+
+/// The part rows of an exact array carry their bounds too (the four IMUs, one failing
+/// as a unit): every E_R and worst E_T is certified and holds the exact value.
+#[test]
+fn exact_part_rows_carry_bounds() {
+    let v = analyze_ok(&data("imu4_groups.toml"), &[]);
+    let rows = v["parts"]["by_failures"].as_array().unwrap();
+    let exact = [0.75, 1.0, 1.5, 3.0];
+    assert_eq!(rows.len(), exact.len());
+    for (r, x) in rows.iter().zip(exact) {
+        let (e, b) = (
+            r["er_f64"].as_f64().unwrap(),
+            r["er_bound"].as_f64().unwrap(),
+        );
+        assert!(b < 1e-12 && (e - f64::sqrt(x)).abs() <= b, "{r}");
+        let (w, wb) = (
+            r["worst_et_f64"].as_f64().unwrap(),
+            r["worst_et_bound"].as_f64().unwrap(),
+        );
+        assert!(wb < 1e-12 && w >= e - b, "{r}");
+        assert_eq!(r["uncertified_sets"], 0);
+    }
+    assert!(v["parts"]["bounds"].as_str().unwrap().contains("er_bound"));
+}
+
 fn data(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
