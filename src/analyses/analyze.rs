@@ -63,7 +63,8 @@ pub struct Row {
     /// E_R(n,m)² exactly at the angle of `--u`/`--alpha` (exact parametric arrays; `None`
     /// where E_R is undefined there).
     pub er2_at: Option<Surd>,
-    /// A sampled E_R against the exact one: |E_R(sampled) − E_R(exact)| / SE.
+    /// A sampled E_R against the exact one: the distance |E_R(sampled) − E_R(exact)|
+    /// beyond its arithmetic bound, over the standard error (0 within the bound).
     pub exact_z: Option<f64>,
 }
 
@@ -410,7 +411,13 @@ fn compare_exact(row: &mut Row, exact: Option<f64>, n: usize) -> Result<()> {
     let m = row.m;
     let x = x.sqrt();
     if !row.sweep.exhaustive {
-        row.exact_z = row.sweep.er_standard_error().map(|se| (x - y).abs() / se);
+        // The distance past the arithmetic bound, in standard errors: 0 when within it
+        // (so a sample of equal E_T, standard error 0, is at distance 0, not 0/0).
+        let d = ((x - y).abs() - e - 4.0 * crate::numeric::certify::U * x).max(0.0);
+        row.exact_z = row
+            .sweep
+            .er_standard_error()
+            .map(|se| if d == 0.0 { 0.0 } else { d / se });
         return Ok(());
     }
     if (x - y).abs() > e + 4.0 * crate::numeric::certify::U * x {

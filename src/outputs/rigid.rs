@@ -70,7 +70,10 @@ pub fn human(r: &RigidReport) -> String {
             "E_R over m failed parts at the rigid best (the part-failure analysis):"
         );
         for (m, er) in &r.part_rows {
-            let _ = writeln!(s, "  m = {m}  {}", opt(*er));
+            let e = er.map_or("undefined".into(), |(v, b)| {
+                crate::numeric::certify::fmt_certified(v, b, 9)
+            });
+            let _ = writeln!(s, "  m = {m}  {e}");
         }
     }
     let _ = writeln!(
@@ -130,7 +133,7 @@ pub fn json(r: &RigidReport) -> Value {
             "axes": t.axes,
         })).collect::<Vec<_>>(),
         "orthonormality": r.orthonormality,
-        "parts_er_f64": r.part_rows.iter().map(|(m, e)| json!({"m": m, "er_f64": f(*e)})).collect::<Vec<_>>(),
+        "parts_er_f64": r.part_rows.iter().map(|(m, e)| json!({"m": m, "er_f64": f(e.map(|x| x.0)), "er_bound": e.map(|x| x.1)})).collect::<Vec<_>>(),
         "free": {
             "value": r.free.result.value,
             "starts": r.free.result.starts.len(),

@@ -786,3 +786,112 @@ fn typed_alpha_is_read_at_its_precision() {
         v2["residual_at_alpha"].as_f64().unwrap() > v2["residual_first_order"].as_f64().unwrap()
     );
 }
+
+/// Issue 12's "two rank rules": `optimize --n 9 --objective "worst(2)" --write F`
+/// printed E_R(9,6) and a worst E_T for a set that `analyze F` called singular. The
+/// search's table and `analyze` now decide rank by the one rule: for every m, E_R is
+/// given by both or by neither, and the worst E_T agree within their bounds.
+#[test]
+fn optimize_and_analyze_share_the_rank_rule() {
+    let dir = std::env::temp_dir().join(format!("redimu-rank-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("worst2.toml");
+    let out = run(&[
+        "optimize",
+        "--n",
+        "9",
+        "--objective",
+        "worst(2)",
+        "--starts",
+        "4",
+        "--seed",
+        "1",
+        "--write",
+        f.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let o: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let a = analyze_ok(&f, &[]);
+    let (ro, ra) = (
+        o["by_failures"].as_array().unwrap(),
+        a["by_failures"].as_array().unwrap(),
+    );
+    assert_eq!(ro.len(), ra.len());
+    for (x, y) in ro.iter().zip(ra) {
+        let m = &x["m"];
+        assert_eq!(
+            x["er_f64"].is_null(),
+            y["singular_count"] != 0,
+            "m = {m}: optimize {x}, analyze {y}"
+        );
+        assert_eq!(x["er_f64"].is_null(), y["er_f64"].is_null(), "m = {m}");
+        if let (Some(p), Some(q)) = (x["worst_et_f64"].as_f64(), y["worst_et_f64"].as_f64()) {
+            let b = x["worst_et_bound"].as_f64().unwrap() + y["worst_et_bound"].as_f64().unwrap();
+            assert!(
+                (p - q).abs() <= b + 1e-12 * q,
+                "m = {m}: worst E_T {p} and {q}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Issue 12's `analyze FILE --limit 5` on a dodecahedron (exit 1 before: a sampled
+/// mean compared as if exact): exit 0, each sampled row an estimate with its standard
+/// error, and its distance from the exact E_R in standard errors.
+#[test]
+fn sampled_dodecahedron_is_an_estimate() {
+    let p = tmp("dodeca.toml", "[[solid]]\nkind = \"dodecahedron\"\n");
+    let v = analyze_ok(&p, &["--limit", "5"]);
+    let sampled: Vec<_> = v["by_failures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["exhaustive"] == false)
+        .collect();
+    assert!(!sampled.is_empty());
+    for r in sampled {
+        if r["singular_count"] == 0 {
+            assert!(r["er_standard_error"].as_f64().is_some(), "{r}");
+            assert!(r["exact_z"].as_f64().is_some(), "{r}");
+        }
+    }
+}
+
+/// Issue 12's exact inputs that are refused, each with its reason and its file: the
+/// docs/input.md example as a whole (18 exact sensors; exit 1 after 10.8 s before) and
+/// 6S plus a tetrahedron (102 s before; now the work budget of its exact minimiser).
+#[test]
+fn refused_exact_inputs_name_file_and_reason() {
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/input.md")).unwrap();
+    let example = doc
+        .split_once("```toml\n")
+        .and_then(|(_, r)| r.split_once("```"))
+        .unwrap()
+        .0;
+    let p = tmp("input_example.toml", example);
+    let out = run(&["analyze", p.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("input_example.toml")
+            && err.contains("18 exact sensors")
+            && err.contains("at most 16"),
+        "{err}"
+    );
+    let f = data("../data/families/6S_tetra.toml");
+    let out = run(&["analyze", f.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("6S_tetra.toml") && err.contains("work budget"),
+        "{err}"
+    );
+}

@@ -196,7 +196,7 @@ pub struct RigidReport {
     pub orthonormality: f64,
     /// E_R over m failed parts at the result, m = 0 …, by the part-failure analysis
     /// ([`crate::analyses::part_failures`]); `None` where a set is singular.
-    pub part_rows: Vec<(usize, Option<f64>)>,
+    pub part_rows: Vec<(usize, Option<(f64, f64)>)>,
     /// The search over free axes with the same objective and parts.
     pub free: DesignReport,
 }
@@ -338,16 +338,19 @@ pub fn run(
     }
     at_result.exact = None;
     at_result.unit_axes = Some(axes_file_order.clone());
-    let part_rows: Vec<(usize, Option<f64>)> =
+    let part_rows: Vec<(usize, Option<(f64, f64)>)> =
         match crate::analyses::part_failures::analyze_parts(&at_result, &axes_file_order, None)? {
-            Ok(r) => r.rows.iter().map(|row| (row.m, row.er_f64)).collect(),
+            Ok(r) => r.rows.iter().map(|row| (row.m, row.er)).collect(),
             Err(_) => Vec::new(),
         };
     for (_, t) in &objective.terms {
         if let super::objective::Term::Parts(m) = t {
             let ours =
                 super::objective::er_over(found, table.part_sets(*m).into_iter().flatten(), None);
-            let theirs = part_rows.iter().find(|(k, _)| k == m).and_then(|r| r.1);
+            let theirs = part_rows
+                .iter()
+                .find(|(k, _)| k == m)
+                .and_then(|r| r.1.map(|x| x.0));
             match (ours, theirs) {
                 (Some(a), Some(b)) if (a - b).abs() <= 1e-9 * b.abs().max(1.0) => {}
                 (a, b) => {
