@@ -103,6 +103,8 @@ pub struct WorkMeter {
     algebraic: u64,
     max_sum_bits: u64,
     max_algebraic: u64,
+    sets: f64,
+    max_sets: u64,
     place: Option<String>,
     refusal: Option<String>,
 }
@@ -115,6 +117,8 @@ impl Default for WorkMeter {
             algebraic: 0,
             max_sum_bits: MAX_SUM_BITS,
             max_algebraic: MAX_ALGEBRAIC_WORK,
+            sets: 0.0,
+            max_sets: MAX_SET_WORK,
             place: None,
             refusal: None,
         }
@@ -128,6 +132,7 @@ impl WorkMeter {
         WorkMeter {
             max_sum_bits: u64::MAX,
             max_algebraic: u64::MAX,
+            max_sets: u64::MAX,
             ..WorkMeter::default()
         }
     }
@@ -428,4 +433,199 @@ pub fn ratfunc_size(f: &RatFunc<Surd>) -> Size {
 /// The size of a rational function over Q.
 pub fn ratfunc_q_size(f: &RatFunc<super::Q>) -> Size {
     q_poly_size(f.numer()).max(q_poly_size(f.denom()))
+}
+
+/// Work budget of the set analyses of one command run (the exact reliability, the
+/// exact detection/isolation, the exact E_R over failed parts, the parity analysis at
+/// an exact angle), in work units of about 1 ms each on the machine of
+/// `docs/robustness.md`: the cost models of [`WorkMeter::check_sweep`] and the
+/// charges after it, fitted to measured inputs there. One counter for all of them,
+/// beside the two of the accuracy report, on the one meter of the run.
+pub const MAX_SET_WORK: u64 = 10_000;
+
+/// Sets of the exact sweep per work unit at tower degree 1 and coordinates of one
+/// 64-bit word ([`WorkMeter::check_sweep`]; measured in `docs/robustness.md`).
+pub const SWEEP_SET_WORDS_PER_UNIT: f64 = 300.0;
+
+/// Coordinate operations of the exact elimination per work unit
+/// ([`WorkMeter::check_fdi`]; measured in `docs/robustness.md`).
+pub const FDI_OPS_PER_UNIT: f64 = 700.0;
+
+/// The cost of one arithmetic operation on the tower number `x`, in coordinate
+/// operations: D²·(1 + b/64)² for D = 2^depth rational coordinates of b bits (a
+/// product multiplies every pair of coordinates, each a product of b-bit numbers).
+pub fn surd_op_cost(x: &Surd) -> f64 {
+    let d = f64::from(1u32 << x.depth().min(16));
+    let words = 1.0 + surd_size(x).bits as f64 / 64.0;
+    d * d * words * words
+}
+
+/// The cost of one operation on the α-field element `x` (four parts, each a
+/// rational function of u over the tower): 16·(d + 1)²·D²·(1 + b/64)² for parts of
+/// degree d with b-bit coefficients at tower degree D.
+pub fn alpha_op_cost(x: &crate::algebra::Alpha<Surd>) -> f64 {
+    let (mut z, mut depth) = (Size::default(), 0usize);
+    for p in x.parts() {
+        z = z.max(ratfunc_size(p));
+        for c in p.numer().coeffs().iter().chain(p.denom().coeffs()) {
+            depth = depth.max(c.depth());
+        }
+    }
+    let d = f64::from(1u32 << depth.min(16));
+    let words = 1.0 + z.bits as f64 / 64.0;
+    let deg = z.degree as f64 + 1.0;
+    16.0 * deg * deg * d * d * words * words
+}
+
+/// The bits a sum of fractions gains from one denominator of a family or of parts
+/// (every set charged, equal ones not sought): bits · (degree + 1) · D over the four
+/// parts of `det`, for parts of that degree and bits at tower degree D.
+pub fn alpha_poly_bits(det: &AlphaPoly<Surd>) -> u64 {
+    let mut units = 0u64;
+    for p in det.parts() {
+        let z = poly_size(p);
+        let d = p.coeffs().iter().map(Surd::depth).max().unwrap_or(0);
+        units = units.saturating_add(
+            z.bits
+                .saturating_mul(z.degree as u64 + 1)
+                .saturating_mul(1 << d.min(32)),
+        );
+    }
+    units
+}
+
+impl WorkMeter {
+    /// The set work charged so far (units of about 1 ms, rounded up).
+    pub fn set_work(&self) -> u64 {
+        if self.sets < u64::MAX as f64 {
+            self.sets.ceil() as u64
+        } else {
+            u64::MAX
+        }
+    }
+
+    /// Adds `work` units (a fraction of one kept: many small charges add up) and
+    /// refuses past the budget, naming `what`.
+    fn add_sets(&mut self, work: f64, what: String) -> std::result::Result<(), String> {
+        // A model value that is not a finite number is past every budget.
+        self.sets += if work.is_finite() {
+            work
+        } else {
+            f64::INFINITY
+        };
+        if self.set_work() > self.max_sets {
+            let why = work_over(
+                format!("{what}: {} units so far", self.set_work()),
+                MAX_SET_WORK,
+                "units of about 1 ms",
+            );
+            self.refusal = Some(why.clone());
+            return Err(why);
+        }
+        Ok(())
+    }
+
+    /// Charges `sets` sets of an exact sweep over integer tower coordinates
+    /// ([`crate::analyses::exact_sweep`]: a few packed additions, det and tr adj of
+    /// a 3×3 matrix, a tower number made of the result), before it runs:
+    /// sets · D² · (1 + b/64) / [`SWEEP_SET_WORDS_PER_UNIT`] for D coordinates of b bits
+    /// (the products of the closed-form det multiply every pair of coordinates; the
+    /// time per set grew as the words of b on the grid of `docs/robustness.md`).
+    pub fn check_sweep(
+        &mut self,
+        sets: u64,
+        degree: usize,
+        bits: u64,
+    ) -> std::result::Result<(), String> {
+        let d = degree as f64;
+        let words = 1.0 + bits as f64 / 64.0;
+        self.add_sets(
+            sets as f64 * d * d * words / SWEEP_SET_WORDS_PER_UNIT,
+            format!("{sets} sets of {degree} coordinate(s) of {bits} bits (exact sweep)"),
+        )
+    }
+
+    /// Charges the exact angles at which one set of a family loses rank
+    /// ([`crate::algebra::alpha_zeros::quadrant_zeros`]: the real roots in (0, 1) of
+    /// the norm N(x) = ∏ x(±s, ±c), degree 4(d + 1) and about 4b + 8 bits for parts of
+    /// degree d with b-bit coefficients, over a tower of degree D), before they are
+    /// sought: 0.2 + D²·B²·D_N³ / 1.2·10⁸ units (the det and rank of the set, about
+    /// 0.2 ms, and the root search, fitted in `docs/robustness.md`).
+    pub fn check_angles(&mut self, det: &AlphaPoly<Surd>) -> std::result::Result<(), String> {
+        let (mut z, mut depth) = (Size::default(), 0usize);
+        for p in det.parts() {
+            z = z.max(poly_size(p));
+            depth = depth.max(p.coeffs().iter().map(Surd::depth).max().unwrap_or(0));
+        }
+        let dn = 4.0 * (z.degree as f64 + 1.0);
+        let bn = 4.0 * z.bits as f64 + 8.0;
+        let t = f64::from(1u32 << depth.min(16));
+        self.add_sets(
+            0.2 + t * t * bn * bn * dn * dn * dn / 1.2e8,
+            format!(
+                "the angles where a set of kept sensors loses rank (det of degree {} with {}-bit coefficients)",
+                z.degree, z.bits
+            ),
+        )
+    }
+
+    /// Charges the exact detection and isolation of n sensors from a parity matrix of
+    /// `rows` rows ([`crate::analyses::fdi`]), before it runs: for each (k, C(n, k)) of
+    /// `sizes`, C(n, k) null spaces of rows × k and C(n, k)(C(n, k) − 1)/2 of rows × 2k,
+    /// each about rows · (2k)² operations of `op_cost` coordinate operations
+    /// ([`surd_op_cost`], [`alpha_op_cost`]), over [`FDI_OPS_PER_UNIT`].
+    pub fn check_fdi(
+        &mut self,
+        n: usize,
+        rows: usize,
+        sizes: &[(usize, u64)],
+        op_cost: f64,
+    ) -> std::result::Result<(), String> {
+        let mut ops = 0.0;
+        for &(k, c) in sizes {
+            let (c, k2) = (c as f64, (2 * k) as f64);
+            ops += (c + c * (c - 1.0) / 2.0) * rows.max(1) as f64 * k2 * k2;
+        }
+        let kmax = sizes.iter().map(|s| s.0).max().unwrap_or(0);
+        self.add_sets(
+            ops * op_cost / FDI_OPS_PER_UNIT,
+            format!("the exact detection and isolation of up to {kmax} failure(s) of {n} sensors"),
+        )
+    }
+
+    /// Refuses, before a sum over `sets` failure sets starts, when its estimate is past
+    /// the budget, without charging it (the sum is charged as it runs, by
+    /// [`Self::check_fraction_sum`]): with `bits` per denominator the i-th addition
+    /// works on about i·bits bits, so Σ_{i ≤ sets} (1 + i·bits/64)² / 1.5·10⁴ ≥
+    /// sets·(sets·bits/64)²/3 / 1.5·10⁴ units.
+    pub fn check_fraction_sum_ahead(
+        &self,
+        what: &str,
+        sets: u64,
+        bits: u64,
+    ) -> std::result::Result<(), String> {
+        let c = sets as f64;
+        let w = c * bits as f64 / 64.0;
+        self.clone().add_sets(
+            c * w * w / 3.0 / 1.5e4,
+            format!("{what}: {sets} fractions of about {bits} bits each (estimated)"),
+        )
+    }
+
+    /// Charges one fraction added to a sum over failure sets whose denominator has
+    /// grown to `sum_bits` bits ([`alpha_poly_bits`] of each det so far; the E_R over
+    /// failed parts, every set, equal ones not sought), before it is added: a product
+    /// and a gcd of that size over the α-field, (1 + sum_bits/64)² word operations, 1.5·10⁴
+    /// of them a unit (fitted on the grid of `docs/robustness.md`).
+    pub fn check_fraction_sum(
+        &mut self,
+        what: &str,
+        sum_bits: u64,
+    ) -> std::result::Result<(), String> {
+        let words = 1.0 + sum_bits as f64 / 64.0;
+        self.add_sets(
+            words * words / 1.5e4,
+            format!("{what}: a sum of fractions with {sum_bits}-bit denominators so far"),
+        )
+    }
 }

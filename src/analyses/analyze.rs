@@ -17,7 +17,7 @@ use super::mission::Mission;
 use super::parity_float::{simulate_axes, SimOptions};
 use super::reliability::{report_for_array, ReliabilityReport};
 use super::reliability_poly::{from_working_sizes, mttf};
-use crate::algebra::budget::WorkMeter;
+use crate::algebra::budget::{surd_op_cost, WorkMeter};
 use crate::algebra::{linear, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
 use crate::array::failure_sets::survivors;
 use crate::array::file::UserArray;
@@ -233,9 +233,14 @@ pub fn analyze_with(
     let mmax = opts.max_failures.unwrap_or(n - 3).min(n - 3);
     let mut accuracy = None;
     let mut reliability_report = None;
+    // One meter for the run: the accuracy report, the reliability, the FDI, the parts.
+    let mut meter = match &arr.exact {
+        Some(e) => WorkMeter::default().at(e.work_place.clone()),
+        None => WorkMeter::default(),
+    };
     if let Some(e) = &arr.exact {
-        accuracy = exact_accuracy(arr)?;
-        reliability_report = Some(report_for_array(&e.array)?);
+        accuracy = exact_accuracy_metered(arr, &mut meter)?;
+        reliability_report = Some(report_for_array(&e.array, &mut meter)?);
     }
     if opts.at.is_some() && !arr.parametric {
         return Err(Error::Usage(format!(
@@ -338,7 +343,9 @@ pub fn analyze_with(
     }
     progress(mmax + 1, mmax + 1);
     let parts = if arr.has_groups() {
-        Some(super::part_failures::analyze_parts(arr, &unit, alpha)?)
+        Some(super::part_failures::analyze_parts(
+            arr, &unit, alpha, &mut meter,
+        )?)
     } else {
         None
     };
@@ -360,7 +367,7 @@ pub fn analyze_with(
         Some(Err(why)) => Err(why.clone()),
         None => reliability_part(arr, &rows, &reliability_report, mmax, &unit),
     };
-    let parity = parity_part(arr, &unit);
+    let parity = parity_part(arr, &unit, &mut meter)?;
     let p_at = match &reliability {
         Ok(rel) => opts
             .times
@@ -534,40 +541,68 @@ fn reliability_part(
     })
 }
 
-fn parity_part(arr: &UserArray, unit: &[[f64; 3]]) -> std::result::Result<Parity, String> {
+/// The parity part: `Ok(Err(why))` when it is not computed, `Err` when the exact FDI
+/// is over the work budget of `meter`.
+fn parity_part(
+    arr: &UserArray,
+    unit: &[[f64; 3]],
+    meter: &mut WorkMeter,
+) -> Result<std::result::Result<Parity, String>> {
     let n = arr.n();
     let dimension = n - 3;
     if n > MAX_PARITY_SENSORS {
-        return Err(format!("not computed: n > {MAX_PARITY_SENSORS}"));
+        return Ok(Err(format!("not computed: n > {MAX_PARITY_SENSORS}")));
     }
     let columns = if dimension == 0 {
         None
     } else {
-        let pb = parity_basis(unit, DEFAULT_RANK_RTOL).map_err(|e| e.to_string())?;
-        Some(column_separation(&pb.v).map_err(|e| e.to_string())?)
+        let pb = match parity_basis(unit, DEFAULT_RANK_RTOL) {
+            Ok(pb) => pb,
+            Err(e) => return Ok(Err(e.to_string())),
+        };
+        match column_separation(&pb.v) {
+            Ok(c) => Some(c),
+            Err(e) => return Ok(Err(e.to_string())),
+        }
     };
     if let (Some(e), false) = (&arr.exact, arr.parametric) {
         let kmax = dimension.min(if n <= 8 { 3 } else { 2 });
+        const WHAT: &str = "the exact detection and isolation";
+        let refuse = |m: &WorkMeter, why: String| super::work::refused(m, &arr.name, WHAT, &why);
         // Exact: from the ranks of sets of rows of H (the sweep's exact invariants), or
         // from V = ker Hᵀ over the tower where that route does not apply.
-        let by_ranks = ExactSweep::new(&e.array, None).and_then(|sw| fdi_by_ranks(&sw, kmax));
+        let sweep = ExactSweep::new(&e.array, None);
+        if let Some(sw) = &sweep {
+            let sets = super::fdi_ranks::rank_sets(n, kmax);
+            meter
+                .check_sweep(sets, sw.basis().len(), sw.coordinate_bits())
+                .map_err(|why| refuse(meter, why))?;
+        }
+        let by_ranks = sweep.and_then(|sw| fdi_by_ranks(&sw, kmax));
         let fdi = match by_ranks {
             Some(rows) => rows,
             None if n <= 10 => {
                 let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
                 let v = linear::nullspace(&h.transpose());
+                let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
+                let sizes: Vec<(usize, u64)> = (1..=kmax)
+                    .map(|k| (k, crate::array::failure_sets::binomial_u64(n, k)))
+                    .collect();
+                meter
+                    .check_fdi(n, v.len(), &sizes, cost)
+                    .map_err(|why| refuse(meter, why))?;
                 fdi(&v, n, kmax).iter().map(FdiSummary::from).collect()
             }
-            None => return float_fdi(dimension, columns),
+            None => return Ok(float_fdi(dimension, columns)),
         };
-        return Ok(Parity {
+        return Ok(Ok(Parity {
             dimension,
             fdi,
             fdi_method: format!("exact, k ≤ {kmax}"),
             columns,
-        });
+        }));
     }
-    float_fdi(dimension, columns)
+    Ok(float_fdi(dimension, columns))
 }
 
 /// The f64 rule for k = 1 from the column index.

@@ -101,6 +101,20 @@ impl ExactSweep {
         &self.basis
     }
 
+    /// Bits of the largest integer coordinate of any Ĝ_S: of the P̂ⱼ, plus ⌈log₂ n⌉
+    /// for a sum of n of them (what the work meter charges a set for:
+    /// [`crate::algebra::budget::WorkMeter::check_sweep`]).
+    pub fn coordinate_bits(&self) -> u64 {
+        let widest = self
+            .outer
+            .iter()
+            .flatten()
+            .map(|x| self.basis.bits(x))
+            .max()
+            .unwrap_or(0);
+        widest + u64::from(usize::BITS - self.n().leading_zeros())
+    }
+
     /// Ĝ_S = D·G_S for the sensors left after `failed` (sorted indices) fail:
     /// G − Σ_{j∉S} Pⱼ or Σ_{j∈S} Pⱼ, the shorter.
     pub fn gram_without(&self, failed: &[usize]) -> Sym3Int {

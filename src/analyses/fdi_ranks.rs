@@ -55,6 +55,16 @@ fn mask(set: &[usize]) -> u64 {
     set.iter().fold(0, |m, &j| m | 1 << j)
 }
 
+/// The most sets of removed rows whose rank [`fdi_by_ranks`] computes for k ≤ `kmax`:
+/// a set, a pair's union and each of them less one sensor have at most 2·kmax
+/// sensors, so Σ_{j ≤ 2·kmax} C(n, j) (each computed once); what the work meter is
+/// charged before it runs.
+pub fn rank_sets(n: usize, kmax: usize) -> u64 {
+    (0..=(2 * kmax).min(n))
+        .map(|j| crate::array::failure_sets::binomial_u64(n, j))
+        .fold(0u64, u64::saturating_add)
+}
+
 /// Detection and isolation for k = 1 … `kmax` of the array swept by `sweep`;
 /// `None` when H has rank < 3 or more than 64 rows (then V must be used).
 pub fn fdi_by_ranks(sweep: &ExactSweep, kmax: usize) -> Option<Vec<FdiSummary>> {

@@ -27,3 +27,4 @@ pub mod parity_report;
 pub mod part_failures;
 pub mod reliability;
 pub mod reliability_poly;
+pub mod work;

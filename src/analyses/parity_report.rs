@@ -8,6 +8,7 @@ use super::parity::{
 use super::parity_beta::{check_beta, BetaCheck};
 use super::parity_float::{alpha_f64, float_check, FloatCheck};
 use crate::algebra::alpha_zeros::AngleValue;
+use crate::algebra::budget::{surd_op_cost, WorkMeter};
 use crate::algebra::{linear, OrderedField, Result, SurdAlgebra, ToF64};
 use crate::array::systems::system;
 use crate::array::SensorArray;
@@ -63,6 +64,11 @@ pub struct ParityReport {
 /// The parity analysis of `name` at `at`. A float cross-check that
 /// disagrees is an error for which [`super::parity::is_internal`] is true.
 pub fn report(name: &str, at: At) -> Result<ParityReport> {
+    report_metered(name, at, &mut WorkMeter::default())
+}
+
+/// [`report`], the analysis at an exact angle charged to `meter` first.
+pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<ParityReport> {
     let mut arr = system(name)?;
     let mut relations = check_relations(&mut arr)?;
     let beta = if name == "5S" {
@@ -109,6 +115,7 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
         &at,
     ) {
         (Some(p), _) => {
+            charge_at_point(&arr, &p, kmax, meter)?;
             for r in relations.iter_mut() {
                 r.holds_at_alpha = Some(holds_at(r, &p)?);
             }
@@ -196,6 +203,34 @@ pub fn report(name: &str, at: At) -> Result<ParityReport> {
         column_index,
         float_check: float,
     })
+}
+
+/// Charges the analysis at the exact angle `p` (relations, basis, FDI and column index
+/// over the tower with s and c adjoined) to `meter` before it starts: the
+/// FDI model ([`WorkMeter::check_fdi`]: k = 1 … `kmax` over the n sensors) with the cost
+/// of one operation on s or c, the larger ([`surd_op_cost`]), which the bits of the u
+/// given set; fitted to the whole analysis at the angle (`docs/robustness.md`). Past
+/// the budget, an error that names the angle (`--u` for the command).
+fn charge_at_point(
+    arr: &SensorArray,
+    p: &AngleValue,
+    kmax: usize,
+    meter: &mut WorkMeter,
+) -> Result<()> {
+    let n = arr.n();
+    let cost = surd_op_cost(&p.s).max(surd_op_cost(&p.c));
+    let sizes: Vec<(usize, u64)> = (1..=kmax)
+        .map(|k| (k, crate::array::failure_sets::binomial_u64(n, k)))
+        .collect();
+    meter
+        .check_fdi(n, kmax, &sizes, cost)
+        .map_err(|why| crate::algebra::AlgebraError::Domain {
+            message: format!(
+                "the parity analysis of {} at sin²α = {}: {why}",
+                arr.name,
+                crate::error::quote(&p.u.to_string())
+            ),
+        })
 }
 
 /// Half the unit of the last decimal of `deg` as it prints (the shortest decimal that

@@ -36,9 +36,12 @@
 
 use super::accuracy::{as_rational_function, GramRing};
 use super::accuracy_report::{constant_value, weighted_gram_parts, Weights};
+use super::exact_sweep::ExactSweep;
 use super::fdi::Ability;
 use super::mission::Mission;
 use super::reliability_poly::{from_working_sizes, mttf};
+use super::work::refused;
+use crate::algebra::budget::{alpha_poly_bits, surd_op_cost, WorkMeter};
 use crate::algebra::{linear, sym3, Alpha, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
 use crate::array::failure_sets::combinations;
 use crate::array::file::UserArray;
@@ -49,6 +52,12 @@ use crate::numeric::{parity_basis, DEFAULT_RANK_RTOL};
 
 /// Most parts (reliability enumerates all 2^K sets of surviving parts).
 pub const MAX_PARTS: usize = 16;
+
+/// What a refusal of the exact route names.
+const PARTS: &str = "the exact analysis over failed parts";
+
+/// What a refusal of its sums names.
+const SUMS: &str = "the E_R² sums over failed parts";
 
 /// Highest degree of P in R = e^{−t/t0} written out (the sum of the part rates).
 pub const MAX_T0_DEGREE: usize = 1000;
@@ -124,10 +133,16 @@ pub struct PartReport {
 /// The part-failure analysis of `arr`, with its float figures at `unit` (the unit
 /// axes at the α of the report, `alpha_deg`); `Ok(Err(why))` when there are more
 /// than [`MAX_PARTS`] parts.
+///
+/// The exact route is charged to `meter` before its work (`docs/robustness.md`): the
+/// 2^K sets of surviving parts by [`WorkMeter::check_sweep`] (a fixed array), each
+/// exact E_T² added to its row's sum by [`WorkMeter::check_fraction_sum`], the ranks of
+/// the parity columns by [`WorkMeter::check_fdi`]; past the budget, exit 2.
 pub fn analyze_parts(
     arr: &UserArray,
     unit: &[[f64; 3]],
     alpha_deg: Option<f64>,
+    meter: &mut WorkMeter,
 ) -> Result<std::result::Result<PartReport, String>> {
     let parts = arr.parts();
     let k = parts.len();
@@ -139,6 +154,15 @@ pub fn analyze_parts(
     let n = arr.n();
     // w(T) for every mask T of surviving parts.
     let full = 1usize << k;
+    if let Some(sw) = arr
+        .exact
+        .as_ref()
+        .and_then(|e| ExactSweep::new(&e.array, None))
+    {
+        meter
+            .check_sweep(full as u64, sw.basis().len(), sw.coordinate_bits())
+            .map_err(|why| refused(meter, &arr.name, PARTS, &why))?;
+    }
     let works: Vec<bool> = (0..full)
         .map(|mask| {
             let failed: Vec<usize> = (0..k).filter(|p| mask >> p & 1 == 0).collect();
@@ -151,10 +175,10 @@ pub fn analyze_parts(
         .unwrap_or(0);
     let mut rows = Vec::with_capacity(mmax + 1);
     for m in 0..=mmax {
-        rows.push(row(arr, &parts, unit, alpha_deg, m)?);
+        rows.push(row(arr, &parts, unit, alpha_deg, m, meter)?);
     }
     let reliability = reliability(arr, &parts, &works)?;
-    let fdi = fdi(arr, &parts, unit);
+    let fdi = fdi(arr, &parts, unit, meter)?;
     Ok(Ok(PartReport {
         parts,
         rows,
@@ -169,6 +193,7 @@ fn row(
     unit: &[[f64; 3]],
     alpha_deg: Option<f64>,
     m: usize,
+    meter: &mut WorkMeter,
 ) -> Result<PartRow> {
     let n = arr.n();
     let w = arr.weights_f64();
@@ -185,6 +210,15 @@ fn row(
         })
     });
     let mut exact_singular = false;
+    let mut sum_bits = 0u64;
+    if let (Some(e), Some(wt)) = (&arr.exact, exact_weights) {
+        // The full set's det stands for the size of every set's.
+        let (det, _) = weighted_gram_parts(&e.array, &(0..n).collect::<Vec<_>>(), wt);
+        let sets = crate::array::failure_sets::binomial_u64(parts.len(), m);
+        meter
+            .check_fraction_sum_ahead(SUMS, sets, alpha_poly_bits(&det))
+            .map_err(|why| refused(meter, &arr.name, PARTS, &why))?;
+    }
     for failed in combinations(parts.len(), m) {
         sets += 1;
         let keep = kept_sensors(parts, n, &failed);
@@ -196,6 +230,10 @@ fn row(
             if det.is_zero() {
                 exact_singular = true;
             } else {
+                sum_bits = sum_bits.saturating_add(alpha_poly_bits(&det));
+                meter
+                    .check_fraction_sum(SUMS, sum_bits)
+                    .map_err(|why| refused(meter, &arr.name, PARTS, &why))?;
                 exact_sum = exact_sum + &(adj.trace().to_frac() * &det.to_frac().inv()?);
             }
         }
@@ -350,23 +388,48 @@ impl ParityColumns {
     }
 }
 
-fn fdi(arr: &UserArray, parts: &[Part], unit: &[[f64; 3]]) -> std::result::Result<PartFdi, String> {
-    let (v, method) = match (&arr.exact, arr.parametric) {
+/// `Ok(Err(why))` when not computed; `Err` when the exact route is over the budget.
+fn fdi(
+    arr: &UserArray,
+    parts: &[Part],
+    unit: &[[f64; 3]],
+    meter: &mut WorkMeter,
+) -> Result<std::result::Result<PartFdi, String>> {
+    Ok(fdi_charged(arr, parts, unit, meter)?.and_then(|(v, method)| fdi_of(parts, v, method)))
+}
+
+/// The parity columns of the FDI of parts, the exact ones charged to `meter`.
+fn fdi_charged(
+    arr: &UserArray,
+    parts: &[Part],
+    unit: &[[f64; 3]],
+    meter: &mut WorkMeter,
+) -> Result<std::result::Result<(ParityColumns, String), String>> {
+    Ok(Ok(match (&arr.exact, arr.parametric) {
         (Some(e), false) => {
             let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
+            let v = linear::nullspace(&h.transpose());
+            let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
+            let widest = parts.iter().map(|p| p.sensors.len()).max().unwrap_or(1);
+            meter
+                .check_fdi(arr.n(), v.len(), &[(widest, parts.len() as u64)], cost)
+                .map_err(|why| refused(meter, &arr.name, PARTS, &why))?;
             (
-                ParityColumns::Exact(linear::nullspace(&h.transpose())),
+                ParityColumns::Exact(v),
                 "exact ranks of the parity columns".to_string(),
             )
         }
         _ => {
             if arr.n() > super::analyze::MAX_PARITY_SENSORS {
-                return Err(format!(
+                return Ok(Err(format!(
                     "not computed: n > {}",
                     super::analyze::MAX_PARITY_SENSORS
-                ));
+                )));
             }
-            let pb = parity_basis(unit, DEFAULT_RANK_RTOL).map_err(|e| e.to_string())?;
+            let pb = match parity_basis(unit, DEFAULT_RANK_RTOL) {
+                Ok(pb) => pb,
+                Err(e) => return Ok(Err(e.to_string())),
+            };
             (
                 ParityColumns::Float(pb.v),
                 format!(
@@ -375,7 +438,14 @@ fn fdi(arr: &UserArray, parts: &[Part], unit: &[[f64; 3]]) -> std::result::Resul
                 ),
             )
         }
-    };
+    }))
+}
+
+fn fdi_of(
+    parts: &[Part],
+    v: ParityColumns,
+    method: String,
+) -> std::result::Result<PartFdi, String> {
     let mut detected = Ability::Yes;
     let mut ranks = Vec::with_capacity(parts.len());
     let mut unseen = Vec::new();

@@ -21,10 +21,13 @@
 use super::blocks::{paper_model, Block};
 use super::exact_sweep::ExactSweep;
 use super::reliability_poly::{factor, from_working_sizes, mttf, Factored};
+use super::work::refused;
 use crate::algebra::alpha_zeros::quadrant_zeros;
+use crate::algebra::budget::WorkMeter;
 use crate::algebra::{expr, AlgebraError, AlphaPoly, Poly, RealAlg, Result, Ring, Surd, Q};
-use crate::array::failure_sets::{combinations, survivors};
+use crate::array::failure_sets::{binomial_u64, combinations, survivors};
 use crate::array::{system, SensorArray};
+use crate::error::Error;
 use crate::paper::formulas::{ReliabilityEntry, TABLE1};
 
 /// One set of kept sensors (at least three) and its rank.
@@ -84,13 +87,40 @@ fn singular_angles(det: &AlphaPoly<Surd>) -> std::result::Result<Vec<RealAlg>, S
     quadrant_zeros(det).map_err(|e| e.to_string())
 }
 
-/// The geometric route for any exact array.
+/// The geometric route for any exact array (a paper's system: its work is fixed, so
+/// unmetered; a user's array: [`geometric_metered`]).
 pub fn geometric(arr: &SensorArray) -> Result<Geometric> {
+    geometric_metered(arr, &mut WorkMeter::unlimited()).map_err(|e| match e {
+        Error::Algebra(a) => a,
+        other => AlgebraError::Domain {
+            message: other.to_string(),
+        },
+    })
+}
+
+/// What a refusal of the geometric route names.
+const ANALYSIS: &str = "the exact reliability (rank of every set of kept sensors)";
+
+/// The geometric route, charged to `meter` before its work: a fixed array's sweep
+/// over Σ_{m ≤ n−3} C(n, m) sets ([`WorkMeter::check_sweep`]), a family's angles of
+/// each spanning set ([`WorkMeter::check_angles`]); past the budget, exit 2.
+pub fn geometric_metered(
+    arr: &SensorArray,
+    meter: &mut WorkMeter,
+) -> crate::error::Result<Geometric> {
     let n = arr.n();
     let mut sets = Vec::new();
     let mut unsupported = Vec::new();
     // A fixed array: det G_S in the tower by the exact sweep's stack of downdates.
     let fixed = ExactSweep::new(arr, None);
+    if let Some(sw) = &fixed {
+        let count = (0..=n.saturating_sub(3))
+            .map(|m| binomial_u64(n, m))
+            .fold(0u64, u64::saturating_add);
+        meter
+            .check_sweep(count, sw.basis().len(), sw.coordinate_bits())
+            .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
+    }
     for m in 0..=n.saturating_sub(3) {
         let mut dets = Vec::new();
         match &fixed {
@@ -117,6 +147,9 @@ pub fn geometric(arr: &SensorArray) -> Result<Geometric> {
             let kept = survivors(n, &failed);
             let spans = !gram_det.is_zero();
             let singular_u = if spans && arr.is_parametric() {
+                meter
+                    .check_angles(&gram_det)
+                    .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
                 singular_angles(&gram_det).unwrap_or_else(|why| {
                     unsupported.push(format!("kept {}: {why}", names(arr, &kept)));
                     vec![]
@@ -305,6 +338,15 @@ fn build(
     paper: Option<PaperEntry>,
 ) -> Result<ReliabilityReport> {
     let geo = geometric(arr)?;
+    build_from(arr, geo, model, paper)
+}
+
+fn build_from(
+    arr: &SensorArray,
+    geo: Geometric,
+    model: Option<Block>,
+    paper: Option<PaperEntry>,
+) -> Result<ReliabilityReport> {
     let block = match model {
         Some(model) => Some(BlockRoute {
             polynomial: model.reliability()?,
@@ -355,7 +397,12 @@ pub fn report(system_name: &str) -> Result<ReliabilityReport> {
     build(&arr, paper_model(system_name), paper)
 }
 
-/// The report of any exact array, by the geometric route only.
-pub fn report_for_array(arr: &SensorArray) -> Result<ReliabilityReport> {
-    build(arr, None, None)
+/// The report of any exact array, by the geometric route only, charged to `meter`
+/// ([`geometric_metered`]).
+pub fn report_for_array(
+    arr: &SensorArray,
+    meter: &mut WorkMeter,
+) -> crate::error::Result<ReliabilityReport> {
+    let geo = geometric_metered(arr, meter)?;
+    Ok(build_from(arr, geo, None, None)?)
 }

@@ -100,7 +100,13 @@ const CASES: &[Case] = &[
 
 /// Runs one case in a fresh folder and checks its outcome: no panic, the
 /// status, the words; a refusal within 10 s, under 400 bytes, nothing on stdout.
-fn check_case(name: &str, files: &[(&str, &str)], args: &[&str], status: i32, words: &[&str]) {
+fn check_case(
+    name: &str,
+    files: &[(&str, &str)],
+    args: &[&str],
+    status: i32,
+    words: &[&str],
+) -> f64 {
     let dir = scratch(name);
     for (name, text) in files {
         let p = dir.join(name);
@@ -125,6 +131,7 @@ fn check_case(name: &str, files: &[(&str, &str)], args: &[&str], status: i32, wo
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+    secs
 }
 
 /// An argument as a failure message shows it: cut to 80 characters.
@@ -145,6 +152,117 @@ fn every_hostile_input_has_its_outcome() {
     for (i, c) in CASES.iter().enumerate() {
         check_case(&format!("case{i}"), c.files, c.args, c.status, c.words);
     }
+}
+
+/// The set analyses (issue 13, part 2): each accepted within its own work charge on
+/// one input and refused by it on another (not by the accuracy report's, which these
+/// commands do not run), the refusal within 5 s, naming the file (or `--u`), the
+/// array and the analysis.
+const SET_CASES: &[Case] = &[
+    // The exact reliability (rank of every set of kept sensors) of `check`'s `tolerates`.
+    Case {
+        files: &[(
+            "c.toml",
+            include_str!("../data/budget/claims_tolerates16.toml"),
+        )],
+        args: &["check", "c.toml"],
+        status: 0,
+        words: &[],
+    },
+    Case {
+        files: &[(
+            "c.toml",
+            include_str!("../data/budget/claims_tolerates_big16.toml"),
+        )],
+        args: &["check", "c.toml"],
+        status: 2,
+        words: &[
+            "c.toml: array 'a', the exact reliability",
+            "65399 sets",
+            "work budget",
+            "10000 units of about 1 ms",
+        ],
+    },
+    // The exact detection and isolation of `check`'s `fdi`.
+    Case {
+        files: &[(
+            "c.toml",
+            include_str!("../data/budget/claims_fdi16_k1.toml"),
+        )],
+        args: &["check", "c.toml"],
+        status: 0,
+        words: &[],
+    },
+    Case {
+        files: &[(
+            "c.toml",
+            include_str!("../data/budget/claims_fdi16_k6.toml"),
+        )],
+        args: &["check", "c.toml"],
+        status: 2,
+        words: &[
+            "c.toml: array 'a', the exact detection and isolation",
+            "6 failure(s) of 16 sensors",
+            "work budget",
+        ],
+    },
+    // The parity analysis at an exact angle: 159-bit u, 2029-bit u (about 15 s unmetered).
+    Case {
+        files: &[],
+        args: &["parity", "6S", "--u", "1/3^100"],
+        status: 0,
+        words: &[],
+    },
+    Case {
+        files: &[],
+        args: &["parity", "6S", "--u", "2/3+1/(3^1000*3^280)"],
+        status: 2,
+        words: &[
+            "--u: the parity analysis of 6S at",
+            "work budget",
+            "10000 units",
+        ],
+    },
+];
+
+#[test]
+fn set_analyses_are_metered() {
+    for (i, c) in SET_CASES.iter().enumerate() {
+        let secs = check_case(&format!("set{i}"), c.files, c.args, c.status, c.words);
+        if c.status == 2 {
+            assert!(secs < 5.0, "{:?}: refused after {secs:.1} s", c.args);
+        }
+    }
+}
+
+/// The exact analysis over failed parts charges its own work: ten exact sensors, each
+/// its own part, whose part sums (about 6 s unmetered) are over the budget by
+/// themselves, refused before that work; a file of `tests/data` is within it.
+#[test]
+fn part_failures_are_metered() {
+    use redimu::algebra::budget::WorkMeter;
+    use redimu::analyses::part_failures::analyze_parts;
+    let run = |file: &str| {
+        let arr = redimu::array::file::read(&super::analyze::data(file)).unwrap();
+        let unit = arr.unit_axes_at(45.0);
+        let t = Instant::now();
+        let place = arr.exact.as_ref().unwrap().work_place.clone();
+        let r = analyze_parts(&arr, &unit, None, &mut WorkMeter::default().at(place));
+        (r, t.elapsed().as_secs_f64())
+    };
+    let (ok, _) = run("imu4_groups.toml");
+    assert!(matches!(ok, Ok(Ok(_))), "{ok:?}");
+    let (refused, secs) = run("budget/parts10.toml");
+    let why = refused.expect_err("over the budget").to_string();
+    for w in [
+        "parts10.toml: the array as a whole",
+        "the exact analysis over failed parts",
+        "the E_R² sums over failed parts",
+        "work budget",
+    ] {
+        assert!(why.contains(w), "'{w}' not in: {why}");
+    }
+    assert!(secs < 5.0, "refused after {secs:.1} s");
 }
 
 /// The long texts of issue 13, built here: literals of 1000 and 2000 digits,
@@ -543,6 +661,9 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bytes of an array file | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
+        format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
+        format!("sets · D² · (1 + b/64) / {SWEEP_SET_WORDS_PER_UNIT}"),
+        format!("operations over {FDI_OPS_PER_UNIT}"),
         format!("({MAX_SUM_BITS} bits;"),
         format!("times {TOWER_MINIMIZER_FACTOR} for the"),
     ] {

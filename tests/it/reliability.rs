@@ -5,6 +5,7 @@ use quickcheck::{Gen, QuickCheck, TestResult};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use redimu::algebra::alpha_zeros::sign_at_u;
+use redimu::algebra::budget::WorkMeter;
 use redimu::algebra::expr::{eval_poly_q, parse};
 use redimu::algebra::interval_sign::{sign_pattern, unit_interval};
 use redimu::algebra::{AlphaPoly, Matrix, Poly, RealAlg, Surd, Tower, Q};
@@ -288,7 +289,7 @@ fn prop_generic_is_3_of_n(seed: u64) -> TestResult {
     if !no_three_coplanar(&ax) {
         return TestResult::discard();
     }
-    let r = report_for_array(&exact_array(&ax)).unwrap();
+    let r = report_for_array(&exact_array(&ax), &mut WorkMeter::default()).unwrap();
     let ok = r.polynomial == eq27(n, n - 3) && r.mttf == harmonic_tail(3, n);
     if ok {
         TestResult::passed()
@@ -421,7 +422,7 @@ fn user_arrays_with_exceptional_angles() {
         &[["1", "0", "0"], ["0", "u", "1"], ["0", "1-u", "u"]],
     )
     .unwrap();
-    let r = report_for_array(&arr).unwrap();
+    let r = report_for_array(&arr, &mut WorkMeter::default()).unwrap();
     assert_eq!(r.polynomial, poly("R^3"));
     let e = &r.geometric.exceptions;
     assert_eq!(e.len(), 1);
@@ -439,7 +440,7 @@ fn user_arrays_with_exceptional_angles() {
         ],
     )
     .unwrap();
-    let r = report_for_array(&arr).unwrap();
+    let r = report_for_array(&arr, &mut WorkMeter::default()).unwrap();
     assert!(
         r.geometric.unsupported.is_empty(),
         "{:?}",
@@ -452,7 +453,7 @@ fn user_arrays_with_exceptional_angles() {
         &[["s", "0", "c"], ["c", "s", "0"], ["0", "c", "s"]],
     )
     .unwrap();
-    assert!(report_for_array(&arr)
+    assert!(report_for_array(&arr, &mut WorkMeter::default())
         .unwrap()
         .geometric
         .exceptions
@@ -508,7 +509,7 @@ fn a_flat_array_never_works() {
         ],
     )
     .unwrap();
-    let r = report_for_array(&arr).unwrap();
+    let r = report_for_array(&arr, &mut WorkMeter::default()).unwrap();
     assert!(r.polynomial.is_zero());
     assert_eq!(r.factored.to_string(), "0");
     assert_eq!(r.mttf, Q::int(0));

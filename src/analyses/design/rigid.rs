@@ -338,11 +338,15 @@ pub fn run(
     }
     at_result.exact = None;
     at_result.unit_axes = Some(axes_file_order.clone());
-    let part_rows: Vec<(usize, Option<f64>)> =
-        match crate::analyses::part_failures::analyze_parts(&at_result, &axes_file_order, None)? {
-            Ok(r) => r.rows.iter().map(|row| (row.m, row.er_f64)).collect(),
-            Err(_) => Vec::new(),
-        };
+    let part_rows: Vec<(usize, Option<f64>)> = match crate::analyses::part_failures::analyze_parts(
+        &at_result,
+        &axes_file_order,
+        None,
+        &mut crate::algebra::budget::WorkMeter::default(),
+    )? {
+        Ok(r) => r.rows.iter().map(|row| (row.m, row.er_f64)).collect(),
+        Err(_) => Vec::new(),
+    };
     for (_, t) in &objective.terms {
         if let super::objective::Term::Parts(m) = t {
             let ours =

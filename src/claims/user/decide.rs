@@ -4,6 +4,7 @@
 //! [`super::lemmas`].
 
 use super::spec::{Ability, ArraySpec, ClaimSpec, ClaimsFile, Kind, Op, Place, Quantity};
+use crate::algebra::budget::{alpha_op_cost, surd_op_cost, WorkMeter};
 use crate::algebra::unit_sign::{pieces, Piece};
 use crate::algebra::{
     expr::eval_poly_q, linear, parse, parse_real_alg, parse_surd, Alpha, Matrix, OrderedField,
@@ -14,7 +15,7 @@ use crate::analyses::accuracy_report::{accuracy, AccuracyReport};
 use crate::analyses::fdi::fdi;
 use crate::analyses::minimize::alpha_deg;
 use crate::analyses::parity::h_alpha;
-use crate::analyses::reliability::{geometric, names, report_for_array};
+use crate::analyses::reliability::{geometric_metered, names, report_for_array};
 use crate::array::SensorArray;
 use crate::claims::verdict::{ClaimResult, Method, Verdict};
 use crate::error::{Error, Result};
@@ -84,6 +85,9 @@ pub struct Decider<'a> {
     /// The file.
     pub file: &'a ClaimsFile,
     reports: RefCell<HashMap<usize, Rc<AccuracyReport>>>,
+    /// The work meter of the set analyses of the run (reliability, tolerance, FDI),
+    /// one for the whole file, naming it in a refusal.
+    meter: RefCell<WorkMeter>,
 }
 
 /// H of a fixed array, over its tower.
@@ -106,7 +110,13 @@ impl<'a> Decider<'a> {
         Decider {
             file,
             reports: RefCell::new(HashMap::new()),
+            meter: RefCell::new(WorkMeter::default().at(file.path.clone())),
         }
+    }
+
+    /// The work meter of the run's set analyses.
+    pub fn meter(&self) -> std::cell::RefMut<'_, WorkMeter> {
+        self.meter.borrow_mut()
     }
 
     /// The input error of claim `id`.
@@ -212,7 +222,7 @@ impl<'a> Decider<'a> {
                 place,
             } => self.compare(c, i, quantity, *op, value, place),
             Kind::Minimisers { m, count, u } => self.minimisers(c, i, *m, *count, u.as_deref()),
-            Kind::Tolerates(k) => tolerates(a, *k),
+            Kind::Tolerates(k) => tolerates(a, *k, &mut self.meter.borrow_mut()),
             Kind::Reliability { polynomial, mttf } => {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
@@ -231,7 +241,13 @@ impl<'a> Decider<'a> {
                 k,
                 detected,
                 isolated,
-            } => Ok(fdi_claim(a, removed, *k, *detected, *isolated)),
+            } => fdi_claim(
+                a,
+                removed,
+                *k,
+                (*detected, *isolated),
+                &mut self.meter.borrow_mut(),
+            ),
             Kind::Optimal {
                 objective,
                 starts,
@@ -490,7 +506,7 @@ impl<'a> Decider<'a> {
         polynomial: Option<&str>,
         mttf: Option<&str>,
     ) -> Result<Outcome> {
-        let r = report_for_array(&a.array)?;
+        let r = report_for_array(&a.array, &mut self.meter.borrow_mut())?;
         let mut ok = true;
         let mut ev = serde_json::Map::new();
         ev.insert(
@@ -603,8 +619,8 @@ pub fn quantity_text(a: &SensorArray, q: &Quantity) -> String {
 
 /// Every set of k failures leaves three spanning axes: for every α, except at the
 /// exceptional angles, or not (the exact rank of every set of kept sensors).
-pub fn tolerates(a: &ArraySpec, k: usize) -> Result<Outcome> {
-    let g = geometric(&a.array)?;
+pub fn tolerates(a: &ArraySpec, k: usize, meter: &mut WorkMeter) -> Result<Outcome> {
+    let g = geometric_metered(&a.array, meter)?;
     let sets: Vec<_> = g.sets.iter().filter(|s| s.failed.len() == k).collect();
     let never: Vec<String> = sets
         .iter()
@@ -672,23 +688,47 @@ pub fn parity_dimension(a: &ArraySpec, claimed: usize) -> Result<Outcome> {
     ))
 }
 
-/// The rows of an exact parity matrix V (V H = 0), over α-functions for a family.
-fn fdi_rows(a: &SensorArray, k: usize) -> Vec<crate::analyses::fdi::FdiRow> {
+/// The rows of an exact parity matrix V (V H = 0), over α-functions for a family, and
+/// the detection and isolation of k = 1 … `k` from them, charged to `meter` first
+/// ([`WorkMeter::check_fdi`]).
+fn fdi_rows(
+    a: &SensorArray,
+    k: usize,
+    meter: &mut WorkMeter,
+) -> Result<Vec<crate::analyses::fdi::FdiRow>> {
+    const WHAT: &str = "the exact detection and isolation";
+    let sizes: Vec<(usize, u64)> = (1..=k)
+        .map(|j| (j, crate::array::failure_sets::binomial_u64(a.n(), j)))
+        .collect();
+    let refuse =
+        |m: &WorkMeter, why: String| crate::analyses::work::refused(m, &a.name, WHAT, &why);
     if a.is_parametric() {
         let h: Matrix<Alpha<Surd>> = h_alpha(a);
         let v = linear::nullspace(&h.transpose());
-        fdi(&v, a.n(), k)
+        let cost = v.iter().flatten().map(alpha_op_cost).fold(1.0, f64::max);
+        meter
+            .check_fdi(a.n(), v.len(), &sizes, cost)
+            .map_err(|why| refuse(meter, why))?;
+        Ok(fdi(&v, a.n(), k))
     } else {
         let h = fixed_h(a);
         let v = linear::nullspace(&h.transpose());
-        fdi(&v, a.n(), k)
+        let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
+        meter
+            .check_fdi(a.n(), v.len(), &sizes, cost)
+            .map_err(|why| refuse(meter, why))?;
+        Ok(fdi(&v, a.n(), k))
     }
 }
 
 /// Detection and isolation of k failures decided exactly (`analyses::fdi`), at generic α
-/// for a family.
-pub fn fdi_ability(a: &SensorArray, k: usize) -> crate::analyses::fdi::FdiRow {
-    fdi_rows(a, k).pop().expect("k ≥ 1 rows")
+/// for a family, charged to `meter`.
+pub fn fdi_ability(
+    a: &SensorArray,
+    k: usize,
+    meter: &mut WorkMeter,
+) -> Result<crate::analyses::fdi::FdiRow> {
+    Ok(fdi_rows(a, k, meter)?.pop().expect("k ≥ 1 rows"))
 }
 
 /// The array left when the sensors `removed` have failed and been taken out.
@@ -706,9 +746,9 @@ fn fdi_claim(
     spec: &ArraySpec,
     removed: &[usize],
     k: usize,
-    detected: Option<Ability>,
-    isolated: Option<Ability>,
-) -> Outcome {
+    (detected, isolated): (Option<Ability>, Option<Ability>),
+    meter: &mut WorkMeter,
+) -> Result<Outcome> {
     let owned;
     let a = if removed.is_empty() {
         spec
@@ -719,7 +759,7 @@ fn fdi_claim(
         };
         &owned
     };
-    let row = fdi_ability(&a.array, k);
+    let row = fdi_ability(&a.array, k, meter)?;
     let judge = |claimed: Option<Ability>, got: Ability| -> Option<Verdict> {
         claimed.map(|c| {
             if c == got {
@@ -762,7 +802,7 @@ fn fdi_claim(
             Value::String(names(&spec.array, removed)),
         );
     }
-    out
+    Ok(out)
 }
 
 /// E_T² of every single-failure set of a fixed array, exactly.

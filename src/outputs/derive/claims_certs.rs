@@ -197,7 +197,8 @@ impl<'a> ClaimCerts<'a> {
             return Ok(());
         }
         let arr = &self.file.arrays[a].array;
-        let r = report_for_array(arr)?;
+        // Decided before (and charged then), so the document's work is within the budget.
+        let r = report_for_array(arr, &mut crate::algebra::budget::WorkMeter::unlimited())?;
         let working: Vec<Vec<&str>> = r
             .geometric
             .sets
