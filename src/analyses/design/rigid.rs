@@ -339,7 +339,12 @@ pub fn run(
     at_result.exact = None;
     at_result.unit_axes = Some(axes_file_order.clone());
     let part_rows: Vec<(usize, Option<(f64, f64)>)> =
-        match crate::analyses::part_failures::analyze_parts(&at_result, &axes_file_order, None)? {
+        match crate::analyses::part_failures::analyze_parts(
+            &at_result,
+            &axes_file_order,
+            None,
+            &mut crate::algebra::budget::WorkMeter::default(),
+        )? {
             Ok(r) => r.rows.iter().map(|row| (row.m, row.er)).collect(),
             Err(_) => Vec::new(),
         };
