@@ -12,10 +12,13 @@
 //! * [`algebraic`], [`algebraic_eval`]: real algebraic numbers, values of
 //!   rational functions at them, their square roots;
 //! * [`interval_sign`]: roots and sign of a polynomial on a closed interval;
+//! * [`f64_interval`]: f64 intervals rounded outward, the certified cheap evaluation
+//!   of closed forms for the float cross-check;
 //! * [`interval`], [`resultant`]: rational interval arithmetic, resultants,
 //!   interpolation;
 //! * [`expr`]: the exact expression syntax, parsed and evaluated;
 //! * [`tower_int`]: fraction-free tower arithmetic (integer coordinates, no gcd) for sweeps;
+//! * [`tower_mod`]: a tower modulo a prime, proofs that polynomials over it are coprime;
 //! * [`budget`]: the one budget on the size of exact values read from a user.
 
 pub mod algebraic;
@@ -25,6 +28,7 @@ pub mod alpha_zeros;
 pub mod budget;
 pub mod error;
 pub mod expr;
+pub mod f64_interval;
 pub mod field;
 pub mod float_eval;
 pub mod interval;
@@ -41,6 +45,7 @@ pub mod sym3;
 pub mod tower;
 pub mod tower_eval;
 pub mod tower_int;
+pub mod tower_mod;
 pub mod tower_roots;
 pub mod unit_sign;
 

@@ -28,7 +28,7 @@ pub struct NoSmallFactors {
 const PRIMES: usize = 40;
 const FIRST_PRIME: u64 = 1009;
 
-fn is_prime(n: u64) -> bool {
+pub(crate) fn is_prime(n: u64) -> bool {
     n >= 2
         && (2..)
             .take_while(|d| d * d <= n)
@@ -72,11 +72,11 @@ fn residue(x: &BigInt, p: u64) -> u64 {
     r.to_u64().unwrap_or(0)
 }
 
-fn inv(a: u64, p: u64) -> u64 {
+pub(crate) fn inv(a: u64, p: u64) -> u64 {
     pow_u(a, p - 2, p)
 }
 
-fn pow_u(mut a: u64, mut e: u64, p: u64) -> u64 {
+pub(crate) fn pow_u(mut a: u64, mut e: u64, p: u64) -> u64 {
     let mut r = 1;
     a %= p;
     while e > 0 {
@@ -89,21 +89,21 @@ fn pow_u(mut a: u64, mut e: u64, p: u64) -> u64 {
     r
 }
 
-fn trim(mut a: Vec<u64>) -> Vec<u64> {
+pub(crate) fn trim(mut a: Vec<u64>) -> Vec<u64> {
     while a.last() == Some(&0) {
         a.pop();
     }
     a
 }
 
-fn monic(f: Vec<u64>, p: u64) -> Vec<u64> {
+pub(crate) fn monic(f: Vec<u64>, p: u64) -> Vec<u64> {
     let f = trim(f);
     let l = inv(f[f.len() - 1], p);
     f.into_iter().map(|x| x * l % p).collect()
 }
 
 /// a mod the monic f.
-fn rem(mut a: Vec<u64>, f: &[u64], p: u64) -> Vec<u64> {
+pub(crate) fn rem(mut a: Vec<u64>, f: &[u64], p: u64) -> Vec<u64> {
     let d = f.len() - 1;
     while a.len() > d {
         let top = a.pop().unwrap_or(0);

@@ -54,6 +54,33 @@ impl<F: Field> RatFunc<F> {
         }
         Ok(RatFunc { num: n, den: d })
     }
+    /// `num/den` in lowest terms, without a gcd where `coprime(num, d)` proves num prime
+    /// to the monic d = den/lc(den) (for a tower, `tower_mod::TowerModP::coprime`);
+    /// otherwise as [`Self::new`]. The same value and form as [`Self::new`].
+    pub fn new_coprime(
+        num: Poly<F>,
+        den: Poly<F>,
+        coprime: impl FnOnce(&Poly<F>, &Poly<F>) -> bool,
+    ) -> Result<Self> {
+        let Some(l) = den.lead() else {
+            return RatFunc::new(num, den);
+        };
+        if num.is_zero() {
+            return RatFunc::new(num, den);
+        }
+        let k = l.inv()?;
+        let (n, d) = if k.is_one() {
+            (num, den)
+        } else {
+            (num.scale(&k), den.scale(&k))
+        };
+        if coprime(&n, &d) {
+            Ok(RatFunc { num: n, den: d })
+        } else {
+            RatFunc::new(n, d)
+        }
+    }
+
     /// Σ `terms` over the least common multiple L of their denominators, reduced
     /// once: the numerators of equal denominators are added first, then
     /// L = lcm(L, dᵢ) = L·dᵢ/gcd(L, dᵢ) denominator by denominator (a gcd against
@@ -76,6 +103,17 @@ impl<F: Field> RatFunc<F> {
     /// assert_eq!(by_one.to_string(), "2/(u)");
     /// ```
     pub fn sum(terms: Vec<RatFunc<F>>) -> Result<Self> {
+        RatFunc::sum_with(terms, &|_, _| false)
+    }
+
+    /// [`Self::sum`], skipping each gcd whose value `coprime(f, g)` proves to be 1 (g
+    /// monic; for a tower, `tower_mod::TowerModP::coprime`): a denominator proved prime
+    /// to L joins it whole, and a piece proved prime to N cancels nothing. The same
+    /// value and form as [`Self::sum`].
+    pub fn sum_with(
+        terms: Vec<RatFunc<F>>,
+        coprime: &dyn Fn(&Poly<F>, &Poly<F>) -> bool,
+    ) -> Result<Self> {
         let mut groups: Vec<(Poly<F>, Poly<F>)> = Vec::new();
         for t in terms {
             if t.num.is_zero() {
@@ -90,6 +128,11 @@ impl<F: Field> RatFunc<F> {
         let mut l = Poly::constant(F::one());
         let mut pieces = Vec::new();
         for (d, _) in &groups {
+            if !d.is_constant() && coprime(&l, d) {
+                l = l * d;
+                pieces.push(d.clone());
+                continue;
+            }
             let r = l.divrem(d)?.1;
             if !r.is_zero() {
                 // gcd(L, d) = gcd(d, L mod d): two small polynomials.
@@ -111,6 +154,9 @@ impl<F: Field> RatFunc<F> {
         loop {
             let mut cancelled = false;
             for p in pieces.iter_mut().filter(|p| !p.is_constant()) {
+                if coprime(&num, p) {
+                    continue;
+                }
                 let r = num.divrem(p)?.1;
                 let g = if r.is_zero() { p.clone() } else { r.gcd(p) };
                 if !g.is_constant() {
@@ -128,6 +174,91 @@ impl<F: Field> RatFunc<F> {
         Ok(RatFunc {
             num: num.scale(&k),
             den: l.scale(&k),
+        })
+    }
+
+    /// Σ `terms` in lowest terms, with no gcd between terms whose denominators are proved
+    /// coprime. `classes` labels the distinct monic denominators so that two with
+    /// different labels are coprime (for a tower, `tower_mod::TowerModP::coprime_classes`);
+    /// the terms of one class are summed by [`Self::sum`], and the class sums aₖ/bₖ are
+    /// added over the product of their denominators, pairwise and without a gcd:
+    /// a/b + c/d = (a·d + c·b)/(b·d).
+    ///
+    /// That is lowest terms: the class denominators bₖ are pairwise coprime and each
+    /// aₖ/bₖ is reduced, so an irreducible f dividing the product divides exactly one
+    /// bₖ, and the numerator Σ aⱼ ∏_{i≠j} bᵢ ≡ aₖ ∏_{i≠k} bᵢ ≢ 0 (mod f). The
+    /// denominator is monic as a product of monic ones: the same value and form as
+    /// [`Self::sum`].
+    ///
+    /// ```
+    /// use redimu::algebra::{Q, RatFunc, Ring};
+    /// let u = RatFunc::<Q>::x();
+    /// let one = RatFunc::<Q>::one();
+    /// let terms = vec![one.div_exact(&u).unwrap(), one.div_exact(&(u.clone() + &one)).unwrap()];
+    /// // u and u + 1 are coprime: one label each.
+    /// let s = RatFunc::sum_coprime(terms.clone(), |d| (0..d.len()).collect()).unwrap();
+    /// assert_eq!(s, RatFunc::sum(terms).unwrap());
+    /// ```
+    pub fn sum_coprime(
+        terms: Vec<RatFunc<F>>,
+        classes: impl FnOnce(&[Poly<F>]) -> Vec<usize>,
+    ) -> Result<Self> {
+        RatFunc::sum_coprime_with(terms, classes, &|_, _| false)
+    }
+
+    /// [`Self::sum_coprime`] with each class summed by [`Self::sum_with`] and `coprime`.
+    pub fn sum_coprime_with(
+        terms: Vec<RatFunc<F>>,
+        classes: impl FnOnce(&[Poly<F>]) -> Vec<usize>,
+        coprime: &dyn Fn(&Poly<F>, &Poly<F>) -> bool,
+    ) -> Result<Self> {
+        // Equal denominators first (their sum may cancel: `+` reduces it).
+        let mut groups: Vec<RatFunc<F>> = Vec::new();
+        for t in terms {
+            if t.num.is_zero() {
+                continue;
+            }
+            match groups.iter_mut().find(|g| g.den == t.den) {
+                Some(g) => *g = g.clone() + &t,
+                None => groups.push(t),
+            }
+        }
+        groups.retain(|g| !g.num.is_zero());
+        let dens: Vec<Poly<F>> = groups.iter().map(|g| g.den.clone()).collect();
+        let labels = classes(&dens);
+        let mut by_class: Vec<(usize, Vec<RatFunc<F>>)> = Vec::new();
+        for (g, l) in groups.into_iter().zip(labels) {
+            match by_class.iter_mut().find(|(k, _)| *k == l) {
+                Some((_, v)) => v.push(g),
+                None => by_class.push((l, vec![g])),
+            }
+        }
+        let mut level = Vec::with_capacity(by_class.len());
+        for (_, v) in by_class {
+            let f = if v.len() == 1 {
+                v.into_iter().next().expect("one")
+            } else {
+                RatFunc::sum_with(v, coprime)?
+            };
+            if !f.num.is_zero() {
+                level.push((f.num, f.den));
+            }
+        }
+        // Pairwise, so that each product joins parts of similar size.
+        while level.len() > 1 {
+            let mut next = Vec::with_capacity(level.len().div_ceil(2));
+            let mut it = level.into_iter();
+            while let Some((a, b)) = it.next() {
+                next.push(match it.next() {
+                    Some((c, d)) => (a * &d + &(c * &b), b * &d),
+                    None => (a, b),
+                });
+            }
+            level = next;
+        }
+        Ok(match level.pop() {
+            Some((num, den)) if !num.is_zero() => RatFunc { num, den },
+            _ => RatFunc::zero(),
         })
     }
 

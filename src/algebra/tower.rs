@@ -193,6 +193,14 @@ impl Surd {
         }
     }
 
+    /// r = √d of this element's top level (`None` for a rational).
+    pub fn top_root(&self) -> Option<Surd> {
+        match self {
+            Surd::Rat(_) => None,
+            Surd::Ext(n) => Some(Surd::mk(&n.level, Surd::zero(), Surd::one())),
+        }
+    }
+
     /// The conjugate under r_depth → −r_depth: the identity on lower levels.
     pub fn conjugate_at(&self, depth: usize) -> Surd {
         if self.depth() == depth {

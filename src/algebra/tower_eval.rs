@@ -16,6 +16,8 @@
 use super::algebraic::RealAlg;
 use super::alpha_zeros::enclose_surd;
 use super::error::{AlgebraError, Result};
+use super::f64_interval::F64Interval;
+use super::field::Ring;
 use super::poly::Poly;
 use super::ratfunc::RatFunc;
 use super::resultant::value_polynomial;
@@ -63,4 +65,104 @@ pub fn values_at_roots(
                 .map(|i| candidates[i].clone())
         })
         .collect()
+}
+
+/// p(u) exactly at a rational u, for p over the tower: p = A + B·r split at its top level
+/// r = √d (coefficient by coefficient), p(u) = A(u) + B(u)·r recursively, and each
+/// polynomial over Q evaluated with integers, u = n/d:
+/// Σ aᵢuⁱ = (Σ âᵢ nⁱ d^(k−i))/(L·d^k) with âᵢ = L·aᵢ (L the lcm of the denominators),
+/// reduced once; no gcd per step of Horner's rule, as the tower's own evaluation
+/// takes one in every coordinate.
+///
+/// ```
+/// use redimu::algebra::{tower_eval::poly_at_rational, Poly, Surd, Tower, Ring};
+/// use num_rational::BigRational;
+/// let mut t = Tower::new();
+/// let r2 = t.sqrt(&Surd::int(2)).unwrap();
+/// let p = Poly::new(vec![Surd::frac(1, 3), r2.clone(), Surd::one()]); // u² + √2·u + 1/3
+/// let u = BigRational::new(2.into(), 7.into());
+/// assert_eq!(poly_at_rational(&p, &u), p.eval(&Surd::Rat(u.clone())));
+/// ```
+pub fn poly_at_rational(p: &Poly<Surd>, u: &num_rational::BigRational) -> Surd {
+    let top = p.coeffs().iter().max_by_key(|c| c.depth());
+    let Some(root) = top.and_then(Surd::top_root) else {
+        return Surd::Rat(rational_poly_at(p.coeffs(), u));
+    };
+    let depth = root.depth();
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for c in p.coeffs() {
+        match c.top_parts().filter(|_| c.depth() == depth) {
+            Some((x, y, _)) => {
+                a.push(x);
+                b.push(y);
+            }
+            None => {
+                a.push(c.clone());
+                b.push(Surd::zero());
+            }
+        }
+    }
+    poly_at_rational(&Poly::new(a), u) + &(poly_at_rational(&Poly::new(b), u) * &root)
+}
+
+/// An enclosure of p(u) at a rational u with no tower arithmetic: the split of
+/// [`poly_at_rational`], each polynomial over Q evaluated exactly with integers and its
+/// value enclosed ([`F64Interval::enclose`]), then A(u) + B(u)·r in outward-rounded
+/// intervals with r enclosed from its own rounding. `None` where a value lies outside
+/// the normal f64 range.
+pub fn poly_enclosure_at_rational(
+    p: &Poly<Surd>,
+    u: &num_rational::BigRational,
+) -> Option<F64Interval> {
+    let top = p.coeffs().iter().max_by_key(|c| c.depth());
+    let Some(root) = top.and_then(Surd::top_root) else {
+        return F64Interval::enclose(&Surd::Rat(rational_poly_at(p.coeffs(), u)));
+    };
+    let depth = root.depth();
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for c in p.coeffs() {
+        match c.top_parts().filter(|_| c.depth() == depth) {
+            Some((x, y, _)) => {
+                a.push(x);
+                b.push(y);
+            }
+            None => {
+                a.push(c.clone());
+                b.push(Surd::zero());
+            }
+        }
+    }
+    let (ea, eb) = (
+        poly_enclosure_at_rational(&Poly::new(a), u)?,
+        poly_enclosure_at_rational(&Poly::new(b), u)?,
+    );
+    Some(ea.add(&eb.mul(&F64Interval::enclose(&root)?)))
+}
+
+/// Σ cᵢuⁱ for rational cᵢ (as [`Surd::Rat`]) at a rational u, with integers.
+fn rational_poly_at(c: &[Surd], u: &num_rational::BigRational) -> num_rational::BigRational {
+    use num_bigint::BigInt;
+    use num_integer::Integer;
+    use num_traits::{One, Zero};
+    let q: Vec<&num_rational::BigRational> = c
+        .iter()
+        .map(|x| x.as_rational().expect("a rational coefficient"))
+        .collect();
+    if q.is_empty() {
+        return num_rational::BigRational::zero();
+    }
+    let l = q.iter().fold(BigInt::one(), |l, x| l.lcm(x.denom()));
+    let (n, d) = (u.numer(), u.denom());
+    // After the step of j: acc = Σ_{i ≥ j} âᵢ n^(i−j) d^(i−j)·… = d^(k−j)·(Σ_{i≥j} âᵢ u^(i−j)),
+    // dp = d^(k−j+1).
+    let mut acc = BigInt::zero();
+    let mut dp = BigInt::one();
+    for x in q.iter().rev() {
+        let a = (*x * &num_rational::BigRational::from_integer(l.clone())).to_integer();
+        acc = acc * n + a * &dp;
+        dp *= d;
+    }
+    // dp = d^(k+1) now; the value is acc/(L·d^k).
+    let den = l * (dp / d);
+    num_rational::BigRational::new(acc, den)
 }

@@ -2,11 +2,14 @@
 //! E_R(n,m)² as a reduced rational function of u, its global minimisers,
 //! the angles at which a failure set loses rank, and the float cross-check.
 
-use super::accuracy::{gram_parts, GramRing};
+use super::accuracy::gram_parts;
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
 use crate::algebra::budget::WorkMeter;
+use crate::algebra::f64_interval::F64Interval;
+use crate::algebra::tower_eval::{poly_at_rational, poly_enclosure_at_rational};
 use crate::algebra::tower_int::IntElem;
+use crate::algebra::tower_mod::TowerModP;
 use crate::algebra::AlgebraError;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
@@ -34,7 +37,8 @@ pub struct SingularAngle {
 pub struct FloatCheck {
     /// How many angles were compared.
     pub points: usize,
-    /// The largest relative difference seen.
+    /// The largest relative difference seen (where the closed form was enclosed in f64
+    /// intervals rather than evaluated exactly, an upper bound of it: |mid − e| + radius).
     pub max_rel_diff: f64,
     /// The largest tolerance it had to meet (the κ-scaled bound of the SVD route, at
     /// least [`FLOAT_TOLERANCE`]).
@@ -150,15 +154,58 @@ impl TowerForm {
         }
     }
 
+    /// A rigorous enclosure of the form at the rational point (s, c), u = s², without
+    /// tower arithmetic: each numerator and denominator at u by
+    /// [`poly_enclosure_at_rational`] (exact over Q, rounded once per coordinate), the
+    /// quotients and a₀ + a₁s + a₂c + a₃sc in outward-rounded intervals. `None` for a number (exact: one rounding) or where a
+    /// value lies outside the normal f64 range or a denominator's enclosure holds 0.
+    pub fn enclose_at(&self, s: &Q, c: &Q) -> Option<F64Interval> {
+        let u = (s.clone() * s).0;
+        let at = |f: &RatFunc<Surd>| -> Option<F64Interval> {
+            poly_enclosure_at_rational(f.numer(), &u)?
+                .div(&poly_enclosure_at_rational(f.denom(), &u)?)
+        };
+        let (si, ci) = (F64Interval::enclose(s)?, F64Interval::enclose(c)?);
+        let value = match self {
+            TowerForm::Value(_) => return None,
+            TowerForm::Even(f) => at(f)?,
+            TowerForm::Alpha(a) => {
+                let mut v = F64Interval::point(0.0);
+                for (k, f) in a.parts().iter().enumerate() {
+                    if f.is_zero() {
+                        continue;
+                    }
+                    let mut p = at(f)?;
+                    if k == 1 || k == 3 {
+                        p = p.mul(&si);
+                    }
+                    if k == 2 || k == 3 {
+                        p = p.mul(&ci);
+                    }
+                    v = v.add(&p);
+                }
+                v
+            }
+        };
+        value.is_finite().then_some(value)
+    }
+
     /// The exact value at a rational point (s, c) of the circle, for the
     /// float cross-check.
     pub fn eval_exact(&self, s: &Q, c: &Q) -> crate::algebra::Result<Surd> {
+        // Each polynomial at the rational u with integers (tower_eval::poly_at_rational).
+        let u = (s.clone() * s).0;
+        let at = |f: &RatFunc<Surd>| -> crate::algebra::Result<Surd> {
+            poly_at_rational(f.numer(), &u).div(&poly_at_rational(f.denom(), &u))
+        };
         let (s, c) = (Surd::Rat(s.0.clone()), Surd::Rat(c.0.clone()));
-        let u = s.clone() * &s;
         Ok(match self {
             TowerForm::Value(v) => v.clone(),
-            TowerForm::Even(f) => f.eval(&u)?,
-            TowerForm::Alpha(a) => a.eval_at(&s, &c)?,
+            TowerForm::Even(f) => at(f)?,
+            TowerForm::Alpha(a) => {
+                let p = a.parts();
+                at(&p[0])? + &(at(&p[1])? * &s) + &(at(&p[2])? * &c) + &(at(&p[3])? * &s * &c)
+            }
         })
     }
 }
@@ -370,6 +417,7 @@ fn by_failures_of(
             // angles and one fraction: their numerators are added first.
             let mut groups: Vec<(AlphaPoly<Surd>, AlphaPoly<Surd>, Vec<RealAlg>)> = Vec::new();
             let mut by_image: std::collections::HashMap<u64, Vec<usize>> = Default::default();
+            let fixed_rows = rows_without_alpha(arr);
             for failed in combinations(n, m) {
                 let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
                 if det.is_zero() {
@@ -389,7 +437,7 @@ fn by_failures_of(
                         g
                     }
                     None => {
-                        let zeros = if parametric {
+                        let zeros = if parametric && !fixed_triple_spans(&fixed_rows, &failed) {
                             quadrant_zeros(&det)?
                         } else {
                             Vec::new()
@@ -404,13 +452,29 @@ fn by_failures_of(
             // Each part of the α-field sum over the lcm of its denominators
             // (RatFunc::sum: one gcd per small denominator, one reduction).
             let mut parts: [Vec<RatFunc<Surd>>; 4] = Default::default();
+            let modp = TowerModP::new(&arr.tower);
             for (det, tr, _) in groups {
-                let t = tr.to_frac() * &det.to_frac().inv()?;
-                for (k, p) in t.parts().iter().enumerate() {
-                    parts[k].push(p.clone());
+                for (k, p) in alpha_quotient(&tr, &det, modp.as_ref())?
+                    .into_iter()
+                    .enumerate()
+                {
+                    parts[k].push(p);
                 }
             }
-            let [a0, a1, a2, a3] = parts.map(RatFunc::sum);
+            // Denominators proved coprime modulo a prime are added without a gcd
+            // (RatFunc::sum_coprime); the rest over the lcm of their denominators.
+            let coprime =
+                |f: &Poly<Surd>, g: &Poly<Surd>| modp.as_ref().is_some_and(|m| m.coprime(f, g));
+            let [a0, a1, a2, a3] = parts.map(|terms| {
+                RatFunc::sum_coprime_with(
+                    terms,
+                    |d| match &modp {
+                        Some(mp) => mp.coprime_classes(d),
+                        None => vec![0; d.len()],
+                    },
+                    &coprime,
+                )
+            });
             Alpha::new(a0?, a1?, a2?, a3?)
         }
     };
@@ -489,11 +553,16 @@ fn by_failures_of(
         })),
         _ => None,
     };
+    // Over the tower the exact value at each angle costs a tower division: the form is
+    // enclosed in outward-rounded f64 intervals instead (TowerForm::enclose_at), the
+    // exact value computed only where the enclosure cannot decide the comparison.
+    let enclosed = er2_tower.as_ref().filter(|_| with_float);
     let float = match exact.filter(|_| with_float) {
         Some(exact) => Some(float_check(
             arr,
             m,
             &*exact,
+            enclosed,
             &singular,
             w.map(|w| w.sigma_f64),
         )?),
@@ -511,6 +580,76 @@ fn by_failures_of(
         singular,
         float,
     })
+}
+
+/// tr/det in the α-field, part by part in lowest terms, from polynomials: with
+/// x̄ = det(c → −c), y = det·x̄ (free of c) and, when y depends on s, ȳ = y(s → −s),
+/// 1/det = x̄/y or x̄ȳ/(yȳ), so tr/det = P/N with P = tr·x̄(·ȳ) in K\[u]\[s, c] and
+/// N = y (or yȳ) in K\[u], no gcd on the way. Each part Pₖ/N is reduced by
+/// [`RatFunc::new_coprime`]: no gcd where `modp` proves Pₖ and N coprime.
+fn alpha_quotient(
+    tr: &AlphaPoly<Surd>,
+    det: &AlphaPoly<Surd>,
+    modp: Option<&TowerModP>,
+) -> crate::algebra::Result<[RatFunc<Surd>; 4]> {
+    let xc = det.flip_c();
+    let y = det.clone() * &xc;
+    let (p, n) = if y.parts()[1].is_zero() {
+        (tr.clone() * &xc, y.parts()[0].clone())
+    } else {
+        let ys = y.flip_s();
+        let n = (y * &ys).parts()[0].clone();
+        (tr.clone() * &xc * &ys, n)
+    };
+    let [a0, a1, a2, a3] = p.parts().clone();
+    let q = |a: Poly<Surd>| {
+        RatFunc::new_coprime(a, n.clone(), |f, g| modp.is_some_and(|m| m.coprime(f, g)))
+    };
+    Ok([q(a0)?, q(a1)?, q(a2)?, q(a3)?])
+}
+
+/// The rows of H that do not depend on α, by index, as tower numbers.
+fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
+    (0..arr.n())
+        .filter_map(|i| {
+            let e = |j: usize| {
+                arr.h
+                    .get(i, j)
+                    .to_even()
+                    .filter(|p| p.is_constant())
+                    .map(|p| p.coeff(0))
+            };
+            Some((i, [e(0)?, e(1)?, e(2)?]))
+        })
+        .collect()
+}
+
+/// Whether three kept rows that do not depend on α are independent: then
+/// det G_S = Σ_T (∏_{j∈T} wⱼ) det(H_T)² over the triples T of kept rows (Cauchy–Binet,
+/// every weight wⱼ > 0 and every term ≥ 0 for real α) is at least the term of that
+/// triple, a positive constant, so G_S has rank 3 at every angle and its determinant
+/// no zero in (0°, 90°) to seek.
+fn fixed_triple_spans(rows: &[(usize, [Surd; 3])], failed: &[usize]) -> bool {
+    let kept: Vec<&[Surd; 3]> = rows
+        .iter()
+        .filter(|(i, _)| !failed.contains(i))
+        .map(|(_, r)| r)
+        .collect();
+    let det3 = |a: &[Surd; 3], b: &[Surd; 3], c: &[Surd; 3]| {
+        let minor = |x: usize, y: usize| b[x].clone() * &c[y] - &(b[y].clone() * &c[x]);
+        a[0].clone() * &minor(1, 2) - &(a[1].clone() * &minor(0, 2))
+            + &(a[2].clone() * &minor(0, 1))
+    };
+    for i in 0..kept.len() {
+        for j in i + 1..kept.len() {
+            for k in j + 1..kept.len() {
+                if !det3(kept[i], kept[j], kept[k]).is_zero() {
+                    return true;
+                }
+            }
+        }
+    }
+    false
 }
 
 /// Records that the set `failed` loses rank at the angles `zeros` (the
@@ -561,6 +700,7 @@ fn float_check(
     arr: &SensorArray,
     m: usize,
     exact: &dyn Fn(&Q, &Q) -> crate::algebra::Result<f64>,
+    enclosed: Option<&TowerForm>,
     singular: &[SingularAngle],
     sigma: Option<&[f64]>,
 ) -> Result<FloatCheck> {
@@ -624,7 +764,18 @@ fn float_check(
             continue;
         }
         let Some(er) = fl.e_r else { continue };
-        let x = exact(&s, &c).unwrap_or(f64::INFINITY);
+        let e2 = er * er;
+        // The enclosure first: it decides when it is narrower than the gap between
+        // the float value and either side of the tolerance band.
+        let mut decided = None;
+        let x = match enclosed.and_then(|e| e.enclose_at(&s, &c)) {
+            Some(iv) if iv.mid().is_normal() => {
+                let (mid, rad) = (iv.mid(), iv.radius());
+                decided = Some((mid, rad));
+                mid
+            }
+            _ => exact(&s, &c).unwrap_or(f64::INFINITY),
+        };
         if !x.is_normal() {
             skipped = Some(format!(
                 "E_R({},{m})² = {x:e} in f64: the exact value lies outside the normal f64 range",
@@ -646,7 +797,30 @@ fn float_check(
         };
         let tol = FLOAT_TOLERANCE.max(svd + (fl.sets.len() as f64 + 4.0) * f64::EPSILON);
         tolerance = tolerance.max(tol);
-        let rel = (x - er * er).abs() / (er * er).abs().max(f64::MIN_POSITIVE);
+        let scale = e2.abs().max(f64::MIN_POSITIVE);
+        let (x, rel) = match decided {
+            // Every value of the enclosure within the band, or every one outside it:
+            // the exact value is too (|x − e| ≤ |mid − e| + rad, ≥ |mid − e| − rad).
+            Some((mid, rad)) if (mid - e2).abs() + rad <= tol * scale => {
+                (mid, ((mid - e2).abs() + rad) / scale)
+            }
+            Some((mid, rad)) if (mid - e2).abs() - rad > tol * scale => {
+                (mid, ((mid - e2).abs() - rad) / scale)
+            }
+            // Undecided: the exact value, rounded once.
+            Some(_) => {
+                let x = exact(&s, &c).unwrap_or(f64::INFINITY);
+                if !x.is_normal() {
+                    skipped = Some(format!(
+                        "E_R({},{m})² = {x:e} in f64: the exact value lies outside the normal f64 range",
+                        arr.n()
+                    ));
+                    continue;
+                }
+                (x, (x - e2).abs() / scale)
+            }
+            None => (x, (x - e2).abs() / scale),
+        };
         worst = worst.max(rel);
         points += 1;
         if rel > tol {

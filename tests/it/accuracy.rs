@@ -893,3 +893,63 @@ fn paper_systems_respect_the_pejsa_bound_at_the_optimum() {
         }
     }
 }
+
+/// The α-field sum of the report (each tr/det from polynomials, denominators proved
+/// coprime modulo a prime added without a gcd) is the closed form of the one-by-one
+/// route: tr adj G_S/det G_S of every set as an α-field element, added with `+`,
+/// on the arrays where that route finishes (the paper's skewed systems, 6S and 5S as
+/// files, and the weighted tower family).
+#[test]
+fn the_fast_alpha_sum_is_the_one_by_one_sum() {
+    use redimu::analyses::accuracy_report::{
+        accuracy_weighted, weighted_gram_parts, TowerForm, Weights,
+    };
+    use redimu::array::failure_sets::survivors;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/");
+    let mut cases = Vec::new();
+    for name in SKEWED_NAMES {
+        cases.push((system(name).unwrap(), None));
+    }
+    for file in ["6S.toml", "5S.toml", "tower_family.toml"] {
+        let u = redimu::array::file::read(std::path::Path::new(&format!("{dir}{file}"))).unwrap();
+        let e = u.exact.expect("an exact file");
+        cases.push((e.array, Some((e.weights, u.sigma_f64))));
+    }
+    for (arr, w) in &cases {
+        let weights = w.as_ref().map(|(g, s)| Weights {
+            gram: g,
+            sigma_f64: s,
+        });
+        let rep = accuracy_weighted(arr, weights).unwrap();
+        let n = arr.n();
+        for b in &rep.by_failures {
+            let mut sum = redimu::algebra::Alpha::<Surd>::zero();
+            let mut spans = true;
+            for failed in combinations(n, b.m) {
+                let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), weights);
+                if det.is_zero() {
+                    spans = false;
+                    break;
+                }
+                sum = sum + &(adj.trace().to_frac() * &det.to_frac().inv().unwrap());
+            }
+            if !spans {
+                assert!(b.er2.is_none() && b.er2_tower.is_none());
+                continue;
+            }
+            let mean = sum
+                .div(&redimu::algebra::Alpha::from_int(b.sets as i64))
+                .unwrap();
+            match TowerForm::classify(mean) {
+                Ok(f) => assert_eq!(b.er2.as_ref(), Some(&f), "{} m = {}", arr.name, b.m),
+                Err(t) => assert_eq!(
+                    b.er2_tower.as_ref().map(|x| x.text.clone()),
+                    Some(t.fmt_u()),
+                    "{} m = {}",
+                    arr.name,
+                    b.m
+                ),
+            }
+        }
+    }
+}
