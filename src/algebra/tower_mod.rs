@@ -10,7 +10,7 @@
 //! homomorphism on the P-integral elements ([`TowerModP::image`], `None` where a
 //! denominator is divisible by p).
 //!
-//! **Coprimality.** For monic f, g ∈ K[u] with P-integral coefficients, a monic common
+//! **Coprimality.** For monic f, g ∈ K\[u\] with P-integral coefficients, a monic common
 //! factor h of positive degree has P-integral coefficients (symmetric functions of
 //! roots of f, integral over the integrally closed local ring O_P), so φ(h), monic of
 //! the same degree, divides φ(f) and φ(g). Hence gcd(φ(f), φ(g)) = 1 over F_p proves
