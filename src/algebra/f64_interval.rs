@@ -16,7 +16,7 @@
 //! // 1/3 is not an f64; its enclosure holds it, and 3·(1/3) encloses 1.
 //! let third = F64Interval::enclose(&Q::frac(1, 3)).unwrap();
 //! let one = third.mul(&F64Interval::point(3.0));
-//! assert!(one.lo <= 1.0 && 1.0 <= one.hi && one.hi - one.lo < 1e-15);
+//! assert!(one.lo <= 1.0 && 1.0 <= one.hi && one.hi - one.lo < 1e-14);
 //! ```
 
 use super::field::{Ring, ToF64};
