@@ -35,19 +35,70 @@ fn random_poly(rng: &mut rand_pcg::Pcg64Mcg, degree: usize, bits: u64) -> Poly<Q
 }
 
 /// The whole exact accuracy report of each array file named, with a meter that does
-/// not refuse: its time and what it charged.
+/// not refuse: its time and what it charged; then, per m, the time of the minimiser
+/// alone by the exact route (every value exact) and by the enclosure route (every
+/// value enclosed), and the critical points.
 fn files(paths: &[String]) {
     println!("| file | time (s) | bits of sums | charged (work units) |");
     println!("|---|---|---|---|");
+    let mut per_m = Vec::new();
     for p in paths {
         let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
         let mut meter = WorkMeter::unlimited();
         let t = Instant::now();
-        redimu::analyses::analyze::exact_accuracy_metered(&arr, &mut meter).expect("a report");
+        let report =
+            redimu::analyses::analyze::exact_accuracy_metered(&arr, &mut meter).expect("a report");
         let (sums, work) = meter.charged();
         println!(
             "| {p} | {:.3} | {sums} | {work} |",
             t.elapsed().as_secs_f64()
+        );
+        for b in report.iter().flat_map(|r| r.by_failures.iter()) {
+            if let Some(f) = &b.er2 {
+                per_m.push((p.clone(), b.m, f.clone()));
+            }
+        }
+    }
+    println!();
+    println!("| file | m | degree | bits of f | critical points | exact route (s) | enclosure route (s) |");
+    println!("|---|---|---|---|---|---|---|");
+    for (p, m, f) in per_m {
+        let z = ratfunc_q_size(&f);
+        if z.degree == 0 {
+            continue;
+        }
+        let skip = std::env::var("BUDGET_GRID_EXACT_UP_TO")
+            .ok()
+            .and_then(|s| s.parse::<usize>().ok())
+            .is_some_and(|d| z.degree > d);
+        let t = Instant::now();
+        let exact = if skip {
+            None
+        } else {
+            let mm = minimize_unit_with(&f, &mut |_| Ok(())).expect("a minimum");
+            if let Some(v) = &mm.min_value {
+                v.sqrt().expect("a square root");
+            }
+            Some(mm.critical.len())
+        };
+        let te = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let enc = minimize_unit_with(&f, &mut |_| {
+            Err(redimu::algebra::AlgebraError::Domain {
+                message: "enclose".into(),
+            })
+        });
+        let tc = t.elapsed().as_secs_f64();
+        let enc = match enc {
+            Ok(_) => format!("{tc:.3}"),
+            Err(_) => format!("{tc:.3} (not separated)"),
+        };
+        println!(
+            "| {p} | {m} | {} | {} | {} | {} | {enc} |",
+            z.degree,
+            z.bits,
+            exact.map_or("–".to_string(), |c| c.to_string()),
+            exact.map_or("not run".to_string(), |_| format!("{te:.3}"))
         );
     }
 }

@@ -118,6 +118,75 @@ fn simplest_positive(lo: &BigRational, hi: &BigRational) -> BigRational {
     BigRational::new(num, den)
 }
 
+/// Narrows the isolating interval `iv` of the root of the square-free `sf` (integer
+/// coefficients `ints`) to width ≤ `w`, for the approximations of [`RealAlg::reduce`]:
+/// Newton steps on dyadic points, y = x − p(x)/p′(x) rounded to 2^−K with K doubling,
+/// each kept only when p changes sign across [y − 2⁸/2^K, y + 2⁸/2^K] inside the
+/// current interval (then that interval isolates the same root); otherwise four steps
+/// of bisection ([`Poly::refine`]). Quadratic convergence near a simple root replaces
+/// about one exact evaluation per bit by one per doubling.
+fn refine_newton(
+    sf: &Poly<Q>,
+    ints: &[BigInt],
+    iv: &RootInterval,
+    w: &BigRational,
+) -> RootInterval {
+    use super::descartes::scaled_at_dyadic;
+    let dints: Vec<BigInt> = ints
+        .iter()
+        .enumerate()
+        .skip(1)
+        .map(|(i, c)| c * BigInt::from(i))
+        .collect();
+    let mut iv = iv.clone();
+    let slack = 8usize;
+    while !iv.is_exact() && iv.width() > *w {
+        // k: the precision of the current width, 2^−k ≤ width.
+        let width = iv.width();
+        let k = (width.denom().bits() as i64 - width.numer().bits() as i64 + 2).max(1) as usize;
+        let big_k = 2 * k + slack;
+        let mid = (&iv.lo + &iv.hi) / rat(BigInt::from(2));
+        let a = (&mid * rat(BigInt::one() << k)).floor().to_integer();
+        let pv = scaled_at_dyadic(ints, &a, k);
+        let dv = scaled_at_dyadic(&dints, &a, k);
+        let mut done = false;
+        if !dv.is_zero() {
+            // x = a/2^k; p(x) = pv/2^(kn), p′(x) = dv/2^(k(n−1)): p/p′ = pv/(dv·2^k), and
+            // y·2^K = a·2^(K−k) − pv·2^(K−k)/dv.
+            let y = (&a << (big_k - k)) - ((&pv << (big_k - k)).div_floor(&dv));
+            let s = BigInt::one() << slack;
+            let (ylo, yhi) = (&y - &s, &y + &s);
+            let lo = BigRational::new(ylo.clone(), BigInt::one() << big_k);
+            let hi = BigRational::new(yhi.clone(), BigInt::one() << big_k);
+            if lo > iv.lo && hi < iv.hi {
+                let (sl, sh) = (
+                    scaled_at_dyadic(ints, &ylo, big_k).signum(),
+                    scaled_at_dyadic(ints, &yhi, big_k).signum(),
+                );
+                if sl.is_zero() {
+                    return RootInterval {
+                        lo: lo.clone(),
+                        hi: lo,
+                    };
+                }
+                if sh.is_zero() {
+                    return RootInterval { lo: hi.clone(), hi };
+                }
+                if sl != sh {
+                    iv = RootInterval { lo, hi };
+                    done = true;
+                }
+            }
+        }
+        if !done {
+            let w16 = iv.width() / rat(BigInt::from(16));
+            let target = if w16 > *w { w16 } else { w.clone() };
+            iv = sf.refine(&iv, &target);
+        }
+    }
+    iv
+}
+
 /// What [`RealAlg::reduce`] learns about each root of one square-free
 /// polynomial, computed once for all its roots.
 pub(crate) struct RootCache {
@@ -214,6 +283,44 @@ impl RealAlg {
         let cache = RootCache::new(ivs.len());
         Ok(keep
             .into_iter()
+            .map(|i| RealAlg::reduce(&sf, &ivs, i, &cache))
+            .collect())
+    }
+
+    /// Every distinct real root of `p` in the open interval (0, 1), increasing: the
+    /// minimiser's critical points. Isolated by Descartes' rule of signs
+    /// ([`super::descartes`]) on the primitive integer square-free part (`p` itself when
+    /// a prime proves it square-free, [`super::modular::squarefree_mod_p`], else Yun's
+    /// part), every real root isolated so, and the roots inside reduced as
+    /// [`Self::roots_between`] reduces them.
+    ///
+    /// ```
+    /// use redimu::algebra::{Poly, Q, RealAlg};
+    /// // (3u − 1)(5u² − 5u + 1)(u − 2): 1/3 and (5 ± √5)/10 in (0, 1)
+    /// let p = Poly::<Q>::from_ints(&[-1, 3]) * &Poly::from_ints(&[1, -5, 5]) * &Poly::from_ints(&[-2, 1]);
+    /// let r = RealAlg::unit_roots(&p).unwrap();
+    /// let s: Vec<String> = r.iter().map(|x| x.to_string()).collect();
+    /// assert_eq!(s, ["(5 - sqrt(5))/10", "1/3", "(5 + sqrt(5))/10"]);
+    /// ```
+    pub fn unit_roots(p: &Poly<Q>) -> Result<Vec<RealAlg>> {
+        if p.is_constant() {
+            return Err(AlgebraError::ConstantPolynomial);
+        }
+        let whole = primitive_integer(p);
+        let ints = if super::modular::squarefree_mod_p(&whole) {
+            whole
+        } else {
+            primitive_integer(&p.squarefree_part())
+        };
+        let sf = int_poly(&ints);
+        let ivs = super::descartes::real_roots(&ints);
+        let (zero, one) = (BigRational::zero(), BigRational::one());
+        let inside = |iv: &RootInterval| {
+            iv.lo >= zero && iv.hi <= one && !(iv.is_exact() && (iv.lo == zero || iv.lo == one))
+        };
+        let cache = RootCache::new(ivs.len());
+        Ok((0..ivs.len())
+            .filter(|&i| inside(&ivs[i]))
             .map(|i| RealAlg::reduce(&sf, &ivs, i, &cache))
             .collect())
     }
@@ -337,7 +444,7 @@ impl RealAlg {
             }
             cache.rational[j]
                 .get_or_init(|| {
-                    let r = sf.refine(&ivs[j], &fine);
+                    let r = refine_newton(sf, &ints, &ivs[j], &fine);
                     if r.is_exact() {
                         return Some(r.lo);
                     }
@@ -360,13 +467,22 @@ impl RealAlg {
         let approx = |j: usize| {
             cache.approx[j]
                 .get_or_init(|| {
-                    let r = sf.refine(&ivs[j], &eps);
+                    let r = refine_newton(sf, &ints, &ivs[j], &eps);
                     (&r.lo + &r.hi) / rat(BigInt::from(2))
                 })
                 .clone()
         };
         let theta = approx(i);
         let lcq = rat(lc.clone());
+        let sf_at: Vec<BigInt> = [2i64, 3]
+            .iter()
+            .map(|&t| {
+                let t = BigInt::from(t);
+                ints.iter()
+                    .rev()
+                    .fold(BigInt::zero(), |acc, c| acc * &t + c)
+            })
+            .collect();
         let mut rest = sf.clone();
         for j in 0..ivs.len() {
             if j == i {
@@ -382,8 +498,20 @@ impl RealAlg {
             let z = approx(j);
             let b = ((&theta + &z) * &lcq).round().to_integer();
             let c = (&theta * &z * &lcq).round().to_integer();
+            // A primitive integer factor q of the integer sf has q(t) | sf(t) at every
+            // integer t (Gauss): two integer tests spare most exact divisions.
+            let g = c.gcd(&b).gcd(&lc);
+            let prim = [&c / &g, -&b / &g, &lc / &g];
+            let at = |t: i64| {
+                let t = BigInt::from(t);
+                (&prim[2] * &t + &prim[1]) * &t + &prim[0]
+            };
+            let passes = [(2i64, &sf_at[0]), (3, &sf_at[1])].iter().all(|(t, v)| {
+                let q = at(*t);
+                q.is_zero() || (*v % &q).is_zero()
+            });
             let cand = int_poly(&[c, -b, lc.clone()]);
-            if sf.divrem(&cand).map(|(_, r)| r.is_zero()).unwrap_or(false) {
+            if passes && sf.divrem(&cand).map(|(_, r)| r.is_zero()).unwrap_or(false) {
                 let quad = cand.monic();
                 if quad.sign_at(&iv.lo) * quad.sign_at(&iv.hi) < 0 {
                     return RealAlg {

@@ -77,9 +77,9 @@ fn work_over(what: String, limit: u64, unit: &str) -> String {
 /// minimiser and of a square root, from the sizes it is about to work on, and
 /// refused past [`MAX_ALGEBRAIC_WORK`]:
 /// * the roots of the numerator of f′ (degree D ≤ 2d − 1 and B ≤ 2b + 2·log₂(d + 1)
-///   bits for f of degree d with b-bit coefficients; their Sturm chain, isolation and
-///   the search for factors of degree 1 and 2, which bisects to about 2B bits):
-///   B²·D³ / 1.2·10⁶ ([`Self::check_minimizer`]);
+///   bits for f of degree d with b-bit coefficients; their isolation by Descartes' rule and
+///   the search for factors of degree 1 and 2, which refines to about 2B bits):
+///   B²·D³ / 1.5·10⁷ ([`Self::check_minimizer`], [`MINIMIZER_DIVISOR`]);
 /// * f(θ) at each critical point θ of degree k, for f with b-bit coefficients (k + 1
 ///   resultants and the roots of a polynomial of degree k with about k·b-bit
 ///   coefficients): b^1.75·k⁵ / 1.25·10⁵ ([`Self::check_value_at`]);
@@ -220,7 +220,7 @@ impl WorkMeter {
         )
     }
     /// Charges the roots of the numerator of f′, before the critical points of
-    /// E_R² = `f`(u) are sought: B²·D³ / 1.2·10⁶, with the sizes of N′D − ND′ for
+    /// E_R² = `f`(u) are sought: B²·D³ / [`MINIMIZER_DIVISOR`], with the sizes of N′D − ND′ for
     /// f = N/D of degree d and b-bit coefficients bounded without computing it
     /// (D = 2d − 1, B = 2b + 2·log₂(d + 1)).
     pub fn check_minimizer(&mut self, f: &RatFunc<super::Q>) -> std::result::Result<(), String> {
@@ -231,7 +231,7 @@ impl WorkMeter {
         let d = (2 * z.degree - 1) as f64;
         let b = 2.0 * z.bits as f64 + 2.0 * ((z.degree + 1) as f64).log2().ceil();
         self.add_algebraic(
-            b * b * d * d * d / 1.2e6,
+            b * b * d * d * d / MINIMIZER_DIVISOR,
             format!(
                 "the exact E_R²(u) has degree {} and {}-bit coefficients",
                 z.degree, z.bits
@@ -239,7 +239,8 @@ impl WorkMeter {
         )
     }
     /// Charges f(θ) at a critical point θ of degree k: b^1.75·k⁵ / 1.25·10⁵ for `f`
-    /// with b-bit coefficients.
+    /// with b-bit coefficients. A refusal charges nothing: the minimiser then encloses
+    /// f(θ) instead ([`crate::analyses::minimize`]).
     pub fn check_value_at(
         &mut self,
         f: &RatFunc<super::Q>,
@@ -250,24 +251,39 @@ impl WorkMeter {
         if k <= 1 {
             return Ok(());
         }
-        self.add_algebraic(
+        self.try_algebraic(
             b.powf(1.75) * (k as f64).powi(5) / 1.25e5,
             format!("E_R²(u) with {b}-bit coefficients at a critical point of degree {k}"),
         )
     }
-    /// Charges √v: β²·(2k)³ / 7.7·10⁵ for v of degree k with β-bit coefficients.
+    /// Charges √v: β²·(2k)³ / 7.7·10⁵ for v of degree k with β-bit coefficients. A
+    /// refusal charges nothing: the report then encloses √v instead.
     pub fn check_sqrt(&mut self, v: &super::RealAlg) -> std::result::Result<(), String> {
         let k = v.degree();
         if k <= 1 {
             return Ok(());
         }
         let beta = q_poly_size(v.poly()).bits;
-        self.add_algebraic(
+        self.try_algebraic(
             sqrt_model(beta as f64, k as f64),
             format!("the square root of a number of degree {k} with {beta}-bit coefficients"),
         )
     }
+    /// [`Self::add_algebraic`] when it stays within the budget; otherwise nothing is
+    /// charged and no refusal is recorded (the caller takes a cheaper route).
+    fn try_algebraic(&mut self, work: f64, what: String) -> std::result::Result<(), String> {
+        let mut trial = self.clone();
+        trial.add_algebraic(work, what)?;
+        *self = trial;
+        Ok(())
+    }
 }
+
+/// The divisor of [`WorkMeter::check_minimizer`]'s model B²·D³: fitted to the
+/// Descartes isolation and the reduction of the critical points of
+/// `tests/data/families/6S_tetra.toml` (m = 3 … 6; `docs/robustness.md`); it was
+/// 1.2·10⁶ for the Sturm isolation.
+pub const MINIMIZER_DIVISOR: f64 = 1.5e7;
 
 /// The model of √v: β²·(2k)³ / 7.7·10⁵ work units.
 fn sqrt_model(beta: f64, k: f64) -> f64 {

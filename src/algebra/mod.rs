@@ -4,6 +4,7 @@
 //! * [`rational`]: [`Q`] (and f64 as an inexact ring);
 //! * [`tower`]: real quadratic towers [`Tower`] and their elements [`Surd`];
 //! * [`poly`], [`roots`]: polynomials, gcd, square-free parts, Sturm isolation;
+//! * [`descartes`]: roots of integer polynomials by Descartes' rule and bisection;
 //! * [`ratfunc`]: rational functions in lowest terms;
 //! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
 //! * [`alpha_zeros`]: where α-ring elements vanish for α in (0°, 90°), alone
@@ -23,6 +24,7 @@ pub mod algebraic_eval;
 pub mod alpha;
 pub mod alpha_zeros;
 pub mod budget;
+pub mod descartes;
 pub mod error;
 pub mod expr;
 pub mod field;

@@ -67,6 +67,44 @@ pub fn no_small_factors(c: &[BigInt]) -> NoSmallFactors {
     out
 }
 
+/// Whether primes prove the integer polynomial `c` (lowest degree first, nonzero
+/// leading coefficient, degree ≥ 1) square-free over Q: if g² divides f over Z and
+/// p ∤ lc(f), then (g mod p)² divides f mod p, of degree ≥ 1, so gcd(f, f′) ≠ 1 over
+/// F_p; one prime with gcd(f mod p, f′ mod p) = 1 is a proof. Tries 8 primes; `false`
+/// proves nothing.
+pub fn squarefree_mod_p(c: &[BigInt]) -> bool {
+    if c.len() < 2 {
+        return false;
+    }
+    let mut tried = 0;
+    let mut p = FIRST_PRIME;
+    while tried < 8 {
+        if is_prime(p) {
+            let f: Vec<u64> = c.iter().map(|x| residue(x, p)).collect();
+            if f[f.len() - 1] != 0 && (c.len() as u64 - 1) % p != 0 {
+                tried += 1;
+                let df: Vec<u64> = f
+                    .iter()
+                    .enumerate()
+                    .skip(1)
+                    .map(|(i, &a)| (i as u64 % p) * a % p)
+                    .collect();
+                let (mut a, mut b) = (monic(f, p), trim(df));
+                while !b.is_empty() {
+                    let r = rem(a, &monic(b.clone(), p), p);
+                    a = b;
+                    b = r;
+                }
+                if a.len() == 1 {
+                    return true;
+                }
+            }
+        }
+        p += 2;
+    }
+    false
+}
+
 fn residue(x: &BigInt, p: u64) -> u64 {
     let r = x.mod_floor(&BigInt::from(p));
     r.to_u64().unwrap_or(0)
@@ -184,5 +222,12 @@ mod tests {
         // (2x − 1)(x³ − 2): a rational root.
         let c = no_small_factors(&ints(&[2, -4, 0, -1, 2]));
         assert!(!c.linear && !c.quadratic);
+    }
+
+    #[test]
+    fn square_free_only_when_proved() {
+        // x³ − 2 is square-free; (x − 1)²(x + 2) = x³ − 3x + 2 is not.
+        assert!(squarefree_mod_p(&ints(&[-2, 0, 0, 1])));
+        assert!(!squarefree_mod_p(&ints(&[2, -3, 0, 1])));
     }
 }

@@ -6,6 +6,8 @@ use super::accuracy::{gram_parts, GramRing};
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
 use crate::algebra::budget::WorkMeter;
+use crate::algebra::interval::Interval;
+use crate::algebra::rational::rational_to_f64;
 use crate::algebra::tower_int::IntElem;
 use crate::algebra::AlgebraError;
 use crate::algebra::{
@@ -16,6 +18,8 @@ use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::array::SensorArray;
 use crate::error::{Error, Result};
 use crate::numeric;
+use num_rational::BigRational;
+use num_traits::Signed;
 use std::cmp::Ordering;
 
 /// An angle in (0°, 90°) where some failure sets lose rank.
@@ -66,6 +70,10 @@ pub struct ByFailures {
     pub minimum_skipped: Option<String>,
     /// min E_R = √(min E_R²), or the constant E_R.
     pub min_er: Option<RealAlg>,
+    /// When min E_R is not exact (its minimiser past the work budget of exact values):
+    /// a rigorous enclosure of it, with the f64 E_R at the minimiser beside it
+    /// ([`MinimumEnclosure`]).
+    pub min_er_enclosure: Option<MinimumEnclosure>,
     /// Angles where some failure set of this size loses rank.
     pub singular: Vec<SingularAngle>,
     /// The float cross-check.
@@ -425,32 +433,44 @@ fn by_failures_of(
         (None, None)
     };
     let mut minimum_skipped = None;
+    let mut min_er_enclosure = None;
     let (minimum, min_er) = match (&er2, &er2_tower) {
         (Some(f), _) => {
             meter
                 .check_minimizer(f)
                 .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+            let mut refused = None;
             let found = minimize_unit_with(f, &mut |r| {
-                meter
-                    .check_value_at(f, r)
-                    .map_err(|message| AlgebraError::Domain { message })
+                meter.check_value_at(f, r).map_err(|message| {
+                    refused.get_or_insert(message.clone());
+                    AlgebraError::Domain { message }
+                })
             });
             let mm = match found {
                 Ok(mm) => mm,
-                Err(e) => {
-                    return Err(match meter.refusal() {
-                        Some(why) => over_budget(arr, m, why, meter.place()),
-                        None => e.into(),
-                    })
+                Err(AlgebraError::Domain { message }) if refused.as_ref() == Some(&message) => {
+                    let why = format!(
+                        "the enclosures of two critical values of E_R²(u) do not separate (possibly equal values) and {message}"
+                    );
+                    return Err(over_budget(arr, m, &why, meter.place()));
                 }
+                Err(e) => return Err(e.into()),
             };
             let v = mm.constant.clone().or_else(|| mm.min_value.clone());
-            if let Some(v) = &v {
-                meter
-                    .check_sqrt(v)
-                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-            }
-            let min_er = v.map(|v| v.sqrt()).transpose()?;
+            let min_er = match &v {
+                // Past the budget of the square root: √ of the value's enclosure.
+                Some(v) => match meter.check_sqrt(v) {
+                    Ok(()) => Some(v.sqrt()?),
+                    Err(_) => {
+                        min_er_enclosure = Some(sqrt_enclosure(&value_enclosure(v)));
+                        None
+                    }
+                },
+                None => {
+                    min_er_enclosure = mm.min_enclosure.as_ref().map(sqrt_enclosure);
+                    None
+                }
+            };
             (Some(mm), min_er)
         }
         // Tower coefficients: minimised exactly within the work budget; past it the
@@ -499,6 +519,17 @@ fn by_failures_of(
         )?),
         None => None,
     };
+    let min_er_enclosure = match min_er_enclosure {
+        Some(er) => {
+            let at = minimum.as_ref().and_then(|mm| mm.minimizers.first());
+            let float_er = match at.filter(|_| with_float) {
+                Some(u) => float_at_minimiser(arr, m, u, &er, w.map(|w| w.sigma_f64))?,
+                None => None,
+            };
+            Some(MinimumEnclosure { er, float_er })
+        }
+        None => None,
+    };
     Ok(ByFailures {
         m,
         sets: k,
@@ -508,9 +539,73 @@ fn by_failures_of(
         minimum: if parametric { minimum } else { None },
         minimum_skipped,
         min_er,
+        min_er_enclosure,
         singular,
         float,
     })
+}
+
+/// min E_R enclosed (past the work budget of its exact value).
+#[derive(Clone, Debug)]
+pub struct MinimumEnclosure {
+    /// [lo, hi] ∋ min E_R: √ of the enclosure of min E_R² ([`Minimum::min_enclosure`]),
+    /// or of the exact minimum's isolating interval when its square root is past the budget.
+    pub er: Interval,
+    /// The float route's E_R at the minimiser (rounded to f64), checked to lie in
+    /// [`Self::er`] within the float tolerance; `None` when the float route is off.
+    pub float_er: Option<f64>,
+}
+
+/// The isolating interval of v narrowed to a relative width of 2⁻⁶⁴, as an enclosure.
+fn value_enclosure(v: &RealAlg) -> Interval {
+    let mut v = v.clone();
+    let iv = v.interval().clone();
+    let scale = iv.lo.abs().max(iv.hi.abs());
+    let w = scale / BigRational::from_integer(num_bigint::BigInt::from(1) << 64usize);
+    if w.is_positive() {
+        v.refine(&w);
+    }
+    Interval::new(v.interval().lo.clone(), v.interval().hi.clone())
+}
+
+/// [√lo, √hi] widened outward to rationals (E_R ≥ 0).
+fn sqrt_enclosure(e: &Interval) -> Interval {
+    crate::algebra::algebraic_eval::enclose_sqrt(e)
+}
+
+/// The float route's E_R at the minimiser u* (α* rounded to f64): it must lie in the
+/// enclosure `er` of min E_R within the float tolerance, or the exact and float routes
+/// disagree (exit 1). `None` when the float route cannot bound its error there.
+fn float_at_minimiser(
+    arr: &SensorArray,
+    m: usize,
+    u: &RealAlg,
+    er: &Interval,
+    sigma: Option<&[f64]>,
+) -> Result<Option<f64>> {
+    let opts = numeric::LstsqOptions {
+        sigma,
+        ..Default::default()
+    };
+    let alpha = alpha_deg(u);
+    let fl = numeric::failures(&arr.h_f64(alpha.to_radians()), m, &opts)
+        .map_err(|e| Error::Inconsistency(format!("float path failed at α = {alpha}°: {e}")))?;
+    let (Some(x), Some(svd)) = (
+        fl.e_r,
+        numeric::failures::svd_rel_error(fl.max_cond, arr.n() - m),
+    ) else {
+        return Ok(None);
+    };
+    let tol = FLOAT_TOLERANCE.max(svd + (fl.sets.len() as f64 + 4.0) * f64::EPSILON);
+    let (lo, hi) = (rational_to_f64(&er.lo), rational_to_f64(&er.hi));
+    if !fl.singular.is_empty() || x < lo * (1.0 - tol) || x > hi * (1.0 + tol) {
+        return Err(Error::Inconsistency(format!(
+            "{}: E_R({},{m}) at its minimiser α = {alpha}°: float {x} outside the exact enclosure [{lo}, {hi}] (tolerance {tol:.1e})",
+            arr.name,
+            arr.n()
+        )));
+    }
+    Ok(Some(x))
 }
 
 /// Records that the set `failed` loses rank at the angles `zeros` (the

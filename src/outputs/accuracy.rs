@@ -64,6 +64,61 @@ fn minimum_lines(out: &mut String, b: &ByFailures, m: &crate::analyses::minimize
     if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
         let _ = writeln!(out, "  minimum      E_R = {t} = {}", dec(x.to_f64()));
     }
+    if let Some(e) = &b.min_er_enclosure {
+        let (lo, hi) = enclosure_decimals(&e.er);
+        let _ = writeln!(
+            out,
+            "  minimum      E_R = {}… ∈ [{lo}, {hi}] (exact closed form; minimum enclosed)",
+            common_digits(&lo, &hi)
+        );
+        if let Some(x) = e.float_er {
+            let _ = writeln!(
+                out,
+                "  float        E_R at the minimiser = {} (inside)",
+                dec(x)
+            );
+        }
+    }
+}
+
+/// The ends of an enclosure as decimals of 17 significant digits, rounded outward
+/// (the lower end down, the upper end up).
+pub fn enclosure_decimals(e: &crate::algebra::interval::Interval) -> (String, String) {
+    (decimal_outward(&e.lo, false), decimal_outward(&e.hi, true))
+}
+
+fn decimal_outward(q: &num_rational::BigRational, up: bool) -> String {
+    use num_traits::{Signed, Zero};
+    if q.is_zero() {
+        return "0".into();
+    }
+    let mag = crate::algebra::rational::rational_to_f64(&q.abs())
+        .log10()
+        .floor() as i64;
+    let k = (16 - mag).max(0) as u32;
+    let scale = num_bigint::BigInt::from(10).pow(k);
+    let x = q * num_rational::BigRational::from_integer(scale);
+    let n = if up { x.ceil() } else { x.floor() }.to_integer();
+    let neg = n.is_negative();
+    let digits = n.abs().to_string();
+    let k = k as usize;
+    let digits = format!("{digits:0>width$}", width = k + 1);
+    let (int, frac) = digits.split_at(digits.len() - k);
+    let sign = if neg { "-" } else { "" };
+    if k == 0 {
+        format!("{sign}{int}")
+    } else {
+        format!("{sign}{int}.{frac}")
+    }
+}
+
+/// The leading characters two decimals share: digits of every number between them.
+pub fn common_digits(lo: &str, hi: &str) -> String {
+    lo.chars()
+        .zip(hi.chars())
+        .take_while(|(a, b)| a == b)
+        .map(|(a, _)| a)
+        .collect()
 }
 
 /// The JSON document of the contract.
@@ -103,6 +158,7 @@ pub fn json(r: &AccuracyReport) -> Value {
                 "infimum": infimum,
                 "min_er": min_er_text(b),
                 "min_er_f64": b.min_er.as_ref().map(|x| x.to_f64()),
+                "min_enclosed": b.min_er_enclosure.is_some(),
                 "singular_alpha_deg": b.singular.iter().map(|s| s.alpha_deg).collect::<Vec<_>>(),
                 "singular": b.singular.iter().map(|s| json!({
                     "u": s.u.to_string(),
@@ -125,6 +181,13 @@ pub fn json(r: &AccuracyReport) -> Value {
             }
             if let Some(why) = &b.minimum_skipped {
                 row["minimizers_not_computed"] = json!(why);
+            }
+            if let Some(e) = &b.min_er_enclosure {
+                // The minimisers are exact; min E_R is enclosed (outward decimals, and
+                // the exact rational ends of E_R² where they come from the minimiser).
+                let (lo, hi) = enclosure_decimals(&e.er);
+                row["min_er_enclosure"] = json!([lo, hi]);
+                row["min_er_enclosure_f64_at_minimizer"] = json!(e.float_er);
             }
             row
         })

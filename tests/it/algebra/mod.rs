@@ -6,10 +6,12 @@
 //! * `props`, `roots`: the generic laws, written once, run below for Q,
 //!   Q(√2, √3), Q(√5, sin 72°), polynomials, rational functions and the α-ring;
 //! * `identities`: the paper's trigonometric identities and tower facts;
+//! * `descartes`: Descartes isolation against Sturm's, on random polynomials;
 //! * `bad_input`: every refused input is a typed error, never a panic;
 //! * `regressions`: the bugs these tests found.
 
 mod bad_input;
+mod descartes;
 pub(crate) mod gen;
 mod identities;
 mod props;
