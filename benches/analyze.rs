@@ -95,6 +95,23 @@ fn bench(c: &mut Criterion) {
         },
     );
     g.finish();
+    // The 10-sensor parametric family (issue #12): every m exact, minimisers included.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/families/6S_tetra.toml"
+    );
+    let fam = redimu::array::file::read(std::path::Path::new(path)).unwrap();
+    let mut g = c.benchmark_group("family");
+    g.sample_size(10).measurement_time(Duration::from_secs(60));
+    g.bench_function(
+        "exact analyze, 6S + tetrahedron (families/6S_tetra.toml), every m with its minimisers",
+        |b| {
+            b.iter(|| {
+                redimu::analyses::analyze::analyze(black_box(&fam), &Default::default()).unwrap()
+            })
+        },
+    );
+    g.finish();
     let cone = redimu::array::file::parse_str(
         "[[cone]]\nname = \"k\"\nn = 100\nhalf_angle_deg = 54.7356\n",
         "cone100.toml",

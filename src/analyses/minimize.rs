@@ -77,15 +77,34 @@ fn order_at_zero(p: &Poly<Q>) -> (usize, Q) {
     (k, p.coeff(k))
 }
 
-fn limit_at_zero(f: &RatFunc<Q>) -> Result<Limit> {
-    let (kn, an) = order_at_zero(f.numer());
-    let (kd, ad) = order_at_zero(f.denom());
-    if f.numer().is_zero() || kn > kd {
+/// lim N/D at u → 0⁺ for N/D in lowest terms (f ≥ 0).
+fn limit_at_zero(numer: &Poly<Q>, denom: &Poly<Q>) -> Result<Limit> {
+    let (kn, an) = order_at_zero(numer);
+    let (kd, ad) = order_at_zero(denom);
+    if numer.is_zero() || kn > kd {
         Ok(Limit::Finite(RealAlg::from_rational(&BigRational::zero())))
     } else if kn == kd {
         Ok(Limit::Finite(RealAlg::from_rational(&an.div(&ad)?.0)))
     } else {
         Ok(Limit::Infinite)
+    }
+}
+
+/// The numerator of f′ in lowest terms: N′D − ND′ over the monic D², reduced. When D
+/// is square-free (proved modulo a prime, [`crate::algebra::modular::squarefree_mod_p`])
+/// gcd(N′D − ND′, D) = gcd(ND′, D) = 1 (N and D coprime, D and D′ coprime), so
+/// N′D − ND′ is that numerator already and no gcd is taken; otherwise
+/// [`RatFunc::derivative`] reduces it.
+fn derivative_numerator(f: &RatFunc<Q>) -> Poly<Q> {
+    let (n, d) = (f.numer(), f.denom());
+    let coprime = d.is_constant()
+        || crate::algebra::modular::squarefree_mod_p(
+            &crate::algebra::algebraic::primitive_integer(d),
+        );
+    if coprime {
+        n.derivative() * d - &(n.clone() * &d.derivative())
+    } else {
+        f.derivative().numer().clone()
     }
 }
 
@@ -124,11 +143,13 @@ pub fn minimize_unit_with(
     f: &RatFunc<Q>,
     before_value: &mut dyn FnMut(&RealAlg) -> Result<()>,
 ) -> Result<Minimum> {
-    let fp = f.derivative();
-    let at_zero = limit_at_zero(f)?;
-    let at_one = limit_at_zero(&RatFunc::new(reflect(f.numer()), reflect(f.denom()))?)?;
-    let poles = roots_in_unit(f.denom())?;
-    if fp.is_zero() {
+    let (n, d) = (f.numer(), f.denom());
+    let at_zero = limit_at_zero(n, d)?;
+    // u ↦ 1 − u keeps N and D coprime: no reduction.
+    let at_one = limit_at_zero(&reflect(n), &reflect(d))?;
+    let poles = roots_in_unit(d)?;
+    let dn = derivative_numerator(f);
+    if dn.is_zero() {
         let v = f.numer().coeff(0).div(&f.denom().coeff(0))?;
         return Ok(Minimum {
             constant: Some(RealAlg::from_rational(&v.0)),
@@ -143,7 +164,6 @@ pub fn minimize_unit_with(
             poles,
         });
     }
-    let dn = fp.numer().clone();
     let mut critical = Vec::new();
     let mut pending = Vec::new();
     let mut refusal = None;

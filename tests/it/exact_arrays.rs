@@ -221,3 +221,59 @@ fn tower_coefficient_family_has_exact_minimisers() {
     let f2 = w["by_failures"][2]["er_f64"].as_f64().unwrap();
     assert!((f2 - min2).abs() < 1e-12 * min2, "{f2} against {min2}");
 }
+
+/// The 10-sensor family 6S + tetrahedron (tests/data/families/6S_tetra.toml, issue #12):
+/// exit 0 with a closed form E_R(10,m)² for every m and exact minimisers for every m whose
+/// E_R² depends on α (u ↔ 1 − u symmetric pairs, equal exact minima), each against the
+/// f64 sweep: E_R at the minimiser's angle is the minimum, and no angle of a grid is
+/// below it.
+#[test]
+fn six_s_tetrahedron_family_has_closed_forms_and_minimisers() {
+    let v = analyze_json("families/6S_tetra.toml");
+    let acc = v["accuracy"]["by_failures"].as_array().unwrap();
+    assert_eq!(acc.len(), 8, "m = 0 … 7");
+    let file = data("families/6S_tetra.toml");
+    let arr = read(&file).unwrap();
+    for row in acc {
+        let m = row["m"].as_u64().unwrap() as usize;
+        assert!(row["er2"].is_string(), "{row}");
+        if row["constant"].as_bool().unwrap() {
+            continue;
+        }
+        let mins = row["minimizers"].as_array().unwrap();
+        assert_eq!(mins.len(), 2, "m = {m}: {row}");
+        let (a0, a1) = (
+            mins[0]["u_f64"].as_f64().unwrap(),
+            mins[1]["u_f64"].as_f64().unwrap(),
+        );
+        assert!((a0 + a1 - 1.0).abs() < 1e-15, "u ↔ 1 − u: {a0}, {a1}");
+        // Exact or enclosed, the minimum is the f64 sweep's at the minimiser's angle.
+        let min_er = match row["min_er"].as_str() {
+            Some(t) => parse_real_alg(t).unwrap().to_f64(),
+            None => {
+                let e = row["min_er_enclosure"].as_array().unwrap();
+                e[0].as_str().unwrap().parse::<f64>().unwrap()
+            }
+        };
+        let er_at = |deg: f64| {
+            let h = arr.exact.as_ref().unwrap().array.h_f64(deg.to_radians());
+            redimu::numeric::failures(&h, m, &Default::default())
+                .unwrap()
+                .e_r
+                .unwrap()
+        };
+        let alpha = mins[0]["alpha_deg"].as_f64().unwrap();
+        assert!(
+            (er_at(alpha) - min_er).abs() < 1e-9 * min_er,
+            "m = {m}: f64 E_R at α* = {alpha}° is {}, exact {min_er}",
+            er_at(alpha)
+        );
+        for k in 1..45 {
+            let deg = 2.0 * k as f64;
+            assert!(
+                er_at(deg) >= min_er * (1.0 - 1e-12),
+                "m = {m}: {deg}° below the minimum"
+            );
+        }
+    }
+}

@@ -8,6 +8,7 @@ mod checker;
 mod claims_files;
 mod cli;
 mod docs;
+mod enclosure;
 mod exact_arrays;
 mod exact_fdi;
 mod figures;

@@ -37,7 +37,7 @@ fn agrees_with_sturm(c: &[BigInt]) -> bool {
     let sturm_unit = sturm
         .iter()
         .filter(|iv| {
-            let x = iv.clone();
+            let x = (*iv).clone();
             let inside = |t: &BigRational| t > &zero && t < &one;
             if x.is_exact() {
                 inside(&x.lo)
@@ -57,7 +57,7 @@ fn agrees_with_sturm(c: &[BigInt]) -> bool {
         }
     };
     all.len() == sturm.len()
-        && unit.len() == sturm_unit.len()
+        && unit.len() == sturm_unit
         && all.iter().all(isolates)
         && unit.iter().all(isolates)
         && all.windows(2).all(|w| w[0].hi <= w[1].lo)
