@@ -79,7 +79,7 @@ fn work_over(what: String, limit: u64, unit: &str) -> String {
 /// * the roots of the numerator of f′ (degree D ≤ 2d − 1 and B ≤ 2b + 2·log₂(d + 1)
 ///   bits for f of degree d with b-bit coefficients; their isolation by Descartes' rule and
 ///   the search for factors of degree 1 and 2, which refines to about 2B bits):
-///   B²·D³ / 1.5·10⁷ ([`Self::check_minimizer`], [`MINIMIZER_DIVISOR`]);
+///   B²·D³ / 6·10⁶ ([`Self::check_minimizer`], [`MINIMIZER_DIVISOR`]);
 /// * f(θ) at each critical point θ of degree k, for f with b-bit coefficients (k + 1
 ///   resultants and the roots of a polynomial of degree k with about k·b-bit
 ///   coefficients): b^1.75·k⁵ / 1.25·10⁵ ([`Self::check_value_at`]);
@@ -283,7 +283,7 @@ impl WorkMeter {
 /// Descartes isolation and the reduction of the critical points of
 /// `tests/data/families/6S_tetra.toml` (m = 3 … 6; `docs/robustness.md`); it was
 /// 1.2·10⁶ for the Sturm isolation.
-pub const MINIMIZER_DIVISOR: f64 = 1.5e7;
+pub const MINIMIZER_DIVISOR: f64 = 6e6;
 
 /// The model of √v: β²·(2k)³ / 7.7·10⁵ work units.
 fn sqrt_model(beta: f64, k: f64) -> f64 {

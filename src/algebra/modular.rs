@@ -81,7 +81,7 @@ pub fn squarefree_mod_p(c: &[BigInt]) -> bool {
     while tried < 8 {
         if is_prime(p) {
             let f: Vec<u64> = c.iter().map(|x| residue(x, p)).collect();
-            if f[f.len() - 1] != 0 && (c.len() as u64 - 1) % p != 0 {
+            if f[f.len() - 1] != 0 && !(c.len() as u64 - 1).is_multiple_of(p) {
                 tried += 1;
                 let df: Vec<u64> = f
                     .iter()

@@ -158,7 +158,6 @@ pub fn json(r: &AccuracyReport) -> Value {
                 "infimum": infimum,
                 "min_er": min_er_text(b),
                 "min_er_f64": b.min_er.as_ref().map(|x| x.to_f64()),
-                "min_enclosed": b.min_er_enclosure.is_some(),
                 "singular_alpha_deg": b.singular.iter().map(|s| s.alpha_deg).collect::<Vec<_>>(),
                 "singular": b.singular.iter().map(|s| json!({
                     "u": s.u.to_string(),
@@ -187,6 +186,7 @@ pub fn json(r: &AccuracyReport) -> Value {
                 // the exact rational ends of E_R² where they come from the minimiser).
                 let (lo, hi) = enclosure_decimals(&e.er);
                 row["min_er_enclosure"] = json!([lo, hi]);
+                row["min_enclosed"] = json!(true);
                 row["min_er_enclosure_f64_at_minimizer"] = json!(e.float_er);
             }
             row

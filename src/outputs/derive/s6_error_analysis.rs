@@ -137,7 +137,7 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
         d.math(&format!("N(u) = {}", fp.numer().tex()));
         d.cert(&chain.derivative);
         d.p(&format!(
-            "Its roots in $0 < u < 1$, isolated by Sturm's theorem ({} of them; sign changes of the Sturm chain at each end in the certificate):",
+            "Its roots in $0 < u < 1$, counted by Sturm's theorem ({} of them; sign changes of the Sturm chain at each end in the certificate) and isolated by Descartes' rule of signs:",
             chain.roots
         ));
         d.cert(&chain.sturm);
