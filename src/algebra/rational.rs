@@ -76,6 +76,56 @@ pub fn rational_abs(q: &BigRational) -> BigRational {
     q.abs()
 }
 
+/// Σ qᵢuⁱ at a rational u = n/d, with integers only (no gcd on the way, one at the end):
+/// with L the lcm of the denominators of the qᵢ and âᵢ = L·qᵢ, Horner's steps
+/// acc ← acc·n + âᵢ·d^(k−i) give acc = d^k·L·Σ qᵢuⁱ for k the degree, so the value is
+/// acc/(L·d^k).
+///
+/// ```
+/// use num_rational::BigRational;
+/// use redimu::algebra::rational::horner_at_rational;
+/// let q = |a: i64, b: i64| BigRational::new(a.into(), b.into());
+/// // 1/3 + u/2 + u² at u = 2/7: 1/3 + 1/7 + 4/49 = 82/147
+/// let c = [q(1, 3), q(1, 2), q(1, 1)];
+/// assert_eq!(horner_at_rational(&c.iter().collect::<Vec<_>>(), &q(2, 7)), q(82, 147));
+/// ```
+pub fn horner_at_rational(q: &[&BigRational], u: &BigRational) -> BigRational {
+    use num_integer::Integer;
+    if q.is_empty() {
+        return BigRational::zero();
+    }
+    let l = q.iter().fold(BigInt::one(), |l, x| l.lcm(x.denom()));
+    let (n, d) = (u.numer(), u.denom());
+    let mut acc = BigInt::zero();
+    let mut dp = BigInt::one();
+    for x in q.iter().rev() {
+        let a = (*x * BigRational::from_integer(l.clone())).to_integer();
+        acc = acc * n + a * &dp;
+        dp *= d;
+    }
+    // dp = d^(k+1) now; the value is acc/(L·d^k).
+    BigRational::new(acc, l * (dp / d))
+}
+
+/// p(u)/q(u) for polynomials over Q at a rational u, by [`horner_at_rational`]; an error
+/// at a zero of q.
+pub fn ratfunc_at_rational(
+    p: &super::Poly<Q>,
+    q: &super::Poly<Q>,
+    u: &BigRational,
+) -> Result<BigRational> {
+    let at = |f: &super::Poly<Q>| {
+        horner_at_rational(&f.coeffs().iter().map(|c| &c.0).collect::<Vec<_>>(), u)
+    };
+    let den = at(q);
+    if den.is_zero() {
+        return Err(AlgebraError::DivisionByZero {
+            what: "a rational function at a zero of its denominator",
+        });
+    }
+    Ok(at(p) / den)
+}
+
 /// f64 of a rational (num-rational rounds the quotient of the two big integers).
 pub fn rational_to_f64(q: &BigRational) -> f64 {
     q.to_f64().unwrap_or(if q.is_negative() {

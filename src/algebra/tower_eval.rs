@@ -23,6 +23,7 @@ use super::ratfunc::RatFunc;
 use super::resultant::value_polynomial;
 use super::tower::Surd;
 use super::tower_roots::norm_to_q;
+use crate::algebra::rational::horner_at_rational;
 
 /// f(θ) exactly at each θ of `roots`, real roots of the square-free `a` over the tower;
 /// an error when D vanishes at one of them.
@@ -139,30 +140,11 @@ pub fn poly_enclosure_at_rational(
     Some(ea.add(&eb.mul(&F64Interval::enclose(&root)?)))
 }
 
-/// Σ cᵢuⁱ for rational cᵢ (as [`Surd::Rat`]) at a rational u, with integers.
+/// Σ cᵢuⁱ for rational cᵢ (as [`Surd::Rat`]) at a rational u ([`horner_at_rational`]).
 fn rational_poly_at(c: &[Surd], u: &num_rational::BigRational) -> num_rational::BigRational {
-    use num_bigint::BigInt;
-    use num_integer::Integer;
-    use num_traits::{One, Zero};
     let q: Vec<&num_rational::BigRational> = c
         .iter()
         .map(|x| x.as_rational().expect("a rational coefficient"))
         .collect();
-    if q.is_empty() {
-        return num_rational::BigRational::zero();
-    }
-    let l = q.iter().fold(BigInt::one(), |l, x| l.lcm(x.denom()));
-    let (n, d) = (u.numer(), u.denom());
-    // After the step of j: acc = Σ_{i ≥ j} âᵢ n^(i−j) d^(i−j)·… = d^(k−j)·(Σ_{i≥j} âᵢ u^(i−j)),
-    // dp = d^(k−j+1).
-    let mut acc = BigInt::zero();
-    let mut dp = BigInt::one();
-    for x in q.iter().rev() {
-        let a = (*x * &num_rational::BigRational::from_integer(l.clone())).to_integer();
-        acc = acc * n + a * &dp;
-        dp *= d;
-    }
-    // dp = d^(k+1) now; the value is acc/(L·d^k).
-    let den = l * (dp / d);
-    num_rational::BigRational::new(acc, den)
+    horner_at_rational(&q, u)
 }

@@ -7,9 +7,9 @@ use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
 use crate::algebra::budget::WorkMeter;
 use crate::algebra::f64_interval::F64Interval;
-use crate::algebra::tower_eval::{poly_at_rational, poly_enclosure_at_rational};
 use crate::algebra::interval::Interval;
-use crate::algebra::rational::rational_to_f64;
+use crate::algebra::rational::{ratfunc_at_rational, rational_to_f64};
+use crate::algebra::tower_eval::{poly_at_rational, poly_enclosure_at_rational};
 use crate::algebra::tower_int::IntElem;
 use crate::algebra::tower_mod::TowerModP;
 use crate::algebra::AlgebraError;
@@ -565,8 +565,10 @@ fn by_failures_of(
     // function of u = s², or the α-ring form over the tower.
     type Exact<'a> = Box<dyn Fn(&Q, &Q) -> crate::algebra::Result<f64> + 'a>;
     let exact: Option<Exact> = match (&er2, &er2_tower) {
+        // Integer Horner (no gcd per step), the same exact value as f.eval, rounded once.
         (Some(f), _) => Some(Box::new(|s: &Q, _: &Q| {
-            f.eval(&(s.clone() * s)).map(|v| v.to_f64())
+            let u = s.0.clone() * &s.0;
+            ratfunc_at_rational(f.numer(), f.denom(), &u).map(|v| rational_to_f64(&v))
         })),
         (None, Some(t)) => Some(Box::new(|s: &Q, c: &Q| {
             t.eval_exact(s, c).map(|v| v.to_f64())

@@ -864,9 +864,10 @@ fn sampled_dodecahedron_is_an_estimate() {
     }
 }
 
-/// Issue 12's exact inputs that are refused, each with its reason and its file: the
-/// docs/input.md example as a whole (18 exact sensors; exit 1 after 10.8 s before) and
-/// 6S plus a tetrahedron (102 s before; now the work budget of its exact minimiser).
+/// Issue 12's exact input that is refused, with its reason and its file: the
+/// docs/input.md example as a whole (18 exact sensors; exit 1 after 10.8 s before).
+/// (6S plus a tetrahedron, refused before, is analysed exactly now:
+/// `exact_arrays::six_s_tetrahedron_family_has_closed_forms_and_minimisers`.)
 #[test]
 fn refused_exact_inputs_name_file_and_reason() {
     let doc =
@@ -884,14 +885,6 @@ fn refused_exact_inputs_name_file_and_reason() {
         err.contains("input_example.toml")
             && err.contains("18 exact sensors")
             && err.contains("at most 16"),
-        "{err}"
-    );
-    let f = data("../data/families/6S_tetra.toml");
-    let out = run(&["analyze", f.to_str().unwrap()]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("6S_tetra.toml") && err.contains("work budget"),
         "{err}"
     );
 }
