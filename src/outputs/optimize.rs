@@ -139,12 +139,13 @@ pub fn human(r: &DesignReport) -> String {
         crate::words::count(res.starts.len() as u64, "start", "starts"),
         res.start + 1
     );
+    let c = &r.certified;
     let _ = writeln!(
         s,
-        "best value {:.9}   lower bound {:.9}   ratio {:.9}",
-        res.value,
-        r.lower_bound,
-        r.ratio()
+        "best value {}   lower bound {}   ratio {}",
+        certified_or(c.value, res.value, 9),
+        certified_or(Some(c.lower_bound), r.lower_bound, 9),
+        certified_or(c.ratio, r.ratio(), 9)
     );
     for g in &r.given {
         let _ = writeln!(
@@ -188,7 +189,9 @@ pub fn human(r: &DesignReport) -> String {
     if let (Some(p), Some(w)) = (r.parity_index, r.parity_bound) {
         let _ = writeln!(
             s,
-            "parity-column index max |cos| = {p:.9}   (lower bound {w:.9})"
+            "parity-column index max |cos| = {}   (lower bound {})",
+            certified_or(c.parity_index, p, 9),
+            crate::numeric::certify::fmt_certified(w, parity_bound_error(w), 9)
         );
     }
     if !r.cross_checked.is_empty() {
@@ -200,7 +203,11 @@ pub fn human(r: &DesignReport) -> String {
         );
     }
     if let Some(a) = smallest_angle_deg(&r.axes) {
-        let _ = writeln!(s, "smallest angle between two axes: {a:.6}°");
+        let _ = writeln!(
+            s,
+            "smallest angle between two axes: {}°",
+            certified_or(c.smallest_angle_deg, a, 6)
+        );
     }
     let _ = writeln!(s);
     let _ = writeln!(
@@ -235,6 +242,26 @@ pub fn human(r: &DesignReport) -> String {
     s
 }
 
+/// The certified digits of `c` (at most `decimals`), or the f64 `fallback` marked
+/// "(not certified)" where no route certified it.
+pub(super) fn certified_or(c: Option<(f64, f64)>, fallback: f64, decimals: usize) -> String {
+    c.map_or_else(
+        || format!("{fallback:.decimals$} (not certified)"),
+        |(v, e)| crate::numeric::certify::fmt_certified(v, e, decimals),
+    )
+}
+
+/// A bound on the f64 error of [`crate::analyses::design::objective::parity_bound`]
+/// (1, cos(π/5) or a square root of a quotient of small integers: a few u).
+fn parity_bound_error(w: f64) -> f64 {
+    crate::numeric::certify::gamma(8.0) * w
+}
+
+/// The bound of a certified figure, or JSON null.
+pub(super) fn bound_of(c: Option<(f64, f64)>) -> Value {
+    f(c.map(|x| x.1))
+}
+
 /// A number, or JSON null where there is none.
 pub(super) fn f(x: Option<f64>) -> Value {
     x.map_or(Value::Null, |v| json!(v))
@@ -250,9 +277,15 @@ pub fn json(r: &DesignReport) -> Value {
         "random_starts": r.options.starts,
         "max_iters": r.options.max_iters,
         "evaluations": res.evaluations,
-        "value": res.value,
+        "value": r.certified.value.map_or(res.value, |x| x.0),
+        "value_bound": bound_of(r.certified.value),
+        "value_search_f64": res.value,
         "lower_bound": r.lower_bound,
-        "ratio": r.ratio(),
+        "lower_bound_bound": r.certified.lower_bound.1,
+        "ratio": r.certified.ratio.map_or(r.ratio(), |x| x.0),
+        "ratio_bound": bound_of(r.certified.ratio),
+        "smallest_angle_deg": f(r.certified.smallest_angle_deg.map(|x| x.0)),
+        "smallest_angle_deg_bound": bound_of(r.certified.smallest_angle_deg),
         "hits": res.hits(),
         "starts": res.starts.iter().map(|s| json!({
             "kind": match s.kind {
@@ -266,14 +299,15 @@ pub fn json(r: &DesignReport) -> Value {
         "by_failures": r.rows.iter().map(|row| json!({
             "m": row.m,
             "er_f64": f(row.er),
-            "er_bound": row.er_bound,
-            "worst_et_bound": row.worst_bound,
+            "er_bound": f(row.er.map(|_| row.er_bound)),
+            "worst_et_bound": f(row.worst.as_ref().map(|_| row.worst_bound)),
             "bound_f64": row.bound,
             "efficiency": f(row.er.map(|v| row.bound / v)),
             "worst_et_f64": f(row.worst.as_ref().map(|w| w.1)),
             "worst_set": row.worst.as_ref().map(|w| w.0.iter().map(|&j| sensor_name(j)).collect::<Vec<_>>()),
         })).collect::<Vec<_>>(),
-        "parity_index": f(r.parity_index),
+        "parity_index": f(r.certified.parity_index.map(|x| x.0).or(r.parity_index)),
+        "parity_index_bound": bound_of(r.certified.parity_index),
         "parity_bound": f(r.parity_bound),
         "paper": r.baselines.iter().map(|b| json!({
             "system": b.system,
@@ -306,13 +340,12 @@ struct File {
 pub fn array_file(r: &DesignReport, command: &str) -> crate::error::Result<String> {
     let file = File {
         name: format!("optimize n = {} {}", r.n, r.objective),
-        sensor: r
-            .axes
+        sensor: crate::analyses::design::certified::written_axes(&r.axes)
             .iter()
             .enumerate()
             .map(|(j, a)| FileSensor {
                 name: sensor_name(j),
-                axis: a.map(|x| shown(x, 15)),
+                axis: *a,
             })
             .collect(),
     };
@@ -320,8 +353,10 @@ pub fn array_file(r: &DesignReport, command: &str) -> crate::error::Result<Strin
         .map_err(|e| crate::error::Error::Inconsistency(format!("writing the array file: {e}")))?;
     Ok(format!(
         "# Written by `{command}`.\n\
-         # Objective {}: value {:.12} (lower bound {:.12}).\n{body}",
-        r.objective, r.result.value, r.lower_bound
+         # Objective {}: value {} (lower bound {}; certified at these axes).\n{body}",
+        r.objective,
+        certified_or(r.certified.value, r.result.value, 12),
+        certified_or(Some(r.certified.lower_bound), r.lower_bound, 12)
     ))
 }
 

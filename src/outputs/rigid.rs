@@ -1,13 +1,28 @@
 //! `redimu optimize FILE --rigid`: the rigid-triad search as text and JSON, and the
 //! best orientations as an array file of `[[triad]]`s.
 
-use super::optimize::f;
+use super::optimize::{bound_of, certified_or, f};
 use crate::analyses::design::rigid::RigidReport;
 use serde_json::{json, Value};
 use std::fmt::Write;
 
 fn opt(x: Option<f64>) -> String {
     x.map_or("undefined".into(), |v| format!("{v:.9}"))
+}
+
+/// rigid / free of the certified values at the written axes, with its bound where
+/// both are certified (else the f64 ratio of the searches).
+pub fn ratio_to_free(r: &RigidReport) -> (f64, Option<f64>) {
+    match (r.certified.value, r.free.certified.value) {
+        (Some((a, ea)), Some((b, eb))) if eb < b => {
+            let q = a / b;
+            (
+                q,
+                Some((ea + q * eb) / (b - eb) * (1.0 + 1.0 / 1_048_576.0) + 2.0 * f64::EPSILON * q),
+            )
+        }
+        _ => (r.ratio_to_free(), None),
+    }
 }
 
 /// The text report.
@@ -37,24 +52,37 @@ pub fn human(r: &RigidReport) -> String {
         res.starts.len(),
         res.start + 1
     );
+    let c = &r.certified;
     let _ = writeln!(
         s,
-        "rigid best {:.9}   file's orientations {}   lower bound {:.9}",
-        res.value,
+        "rigid best {}   file's orientations {}   lower bound {}",
+        certified_or(c.value, res.value, 9),
         opt(r.file_value),
-        r.lower_bound
-    );
-    let free = r.free.result.value;
-    let _ = writeln!(
-        s,
-        "free axes, same objective and parts (the search over the sphere, {} starts): {free:.9}",
-        r.free.result.starts.len()
+        certified_or(Some(c.lower_bound), r.lower_bound, 9)
     );
     let _ = writeln!(
         s,
-        "rigid / free = {:.9} (the cost of keeping each triad rigid: {:+.4} %)",
-        r.ratio_to_free(),
-        (r.ratio_to_free() - 1.0) * 100.0
+        "free axes, same objective and parts (the search over the sphere, {} starts): {}",
+        r.free.result.starts.len(),
+        certified_or(r.free.certified.value, r.free.result.value, 9)
+    );
+    let (ratio, ratio_bound) = ratio_to_free(r);
+    let pct = ratio_bound.map(|e| ((ratio - 1.0) * 100.0, 100.0 * e + 1e-13));
+    let _ = writeln!(
+        s,
+        "rigid / free = {} (the cost of keeping each triad rigid: {} %)",
+        certified_or(ratio_bound.map(|e| (ratio, e)), ratio, 9),
+        pct.map_or(
+            format!("{:+.4} (not certified)", (ratio - 1.0) * 100.0),
+            |(p, e)| {
+                let t = crate::numeric::certify::fmt_certified(p, e, 4);
+                if t.starts_with('-') {
+                    t
+                } else {
+                    format!("+{t}")
+                }
+            }
+        )
     );
     if r.ratio_to_free() < 1.0 - 1e-9 {
         let _ = writeln!(
@@ -120,9 +148,12 @@ pub fn json(r: &RigidReport) -> Value {
         "random_starts": r.options.starts,
         "max_iters": r.options.max_iters,
         "evaluations": res.evaluations,
-        "value": res.value,
+        "value": r.certified.value.map_or(res.value, |x| x.0),
+        "value_bound": bound_of(r.certified.value),
+        "value_search_f64": res.value,
         "file_value": f(r.file_value),
         "lower_bound": r.lower_bound,
+        "lower_bound_bound": r.certified.lower_bound.1,
         "hits": res.hits(),
         "best_start": res.start,
         "starts": res.starts.iter().map(|s| f(s.value)).collect::<Vec<_>>(),
@@ -135,11 +166,13 @@ pub fn json(r: &RigidReport) -> Value {
         "orthonormality": r.orthonormality,
         "parts_er_f64": r.part_rows.iter().map(|(m, e)| json!({"m": m, "er_f64": f(e.map(|x| x.0)), "er_bound": e.map(|x| x.1)})).collect::<Vec<_>>(),
         "free": {
-            "value": r.free.result.value,
+            "value": r.free.certified.value.map_or(r.free.result.value, |x| x.0),
+            "value_bound": bound_of(r.free.certified.value),
             "starts": r.free.result.starts.len(),
             "axes": r.free.axes,
         },
-        "rigid_over_free": r.ratio_to_free(),
+        "rigid_over_free": ratio_to_free(r).0,
+        "rigid_over_free_bound": f(ratio_to_free(r).1),
     })
 }
 
@@ -148,11 +181,11 @@ pub fn json(r: &RigidReport) -> Value {
 /// search takes one σ for all), with the command that wrote it.
 pub fn array_file(r: &RigidReport, command: &str) -> String {
     let mut s = format!(
-        "# Written by `{command}`.\n# Objective {}: rigid value {:.12} (free axes {:.12}).\n\
+        "# Written by `{command}`.\n# Objective {}: rigid value {} at these axes (free axes {}).\n\
          name = \"{} (rigid optimum)\"\n",
         r.objective,
-        r.result.value,
-        r.free.result.value,
+        certified_or(r.certified.value, r.result.value, 12),
+        certified_or(r.free.certified.value, r.free.result.value, 12),
         r.name.replace('\\', "\\\\").replace('"', "\\\"")
     );
     let quote = |x: &str| format!("\"{}\"", x.replace('\\', "\\\\").replace('"', "\\\""));

@@ -895,3 +895,163 @@ fn refused_exact_inputs_name_file_and_reason() {
         "{err}"
     );
 }
+
+/// [lo, hi] with lo² ≤ x ≤ hi², hi − lo ≈ 10⁻¹⁵ √x, checked in rationals.
+fn enclose_sqrt(x: &Q) -> (Q, Q) {
+    let s = num_traits::ToPrimitive::to_f64(x).unwrap().sqrt();
+    let (lo, hi) = (q(s * (1.0 - 5e-16)), q(s * (1.0 + 5e-16)));
+    assert!(&(&lo * &lo) <= x && x <= &(&hi * &hi), "enclosure of √{s}²");
+    (lo, hi)
+}
+
+/// [lo, hi] ⊂ [c − b, c + b] for the decimal c and the bound b.
+fn within(lo: &Q, hi: &Q, c: &Q, b: &Q) -> bool {
+    &(c - b) <= lo && hi <= &(c + b)
+}
+
+/// `optimize`'s best value, ratio and parity-column index, printed and in JSON, against
+/// the exact values on the decimals that `--write` wrote: E_R(7,1) = √(mean tr G_F⁻¹)
+/// and the index √(max qⱼₖ²/(lⱼlₖPⱼⱼPₖₖ)) (P = I − H G⁻¹ Hᵀ of the unit rows,
+/// qⱼₖ = xⱼᵀG⁻¹xₖ, lⱼ = |xⱼ|²), in rationals.
+#[test]
+fn optimize_value_is_certified_at_the_written_axes() {
+    let dir = tmp("o7.toml", "");
+    let file = dir.to_str().unwrap();
+    let args = [
+        "optimize",
+        "--n",
+        "7",
+        "--objective",
+        "er(1) + 0.5*parity",
+        "--starts",
+        "3",
+        "--quiet",
+        "--write",
+        file,
+    ];
+    let out = run(&args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    let mut jargs = args[..8].to_vec();
+    jargs.push("--json");
+    let v: serde_json::Value = serde_json::from_slice(&run(&jargs).stdout).unwrap();
+    let written: toml::Value = toml::from_str(&std::fs::read_to_string(&dir).unwrap()).unwrap();
+    let axes: Vec<[f64; 3]> = written["sensor"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            let a = s["axis"].as_array().unwrap();
+            std::array::from_fn(|i| a[i].as_float().unwrap())
+        })
+        .collect();
+    let n = axes.len();
+    let r = Reference::new(&axes, &vec![1.0; n]);
+    let mut er2 = Q::zero();
+    for f in subsets(n, 1) {
+        let kept: Vec<usize> = (0..n).filter(|j| !f.contains(j)).collect();
+        er2 += r.et2_ex2(&kept).0;
+    }
+    er2 /= Q::from_integer(n.into());
+    // the parity index, exactly
+    let x: Vec<[Q; 3]> = axes.iter().map(|a| a.map(q)).collect();
+    let dot = |a: &[Q; 3], b: &[Q; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
+    let l: Vec<Q> = x.iter().map(|a| dot(a, a)).collect();
+    let g = r.gram(&(0..n).collect::<Vec<_>>(), false);
+    let [a, b, c, d, e, f] = &g;
+    let adj = [
+        [d * f - e * e, c * e - b * f, b * e - c * d],
+        [c * e - b * f, a * f - c * c, b * c - a * e],
+        [b * e - c * d, b * c - a * e, a * d - b * b],
+    ];
+    let det = a * &adj[0][0] + b * &adj[0][1] + c * &adj[0][2];
+    let kx: Vec<[Q; 3]> = x
+        .iter()
+        .map(|v| std::array::from_fn(|i| dot(&adj[i], v) / &det))
+        .collect();
+    let p: Vec<Q> = (0..n)
+        .map(|j| Q::from_integer(1.into()) - dot(&x[j], &kx[j]) / &l[j])
+        .collect();
+    let mut c2 = Q::zero();
+    for j in 0..n {
+        for k in j + 1..n {
+            let qjk = dot(&x[j], &kx[k]);
+            c2 = c2.max(&qjk * &qjk / (&l[j] * &l[k] * &p[j] * &p[k]));
+        }
+    }
+    let (e_lo, e_hi) = enclose_sqrt(&er2);
+    let (p_lo, p_hi) = enclose_sqrt(&c2);
+    let half = Q::new(1.into(), 2.into());
+    let (v_lo, v_hi) = (&e_lo + &half * &p_lo, &e_hi + &half * &p_hi);
+    // JSON: |value − exact| ≤ value_bound, and the index likewise
+    let num = |k: &str| q(v[k].as_f64().unwrap_or_else(|| panic!("{k}: {}", v[k])));
+    assert!(
+        within(&v_lo, &v_hi, &num("value"), &num("value_bound")),
+        "{v}"
+    );
+    let pi = |k: &str| v[k].as_f64().unwrap();
+    assert!(sqrt_within(
+        &c2,
+        pi("parity_index"),
+        pi("parity_index_bound")
+    ));
+    assert!(v["value_bound"].as_f64().unwrap() < 1e-12);
+    // text: each printed digit is the rounding of the exact value
+    let field = |line: &str, key: &str| -> Q {
+        let rest = line.split(key).nth(1).unwrap().trim_start();
+        parse_decimal(rest.split_whitespace().next().unwrap()).unwrap()
+    };
+    let digits = |line: &str, key: &str| -> usize {
+        let rest = line.split(key).nth(1).unwrap().trim_start();
+        let t = rest.split_whitespace().next().unwrap();
+        t.split_once('.').map_or(0, |(_, f)| f.len())
+    };
+    let best = text.lines().find(|l| l.starts_with("best value")).unwrap();
+    let h = |d: usize| {
+        Q::new(
+            1.into(),
+            BigInt::from(2) * num_traits::pow(BigInt::from(10), d),
+        )
+    };
+    let pv = field(best, "best value");
+    assert!(digits(best, "best value") >= 9, "{best}");
+    assert!(within(&v_lo, &v_hi, &pv, &h(9)), "{best}");
+    let lb = field(best, "lower bound");
+    let ratio = field(best, "ratio");
+    // ratio = value / lower bound: the printed ratio brackets the exact quotient
+    let lbq = num("lower_bound");
+    assert!(within(
+        &(&v_lo / &lbq),
+        &(&v_hi / &lbq),
+        &ratio,
+        &(h(9) + Q::new(1.into(), num_traits::pow(BigInt::from(10), 13)))
+    ));
+    assert!(within(&lbq, &lbq, &lb, &h(9)));
+    let par = text
+        .lines()
+        .find(|l| l.starts_with("parity-column index"))
+        .unwrap();
+    assert!(within(&p_lo, &p_hi, &field(par, "= "), &h(9)), "{par}");
+    // the header of the written file: 12 certified decimals
+    let header = std::fs::read_to_string(&dir).unwrap();
+    let hv = header.lines().nth(1).unwrap();
+    assert!(digits(hv, "value") >= 12, "{hv}");
+    assert!(within(&v_lo, &v_hi, &field(hv, "value"), &h(12)), "{hv}");
+    // the smallest angle: the exact max cos² of the decimals, its arccos in f64
+    let mut cmax = 0.0f64;
+    for j in 0..n {
+        for k in j + 1..n {
+            let cc = dot(&x[j], &x[k]);
+            let c2 = &cc * &cc / (&l[j] * &l[k]);
+            cmax = cmax.max(num_traits::ToPrimitive::to_f64(&c2).unwrap());
+        }
+    }
+    let theta = cmax.sqrt().acos().to_degrees();
+    let sa = v["smallest_angle_deg"].as_f64().unwrap();
+    assert!((sa - theta).abs() <= v["smallest_angle_deg_bound"].as_f64().unwrap() + 1e-12);
+}

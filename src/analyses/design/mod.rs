@@ -3,6 +3,7 @@
 //! | file | holds |
 //! | --- | --- |
 //! | [`objective`] | the objectives (E_R(n,m), the worst efficiency over m, the parity-column index, weighted sums), their syntax, values and gradients |
+//! | [`certified`] | the figures printed for a found array, certified at the decimals written |
 //! | [`failure_table`] | the failure sets an objective visits, enumerated once |
 //! | [`search`](mod@search) | the seeded multi-start L-BFGS search |
 //! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
@@ -17,6 +18,7 @@
 //! inconsistency.
 
 pub mod baseline;
+pub mod certified;
 pub mod failure_table;
 pub mod frame;
 pub mod objective;

@@ -90,6 +90,8 @@ pub struct DesignReport {
     pub baselines: Vec<Baseline>,
     /// The caller's arrays, valued before the search.
     pub given: Vec<Given>,
+    /// The printed figures certified at the written axes ([`super::certified`]).
+    pub certified: super::certified::Certified,
 }
 
 impl DesignReport {
@@ -183,11 +185,16 @@ pub fn run_with_parts(
             )));
         }
     }
+    let axes = canonical(&result.axes);
+    let written = super::certified::decimals(&super::certified::written_axes(&axes))
+        .ok_or_else(|| Error::Inconsistency("a found axis is not finite".into()))?;
+    let certified = super::certified::certify(obj, &table, &written, bound);
     Ok(DesignReport {
+        certified,
         objective: obj.clone(),
         n,
         options: req.options,
-        axes: canonical(&result.axes),
+        axes,
         lower_bound: bound,
         parity_index: parity,
         cross_checked,

@@ -199,6 +199,8 @@ pub struct RigidReport {
     pub part_rows: Vec<(usize, Option<(f64, f64)>)>,
     /// The search over free axes with the same objective and parts.
     pub free: DesignReport,
+    /// The printed figures certified at the axes as written (15 decimals).
+    pub certified: super::certified::Certified,
 }
 
 impl RigidReport {
@@ -369,7 +371,11 @@ pub fn run(
         options: *options,
     };
     let free = run_with_parts(&req, &search_parts, &mut |_, _| {})?;
+    let written = super::certified::fixed_decimals(found, 15)
+        .ok_or_else(|| Error::Inconsistency("a found axis is not finite".into()))?;
+    let certified = super::certified::certify(objective, &table, &written, bound);
     Ok(RigidReport {
+        certified,
         name: arr.name.clone(),
         objective: objective.clone(),
         options: *options,
