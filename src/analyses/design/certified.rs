@@ -31,7 +31,7 @@ use num_traits::{One, Signed, Zero};
 
 /// Past this many axes the exact parity-column index is not computed (n² rationals
 /// of n-fold denominators).
-pub const EXACT_PARITY_MAX_N: usize = 64;
+pub const EXACT_PARITY_MAX_N: usize = 32;
 
 /// The certified figures of one array.
 #[derive(Clone, Debug, PartialEq)]
