@@ -284,6 +284,60 @@ impl WorkMeter {
     }
 }
 
+impl WorkMeter {
+    /// Charges one part of the α-field sum of a family's E_R² before it is formed
+    /// (`RatFunc::sum_coprime_with` over the tower): for its terms with distinct
+    /// denominators, T = Σ degree and B = Σ bits (numerator or denominator, the larger),
+    /// the product of the pairwise sum is of degree about T with B-bit coordinates, each
+    /// coefficient a sum of T products in a tower of degree D = 2^L whose rational
+    /// arithmetic costs B² (its gcds): T²·B²·3^L / [`ALPHA_SUM_DIVISOR`] work units.
+    pub fn check_alpha_sum(&mut self, terms: &[RatFunc<Surd>]) -> std::result::Result<(), String> {
+        let (t, b, l) = alpha_sum_size(terms);
+        self.add_algebraic(
+            alpha_sum_model(t, b, l),
+            format!(
+                "the exact E_R² sum over the common denominator would have degree {t} in u, \
+                 {b}-bit coordinates and {l} level(s) of square roots"
+            ),
+        )
+    }
+}
+
+/// (T, B, L) of [`WorkMeter::check_alpha_sum`]: total degree and bits over the
+/// distinct denominators, and the depth of the tower.
+pub fn alpha_sum_size(terms: &[RatFunc<Surd>]) -> (u64, u64, usize) {
+    let mut seen: Vec<&Poly<Surd>> = Vec::new();
+    let (mut t, mut b, mut l) = (0u64, 0u64, 0usize);
+    for f in terms.iter().filter(|f| !f.numer().is_zero()) {
+        l = f
+            .numer()
+            .coeffs()
+            .iter()
+            .chain(f.denom().coeffs())
+            .map(Surd::depth)
+            .fold(l, usize::max);
+        if seen.contains(&f.denom()) {
+            continue;
+        }
+        seen.push(f.denom());
+        let z = ratfunc_size(f);
+        t = t.saturating_add(z.degree as u64);
+        b = b.saturating_add(z.bits);
+    }
+    (t, b, l)
+}
+
+/// The model of [`WorkMeter::check_alpha_sum`].
+pub fn alpha_sum_model(t: u64, b: u64, l: usize) -> f64 {
+    (t as f64).powi(2) * (b as f64).powi(2) * 3f64.powi(l.min(64) as i32) / ALPHA_SUM_DIVISOR
+}
+
+/// The divisor of [`WorkMeter::check_alpha_sum`]'s model T²·B²·3^L: the smallest ratio
+/// of model to measured milliseconds was 8.7·10⁶ on three measured sums (0.2–0.4 s) of
+/// `tests/data/input_md_15.toml` and of it with fewer sensors (`docs/robustness.md`),
+/// so the model is at or over the measured time on all three.
+pub const ALPHA_SUM_DIVISOR: f64 = 8e6;
+
 /// The divisor of [`WorkMeter::check_minimizer`]'s model B²·D³: fitted to the
 /// Descartes isolation and the reduction of the critical points of
 /// `tests/data/families/6S_tetra.toml` (m = 3 … 6; `docs/robustness.md`); it was

@@ -473,6 +473,12 @@ fn by_failures_of(
             // (RatFunc::sum_coprime); the rest over the lcm of their denominators.
             let coprime =
                 |f: &Poly<Surd>, g: &Poly<Surd>| modp.as_ref().is_some_and(|m| m.coprime(f, g));
+            // Charged before it is formed: over a deep tower it is the slow step.
+            for terms in &parts {
+                meter
+                    .check_alpha_sum(terms)
+                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+            }
             let [a0, a1, a2, a3] = parts.map(|terms| {
                 RatFunc::sum_coprime_with(
                     terms,

@@ -518,11 +518,12 @@ fn a_set_is_written_whole_or_not_at_all() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A child's end: its exit status (`None`: killed by a signal), wall time and
-/// peak resident memory, from `wait4` (its own `ru_maxrss`, in KiB).
+/// A child's end: its exit status (`None`: killed by a signal), wall time, CPU time
+/// (user + system) and peak resident memory, from `wait4` (its own `ru_maxrss`, in KiB).
 struct Ended {
     status: Option<i32>,
     secs: f64,
+    cpu_secs: f64,
     max_rss_kib: u64,
 }
 
@@ -530,8 +531,8 @@ struct Ended {
 /// first of which is `ru_maxrss` (KiB).
 #[repr(C)]
 struct Rusage {
-    _utime: [i64; 2],
-    _stime: [i64; 2],
+    utime: [i64; 2],
+    stime: [i64; 2],
     maxrss: i64,
     _rest: [i64; 13],
 }
@@ -547,8 +548,8 @@ fn wait_measured(mut child: std::process::Child, started: Instant, bound: Durati
     let pid = child.id() as i32;
     let mut status = 0i32;
     let mut ru = Rusage {
-        _utime: [0; 2],
-        _stime: [0; 2],
+        utime: [0; 2],
+        stime: [0; 2],
         maxrss: 0,
         _rest: [0; 13],
     };
@@ -571,7 +572,44 @@ fn wait_measured(mut child: std::process::Child, started: Instant, bound: Durati
     Ended {
         status: (exited && !killed).then_some((status >> 8) & 0xff),
         secs: started.elapsed().as_secs_f64(),
+        cpu_secs: (ru.utime[0] + ru.stime[0]) as f64 + (ru.utime[1] + ru.stime[1]) as f64 * 1e-6,
         max_rss_kib: ru.maxrss.max(0) as u64,
+    }
+}
+
+/// The 15-sensor example of docs/input.md (`tests/data/input_md_15.toml`: a cone in α
+/// over a tower of depth 4) is refused with status 2 at m = 2, before its E_R² sum is
+/// formed (`WorkMeter::check_alpha_sum`), naming the file and the array as a whole, in
+/// bounded CPU time of the child (measured 1.2 s; it ran past 112 s before the charge).
+#[test]
+fn the_15_sensor_example_is_refused_in_bounded_time() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/input_md_15.toml");
+    let child = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(["analyze", file])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    let mut child = child;
+    let mut err = child.stderr.take().unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut err, &mut s).unwrap();
+        s
+    });
+    let ended = wait_measured(child, started, Duration::from_secs(120));
+    let message = reader.join().unwrap();
+    assert_eq!(ended.status, Some(2), "{message}");
+    assert!(ended.cpu_secs < 20.0, "{} s CPU", ended.cpu_secs);
+    for part in [
+        "input_md_15.toml",
+        "the array as a whole",
+        "m = 2",
+        "the exact E_R² sum over the common denominator",
+        "work budget",
+    ] {
+        assert!(message.contains(part), "{part:?} not in {message}");
     }
 }
 
