@@ -334,7 +334,7 @@ pub fn alpha_sum_model(t: u64, b: u64, l: usize) -> f64 {
 
 /// The divisor of [`WorkMeter::check_alpha_sum`]'s model T²·B²·3^L: the smallest ratio
 /// of model to measured milliseconds was 8.7·10⁶ on three measured sums (0.2–0.4 s) of
-/// `tests/data/input_md_15.toml` and of it with fewer sensors (`docs/robustness.md`),
+/// `tests/data/budget/input_md_15.toml` and of it with fewer sensors (`docs/robustness.md`),
 /// so the model is at or over the measured time on all three.
 pub const ALPHA_SUM_DIVISOR: f64 = 8e6;
 

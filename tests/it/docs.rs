@@ -374,7 +374,7 @@ fn paper_map_is_current_and_every_reference_exists() {
     check_or_update("docs/paper-map.md", &paper_map());
 }
 
-/// `tests/data/input_md_15.toml` is the example of docs/input.md without its last
+/// `tests/data/budget/input_md_15.toml` is the example of docs/input.md without its last
 /// triad (the 15-sensor case docs/performance.md measures).
 #[test]
 fn the_15_sensor_example_is_the_one_of_input_md() {
@@ -383,7 +383,8 @@ fn the_15_sensor_example_is_the_one_of_input_md() {
     let start = doc.find("```toml\n").expect("the example") + "```toml\n".len();
     let block = &doc[start..start + doc[start..].find("```").unwrap()];
     let cut = block.rfind("\n[[triad]]").expect("a last triad") + 1;
-    let file = std::fs::read_to_string(format!("{root}/tests/data/input_md_15.toml")).unwrap();
+    let file =
+        std::fs::read_to_string(format!("{root}/tests/data/budget/input_md_15.toml")).unwrap();
     let body: String = file
         .lines()
         .skip_while(|l| l.starts_with('#'))

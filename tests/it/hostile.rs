@@ -577,13 +577,16 @@ fn wait_measured(mut child: std::process::Child, started: Instant, bound: Durati
     }
 }
 
-/// The 15-sensor example of docs/input.md (`tests/data/input_md_15.toml`: a cone in α
+/// The 15-sensor example of docs/input.md (`tests/data/budget/input_md_15.toml`: a cone in α
 /// over a tower of depth 4) is refused with status 2 at m = 2, before its E_R² sum is
 /// formed (`WorkMeter::check_alpha_sum`), naming the file and the array as a whole, in
 /// bounded CPU time of the child (measured 1.2 s; it ran past 112 s before the charge).
 #[test]
 fn the_15_sensor_example_is_refused_in_bounded_time() {
-    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/input_md_15.toml");
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/input_md_15.toml"
+    );
     let child = Command::new(env!("CARGO_BIN_EXE_redimu"))
         .args(["analyze", file])
         .stdout(std::process::Stdio::null())
