@@ -160,17 +160,7 @@ impl WorkMeter {
     /// Charges one determinant of a family (an α-ring element, every set:
     /// equal ones are not sought): bits · (degree + 1) · D over its four parts.
     pub fn charge_alpha(&mut self, det: &AlphaPoly<Surd>) -> std::result::Result<(), String> {
-        let mut units = 0u64;
-        for p in det.parts() {
-            let z = poly_size(p);
-            let d = p.coeffs().iter().map(Surd::depth).max().unwrap_or(0);
-            units = units.saturating_add(
-                z.bits
-                    .saturating_mul(z.degree as u64 + 1)
-                    .saturating_mul(1 << d.min(32)),
-            );
-        }
-        self.add(units)
+        self.add(alpha_poly_bits(det))
     }
     fn add(&mut self, units: u64) -> std::result::Result<(), String> {
         self.sum_bits = self.sum_bits.saturating_add(units);

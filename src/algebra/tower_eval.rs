@@ -85,25 +85,10 @@ pub fn values_at_roots(
 /// assert_eq!(poly_at_rational(&p, &u), p.eval(&Surd::Rat(u.clone())));
 /// ```
 pub fn poly_at_rational(p: &Poly<Surd>, u: &num_rational::BigRational) -> Surd {
-    let top = p.coeffs().iter().max_by_key(|c| c.depth());
-    let Some(root) = top.and_then(Surd::top_root) else {
-        return Surd::Rat(rational_poly_at(p.coeffs(), u));
-    };
-    let depth = root.depth();
-    let (mut a, mut b) = (Vec::new(), Vec::new());
-    for c in p.coeffs() {
-        match c.top_parts().filter(|_| c.depth() == depth) {
-            Some((x, y, _)) => {
-                a.push(x);
-                b.push(y);
-            }
-            None => {
-                a.push(c.clone());
-                b.push(Surd::zero());
-            }
-        }
+    match split_top(p) {
+        None => Surd::Rat(rational_poly_at(p.coeffs(), u)),
+        Some((a, b, root)) => poly_at_rational(&a, u) + &(poly_at_rational(&b, u) * &root),
     }
-    poly_at_rational(&Poly::new(a), u) + &(poly_at_rational(&Poly::new(b), u) * &root)
 }
 
 /// An enclosure of p(u) at a rational u with no tower arithmetic: the split of
@@ -115,10 +100,22 @@ pub fn poly_enclosure_at_rational(
     p: &Poly<Surd>,
     u: &num_rational::BigRational,
 ) -> Option<F64Interval> {
-    let top = p.coeffs().iter().max_by_key(|c| c.depth());
-    let Some(root) = top.and_then(Surd::top_root) else {
+    let Some((a, b, root)) = split_top(p) else {
         return F64Interval::enclose(&Surd::Rat(rational_poly_at(p.coeffs(), u)));
     };
+    let (ea, eb) = (
+        poly_enclosure_at_rational(&a, u)?,
+        poly_enclosure_at_rational(&b, u)?,
+    );
+    Some(ea.add(&eb.mul(&F64Interval::enclose(&root)?)))
+}
+
+/// The split of p over its top square root r (the root of greatest depth among its
+/// coefficients): p = A + B·r with A, B over the tower below r; `None` when every
+/// coefficient is rational.
+fn split_top(p: &Poly<Surd>) -> Option<(Poly<Surd>, Poly<Surd>, Surd)> {
+    let top = p.coeffs().iter().max_by_key(|c| c.depth());
+    let root = top.and_then(Surd::top_root)?;
     let depth = root.depth();
     let (mut a, mut b) = (Vec::new(), Vec::new());
     for c in p.coeffs() {
@@ -133,11 +130,7 @@ pub fn poly_enclosure_at_rational(
             }
         }
     }
-    let (ea, eb) = (
-        poly_enclosure_at_rational(&Poly::new(a), u)?,
-        poly_enclosure_at_rational(&Poly::new(b), u)?,
-    );
-    Some(ea.add(&eb.mul(&F64Interval::enclose(&root)?)))
+    Some((Poly::new(a), Poly::new(b), root))
 }
 
 /// Σ cᵢuⁱ for rational cᵢ (as [`Surd::Rat`]) at a rational u ([`horner_at_rational`]).
