@@ -298,14 +298,8 @@ fn check_array(axes: &[[f64; 3]], sigma: &[f64], max_sets: u64) -> Result<(), St
 /// the correct rounding. REDIMU_CERT_SEED and REDIMU_CERT_CASES override.
 #[test]
 fn printed_figures_are_certified() {
-    let seed: u64 = std::env::var("REDIMU_CERT_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(296);
-    let cases: u64 = std::env::var("REDIMU_CERT_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(40);
+    let seed = env_u64("REDIMU_CERT_SEED", 296);
+    let cases = env_u64("REDIMU_CERT_CASES", 40);
     eprintln!("printed_figures_are_certified: seed {seed}, {cases} cases");
     fn prop(case: u64) -> TestResult {
         let mut g = Gen::new(8);
@@ -440,14 +434,8 @@ static EXACT_ROUTE: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64:
 /// REDIMU_CERT_CASES override.
 #[test]
 fn printed_part_figures_are_certified() {
-    let seed: u64 = std::env::var("REDIMU_CERT_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(296);
-    let cases: u64 = std::env::var("REDIMU_CERT_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(60);
+    let seed = env_u64("REDIMU_CERT_SEED", 296);
+    let cases = env_u64("REDIMU_CERT_CASES", 60);
     eprintln!("printed_part_figures_are_certified: seed {seed}, {cases} cases");
     static CHECKED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     fn prop(case: u64) -> TestResult {
@@ -1047,4 +1035,12 @@ fn optimize_value_is_certified_at_the_written_axes() {
     let theta = cmax.sqrt().acos().to_degrees();
     let sa = v["smallest_angle_deg"].as_f64().unwrap();
     assert!((sa - theta).abs() <= v["smallest_angle_deg_bound"].as_f64().unwrap() + 1e-12);
+}
+
+/// The u64 in the environment variable `name`, or `default` when it is unset or not a number.
+fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
 }
