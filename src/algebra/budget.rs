@@ -524,17 +524,39 @@ pub fn surd_op_cost(x: &Surd) -> f64 {
 /// rational function of u over the tower): 16·(d + 1)²·D²·(1 + b/64)² for parts of
 /// degree d with b-bit coefficients at tower degree D.
 pub fn alpha_op_cost(x: &crate::algebra::Alpha<Surd>) -> f64 {
-    let (mut z, mut depth) = (Size::default(), 0usize);
-    for p in x.parts() {
-        z = z.max(ratfunc_size(p));
-        for c in p.numer().coeffs().iter().chain(p.denom().coeffs()) {
-            depth = depth.max(c.depth());
-        }
-    }
+    let (z, depth) = alpha_size(x);
+    alpha_size_op_cost(z, depth)
+}
+
+/// [`alpha_op_cost`] of an element of size `z` over a tower of depth `depth`.
+pub fn alpha_size_op_cost(z: Size, depth: usize) -> f64 {
     let d = f64::from(1u32 << depth.min(16));
     let words = 1.0 + z.bits as f64 / 64.0;
     let deg = z.degree as f64 + 1.0;
     16.0 * deg * deg * d * d * words * words
+}
+
+/// The size of an α-field element over its four parts (numerators and denominators)
+/// and the depth of the tower its coefficients live in.
+pub fn alpha_size(x: &crate::algebra::Alpha<Surd>) -> (Size, usize) {
+    let (mut z, mut depth) = (Size::default(), 0usize);
+    for p in x.parts() {
+        z = z.max(ratfunc_size(p));
+        depth = depth.max(poly_depth(p.numer())).max(poly_depth(p.denom()));
+    }
+    (z, depth)
+}
+
+/// The size of an α-ring element over its four parts, and the depth of its tower.
+pub fn alpha_poly_size(x: &AlphaPoly<Surd>) -> (Size, usize) {
+    x.parts().iter().fold((Size::default(), 0), |(z, l), p| {
+        (z.max(poly_size(p)), l.max(poly_depth(p)))
+    })
+}
+
+/// The depth of the tower the coefficients of `p` live in.
+pub fn poly_depth(p: &Poly<Surd>) -> usize {
+    p.coeffs().iter().map(Surd::depth).max().unwrap_or(0)
 }
 
 /// The bits a sum of fractions gains from one denominator of a family or of parts
@@ -562,6 +584,11 @@ impl WorkMeter {
         } else {
             u64::MAX
         }
+    }
+
+    /// The set work charged so far, unrounded (for the grids of `docs/robustness.md`).
+    pub fn set_work_units(&self) -> f64 {
+        self.sets
     }
 
     /// Adds `work` units (a fraction of one kept: many small charges add up) and
@@ -686,6 +713,132 @@ impl WorkMeter {
         self.add_sets(
             words * words / 1.5e4,
             format!("{what}: a sum of fractions with {sum_bits}-bit denominators so far"),
+        )
+    }
+}
+
+impl WorkMeter {
+    /// Charges one relation v of a claims file before vᵀH is formed:
+    /// [`super::relation_work::residual_model`] of the residual's size bounded from v and
+    /// H ([`super::relation_work::residual_size`]).
+    pub fn check_relation(
+        &mut self,
+        v: &[super::Alpha<Surd>],
+        h: &super::Matrix<super::Alpha<Surd>>,
+    ) -> std::result::Result<(), String> {
+        let r = super::relation_work::residual_size(v, h);
+        self.add_sets(
+            super::relation_work::residual_model(&r),
+            format!(
+                "vᵀH (components of degree up to {} in u with up to {}-bit coefficients, \
+                 {} level(s) of square roots)",
+                r.degree, r.bits, r.depth
+            ),
+        )
+    }
+
+    /// Charges the common zeros of `xs` (a relation's vᵀH) before they are sought:
+    /// [`super::relation_work::zeros_model`] of their sizes.
+    pub fn check_zeros(&mut self, xs: &[super::Alpha<Surd>]) -> std::result::Result<(), String> {
+        let (z, depth) = xs
+            .iter()
+            .map(alpha_size)
+            .fold((Size::default(), 0), |(a, l), (b, m)| (a.max(b), l.max(m)));
+        self.add_sets(
+            super::relation_work::zeros_model(xs),
+            format!(
+                "where vᵀH vanishes (components of degree {} in u with {}-bit coefficients, \
+                 {depth} level(s) of square roots)",
+                z.degree, z.bits
+            ),
+        )
+    }
+
+    /// Charges the rank of `m` over the α-field before it is computed:
+    /// [`super::relation_work::rank_model`].
+    pub fn check_rank(
+        &mut self,
+        what: &str,
+        m: &super::Matrix<super::Alpha<Surd>>,
+    ) -> std::result::Result<(), String> {
+        let (z, depth) = super::relation_work::matrix_size(m);
+        self.add_sets(
+            super::relation_work::rank_model(m.rows(), m.cols(), z, depth),
+            format!(
+                "the rank of {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
+                m.rows(),
+                m.cols(),
+                z.degree,
+                z.bits
+            ),
+        )
+    }
+}
+
+/// The size of the entries of a family's H (α-ring elements) and the depth of their
+/// tower: what [`WorkMeter::check_gram_det`] prices a set's determinant from.
+pub fn alpha_poly_matrix_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize) {
+    let (mut z, mut depth) = (Size::default(), 0usize);
+    for i in 0..h.rows() {
+        for j in 0..h.cols() {
+            let (s, l) = alpha_poly_size(h.get(i, j));
+            z = z.max(s);
+            depth = depth.max(l);
+        }
+    }
+    (z, depth)
+}
+
+/// Coordinate operations of one product of α-ring elements of sizes `x` and `y` over a
+/// tower of degree D = 2^`depth`: 16·(d_x + 1)(d_y + 1)·D²·(1 + b_x/64)(1 + b_y/64) (four
+/// parts by four, every pair of coefficients, every pair of coordinates, words by words).
+pub fn alpha_poly_product_cost(x: Size, y: Size, depth: usize) -> f64 {
+    let d = f64::from(1u32 << depth.min(16));
+    let w = |z: Size| 1.0 + z.bits as f64 / 64.0;
+    let g = |z: Size| z.degree as f64 + 1.0;
+    16.0 * g(x) * g(y) * d * d * w(x) * w(y)
+}
+
+/// The model of [`WorkMeter::check_gram_det`], in coordinate operations: G = H_Sᵀ H_S
+/// (9k products of entries of size z, k = `rows`), its adjugate (18 products of Gram
+/// entries, of size g = (2d + 2, 2b + log₂ k + 1)) and its determinant (3 products of a
+/// Gram entry by a minor, of size 2g).
+pub fn gram_det_ops(rows: usize, z: Size, depth: usize) -> f64 {
+    let log = (rows.max(1) as f64).log2().ceil() as u64;
+    let g = Size {
+        bits: z.bits.saturating_mul(2).saturating_add(log + 1),
+        degree: z.degree.saturating_mul(2).saturating_add(2),
+    };
+    let g2 = Size {
+        bits: g.bits.saturating_mul(2),
+        degree: g.degree.saturating_mul(2),
+    };
+    9.0 * rows as f64 * alpha_poly_product_cost(z, z, depth)
+        + 18.0 * alpha_poly_product_cost(g, g, depth)
+        + 3.0 * alpha_poly_product_cost(g, g2, depth)
+}
+
+/// Coordinate operations of a family's Gram determinant per work unit
+/// ([`WorkMeter::check_gram_det`]; measured in `docs/robustness.md`).
+pub const GRAM_DET_OPS_PER_UNIT: f64 = 2.5e4;
+
+impl WorkMeter {
+    /// Charges the Gram determinant (and adjugate) of `rows` kept rows of a family's H,
+    /// entries of size `z` over a tower of depth `depth` ([`alpha_poly_matrix_size`]),
+    /// before it is formed: [`gram_det_ops`] / [`GRAM_DET_OPS_PER_UNIT`] units.
+    pub fn check_gram_det(
+        &mut self,
+        rows: usize,
+        z: Size,
+        depth: usize,
+    ) -> std::result::Result<(), String> {
+        self.add_sets(
+            gram_det_ops(rows, z, depth) / GRAM_DET_OPS_PER_UNIT,
+            format!(
+                "the determinant of a set of {rows} kept sensors (entries of degree {} with \
+                 {}-bit coefficients, {depth} level(s) of square roots)",
+                z.degree, z.bits
+            ),
         )
     }
 }

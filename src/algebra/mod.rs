@@ -27,6 +27,7 @@ pub mod algebraic_eval;
 pub mod alpha;
 pub mod alpha_zeros;
 pub mod budget;
+pub mod relation_work;
 pub mod descartes;
 pub mod error;
 pub mod expr;

@@ -5,7 +5,7 @@
 use super::accuracy::gram_parts;
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
-use crate::algebra::budget::WorkMeter;
+use crate::algebra::budget::{alpha_poly_matrix_size, surd_size, WorkMeter};
 use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::interval::Interval;
 use crate::algebra::rational::{ratfunc_at_rational, rational_to_f64};
@@ -426,7 +426,19 @@ fn by_failures_of(
             let mut groups: Vec<(AlphaPoly<Surd>, AlphaPoly<Surd>, Vec<RealAlg>)> = Vec::new();
             let mut by_image: std::collections::HashMap<u64, Vec<usize>> = Default::default();
             let fixed_rows = rows_without_alpha(arr);
+            // The sizes each set's det and adjugate are charged from before they are
+            // formed; a weighted Gram entry Σ hᵢ wᵢ hⱼ has the bits of w added, so half
+            // of them are added to each entry.
+            let (mut entries, mut depth) = alpha_poly_matrix_size(&arr.h);
+            let wbits = w.iter().flat_map(|w| w.gram).map(|x| surd_size(x).bits).max();
+            entries.bits = entries.bits.saturating_add(wbits.unwrap_or(0).div_ceil(2));
+            for x in w.iter().flat_map(|w| w.gram) {
+                depth = depth.max(x.depth());
+            }
             for failed in combinations(n, m) {
+                meter
+                    .check_gram_det(n - m, entries, depth)
+                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
                 let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
                 if det.is_zero() {
                     never.push(failed);

@@ -23,7 +23,7 @@ use super::exact_sweep::ExactSweep;
 use super::reliability_poly::{factor, from_working_sizes, mttf, Factored};
 use super::work::refused;
 use crate::algebra::alpha_zeros::quadrant_zeros;
-use crate::algebra::budget::WorkMeter;
+use crate::algebra::budget::{alpha_poly_matrix_size, WorkMeter};
 use crate::algebra::{expr, AlgebraError, AlphaPoly, Poly, RealAlg, Result, Ring, Surd, Q};
 use crate::array::failure_sets::{binomial_u64, combinations, survivors};
 use crate::array::{system, SensorArray};
@@ -102,8 +102,9 @@ pub fn geometric(arr: &SensorArray) -> Result<Geometric> {
 const ANALYSIS: &str = "the exact reliability (rank of every set of kept sensors)";
 
 /// The geometric route, charged to `meter` before its work: a fixed array's sweep
-/// over Σ_{m ≤ n−3} C(n, m) sets ([`WorkMeter::check_sweep`]), a family's angles of
-/// each spanning set ([`WorkMeter::check_angles`]); past the budget, exit 2.
+/// over Σ_{m ≤ n−3} C(n, m) sets ([`WorkMeter::check_sweep`]); otherwise (a family)
+/// each set's det G_S before it is formed ([`WorkMeter::check_gram_det`]) and the angles
+/// of each spanning set ([`WorkMeter::check_angles`]); past the budget, exit 2.
 pub fn geometric_metered(
     arr: &SensorArray,
     meter: &mut WorkMeter,
@@ -121,6 +122,9 @@ pub fn geometric_metered(
             .check_sweep(count, sw.basis().len(), sw.coordinate_bits())
             .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
     }
+    // The sizes a family's (or an unswept array's) det G_S is charged from, before it
+    // is formed (`WorkMeter::check_gram_det`).
+    let entries = alpha_poly_matrix_size(&arr.h);
     for m in 0..=n.saturating_sub(3) {
         let mut dets = Vec::new();
         match &fixed {
@@ -138,6 +142,9 @@ pub fn geometric_metered(
             }
             None => {
                 for failed in combinations(n, m) {
+                    meter
+                        .check_gram_det(n - m, entries.0, entries.1)
+                        .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
                     let det = arr.h.select_rows(&survivors(n, &failed)).gram().det();
                     dets.push((failed, det));
                 }

@@ -587,22 +587,7 @@ fn the_15_sensor_example_is_refused_in_bounded_time() {
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/budget/input_md_15.toml"
     );
-    let child = Command::new(env!("CARGO_BIN_EXE_redimu"))
-        .args(["analyze", file])
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let started = Instant::now();
-    let mut child = child;
-    let mut err = child.stderr.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut err, &mut s).unwrap();
-        s
-    });
-    let ended = wait_measured(child, started, Duration::from_secs(120));
-    let message = reader.join().unwrap();
+    let (ended, message) = run_measured(&["analyze", file], Duration::from_secs(120));
     assert_eq!(ended.status, Some(2), "{message}");
     assert!(ended.cpu_secs < 20.0, "{} s CPU", ended.cpu_secs);
     for part in [
@@ -613,6 +598,87 @@ fn the_15_sensor_example_is_refused_in_bounded_time() {
         "work budget",
     ] {
         assert!(message.contains(part), "{part:?} not in {message}");
+    }
+}
+
+/// Runs the binary with `args` as a child measured by `wait4` (killed past `bound` of
+/// wall time), stdout discarded: its end and its standard error.
+fn run_measured(args: &[&str], bound: Duration) -> (Ended, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    let mut err = child.stderr.take().unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut err, &mut s).unwrap();
+        s
+    });
+    let ended = wait_measured(child, started, bound);
+    (ended, reader.join().unwrap())
+}
+
+/// The parity-relation kinds of a claims file and a family's determinants (issue 13):
+/// (file of `tests/data/budget/`, command, status, words of the message). Each hostile
+/// file is refused by its own charge with exit 2 naming the file, the claim (or the
+/// array) and what would be over the budget; each modest one is decided with exit 0.
+const METERED_FILES: &[(&str, &str, i32, &[&str])] = &[
+    ("claims_relation_modest.toml", "check", 0, &[]),
+    (
+        "claims_relation_big.toml",
+        "check",
+        2,
+        &["claims_relation_big.toml: claim 'big.never': array 'fam', relation 'r1'", "work budget", "10000 units"],
+    ),
+    ("claims_span_modest.toml", "check", 0, &[]),
+    (
+        "claims_span_big.toml",
+        "check",
+        2,
+        &["claims_span_big.toml: claim 'big.span': array 'fam'", "work budget", "10000 units"],
+    ),
+    ("claims_moves_modest.toml", "check", 0, &[]),
+    (
+        "claims_moves_big.toml",
+        "check",
+        2,
+        &["claims_moves_big.toml: claim 'big.moves': array 'fam', relation 'r1'", "work budget"],
+    ),
+    ("claims_family_det_modest.toml", "check", 0, &[]),
+    (
+        "claims_family_det_big.toml",
+        "check",
+        2,
+        &["claims_family_det_big.toml: array 'fam', the exact reliability", "the determinant of a set", "work budget"],
+    ),
+];
+
+/// [`METERED_FILES`], each run as a child: its status and words, a refusal within 5 s
+/// of the child's CPU time (`wait4`; 20 s for the family's dets, refused when their sum
+/// passes the budget of about 10 s, at m = 1), a decided file within 60 s.
+#[test]
+fn relation_kinds_and_family_dets_are_metered() {
+    for (file, cmd, status, words) in METERED_FILES {
+        let path = format!("{}/tests/data/budget/{file}", env!("CARGO_MANIFEST_DIR"));
+        let (ended, err) = run_measured(&[cmd, &path], Duration::from_secs(300));
+        assert!(!err.contains("panicked"), "{file} panicked: {err}");
+        assert_eq!(ended.status, Some(*status), "{file}: {err}");
+        for w in *words {
+            assert!(err.contains(w), "{file}: '{w}' not in: {err}");
+        }
+        let bound = match (*status, file.contains("family_det")) {
+            (2, false) => 5.0,
+            (2, true) => 20.0,
+            _ => 60.0,
+        };
+        assert!(
+            ended.cpu_secs < bound,
+            "{file}: {:.1} s of CPU (bound {bound} s)",
+            ended.cpu_secs
+        );
     }
 }
 
@@ -716,7 +782,7 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bytes of an array file | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
-        format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
+        format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
         format!("sets · D² · (1 + b/64) / {SWEEP_SET_WORDS_PER_UNIT}"),
         format!("operations over {FDI_OPS_PER_UNIT}"),
         format!("({MAX_SUM_BITS} bits;"),

@@ -85,7 +85,8 @@ pub struct Decider<'a> {
     /// The file.
     pub file: &'a ClaimsFile,
     reports: RefCell<HashMap<usize, Rc<AccuracyReport>>>,
-    /// The work meter of the set analyses of the run (reliability, tolerance, FDI),
+    /// The work meter of the set analyses of the run (reliability, tolerance, FDI, the
+    /// parity-relation kinds),
     /// one for the whole file, naming it in a refusal.
     meter: RefCell<WorkMeter>,
 }
@@ -227,15 +228,31 @@ impl<'a> Decider<'a> {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
             Kind::ParityDimension(d) => parity_dimension(a, *d),
-            Kind::Relation { relations, valid } => {
-                super::relations::relation(&c.id, a, relations, valid)
-            }
-            Kind::ParitySpan(relations) => super::relations::parity_span(&c.id, a, relations),
+            Kind::Relation { relations, valid } => super::relations::relation(
+                &c.id,
+                a,
+                relations,
+                valid,
+                &mut self.meter.borrow_mut(),
+            ),
+            Kind::ParitySpan(relations) => super::relations::parity_span(
+                &c.id,
+                a,
+                relations,
+                &mut self.meter.borrow_mut(),
+            ),
             Kind::Moves {
                 relations,
                 failed,
                 moves,
-            } => super::relations::moves(&c.id, a, relations, failed, moves),
+            } => super::relations::moves(
+                &c.id,
+                a,
+                relations,
+                failed,
+                moves,
+                &mut self.meter.borrow_mut(),
+            ),
             Kind::Fdi {
                 removed,
                 k,

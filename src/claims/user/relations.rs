@@ -11,6 +11,7 @@
 use super::decide::Outcome;
 use super::spec::{ArraySpec, Relations, Validity};
 use crate::algebra::alpha_zeros::{common_zeros, Vanishing};
+use crate::algebra::budget::WorkMeter;
 use crate::algebra::{linear, Alpha, Matrix, Poly, RatFunc, RealAlg, Ring, Surd};
 use crate::analyses::parity::{h_alpha, residual};
 use crate::analyses::parity_float::{alpha_f64, h_f64};
@@ -76,16 +77,37 @@ pub fn coefficients(a: &ArraySpec, rels: &Relations) -> std::result::Result<Valu
     Ok((out, env.tower))
 }
 
+/// The input error of a charge refused by `meter` for claim `claim` on array `array`,
+/// naming the meter's place (the file) first.
+fn refused(meter: &WorkMeter, claim: &str, array: &str, what: &str, why: &str) -> Error {
+    let place = meter.place().map(|p| format!("{p}: ")).unwrap_or_default();
+    Error::Input(format!("{place}claim '{claim}': array '{array}', {what}: {why}"))
+}
+
 /// Evaluates the relations on an array: v ([`coefficients`]), vᵀH and where it
-/// vanishes. A coefficient that cannot be evaluated is an input error naming the claim
-/// (the reader refuses such a file first, with its line).
-pub fn evaluate(claim: &str, a: &ArraySpec, rels: &Relations) -> Result<Vec<Evaluated>> {
+/// vanishes, each relation charged to `meter` before its residual is formed
+/// ([`WorkMeter::check_relation`]) and before its common zeros are sought
+/// ([`WorkMeter::check_zeros`]; past the budget, an input error naming the file,
+/// the claim, the array and the relation). A coefficient that cannot be evaluated is an
+/// input error naming the claim (the reader refuses such a file first, with its line).
+pub fn evaluate(
+    claim: &str,
+    a: &ArraySpec,
+    rels: &Relations,
+    meter: &mut WorkMeter,
+) -> Result<Vec<Evaluated>> {
     let (vs, mut tower) =
         coefficients(a, rels).map_err(|e| Error::Input(format!("claim '{claim}': {e}")))?;
     let h = h_alpha(&a.array);
     let mut out = Vec::new();
     for (name, v) in rels.names.iter().zip(vs) {
+        meter
+            .check_relation(&v, &h)
+            .map_err(|why| refused(meter, claim, &a.id, &format!("relation '{name}'"), &why))?;
         let res = residual(&h, &v);
+        meter
+            .check_zeros(&res)
+            .map_err(|why| refused(meter, claim, &a.id, &format!("relation '{name}'"), &why))?;
         let validity = common_zeros(&res, &mut tower)?;
         out.push(Evaluated {
             name: name.clone(),
@@ -210,8 +232,14 @@ fn row_json(e: &Evaluated, verdict: Option<Verdict>, float: Option<f64>) -> Valu
 
 /// `relation`: each relation valid as claimed; `holds` when every one is, `fails` when
 /// none is, `conditional` otherwise (like a claim about several arrays).
-pub fn relation(claim: &str, a: &ArraySpec, rels: &Relations, valid: &Validity) -> Result<Outcome> {
-    let evs = evaluate(claim, a, rels)?;
+pub fn relation(
+    claim: &str,
+    a: &ArraySpec,
+    rels: &Relations,
+    valid: &Validity,
+    meter: &mut WorkMeter,
+) -> Result<Outcome> {
+    let evs = evaluate(claim, a, rels, meter)?;
     let mut vs = Vec::new();
     let mut rows = Vec::new();
     let mut words = Vec::new();
@@ -257,20 +285,40 @@ pub fn relation(claim: &str, a: &ArraySpec, rels: &Relations, valid: &Validity) 
     ))
 }
 
+/// The rank of `m` over the α-field, charged to `meter` first
+/// ([`WorkMeter::check_rank`]).
+fn rank_metered(
+    claim: &str,
+    a: &ArraySpec,
+    what: &str,
+    m: &Matrix<Alpha<Surd>>,
+    meter: &mut WorkMeter,
+) -> Result<usize> {
+    meter
+        .check_rank(what, m)
+        .map_err(|why| refused(meter, claim, &a.id, "the parity space", &why))?;
+    Ok(linear::rank(m))
+}
+
 /// `parity_span`: every relation is valid (identically in α for a family) and their rank
-/// equals the dimension n − rank H of the parity space.
-pub fn parity_span(claim: &str, a: &ArraySpec, rels: &Relations) -> Result<Outcome> {
-    let evs = evaluate(claim, a, rels)?;
+/// equals the dimension n − rank H of the parity space; the residuals and both ranks
+/// charged to `meter` before they are computed.
+pub fn parity_span(
+    claim: &str,
+    a: &ArraySpec,
+    rels: &Relations,
+    meter: &mut WorkMeter,
+) -> Result<Outcome> {
+    let evs = evaluate(claim, a, rels, meter)?;
     let invalid: Vec<&str> = evs
         .iter()
         .filter(|e| !matches!(e.validity, Vanishing::Identically))
         .map(|e| e.name.as_str())
         .collect();
     let h = h_alpha(&a.array);
-    let dim = a.array.n() - linear::rank(&h);
-    let rank = linear::rank(&Matrix::from_rows(
-        evs.iter().map(|e| e.v.clone()).collect::<Vec<_>>(),
-    ));
+    let dim = a.array.n() - rank_metered(claim, a, "H", &h, meter)?;
+    let vs = Matrix::from_rows(evs.iter().map(|e| e.v.clone()).collect::<Vec<_>>());
+    let rank = rank_metered(claim, a, "the relations", &vs, meter)?;
     let ok = invalid.is_empty() && rank == dim;
     let generic = if a.array.is_parametric() {
         " at generic α"
@@ -294,15 +342,16 @@ pub fn parity_span(claim: &str, a: &ArraySpec, rels: &Relations) -> Result<Outco
 
 /// `moves`: a fault b on sensor j adds b·v_j to each relation, so it moves exactly the
 /// relations whose coefficient of j is not zero (as an element of the α-field: at
-/// generic α).
+/// generic α); the relations charged to `meter` as [`evaluate`] does.
 pub fn moves(
     claim: &str,
     a: &ArraySpec,
     rels: &Relations,
     failed: &str,
     claimed: &[String],
+    meter: &mut WorkMeter,
 ) -> Result<Outcome> {
-    let evs = evaluate(claim, a, rels)?;
+    let evs = evaluate(claim, a, rels, meter)?;
     let j = a
         .array
         .index(failed)

@@ -22,6 +22,7 @@ use super::cert;
 use super::er_certs;
 use super::Doc;
 use crate::algebra::alpha_zeros::Vanishing;
+use crate::algebra::budget::WorkMeter;
 use crate::analyses::accuracy_report::accuracy;
 use crate::analyses::reliability::report_for_array;
 use crate::claims::user::relations::evaluate;
@@ -38,6 +39,8 @@ pub struct ClaimCerts<'a> {
     file: &'a ClaimsFile,
     scope: String,
     written: HashSet<String>,
+    /// The work meter of the residuals written (the file's, as `check` charges).
+    meter: WorkMeter,
 }
 
 impl<'a> ClaimCerts<'a> {
@@ -47,6 +50,7 @@ impl<'a> ClaimCerts<'a> {
             file,
             scope: scope.to_string(),
             written: HashSet::new(),
+            meter: WorkMeter::default().at(file.path.clone()),
         }
     }
 
@@ -169,7 +173,7 @@ impl<'a> ClaimCerts<'a> {
     fn residuals(&mut self, d: &mut Doc, claim: &str, a: usize, rels: &Relations) -> Result<()> {
         let spec = &self.file.arrays[a];
         let name = self.name(a);
-        for e in evaluate(claim, spec, rels)? {
+        for e in evaluate(claim, spec, rels, &mut self.meter)? {
             let id = self.residual_id(claim, a, &e.name);
             if !self.written.insert(id) {
                 continue;
@@ -287,7 +291,7 @@ impl<'a> ClaimCerts<'a> {
                 valid: Validity::Identically,
             } if relations.names.len() == 1 => {
                 let spec = &self.file.arrays[a];
-                let e = evaluate(&c.id, spec, relations)?.remove(0);
+                let e = evaluate(&c.id, spec, relations, &mut self.meter)?.remove(0);
                 if matches!(e.validity, Vanishing::Never) {
                     return Ok(());
                 }
