@@ -180,12 +180,10 @@ fn claims(paths: &[String]) {
                 );
                 let mut m = WorkMeter::unlimited();
                 let _ = m.check_zeros(&res);
-                let (rz, _) = res
-                    .iter()
-                    .map(redimu::algebra::budget::alpha_size)
-                    .fold(Default::default(), |(a, l): (redimu::algebra::budget::Size, usize), (b, k)| {
-                        (a.max(b), l.max(k))
-                    });
+                let (rz, _) = res.iter().map(redimu::algebra::budget::alpha_size).fold(
+                    Default::default(),
+                    |(a, l): (redimu::algebra::budget::Size, usize), (b, k)| (a.max(b), l.max(k)),
+                );
                 let t = cpu();
                 let r = evaluate(&id, spec, &one, &mut WorkMeter::unlimited());
                 let whole = cpu() - t;

@@ -9,8 +9,8 @@
 //! [`WorkMeter::check_rank`]: super::budget::WorkMeter::check_rank
 
 use super::alpha::Alpha;
-use super::field::Ring;
 use super::budget::{alpha_size, alpha_size_op_cost, poly_size, Size};
+use super::field::Ring;
 use super::matrix::Matrix;
 use super::poly::Poly;
 use super::tower::Surd;
@@ -32,8 +32,8 @@ pub struct ResidualSize {
 /// [`ResidualSize`] of vᵀH for v over the α-field and H (n × 3): each component is
 /// Σᵢ vᵢ hᵢⱼ over the product of the distinct denominators of the vᵢ (T = Σ of their
 /// degrees, B_T = Σ of their bits), so its degree is at most T + d_v + d_H + 2 (s² = u,
-/// c² = 1 − u raise a product's degree by up to 2) and its bits at most B_T + b_v + b_H
-/// + log₂(4n(d + 1)), for numerators of degree d_v, d_H with b_v, b_H bits.
+/// c² = 1 − u raise a product's degree by up to 2) and its bits at most
+/// B_T + b_v + b_H + log₂(4n(d + 1)), for numerators of degree d_v, d_H with b_v, b_H bits.
 pub fn residual_size(v: &[Alpha<Surd>], h: &Matrix<Alpha<Surd>>) -> ResidualSize {
     let mut dens: Vec<&Poly<Surd>> = Vec::new();
     let (mut t, mut bt) = (0u64, 0u64);

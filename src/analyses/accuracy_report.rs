@@ -430,7 +430,11 @@ fn by_failures_of(
             // formed; a weighted Gram entry Σ hᵢ wᵢ hⱼ has the bits of w added, so half
             // of them are added to each entry.
             let (mut entries, mut depth) = alpha_poly_matrix_size(&arr.h);
-            let wbits = w.iter().flat_map(|w| w.gram).map(|x| surd_size(x).bits).max();
+            let wbits = w
+                .iter()
+                .flat_map(|w| w.gram)
+                .map(|x| surd_size(x).bits)
+                .max();
             entries.bits = entries.bits.saturating_add(wbits.unwrap_or(0).div_ceil(2));
             for x in w.iter().flat_map(|w| w.gram) {
                 depth = depth.max(x.depth());

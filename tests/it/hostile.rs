@@ -631,28 +631,43 @@ const METERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         "claims_relation_big.toml",
         "check",
         2,
-        &["claims_relation_big.toml: claim 'big.never': array 'fam', relation 'r1'", "work budget", "10000 units"],
+        &[
+            "claims_relation_big.toml: claim 'big.never': array 'fam', relation 'r1'",
+            "work budget",
+            "10000 units",
+        ],
     ),
     ("claims_span_modest.toml", "check", 0, &[]),
     (
         "claims_span_big.toml",
         "check",
         2,
-        &["claims_span_big.toml: claim 'big.span': array 'fam'", "work budget", "10000 units"],
+        &[
+            "claims_span_big.toml: claim 'big.span': array 'fam'",
+            "work budget",
+            "10000 units",
+        ],
     ),
     ("claims_moves_modest.toml", "check", 0, &[]),
     (
         "claims_moves_big.toml",
         "check",
         2,
-        &["claims_moves_big.toml: claim 'big.moves': array 'fam', relation 'r1'", "work budget"],
+        &[
+            "claims_moves_big.toml: claim 'big.moves': array 'fam', relation 'r1'",
+            "work budget",
+        ],
     ),
     ("claims_family_det_modest.toml", "check", 0, &[]),
     (
         "claims_family_det_big.toml",
         "check",
         2,
-        &["claims_family_det_big.toml: array 'fam', the exact reliability", "the determinant of a set", "work budget"],
+        &[
+            "claims_family_det_big.toml: array 'fam', the exact reliability",
+            "the determinant of a set",
+            "work budget",
+        ],
     ),
 ];
 

@@ -228,19 +228,12 @@ impl<'a> Decider<'a> {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
             Kind::ParityDimension(d) => parity_dimension(a, *d),
-            Kind::Relation { relations, valid } => super::relations::relation(
-                &c.id,
-                a,
-                relations,
-                valid,
-                &mut self.meter.borrow_mut(),
-            ),
-            Kind::ParitySpan(relations) => super::relations::parity_span(
-                &c.id,
-                a,
-                relations,
-                &mut self.meter.borrow_mut(),
-            ),
+            Kind::Relation { relations, valid } => {
+                super::relations::relation(&c.id, a, relations, valid, &mut self.meter.borrow_mut())
+            }
+            Kind::ParitySpan(relations) => {
+                super::relations::parity_span(&c.id, a, relations, &mut self.meter.borrow_mut())
+            }
             Kind::Moves {
                 relations,
                 failed,

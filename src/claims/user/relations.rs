@@ -81,7 +81,9 @@ pub fn coefficients(a: &ArraySpec, rels: &Relations) -> std::result::Result<Valu
 /// naming the meter's place (the file) first.
 fn refused(meter: &WorkMeter, claim: &str, array: &str, what: &str, why: &str) -> Error {
     let place = meter.place().map(|p| format!("{p}: ")).unwrap_or_default();
-    Error::Input(format!("{place}claim '{claim}': array '{array}', {what}: {why}"))
+    Error::Input(format!(
+        "{place}claim '{claim}': array '{array}', {what}: {why}"
+    ))
 }
 
 /// Evaluates the relations on an array: v ([`coefficients`]), vᵀH and where it
