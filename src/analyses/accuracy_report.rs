@@ -334,14 +334,14 @@ pub fn weighted_gram_parts(
 /// The sweep's integer images are the keys (det Ĝ = D³ det G, tr adj Ĝ = D² tr adj G,
 /// [`ExactSweep`]): equal determinants are equal integer vectors, found by hashing,
 /// and the numerators of a group are added without a gcd.
-struct SumsByDenominator<'a> {
+pub(crate) struct SumsByDenominator<'a> {
     sweep: &'a ExactSweep,
     /// det Ĝ → (det G, Σ tr adj Ĝ).
     groups: std::collections::HashMap<IntElem, (Surd, IntElem)>,
 }
 
 impl<'a> SumsByDenominator<'a> {
-    fn new(sweep: &'a ExactSweep) -> Self {
+    pub(crate) fn new(sweep: &'a ExactSweep) -> Self {
         SumsByDenominator {
             sweep,
             groups: Default::default(),
@@ -350,7 +350,7 @@ impl<'a> SumsByDenominator<'a> {
 
     /// Adds tr/det, charging `meter` with each new determinant (det G, the tower
     /// number); an error text when it passes the work budget.
-    fn add(
+    pub(crate) fn add(
         &mut self,
         det: IntElem,
         tr: IntElem,
@@ -368,7 +368,7 @@ impl<'a> SumsByDenominator<'a> {
         Ok(())
     }
 
-    fn total(self) -> crate::algebra::Result<Surd> {
+    pub(crate) fn total(self) -> crate::algebra::Result<Surd> {
         let sweep = self.sweep;
         let mut terms: Vec<(Surd, IntElem)> = self.groups.into_values().collect();
         // A fixed order, so that the result does not depend on the hash.

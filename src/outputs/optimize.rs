@@ -2,7 +2,7 @@
 //! input file of `analyze`.
 
 use crate::analyses::design::baseline::Baseline;
-use crate::analyses::design::report::DesignReport;
+use crate::analyses::design::report::{DesignReport, GivenRoute};
 use crate::analyses::design::{Objective, SearchOptions};
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -78,11 +78,10 @@ impl Standing {
 }
 
 /// How the best array compares with the paper's best of the same n: (system, relative
-/// difference (paper − found)/paper, standing).
+/// difference (paper − found)/paper, standing), from the certified values where they
+/// exist (the found array at its written axes, the paper's exactly).
 pub fn comparison(r: &DesignReport) -> Option<(String, f64, Standing)> {
-    let b = r.best_baseline()?;
-    let v = b.value?;
-    let rel = (v - r.result.value) / v;
+    let (sys, rel, _) = comparison_bounded(r)?;
     let standing = if rel > 1e-9 {
         Standing::Better
     } else if rel >= -1e-9 {
@@ -90,7 +89,46 @@ pub fn comparison(r: &DesignReport) -> Option<(String, f64, Standing)> {
     } else {
         Standing::Worse
     };
-    Some((b.system.clone(), rel, standing))
+    Some((sys, rel, standing))
+}
+
+/// [`comparison`]'s relative difference with a bound on it: with p ± e_p the paper's
+/// value and f ± e_f the found one, r = (p − f)/p is within
+/// (e_p + e_f)/(p − e_p) + (f/p)·e_p/(p − e_p) + 3u|r| + 2u (`None`: a value is not
+/// certified, or p − e_p ≤ 0).
+pub fn comparison_bounded(r: &DesignReport) -> Option<(String, f64, Option<f64>)> {
+    let b = r.best_baseline()?;
+    let v = b.best_value()?;
+    let found = r.certified.value.map_or(r.result.value, |x| x.0);
+    let rel = (v - found) / v;
+    let bound = b
+        .certified
+        .zip(r.certified.value)
+        .and_then(|((p, ep), (f, ef))| {
+            let u = crate::numeric::certify::U;
+            (p - ep > 0.0).then(|| {
+                ((ep + ef) / (p - ep)
+                    + (f.abs() / p) * ep / (p - ep)
+                    + 3.0 * u * rel.abs()
+                    + 2.0 * u)
+                    * (1.0 + 1e-6)
+            })
+        });
+    Some((b.system.clone(), rel, bound))
+}
+
+/// A relative difference in scientific notation to 3 decimals, with its bound where it
+/// has one (the bound enlarged by the half unit of the printed last digit), marked
+/// `(not certified)` where it has none.
+pub fn relative_text(rel: f64, bound: Option<f64>) -> String {
+    match bound {
+        Some(e) if rel != 0.0 => {
+            let half = 0.5 * 10f64.powi(rel.abs().log10().floor() as i32 - 3);
+            format!("{rel:+.3e} ± {:.1e}", (e + half) * 1.05)
+        }
+        Some(e) => format!("0 ± {:.1e}", e * 1.05),
+        None => format!("{rel:+.3e} (not certified)"),
+    }
 }
 
 fn baseline_text(b: &Baseline) -> String {
@@ -102,7 +140,7 @@ fn baseline_text(b: &Baseline) -> String {
     let v = b.value.map_or(
         "undefined (a failure set it needs is singular, or a sensor lies in no parity relation)"
             .to_string(),
-        |v| format!("{v:.9}"),
+        |v| certified_or(b.certified, v, 9),
     );
     format!("{:<6} {:<18} {v}", b.system, at)
 }
@@ -150,9 +188,17 @@ pub fn human(r: &DesignReport) -> String {
     for g in &r.given {
         let _ = writeln!(
             s,
-            "  start '{}' before the search: {}",
+            "  start '{}' before the search: {}{}",
             g.name,
-            g.value.map_or("undefined".into(), |v| format!("{v:.9}"))
+            g.value
+                .map_or("undefined".into(), |v| certified_or(g.certified, v, 9)),
+            match (g.certified, g.certified_at) {
+                (None, _) => "",
+                (Some(_), GivenRoute::StartDecimals) =>
+                    "   (certified at the start's f64 unit axes)",
+                (Some(_), GivenRoute::FileDecimals) => "   (certified at the file's decimals)",
+                (Some(_), GivenRoute::Exact) => "   (exact: the array as written)",
+            }
         );
     }
     let _ = writeln!(s);
@@ -225,17 +271,21 @@ pub fn human(r: &DesignReport) -> String {
     } else {
         let _ = writeln!(
             s,
-            "the paper's arrays with n = {n} (a skewed one at its best α for this objective):"
+            "the paper's arrays with n = {n} (a skewed one at its best α for this objective; \
+             values exact there, at the rational point of the circle\n with tan(α/2) the f64 \
+             of the JSON's tan_half_alpha, rounded with their bounds):"
         );
         for b in &r.baselines {
             let _ = writeln!(s, "  {}", baseline_text(b));
         }
-        if let Some((sys, rel, standing)) = comparison(r) {
+        if let (Some((sys, _, standing)), Some((_, rel, bound))) =
+            (comparison(r), comparison_bounded(r))
+        {
             let _ = writeln!(
                 s,
-                "the best array found is {} the paper's best ({sys}): relative difference {:+.3e}",
+                "the best array found is {} the paper's best ({sys}): relative difference {}",
                 standing.as_str(),
-                rel
+                relative_text(rel, bound)
             );
         }
     }
@@ -312,14 +362,24 @@ pub fn json(r: &DesignReport) -> Value {
         "paper": r.baselines.iter().map(|b| json!({
             "system": b.system,
             "alpha_deg": f(b.alpha_deg),
+            "tan_half_alpha": f(b.point.as_ref().map(|p| p.tan_half)),
             "flat_in_alpha": b.flat,
-            "value": f(b.value),
+            "value": f(b.value.and(b.best_value())),
+            "value_bound": bound_of(b.certified.filter(|_| b.value.is_some())),
+            "value_f64": f(b.value),
         })).collect::<Vec<_>>(),
         "comparison": comparison(r).map(|(sys, rel, standing)| json!({
             "system": sys, "relative_difference": rel, "verdict": standing.as_str(),
+            "relative_difference_bound": f(comparison_bounded(r).and_then(|c| c.2)),
         })),
         "cross_checked_m": r.cross_checked,
-        "given": r.given.iter().map(|g| json!({"name": g.name, "value": f(g.value)})).collect::<Vec<_>>(),
+        "given": r.given.iter().map(|g| json!({
+            "name": g.name,
+            "value": f(g.value.and(g.certified.map(|x| x.0).or(g.value))),
+            "value_bound": bound_of(g.certified.filter(|_| g.value.is_some())),
+            "value_f64": f(g.value),
+            "certified_at": g.certified.map(|_| g.certified_at.as_str()),
+        })).collect::<Vec<_>>(),
     })
 }
 
@@ -517,14 +577,13 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
     let objective = Objective::parse(objective_text).map_err(Error::Usage)?;
     let mut given: Vec<(String, Vec<[f64; 3]>)> = Vec::new();
     let mut parts: Vec<Vec<usize>> = Vec::new();
+    let mut given_exact = None;
     if a.rigid {
         return run_rigid(a, &objective);
     }
     if let Some(t) = &a.target {
         let tg = Target::open(t)?;
-        if let Target::File(f) = &tg {
-            parts = f.parts().into_iter().map(|p| p.sensors).collect();
-        }
+        parts = tg.parts();
         if tg.is_family() && !a.sphere {
             let search_only = [
                 (a.n.is_some(), "--n"),
@@ -556,7 +615,9 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
                 )));
             }
         }
-        given.push((tg.name(), tg.start(&objective)?));
+        let (axes, deg) = tg.start(&objective)?;
+        given.push((tg.name(), axes));
+        given_exact = Some((tg, deg));
     }
     let n = match (a.n, given.first()) {
         (_, Some((_, axes))) => axes.len(),
@@ -582,7 +643,12 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
         bar.set_position(done as u64);
     });
     bar.finish_and_clear();
-    let report = report?;
+    let mut report = report?;
+    if let (Some((tg, deg)), Some(g)) = (given_exact, report.given.first_mut()) {
+        if let Some((v, route)) = tg.certified_value(&objective, deg) {
+            (g.certified, g.certified_at) = (Some(v), route);
+        }
+    }
     let text = if a.json {
         super::cli::print_json(&json(&report))?
     } else {

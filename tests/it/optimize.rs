@@ -422,3 +422,200 @@ fn objective_texts_never_panic_and_print_back() {
         .max_tests(cases)
         .quickcheck(prop_objective_text as fn(u64) -> TestResult);
 }
+
+/// E_R(n,m)² of rational axes by exact rationals, written here (not by redimu): the mean
+/// over the m-failure sets of tr G⁻¹ = tr adj G / det G, G = Σ xxᵀ/|x|² over the kept axes;
+/// `None` when a set is singular.
+fn er2_rational(
+    axes: &[[num_rational::BigRational; 3]],
+    m: usize,
+) -> Option<num_rational::BigRational> {
+    use num_rational::BigRational as R;
+    use num_traits::Zero;
+    let n = axes.len();
+    let mut sum = R::zero();
+    let mut count = 0u32;
+    for failed in (0..1u32 << n).filter(|b| b.count_ones() as usize == m) {
+        let mut g = vec![vec![R::zero(); 3]; 3];
+        for (j, x) in axes.iter().enumerate() {
+            if failed >> j & 1 == 1 {
+                continue;
+            }
+            let l = &x[0] * &x[0] + &x[1] * &x[1] + &x[2] * &x[2];
+            for a in 0..3 {
+                for b in 0..3 {
+                    g[a][b] += &x[a] * &x[b] / &l;
+                }
+            }
+        }
+        let minor =
+            |a: usize, b: usize, c: usize, d: usize| &g[a][c] * &g[b][d] - &g[a][d] * &g[b][c];
+        let tr_adj = minor(1, 2, 1, 2) + minor(0, 2, 0, 2) + minor(0, 1, 0, 1);
+        let det = &g[0][0] * minor(1, 2, 1, 2) - &g[0][1] * minor(1, 2, 0, 2)
+            + &g[0][2] * minor(1, 2, 0, 1);
+        if det.is_zero() {
+            return None;
+        }
+        sum += tr_adj / det;
+        count += 1;
+    }
+    Some(sum / R::from_integer(count.into()))
+}
+
+fn sqrt_f64(q: &num_rational::BigRational) -> f64 {
+    num_traits::ToPrimitive::to_f64(q).unwrap().sqrt()
+}
+
+/// The paper's arrays `optimize` compares with: each value is the exact objective of the
+/// system at the rational point of the circle the JSON names (tan(α/2) = tan_half_alpha),
+/// within its bound; the exact value from the engine's E_R²(u) of the family (accuracy,
+/// at u = s²), the orthogonal systems by exact rationals written here.
+#[test]
+fn paper_baselines_hold_their_exact_values() {
+    use num_rational::BigRational as R;
+    use redimu::algebra::{Surd, ToF64};
+    for (n, objective) in [(6, "er(1)"), (6, "worst"), (4, "er(0)"), (5, "er(2)")] {
+        let v = json(&[
+            "optimize",
+            "--n",
+            &n.to_string(),
+            "--objective",
+            objective,
+            "--starts",
+            "2",
+            "--json",
+            "--quiet",
+        ]);
+        let o = Objective::parse(objective).unwrap();
+        for p in v["paper"].as_array().unwrap() {
+            let sys = p["system"].as_str().unwrap();
+            let arr = system(sys).unwrap();
+            let er = |m: usize| -> Option<f64> {
+                match p["tan_half_alpha"].as_f64() {
+                    Some(t) => {
+                        let t = R::from_float(t).unwrap();
+                        let one = R::from_integer(1.into());
+                        let s = R::from_integer(2.into()) * &t / (&one + &t * &t);
+                        let acc = accuracy(&arr).unwrap();
+                        let f = acc.by_failures[m].er2.as_ref()?;
+                        let x = redimu::analyses::at_angle::eval(f, &Surd::Rat(&s * &s))?;
+                        let b = x.f64_rel_error_bound();
+                        assert!(b < 1e-15);
+                        Some(x.to_f64().sqrt())
+                    }
+                    None => {
+                        let axes: Vec<[R; 3]> = arr
+                            .h_f64(0.0)
+                            .iter()
+                            .map(|r| r.map(|x| R::from_float(x).unwrap()))
+                            .collect();
+                        er2_rational(&axes, m).map(|q| sqrt_f64(&q))
+                    }
+                }
+            };
+            let exact = match o.terms.as_slice() {
+                [(_, redimu::analyses::design::Term::Er(m))] => er(*m),
+                _ => (0..=n - 3)
+                    .map(|m| er(m).map(|e| e * ((n - m) as f64).sqrt() / 3.0))
+                    .try_fold(0f64, |a, x| x.map(|x| a.max(x))),
+            };
+            match exact {
+                None => assert!(p["value"].is_null(), "{sys}: {p}"),
+                Some(x) => {
+                    let got = p["value"].as_f64().unwrap();
+                    let bound = p["value_bound"].as_f64().expect("a bound");
+                    assert!(bound < 1e-12, "{sys} {objective}: bound {bound}");
+                    assert!(
+                        (got - x).abs() <= bound + 4.0 * f64::EPSILON * x,
+                        "{sys} {objective}: printed {got} ± {bound}, exact {x}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// A given start is valued at the decimals the file writes: the value and its bound
+/// hold E_R(6,1) computed here in exact rationals on those decimals; the text says where
+/// it is certified.
+#[test]
+fn given_start_holds_its_exact_value() {
+    use num_rational::BigRational as R;
+    let dir = std::env::temp_dir().join(format!("redimu-given-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("start.toml");
+    let rows = [
+        [0.9, 0.1, 0.3],
+        [0.2, 0.8, -0.1],
+        [0.1, 0.3, 0.7],
+        [0.5, -0.6, 0.4],
+        [-0.3, 0.5, 0.6],
+        [0.7, 0.2, -0.6],
+    ];
+    let mut text = String::from("name = \"six decimals\"\n");
+    for (j, r) in rows.iter().enumerate() {
+        text += &format!(
+            "[[sensor]]\nname = \"s{j}\"\naxis = [{}, {}, {}]\n",
+            r[0], r[1], r[2]
+        );
+    }
+    std::fs::write(&file, text).unwrap();
+    let f = file.to_str().unwrap();
+    let v = json(&[
+        "optimize",
+        f,
+        "--objective",
+        "er(1)",
+        "--starts",
+        "1",
+        "--json",
+        "--quiet",
+    ]);
+    let axes: Vec<[R; 3]> = rows
+        .iter()
+        .map(|r| r.map(|x| redimu::array::file::decimal(x).unwrap()))
+        .collect();
+    let exact = sqrt_f64(&er2_rational(&axes, 1).unwrap());
+    let g = &v["given"][0];
+    assert_eq!(g["certified_at"], "file_decimals", "{g}");
+    let (got, bound) = (
+        g["value"].as_f64().unwrap(),
+        g["value_bound"].as_f64().unwrap(),
+    );
+    assert!(
+        bound < 1e-12 && (got - exact).abs() <= bound + 4.0 * f64::EPSILON * exact,
+        "{g} {exact}"
+    );
+    let t = ok(&[
+        "optimize",
+        f,
+        "--objective",
+        "er(1)",
+        "--starts",
+        "1",
+        "--quiet",
+    ]);
+    assert!(t.contains("(certified at the file's decimals)"), "{t}");
+    // a paper system given as a start: exactly the system (E_R(6,1) of O6-1 is √2)
+    let v = json(&[
+        "optimize",
+        "O6-1",
+        "--objective",
+        "er(1)",
+        "--starts",
+        "1",
+        "--json",
+        "--quiet",
+    ]);
+    let g = &v["given"][0];
+    assert_eq!(g["certified_at"], "exact", "{g}");
+    let (got, bound) = (
+        g["value"].as_f64().unwrap(),
+        g["value_bound"].as_f64().unwrap(),
+    );
+    assert!(
+        bound < 1e-12 && (got - 2f64.sqrt()).abs() <= bound + 4.0 * f64::EPSILON,
+        "{g}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

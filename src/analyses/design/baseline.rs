@@ -3,13 +3,19 @@
 //! family, an orthogonal one as it is.
 //!
 //! The angle is found in f64: the objective at α = 0.1°, 0.2°, …, 89.9°, then a golden
-//! section search on the bracket around the best grid point (to 10⁻¹⁰ degrees). This is a
-//! float baseline for a float search; the exact minimisers of E_R(n,m) over each family
-//! are those of `redimu accuracy` (and of `redimu optimize SYSTEM`).
+//! section search on the bracket around the best grid point (to 10⁻¹⁰ degrees). The
+//! angle is a float choice; the value printed is the objective of the system *at* the
+//! rational point of the circle near it, exactly and rounded with its bound
+//! ([`super::exact_value`]), and the f64 value must agree with it (to its bound and a
+//! relative 10⁻⁹, else an inconsistency). The exact minimisers of E_R(n,m) over each
+//! family are those of `redimu accuracy` (and of `redimu optimize SYSTEM`).
 
+use super::exact_value::{system_value, CirclePoint};
 use super::failure_table::FailureTable;
 use super::objective::Objective;
 use crate::array::systems::SYSTEM_NAMES;
+use crate::error::{Error, Result};
+use crate::numeric::certify::Bounded;
 
 /// One paper system evaluated under an objective.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,17 +26,34 @@ pub struct Baseline {
     pub alpha_deg: Option<f64>,
     /// Whether the objective is the same (to a relative 10⁻⁹) at every grid angle.
     pub flat: bool,
-    /// The objective there, `None` when a set it needs is singular at every angle tried.
+    /// The objective there in f64, `None` when a set it needs is singular at every angle
+    /// tried.
     pub value: Option<f64>,
     /// Its unit axes at that angle.
     pub axes: Vec<[f64; 3]>,
+    /// The rational point of the circle near the angle, where `certified` holds (a
+    /// skewed system).
+    pub point: Option<CirclePoint>,
+    /// The objective of the exact system there (at the fixed system as it is), with its
+    /// bound; `None` where no exact route certified it.
+    pub certified: Option<Bounded>,
+}
+
+impl Baseline {
+    /// The value to print and compare: the certified one, else the f64 one.
+    pub fn best_value(&self) -> Option<f64> {
+        self.certified.map(|c| c.0).or(self.value)
+    }
 }
 
 /// Every paper system with n sensors, at its best angle for `objective`.
 /// `table` is the failure table of the objective for n = `table.n()`.
-pub fn baselines(objective: &Objective, table: &FailureTable) -> Vec<Baseline> {
+///
+/// An inconsistency (exit 1) where the f64 value and the exact one disagree by more than
+/// the exact one's bound and a relative 10⁻⁹ (the f64 route's own rounding).
+pub fn baselines(objective: &Objective, table: &FailureTable) -> Result<Vec<Baseline>> {
     let n = table.n();
-    SYSTEM_NAMES
+    let all: Vec<Baseline> = SYSTEM_NAMES
         .iter()
         .filter_map(|name| crate::array::system(name).ok())
         .filter(|s| s.n() == n)
@@ -38,24 +61,41 @@ pub fn baselines(objective: &Objective, table: &FailureTable) -> Vec<Baseline> {
             let at = |deg: f64| crate::algebra::sym3::unit_rows(&s.h_f64(deg.to_radians()));
             let f = |deg: f64| objective.evaluate(table, &at(deg));
             if !s.is_parametric() {
+                let (certified, point) = system_value(objective, table, &s, None);
                 return Baseline {
                     system: s.name.clone(),
                     alpha_deg: None,
                     flat: false,
                     value: f(45.0),
                     axes: at(45.0),
+                    point,
+                    certified,
                 };
             }
             let (deg, value, flat) = best_angle(&f);
+            let (certified, point) = system_value(objective, table, &s, Some(deg));
             Baseline {
                 system: s.name.clone(),
                 alpha_deg: Some(deg),
                 flat,
                 value: value.is_finite().then_some(value),
                 axes: at(deg),
+                point,
+                certified,
             }
         })
-        .collect()
+        .collect();
+    for b in &all {
+        if let (Some(v), Some((x, e))) = (b.value, b.certified) {
+            if (v - x).abs() > e + 1e-9 * x.abs() {
+                return Err(Error::Inconsistency(format!(
+                    "{} under {objective}: {v} in f64, {x} ± {e:e} exactly at the same angle",
+                    b.system
+                )));
+            }
+        }
+    }
+    Ok(all)
 }
 
 /// The angle in (0°, 90°) that minimises `f`: the grid 0.1°, …, 89.9°, then a golden

@@ -24,10 +24,11 @@
 use super::failure_table::FailureTable;
 use super::objective::{Objective, Term};
 use crate::algebra::sym3;
+use crate::algebra::{OrderedField, Ring, Q};
 use crate::numeric::certify::{self, gamma, Bounded, ExactRows, U};
 use crate::numeric::sweep::{self, SweepInput, SweepOptions};
 use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Zero};
 
 /// Past this many axes the exact parity-column index is not computed (n² rationals
 /// of n-fold denominators).
@@ -158,37 +159,54 @@ pub fn value_at(
         }
         sw.er()
     };
+    combine(objective, n, &mut |t| match t {
+        Term::Er(m) => er(*m),
+        Term::Parts(m) => {
+            let sets: Vec<Vec<usize>> = table
+                .part_sets(*m)?
+                .map(|s| s.iter().map(|&j| j as usize).collect())
+                .collect();
+            sweep::sweep_sets(&input, *m, sets.iter().map(|s| s.as_slice())).er()
+        }
+        Term::Parity => {
+            if !(4..=EXACT_PARITY_MAX_N).contains(&n) {
+                return None;
+            }
+            Some(sqrt_of(&parity_cos2(axes)?))
+        }
+        Term::Worst(_) => None,
+    })
+}
+
+/// The objective Σ wₖ·termₖ of an array of n axes with its bound, from `term`, which
+/// gives each of its terms `er(m)`, `parts(m)` and `parity` with its bound (`None`: not
+/// certified, or a set singular); `worst(K)` is formed here from the `er(m)` of `term`.
+/// One route for every array whose terms are certified (module docs: a sum within
+/// Σ|wₖ|eₖ + uΣ|wₖ·termₖ| + γ_(k+1) Σ|wₖ·termₖ|; worst(K) within the largest bound of
+/// its terms, each √(n − m)/3 · E_R(n,m) within 4u of itself).
+pub fn combine(
+    objective: &Objective,
+    n: usize,
+    term: &mut dyn FnMut(&Term) -> Option<Bounded>,
+) -> Option<Bounded> {
     let (mut total, mut err, mut abs) = (0.0, 0.0, 0.0);
     for (w, t) in &objective.terms {
         let (v, e) = match t {
-            Term::Er(m) => er(*m)?,
-            Term::Parts(m) => {
-                let sets: Vec<Vec<usize>> = table
-                    .part_sets(*m)?
-                    .map(|s| s.iter().map(|&j| j as usize).collect())
-                    .collect();
-                sweep::sweep_sets(&input, *m, sets.iter().map(|s| s.as_slice())).er()?
-            }
             Term::Worst(k) => {
-                let mut best: Option<Bounded> = None;
+                let mut best: Option<f64> = None;
                 let mut e_max: f64 = 0.0;
                 for m in 0..=k.unwrap_or(n - 3) {
                     let s = ((n - m) as f64).sqrt() / 3.0;
-                    let (v, e) = er(m)?;
+                    let (v, e) = term(&Term::Er(m))?;
                     let r = s * v;
                     e_max = e_max.max(s * e + 4.0 * U * r);
-                    if best.is_none_or(|b| r > b.0) {
-                        best = Some((r, 0.0));
+                    if best.is_none_or(|b| r > b) {
+                        best = Some(r);
                     }
                 }
-                (best?.0, e_max)
+                (best?, e_max)
             }
-            Term::Parity => {
-                if !(4..=EXACT_PARITY_MAX_N).contains(&n) {
-                    return None;
-                }
-                sqrt_of(&parity_cos2(axes)?)
-            }
+            t => term(t)?,
         };
         let wv = w * v;
         total += wv;
@@ -216,47 +234,103 @@ fn lower_bound_error(objective: &Objective, table: &FailureTable, lb: f64) -> f6
 /// max over j < k of cos² between the columns j, k of the parity projector, exactly on
 /// the decimals; `None` for rank < 3 or a column of P that vanishes (Pⱼⱼ = 0).
 pub fn parity_cos2(axes: &[[BigRational; 3]]) -> Option<BigRational> {
+    let q: Vec<[Q; 3]> = axes.iter().map(|a| a.clone().map(Q)).collect();
+    parity_cos2_in(&q).map(|x| x.0)
+}
+
+/// [`parity_cos2`] over any ordered field (the rationals of decimals, or the tower
+/// numbers of a paper system's axes at a rational point of the circle): the formula of
+/// the module docs, written once.
+pub fn parity_cos2_in<F: OrderedField>(axes: &[[F; 3]]) -> Option<F> {
     let n = axes.len();
-    let l: Vec<BigRational> = axes.iter().map(|x| dot(x, x)).collect();
+    let l: Vec<F> = axes.iter().map(|x| dot_in(x, x)).collect();
     if l.iter().any(|x| x.is_zero()) {
         return None;
     }
-    let mut g: [BigRational; 6] = std::array::from_fn(|_| BigRational::zero());
+    let mut g: [F; 6] = std::array::from_fn(|_| F::zero());
     for (x, lj) in axes.iter().zip(&l) {
         let o = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
         for (k, (a, b)) in o.iter().enumerate() {
-            g[k] += &x[*a] * &x[*b] / lj;
+            g[k] = g[k].clone() + &(x[*a].clone() * &x[*b]).div(lj).ok()?;
         }
     }
-    let (adj, det) = sym3::adj_det(&g);
+    let (adj, det) = adj_det_in(&g);
     if det.is_zero() {
         return None;
     }
     // adj G · xₖ / det G
-    let kx: Vec<[BigRational; 3]> = axes
+    let kx: Vec<[F; 3]> = axes
         .iter()
         .map(|x| {
             let m = |i: usize, k: usize| &adj[[[0, 1, 2], [1, 3, 4], [2, 4, 5]][i][k]];
-            std::array::from_fn(|i| (m(i, 0) * &x[0] + m(i, 1) * &x[1] + m(i, 2) * &x[2]) / &det)
+            let row = |i: usize| {
+                (m(i, 0).clone() * &x[0] + &(m(i, 1).clone() * &x[1]) + &(m(i, 2).clone() * &x[2]))
+                    .div(&det)
+            };
+            Some([row(0).ok()?, row(1).ok()?, row(2).ok()?])
         })
-        .collect();
-    let p: Vec<BigRational> = (0..n)
-        .map(|j| BigRational::one() - dot(&axes[j], &kx[j]) / &l[j])
-        .collect();
-    if p.iter().any(|x| !x.is_positive()) {
+        .collect::<Option<_>>()?;
+    let p: Vec<F> = (0..n)
+        .map(|j| {
+            dot_in(&axes[j], &kx[j])
+                .div(&l[j])
+                .map(|x| F::one() - &x)
+                .ok()
+        })
+        .collect::<Option<_>>()?;
+    if p.iter().any(|x| x.signum() <= 0) {
         return None;
     }
-    let mut best = BigRational::zero();
+    let mut best = F::zero();
     for j in 0..n {
         for k in j + 1..n {
-            let q = dot(&axes[j], &kx[k]);
-            let c2 = &q * &q / (&l[j] * &l[k] * &p[j] * &p[k]);
-            if c2 > best {
+            let q = dot_in(&axes[j], &kx[k]);
+            let c2 = (q.clone() * &q)
+                .div(&(l[j].clone() * &l[k] * &p[j] * &p[k]))
+                .ok()?;
+            if c2.cmp_exact(&best) == std::cmp::Ordering::Greater {
                 best = c2;
             }
         }
     }
     Some(best)
+}
+
+/// (adj G, det G) of a packed symmetric G over a ring of the crate, by
+/// [`sym3::adj_det`] (the closed form written once) through [`ByRef`].
+fn adj_det_in<F: Ring>(g: &[F; 6]) -> ([F; 6], F) {
+    let (adj, det) = sym3::adj_det(&g.clone().map(ByRef));
+    (adj.map(|x| x.0), det.0)
+}
+
+/// A ring element with the by-value and by-reference arithmetic [`sym3::adj_det`]
+/// asks for (the crate's rings take the right operand by reference).
+#[derive(Clone)]
+struct ByRef<F>(F);
+
+impl<F: Ring> std::ops::Add for ByRef<F> {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        ByRef(self.0 + &o.0)
+    }
+}
+
+impl<F: Ring> std::ops::Sub for ByRef<F> {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        ByRef(self.0 - &o.0)
+    }
+}
+
+impl<'x, F: Ring> std::ops::Mul<&'x ByRef<F>> for &'x ByRef<F> {
+    type Output = ByRef<F>;
+    fn mul(self, o: &'x ByRef<F>) -> ByRef<F> {
+        ByRef(self.0.clone() * &o.0)
+    }
+}
+
+fn dot_in<F: Ring>(a: &[F; 3], b: &[F; 3]) -> F {
+    a[0].clone() * &b[0] + &(a[1].clone() * &b[1]) + &(a[2].clone() * &b[2])
 }
 
 fn dot(a: &[BigRational; 3], b: &[BigRational; 3]) -> BigRational {

@@ -4,6 +4,7 @@
 //! | --- | --- |
 //! | [`objective`] | the objectives (E_R(n,m), the worst efficiency over m, the parity-column index, weighted sums), their syntax, values and gradients |
 //! | [`certified`] | the figures printed for a found array, certified at the decimals written |
+//! | [`exact_value`] | the objective of an exact array (a paper system at a rational point of the circle, an exact file), exactly |
 //! | [`failure_table`] | the failure sets an objective visits, enumerated once |
 //! | [`search`](mod@search) | the seeded multi-start L-BFGS search |
 //! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
@@ -19,6 +20,7 @@
 
 pub mod baseline;
 pub mod certified;
+pub mod exact_value;
 pub mod failure_table;
 pub mod frame;
 pub mod objective;

@@ -59,8 +59,37 @@ pub struct Row {
 pub struct Given {
     /// Its name.
     pub name: String,
-    /// The objective there.
+    /// The objective there (f64, at the unit axes the search starts from).
     pub value: Option<f64>,
+    /// The objective certified with its bound: at the decimals of those f64 axes, or
+    /// (set by the caller, who knows the target) exactly at the array the user wrote;
+    /// `None` where no route certified it.
+    pub certified: Option<crate::numeric::certify::Bounded>,
+    /// Where `certified` holds, in words.
+    pub certified_at: GivenRoute,
+}
+
+/// Where the certified value of a given start holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GivenRoute {
+    /// The decimals of the f64 unit axes the search starts from.
+    StartDecimals,
+    /// The decimals the file writes.
+    FileDecimals,
+    /// The exact axes (a paper system, or a file of exact entries), at the rational
+    /// point of the circle near the angle for a family.
+    Exact,
+}
+
+impl GivenRoute {
+    /// For reports and JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            GivenRoute::StartDecimals => "start_decimals",
+            GivenRoute::FileDecimals => "file_decimals",
+            GivenRoute::Exact => "exact",
+        }
+    }
 }
 
 /// The report of one search.
@@ -103,10 +132,10 @@ impl DesignReport {
     pub fn best_baseline(&self) -> Option<&Baseline> {
         self.baselines
             .iter()
-            .filter(|b| b.value.is_some())
+            .filter(|b| b.best_value().is_some())
             .min_by(|a, b| {
-                a.value
-                    .partial_cmp(&b.value)
+                a.best_value()
+                    .partial_cmp(&b.best_value())
                     .unwrap_or(std::cmp::Ordering::Equal)
             })
     }
@@ -202,7 +231,7 @@ pub fn run_with_parts(
         baselines: if grouped {
             Vec::new()
         } else {
-            baselines(obj, &table)
+            baselines(obj, &table)?
         },
         given: req
             .given
@@ -210,6 +239,9 @@ pub fn run_with_parts(
             .map(|(name, a)| Given {
                 name: name.clone(),
                 value: obj.evaluate(&table, a),
+                certified: super::certified::decimals(a)
+                    .and_then(|d| super::certified::value_at(obj, &table, &d)),
+                certified_at: GivenRoute::StartDecimals,
             })
             .collect(),
         rows,

@@ -5,6 +5,7 @@
 
 use super::baseline::best_angle;
 use super::objective::Objective;
+use super::report::GivenRoute;
 use crate::algebra::sym3::unit_rows;
 use crate::analyses::accuracy_report::{accuracy, AccuracyReport};
 use crate::array::file::UserArray;
@@ -81,9 +82,9 @@ impl Target {
     }
 
     /// The start it gives a search for `objective`: its unit axes, a family at the α
-    /// that minimises the objective over it. The search assumes sensors of equal noise,
-    /// so a file with different σ is refused.
-    pub fn start(&self, objective: &Objective) -> Result<Vec<[f64; 3]>> {
+    /// that minimises the objective over it (and that α). The search assumes sensors of
+    /// equal noise, so a file with different σ is refused.
+    pub fn start(&self, objective: &Objective) -> Result<(Vec<[f64; 3]>, Option<f64>)> {
         if let Target::File(f) = self {
             if f.sigma_f64.iter().any(|&x| x != f.sigma_f64[0]) {
                 return Err(Error::Usage(format!(
@@ -96,14 +97,48 @@ impl Target {
         let n = self.n();
         objective.check(n).map_err(Error::Usage)?;
         if !self.is_family() {
-            return Ok(self.at(45.0));
+            return Ok((self.at(45.0), None));
         }
-        let parts: Vec<Vec<usize>> = match self {
+        let table = objective.table(n, &self.parts()).map_err(Error::Usage)?;
+        let (deg, _, _) = best_angle(&|d| objective.evaluate(&table, &self.at(d)));
+        Ok((self.at(deg), Some(deg)))
+    }
+
+    /// The sensors of each part that fails as one (a file's failure groups; empty for a
+    /// system: each sensor alone).
+    pub fn parts(&self) -> Vec<Vec<usize>> {
+        match self {
             Target::File(f) => f.parts().into_iter().map(|p| p.sensors).collect(),
             Target::System(_) => Vec::new(),
+        }
+    }
+
+    /// The objective of the array as written, certified (docs/numeric.md): a paper
+    /// system or a file of exact entries exactly ([`super::exact_value`]; a family at
+    /// the rational point of the circle near `alpha_deg`), a file of decimals at those
+    /// decimals ([`super::certified::value_at`]). `None` where no route applies (a
+    /// family file of decimals) or certifies it.
+    pub fn certified_value(
+        &self,
+        objective: &Objective,
+        alpha_deg: Option<f64>,
+    ) -> Option<(crate::numeric::certify::Bounded, GivenRoute)> {
+        let table = objective.table(self.n(), &self.parts()).ok()?;
+        let exact = |arr: &SensorArray| {
+            super::exact_value::system_value(objective, &table, arr, alpha_deg)
+                .0
+                .map(|v| (v, GivenRoute::Exact))
         };
-        let table = objective.table(n, &parts).map_err(Error::Usage)?;
-        let (deg, _, _) = best_angle(&|d| objective.evaluate(&table, &self.at(d)));
-        Ok(self.at(deg))
+        match self {
+            Target::System(s) => exact(s),
+            Target::File(f) => match (&f.exact, &f.decimals) {
+                (Some(e), _) => exact(&e.array),
+                (None, Some(d)) if !f.parametric => {
+                    super::certified::value_at(objective, &table, &d.axes)
+                        .map(|v| (v, GivenRoute::FileDecimals))
+                }
+                _ => None,
+            },
+        }
     }
 }
