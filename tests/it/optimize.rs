@@ -442,9 +442,9 @@ fn er2_rational(
                 continue;
             }
             let l = &x[0] * &x[0] + &x[1] * &x[1] + &x[2] * &x[2];
-            for a in 0..3 {
-                for b in 0..3 {
-                    g[a][b] += &x[a] * &x[b] / &l;
+            for (ga, xa) in g.iter_mut().zip(x) {
+                for (gab, xb) in ga.iter_mut().zip(x) {
+                    *gab += xa * xb / &l;
                 }
             }
         }
