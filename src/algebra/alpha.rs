@@ -141,6 +141,79 @@ impl<F: Field> Alpha<F> {
     }
 }
 
+/// p(u) at u = 4t²/w², w = 1 + t², times w^{2d} (d = deg p): the polynomial
+/// P(t) = Σⱼ pⱼ (4t²)ʲ (w²)^{d−j}, of degree 2d with P(±i) = 4ᵈ(−1)ᵈ p_d ≠ 0.
+fn half_tan_poly<F: Field>(p: &Poly<F>) -> Poly<F> {
+    let Some(d) = p.degree() else {
+        return Poly::zero();
+    };
+    let a = Poly::monomial(F::from_int(4), 2);
+    let b = Poly::from_ints(&[1, 0, 2, 0, 1]);
+    // Homogeneous Horner: acc ← acc·A + pⱼ·B^{d−j}, from j = d down to 0.
+    let mut acc = Poly::constant(p.coeff(d));
+    let mut bk = Poly::constant(F::one());
+    for j in (0..d).rev() {
+        bk = bk * &b;
+        acc = acc * &a + &(bk.clone() * &Poly::constant(p.coeff(j)));
+    }
+    acc
+}
+
+impl<F: Field> Alpha<F> {
+    /// The element as a rational function of t = tan(α/2), the rational parametrisation
+    /// of the circle: s = 2t/w, c = (1 − t²)/w, sc = 2t(1 − t²)/w², u = s² = 4t²/w² with
+    /// w = 1 + t². Each part aₖ = N/D (lowest terms, degrees n and d) becomes
+    /// P_N·w^{2(d−n)}/P_D with P the homogenised polynomial (`half_tan_poly`); P_N and P_D
+    /// are coprime (a common root t₀ ≠ ±i would give the common root u(t₀) of N and D,
+    /// and P(±i) ≠ 0); the four terms are added over their least common denominator
+    /// ([`RatFunc::sum`]). It maps t ∈ (0, 1) to α = 2·atan t ∈ (0°, 90°), increasing, so
+    /// the result has there the values of the element at α(t), signs of s and c included.
+    ///
+    /// ```
+    /// use redimu::algebra::{Alpha, Field, Poly, Q, RatFunc};
+    /// // s + c = (1 + 2t − t²)/(1 + t²)
+    /// let x = Alpha::<Q>::s() + &Alpha::c();
+    /// let f = RatFunc::new(Poly::from_ints(&[1, 2, -1]), Poly::from_ints(&[1, 0, 1])).unwrap();
+    /// assert_eq!(x.in_half_tan().unwrap(), f);
+    /// // u = 4t²/(1 + t²)²: at t = 1/2, s = 4/5 and u = 16/25
+    /// let half = Q::int(1).div(&Q::int(2)).unwrap();
+    /// let u = Alpha::<Q>::u().in_half_tan().unwrap();
+    /// assert_eq!(u.eval(&half).unwrap(), Q::int(16).div(&Q::int(25)).unwrap());
+    /// ```
+    pub fn in_half_tan(&self) -> Result<RatFunc<F>> {
+        let w = Poly::from_ints(&[1, 0, 1]);
+        let w2 = w.clone() * &w;
+        let pow = |k: usize| (0..k).fold(Poly::constant(F::one()), |acc, _| acc * &w2);
+        // 1, s, c, sc as (numerator, power of w in the denominator).
+        let factors = [
+            (Poly::constant(F::one()), 0usize),
+            (Poly::from_ints(&[0, 2]), 1),
+            (Poly::from_ints(&[1, 0, -1]), 1),
+            (Poly::from_ints(&[0, 2, 0, -2]), 2),
+        ];
+        let mut terms = Vec::with_capacity(4);
+        for (a, (f, k)) in self.a.iter().zip(factors) {
+            if a.is_zero() {
+                continue;
+            }
+            let (n, d) = (a.numer(), a.denom());
+            let (dn, dd) = (n.degree().unwrap_or(0), d.degree().unwrap_or(0));
+            let mut num = half_tan_poly(n) * &f;
+            let mut den = half_tan_poly(d);
+            if dd >= dn {
+                num = num * &pow(dd - dn);
+            } else {
+                den = den * &pow(dn - dd);
+            }
+            for _ in 0..k {
+                den = den * &w;
+            }
+            terms.push(RatFunc::new(num, den)?);
+        }
+        RatFunc::sum(terms)
+    }
+}
+
 impl<'a, C: UVar> Add<&'a AlphaOver<C>> for AlphaOver<C> {
     type Output = AlphaOver<C>;
     fn add(self, o: &'a AlphaOver<C>) -> AlphaOver<C> {

@@ -4,7 +4,7 @@
 
 use super::accuracy::gram_parts;
 use super::exact_sweep::ExactSweep;
-use super::minimize::{alpha_deg, minimize_unit_with, Minimum};
+use super::minimize::{alpha_deg, minimize_unit_metered, Minimum};
 use crate::algebra::budget::WorkMeter;
 use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::interval::Interval;
@@ -12,7 +12,6 @@ use crate::algebra::rational::{ratfunc_at_rational, rational_to_f64};
 use crate::algebra::tower_eval::{poly_at_rational, poly_enclosure_at_rational};
 use crate::algebra::tower_int::IntElem;
 use crate::algebra::tower_mod::TowerModP;
-use crate::algebra::AlgebraError;
 use crate::algebra::{
     alpha_zeros::quadrant_zeros, Alpha, AlphaPoly, Field, Poly, RatFunc, RealAlg, Ring, Surd,
     ToF64, Q,
@@ -506,42 +505,26 @@ fn by_failures_of(
     let mut min_er_enclosure = None;
     let (minimum, min_er) = match (&er2, &er2_tower) {
         (Some(f), _) => {
-            meter
-                .check_minimizer(f)
+            let mm = minimize_unit_metered(f, "u", meter)?
                 .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-            let mut refused = None;
-            let found = minimize_unit_with(f, &mut |r| {
-                meter.check_value_at(f, r).map_err(|message| {
-                    refused.get_or_insert(message.clone());
-                    AlgebraError::Domain { message }
-                })
-            });
-            let mm = match found {
-                Ok(mm) => mm,
-                Err(AlgebraError::Domain { message }) if refused.as_ref() == Some(&message) => {
-                    let why = format!(
-                        "the enclosures of two critical values of E_R²(u) do not separate (possibly equal values) and {message}"
-                    );
-                    return Err(over_budget(arr, m, &why, meter.place()));
-                }
-                Err(e) => return Err(e.into()),
-            };
-            let v = mm.constant.clone().or_else(|| mm.min_value.clone());
-            let min_er = match &v {
-                // Past the budget of the square root: √ of the value's enclosure.
-                Some(v) => match meter.check_sqrt(v) {
-                    Ok(()) => Some(v.sqrt()?),
-                    Err(_) => {
-                        min_er_enclosure = Some(sqrt_enclosure(&value_enclosure(v)));
-                        None
-                    }
-                },
-                None => {
-                    min_er_enclosure = mm.min_enclosure.as_ref().map(sqrt_enclosure);
-                    None
-                }
-            };
+            let min_er;
+            (min_er, min_er_enclosure) = min_er_of(&mm, meter)?;
             (Some(mm), min_er)
+        }
+        // Depends on the signs of s and c: solved in t = tan(α/2); past the work budget
+        // the report keeps E_R² and says why there is no minimiser, as for the tower.
+        (None, Some(TowerForm::Alpha(x))) if parametric => {
+            match super::minimize_alpha::minimize_alpha(x, &arr.tower, meter)? {
+                Ok(mm) => {
+                    let min_er;
+                    (min_er, min_er_enclosure) = min_er_of(&mm, meter)?;
+                    (Some(mm), min_er)
+                }
+                Err(why) => {
+                    minimum_skipped = Some(why);
+                    (None, None)
+                }
+            }
         }
         // Tower coefficients: minimised exactly within the work budget; past it the
         // report keeps E_R² and says why there is no minimiser (no exit: E_R² itself is
@@ -596,6 +579,16 @@ fn by_failures_of(
         )?),
         None => None,
     };
+    // A minimiser solved in t = tan(α/2): the float route's E_R there against the exact
+    // minimum too (an enclosed one below, as for every kind).
+    if let (Some(mm), Some(er), true) = (&minimum, &min_er, with_float) {
+        if mm.half_tan.is_some() {
+            let iv = value_enclosure(er);
+            for u in &mm.minimizers {
+                float_at_minimiser(arr, m, u, &iv, w.map(|w| w.sigma_f64))?;
+            }
+        }
+    }
     let min_er_enclosure = match min_er_enclosure {
         Some(er) => {
             let at = minimum.as_ref().and_then(|mm| mm.minimizers.first());
@@ -701,6 +694,19 @@ pub struct MinimumEnclosure {
     /// The float route's E_R at the minimiser (rounded to f64), checked to lie in
     /// [`Self::er`] within the float tolerance; `None` when the float route is off.
     pub float_er: Option<f64>,
+}
+
+/// min E_R = √(min E_R²) of `mm` exactly, or its enclosure: √ of the exact minimum's
+/// enclosure past the budget of the square root ([`WorkMeter::check_sqrt`]), √ of
+/// [`Minimum::min_enclosure`] when the minimum itself is enclosed.
+fn min_er_of(mm: &Minimum, meter: &mut WorkMeter) -> Result<(Option<RealAlg>, Option<Interval>)> {
+    Ok(match mm.constant.as_ref().or(mm.min_value.as_ref()) {
+        Some(v) => match meter.check_sqrt(v) {
+            Ok(()) => (Some(v.sqrt()?), None),
+            Err(_) => (None, Some(sqrt_enclosure(&value_enclosure(v)))),
+        },
+        None => (None, mm.min_enclosure.as_ref().map(sqrt_enclosure)),
+    })
 }
 
 /// The isolating interval of v narrowed to a relative width of 2⁻⁶⁴, as an enclosure.

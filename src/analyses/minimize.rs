@@ -27,6 +27,7 @@
 //! budget has refused: the error is that refusal.
 
 use crate::algebra::algebraic_eval::enclose_poly;
+use crate::algebra::budget::WorkMeter;
 use crate::algebra::interval::Interval;
 use crate::algebra::{AlgebraError, Field, Poly, RatFunc, RealAlg, Result, Ring, Q};
 
@@ -70,6 +71,12 @@ pub struct Minimum {
     pub at_one: Limit,
     /// The poles of f in (0, 1).
     pub poles: Vec<RealAlg>,
+    /// `Some` when f was solved in t = tan(α/2) rather than u (an E_R² that depends on
+    /// the signs of s and c, [`super::minimize_alpha`]): the minimisers in t, one per
+    /// entry of [`Self::minimizers`] (which, with the critical points and poles, are
+    /// given in u = 4t²/(1 + t²)² all the same); [`Self::derivative_numerator`] is then
+    /// a polynomial in t.
+    pub half_tan: Option<Vec<RealAlg>>,
 }
 
 fn order_at_zero(p: &Poly<Q>) -> (usize, Q) {
@@ -162,6 +169,7 @@ pub fn minimize_unit_with(
             at_zero,
             at_one,
             poles,
+            half_tan: None,
         });
     }
     let mut critical = Vec::new();
@@ -206,7 +214,38 @@ pub fn minimize_unit_with(
         at_zero,
         at_one,
         poles,
+        half_tan: None,
     })
+}
+
+/// [`minimize_unit_with`] charged to `meter`: the roots of f′ first
+/// ([`WorkMeter::check_minimizer`]), then each exact value ([`WorkMeter::check_value_at`],
+/// enclosed where refused). `Ok(Err(why))` when the meter refuses the roots, or when the
+/// enclosures do not separate after a refused value; `var` names f's variable in `why`.
+pub fn minimize_unit_metered(
+    f: &RatFunc<Q>,
+    var: &str,
+    meter: &mut WorkMeter,
+) -> Result<std::result::Result<Minimum, String>> {
+    if let Err(why) = meter.check_minimizer(f) {
+        return Ok(Err(why));
+    }
+    let mut refused = None;
+    let found = minimize_unit_with(f, &mut |r| {
+        meter.check_value_at(f, r).map_err(|message| {
+            refused.get_or_insert(message.clone());
+            AlgebraError::Domain { message }
+        })
+    });
+    match found {
+        Ok(mm) => Ok(Ok(mm)),
+        Err(AlgebraError::Domain { message }) if refused.as_ref() == Some(&message) => Ok(Err(
+            format!(
+                "the enclosures of two critical values of E_R²({var}) do not separate (possibly equal values) and {message}"
+            ),
+        )),
+        Err(e) => Err(e),
+    }
 }
 
 /// The global minimisers among the critical points (u, f(u)) and the least value, by

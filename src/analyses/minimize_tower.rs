@@ -78,6 +78,7 @@ pub fn minimize_tower(f: &RatFunc<Surd>, tower: &Tower) -> Result<Minimum> {
             at_zero,
             at_one,
             poles,
+            half_tan: None,
         });
     }
     let numerator = fp.numer().squarefree_part();
@@ -96,5 +97,6 @@ pub fn minimize_tower(f: &RatFunc<Surd>, tower: &Tower) -> Result<Minimum> {
         at_zero,
         at_one,
         poles,
+        half_tan: None,
     })
 }

@@ -18,6 +18,7 @@ pub mod exact_sweep;
 pub mod fdi;
 pub mod fdi_ranks;
 pub mod minimize;
+pub mod minimize_alpha;
 pub mod minimize_tower;
 pub mod mission;
 pub mod parity;

@@ -53,13 +53,20 @@ fn minimum_lines(out: &mut String, b: &ByFailures, m: &crate::analyses::minimize
             "  no minimum in (0°, 90°): the infimum is approached at an end"
         );
     }
-    for u in &m.minimizers {
+    for (i, u) in m.minimizers.iter().enumerate() {
         let _ = writeln!(
             out,
             "  minimiser    u = {u} = {}   α = {:.4}°",
             dec(u.to_f64()),
             alpha_deg(u)
         );
+        if let Some(t) = m.half_tan.as_ref().and_then(|h| h.get(i)) {
+            let _ = writeln!(
+                out,
+                "  solved in    t = tan(α/2) = {t} = {} (E_R² depends on the signs of s and c)",
+                dec(t.to_f64())
+            );
+        }
     }
     if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
         let _ = writeln!(out, "  minimum      E_R = {t} = {}", dec(x.to_f64()));
@@ -133,8 +140,15 @@ pub fn json(r: &AccuracyReport) -> Value {
                 .map(|m| {
                     m.minimizers
                         .iter()
-                        .map(|u| {
-                            json!({"u": u.to_string(), "u_f64": u.to_f64(), "alpha_deg": alpha_deg(u)})
+                        .enumerate()
+                        .map(|(i, u)| {
+                            let mut x = json!({"u": u.to_string(), "u_f64": u.to_f64(), "alpha_deg": alpha_deg(u)});
+                            // Solved in t = tan(α/2) (an E_R² of the α-field): t as well.
+                            if let Some(t) = m.half_tan.as_ref().and_then(|h| h.get(i)) {
+                                x["t"] = json!(t.to_string());
+                                x["t_f64"] = json!(t.to_f64());
+                            }
+                            x
                         })
                         .collect()
                 })

@@ -277,3 +277,162 @@ fn six_s_tetrahedron_family_has_closed_forms_and_minimisers() {
         }
     }
 }
+
+/// The family of tests/data/families/cone3_fixed.toml (a cone of three axes in α beside a
+/// fixed axis): E_R(4,1)² depends on the signs of s and c and is minimised exactly in
+/// t = tan(α/2). The exact minimum is checked against a dense scan of E_R(α) by the float
+/// route (`numeric::failures`, unit axes in f64, SVD): no scanned angle lies below it
+/// (beyond the float tolerance), and the least scanned value, refined near its angle,
+/// comes within the tolerance of it; the float E_R at the reported α* is the minimum;
+/// u* = 4t*²/(1 + t*²)² and α* = 2·atan t*.
+#[test]
+fn alpha_field_family_has_exact_minimisers() {
+    let file = data("families/cone3_fixed.toml");
+    let v = analyze_json("families/cone3_fixed.toml");
+    let arr = read(&file).unwrap();
+    let arr = &arr.exact.as_ref().unwrap().array;
+    let acc = v["accuracy"]["by_failures"].as_array().unwrap();
+    let mut alpha_rows = 0;
+    for row in acc {
+        let m = row["m"].as_u64().unwrap() as usize;
+        let is_alpha = row["er2_coefficients"]
+            .as_str()
+            .is_some_and(|t| t.contains("signs of s = sin α and c = cos α"));
+        if !is_alpha {
+            continue;
+        }
+        alpha_rows += 1;
+        let mins = row["minimizers"].as_array().unwrap();
+        assert!(!mins.is_empty(), "m = {m}: {row}");
+        let min_er = parse_real_alg(row["min_er"].as_str().unwrap())
+            .unwrap()
+            .to_f64();
+        // None where a set loses rank (E_R² has a pole there: 45° at m = 1).
+        let er_at = |deg: f64| -> Option<f64> {
+            let h = arr.h_f64(deg.to_radians());
+            let fl = redimu::numeric::failures(&h, m, &Default::default()).unwrap();
+            fl.e_r.filter(|_| fl.singular.is_empty())
+        };
+        let tol = 1e-10 * min_er;
+        for x in mins {
+            let (u, t) = (
+                parse_real_alg(x["u"].as_str().unwrap()).unwrap().to_f64(),
+                parse_real_alg(x["t"].as_str().unwrap()).unwrap().to_f64(),
+            );
+            let alpha = x["alpha_deg"].as_f64().unwrap();
+            assert!(((2.0 * t.atan()).to_degrees() - alpha).abs() < 1e-9, "{x}");
+            let s = 2.0 * t / (1.0 + t * t);
+            assert!((s * s - u).abs() < 1e-14, "{x}");
+            let e = er_at(alpha).unwrap();
+            assert!(
+                (e - min_er).abs() < tol,
+                "m = {m}: {e} at α* against {min_er}"
+            );
+        }
+        // Every 0.05° of (0°, 90°), then every 10⁻⁵° about the best.
+        let mut best = (f64::INFINITY, 0.0);
+        for k in 1..1800 {
+            let deg = 0.05 * k as f64;
+            let Some(e) = er_at(deg) else { continue };
+            assert!(
+                e >= min_er - tol,
+                "m = {m}: E_R({deg}°) = {e} below {min_er}"
+            );
+            if e < best.0 {
+                best = (e, deg);
+            }
+        }
+        for k in -5000..=5000 {
+            let deg = best.1 + 1e-5 * k as f64;
+            if let Some(e) = er_at(deg) {
+                assert!(
+                    e >= min_er - tol,
+                    "m = {m}: E_R({deg}°) = {e} below {min_er}"
+                );
+                best.0 = best.0.min(e);
+            }
+        }
+        assert!(
+            best.0 - min_er < tol,
+            "m = {m}: scanned {} against {min_er}",
+            best.0
+        );
+    }
+    assert!(alpha_rows > 0, "no E_R² of the α-field in {v}");
+}
+
+/// The t = tan(α/2) route on the paper's 6S, whose E_R(6,m)² are functions of u: for every
+/// m whose E_R² depends on α, the t-route (`minimize_alpha` on E_R² as an element of the
+/// α-field) finds the u-route's minimisers and minimum, compared exactly.
+#[test]
+fn t_route_of_an_even_er2_agrees_with_the_u_route() {
+    use redimu::algebra::{budget::WorkMeter, Alpha, RatFunc, Tower};
+    use redimu::analyses::{accuracy_report::accuracy, minimize_alpha::minimize_alpha};
+    use std::cmp::Ordering;
+    let arr = read(&data("6S.toml")).unwrap();
+    let rep = accuracy(&arr.exact.as_ref().unwrap().array).unwrap();
+    let mut compared = 0;
+    for b in &rep.by_failures {
+        let (Some(f), Some(mu)) = (&b.er2, &b.minimum) else {
+            continue;
+        };
+        if mu.constant.is_some() {
+            continue;
+        }
+        let fs: RatFunc<Surd> = f.map(|q| Surd::Rat(q.0.clone())).unwrap();
+        let x = Alpha::scalar(fs);
+        // In t the degrees double: where the budget refuses, it says so.
+        let mt = match minimize_alpha(&x, &Tower::new(), &mut WorkMeter::default()).unwrap() {
+            Ok(mt) => mt,
+            Err(why) => {
+                assert!(why.contains("work budget"), "m = {}: {why}", b.m);
+                continue;
+            }
+        };
+        assert_eq!(mt.minimizers.len(), mu.minimizers.len(), "m = {}", b.m);
+        for (a, c) in mt.minimizers.iter().zip(&mu.minimizers) {
+            assert_eq!(a.cmp(c), Ordering::Equal, "m = {}: {a} against {c}", b.m);
+        }
+        let (vt, vu) = (mt.min_value.unwrap(), mu.min_value.clone().unwrap());
+        assert_eq!(
+            vt.cmp(&vu),
+            Ordering::Equal,
+            "m = {}: {vt} against {vu}",
+            b.m
+        );
+        assert_eq!(mt.half_tan.as_ref().unwrap().len(), mt.minimizers.len());
+        compared += 1;
+    }
+    assert!(compared >= 1, "6S: no m within the budget of the t-route");
+}
+
+/// The t-route on small closed forms: u(t) = 4t²/(1 + t²)² (at t = 1/2, u = 16/25), and
+/// s + c, whose infimum 1 is approached at both ends of (0°, 90°) and not attained (its
+/// one critical point, α = 45°, is its maximum √2).
+#[test]
+fn t_route_on_closed_forms() {
+    use redimu::algebra::{budget::WorkMeter, parse_alpha, Field, Tower, Q};
+    use redimu::analyses::minimize::Limit;
+    use redimu::analyses::minimize_alpha::{minimize_alpha, u_of_half_tan};
+    use std::cmp::Ordering;
+    let u = u_of_half_tan().unwrap();
+    let half = Q::int(1).div(&Q::int(2)).unwrap();
+    assert_eq!(u.eval(&half).unwrap(), Q::int(16).div(&Q::int(25)).unwrap());
+    let mut t = Tower::new();
+    let x = parse_alpha("s + c", &mut t).unwrap();
+    let m = minimize_alpha(&x, &t, &mut WorkMeter::default())
+        .unwrap()
+        .unwrap();
+    assert!(m.minimizers.is_empty() && m.min_value.is_none());
+    assert!(m.half_tan.as_ref().is_some_and(|h| h.is_empty()));
+    assert_eq!(m.critical.len(), 1);
+    let (uc, vc) = &m.critical[0];
+    assert_eq!(uc.cmp(&parse_real_alg("1/2").unwrap()), Ordering::Equal);
+    assert_eq!(vc.cmp(&parse_real_alg("sqrt(2)").unwrap()), Ordering::Equal);
+    for l in [&m.at_zero, &m.at_one] {
+        assert!(
+            matches!(l, Limit::Finite(v) if v.to_string() == "1"),
+            "{l:?}"
+        );
+    }
+}
