@@ -2,8 +2,8 @@
 //! s = sin α and c = cos α (an element x = a₀ + a₁s + a₂c + a₃sc of the α-field,
 //! aₖ ∈ K(u), [`crate::algebra::Alpha`]), exactly, by the half-angle substitution.
 //!
-//! **Route.** t = tan(α/2) maps (0, 1) onto (0°, 90°), increasing (dα/dt = 2/(1 + t²)
-//! > 0), with s = 2t/(1 + t²), c = (1 − t²)/(1 + t²) exactly, so
+//! **Route.** t = tan(α/2) maps (0, 1) onto (0°, 90°), increasing (dα/dt = 2/(1 + t²),
+//! positive), with s = 2t/(1 + t²), c = (1 − t²)/(1 + t²) exactly, so
 //! F(t) = x(s(t), c(t)) is a rational function of t over K ([`Alpha::in_half_tan`])
 //! with F(t) = E_R²(α(t)) ≥ 0 on (0, 1). Its global minimisers on (0, 1), the critical
 //! points, the limits at t → 0⁺ and 1⁻ (those at α → 0° and 90°) and the poles (the angles
