@@ -6,6 +6,14 @@
 //! with failure groups, the exact analysis over failed parts, each on its own meter
 //! that counts but never refuses, and prints the CPU time of each beside the units
 //! charged. `-- --parity SYSTEM U…` does the same for `redimu parity SYSTEM --u U`.
+//! `-- --fdi K FILE…` times the exact detection and isolation of k = 1 … K failures
+//! from the parity matrix of each fixed array (what `check` does for an `fdi` claim,
+//! the null space of Hᵀ included) beside [`WorkMeter::check_fdi`]'s charge.
+//! `-- --report FILE…` runs the exact accuracy report of each array file on a traced
+//! meter ([`WorkMeter::traced`]) and prints, per m, each α-field sum
+//! ([`WorkMeter::check_alpha_sum`], its four parts together) and each minimiser over
+//! the tower ([`WorkMeter::check_tower_minimizer`]): the units charged and the CPU
+//! time of the step.
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
@@ -21,11 +29,21 @@ fn cpu() -> f64 {
     s.split_whitespace().next().unwrap().parse::<f64>().unwrap() / 1e9
 }
 
+/// Units per ms of CPU time, to two decimals; blank under 1 ms (the clock's resolution
+/// makes a ratio there meaningless).
+fn per_ms(units: f64, secs: f64) -> String {
+    if secs < 1e-3 {
+        String::new()
+    } else {
+        format!("{:.2}", units / (1000.0 * secs))
+    }
+}
+
 fn row(file: &str, what: &str, secs: f64, meter: &WorkMeter) {
     let units = meter.set_work();
     println!(
-        "| {file} | {what} | {secs:.3} | {units} | {:.2} |",
-        units as f64 / (1000.0 * secs).max(1e-9)
+        "| {file} | {what} | {secs:.3} | {units} | {} |",
+        per_ms(units as f64, secs)
     );
 }
 
@@ -58,7 +76,7 @@ fn files(paths: &[String]) {
                 let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
                 let sizes: Vec<(usize, u64)> =
                     (1..=kmax).map(|k| (k, binomial_u64(n, k))).collect();
-                let _ = m.check_fdi(n, v.len(), &sizes, cost);
+                let _ = m.check_fdi(n, &sizes, cost);
                 redimu::analyses::fdi::fdi(&v, n, kmax);
                 "FDI (V)"
             };
@@ -95,8 +113,80 @@ fn parity(system: &str, us: &[String]) {
                 .unwrap_or_default(),
         );
         println!(
-            "| parity {system} --u ({bits}-bit u) | {ok} | {secs:.3} | {units} | {:.2} |",
-            units as f64 / (1000.0 * secs).max(1e-9)
+            "| parity {system} --u ({bits}-bit u) | {ok} | {secs:.3} | {units} | {} |",
+            per_ms(units as f64, secs)
+        );
+    }
+}
+
+/// The exact FDI of k = 1 … `k` of each fixed array of `paths`, as `check` runs it.
+fn fdi_grid(k: usize, paths: &[String]) {
+    for p in paths {
+        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
+        let Some(e) = arr.exact.as_ref().filter(|_| !arr.parametric) else {
+            println!("| {p} | not a fixed exact array | | | |");
+            continue;
+        };
+        let n = arr.n();
+        let mut m = WorkMeter::unlimited();
+        let t = cpu();
+        let h: Matrix<Surd> = e.array.h.map(|x| x.parts()[0].coeff(0));
+        let v = linear::nullspace(&h.transpose());
+        let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
+        let sizes: Vec<(usize, u64)> = (1..=k).map(|j| (j, binomial_u64(n, j))).collect();
+        let _ = m.check_fdi(n, &sizes, cost);
+        let rows = redimu::analyses::fdi::fdi(&v, n, k);
+        assert_eq!(rows.len(), k.min(n));
+        row(p, &format!("FDI k ≤ {k} (op cost {cost:.1})"), cpu() - t, &m);
+    }
+}
+
+/// The traced charges of the exact accuracy report of each file of `paths`.
+fn report_grid(paths: &[String]) {
+    for p in paths {
+        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
+        // Past 10⁶ units (the model's) a step is refused rather than run: the grid stays
+        // within minutes.
+        let mut m = WorkMeter::unlimited()
+            .with_algebraic_limit(1_000_000)
+            .traced(cpu);
+        let t = cpu();
+        let r = redimu::analyses::analyze::exact_accuracy_metered(&arr, &mut m);
+        let whole = cpu() - t;
+        let ok = if r.is_ok() { "ok" } else { "error" };
+        // The charges of one step: consecutive ones of a model with one end.
+        let mut steps: Vec<(&str, f64, f64, Option<f64>, Vec<&str>)> = Vec::new();
+        for c in m.trace() {
+            match steps.last_mut() {
+                Some(s) if s.0 == c.model && s.3 == c.end => {
+                    s.1 += c.units;
+                    s.4.push(&c.what);
+                }
+                _ => steps.push((c.model, c.units, c.start, c.end, vec![&c.what])),
+            }
+        }
+        for (i, (model, units, start, end, what)) in steps.iter().enumerate() {
+            let secs = end.map_or(f64::NAN, |e| e - start);
+            // The sizes only: the numbers of each charge's message.
+            let sizes: Vec<String> = what
+                .iter()
+                .map(|w| {
+                    let v: Vec<&str> = w
+                        .split(|c: char| !c.is_ascii_digit())
+                        .filter(|x| !x.is_empty())
+                        .collect();
+                    format!("({})", v.join(", "))
+                })
+                .collect();
+            println!(
+                "| {p} | {model} #{i} {} | {secs:.3} | {units:.1} | {} |",
+                sizes.join(" "),
+                per_ms(*units, secs)
+            );
+        }
+        println!(
+            "| {p} | whole report ({ok}) | {whole:.3} | {} | |",
+            m.charged().1
         );
     }
 }
@@ -107,6 +197,8 @@ fn main() {
     println!("|---|---|---|---|---|");
     match args.first().map(String::as_str) {
         Some("--parity") if args.len() > 2 => parity(&args[1], &args[2..]),
+        Some("--fdi") if args.len() > 2 => fdi_grid(args[1].parse().expect("K"), &args[2..]),
+        Some("--report") => report_grid(&args[1..]),
         _ => files(&args),
     }
 }

@@ -107,6 +107,26 @@ pub struct WorkMeter {
     max_sets: u64,
     place: Option<String>,
     refusal: Option<String>,
+    clock: Option<fn() -> f64>,
+    trace: Vec<TracedCharge>,
+}
+
+/// One charge of a traced meter ([`WorkMeter::traced`]): the model that made it, the
+/// units it charged, and the caller's clock when it was charged and when its step ended
+/// ([`WorkMeter::step_done`]); for measuring the models against the time of their step
+/// (`examples/set_work_grid.rs`), never read by an analysis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TracedCharge {
+    /// The model: `"alpha_sum"` or `"tower_minimizer"`.
+    pub model: &'static str,
+    /// The units charged (before rounding up).
+    pub units: f64,
+    /// The sizes the charge was computed from, as a refusal would name them.
+    pub what: String,
+    /// The clock at the charge.
+    pub start: f64,
+    /// The clock at the end of the step it charged, once [`WorkMeter::step_done`] ran.
+    pub end: Option<f64>,
 }
 
 impl Default for WorkMeter {
@@ -121,6 +141,8 @@ impl Default for WorkMeter {
             max_sets: MAX_SET_WORK,
             place: None,
             refusal: None,
+            clock: None,
+            trace: Vec::new(),
         }
     }
 }
@@ -134,6 +156,48 @@ impl WorkMeter {
             max_algebraic: u64::MAX,
             max_sets: u64::MAX,
             ..WorkMeter::default()
+        }
+    }
+    /// This meter, recording each charge of the α-field sum and of the tower minimiser
+    /// with the time of `clock` (seconds) at the charge and at the end of its step
+    /// ([`Self::trace`]): for measurement only.
+    pub fn traced(self, clock: fn() -> f64) -> Self {
+        WorkMeter {
+            clock: Some(clock),
+            ..self
+        }
+    }
+    /// The charges recorded by a meter of [`Self::traced`], in order.
+    pub fn trace(&self) -> &[TracedCharge] {
+        &self.trace
+    }
+    fn record(&mut self, model: &'static str, units: f64, what: &str) {
+        if let Some(clock) = self.clock {
+            self.trace.push(TracedCharge {
+                model,
+                units,
+                what: what.to_string(),
+                start: clock(),
+                end: None,
+            });
+        }
+    }
+    /// Marks the end of the step of every open charge of `model` (a traced meter only).
+    pub fn step_done(&mut self, model: &'static str) {
+        if let Some(clock) = self.clock {
+            let now = clock();
+            for c in self.trace.iter_mut().filter(|c| c.model == model) {
+                c.end.get_or_insert(now);
+            }
+        }
+    }
+    /// This meter with an algebraic budget of `units` instead of
+    /// [`MAX_ALGEBRAIC_WORK`]: for measuring inputs a little past the budget in bounded
+    /// time (`examples/set_work_grid.rs`), never for a user's input.
+    pub fn with_algebraic_limit(self, units: u64) -> Self {
+        WorkMeter {
+            max_algebraic: units,
+            ..self
         }
     }
     /// The meter of an input at `place` (a file's line, or the file as a whole),
@@ -279,17 +343,18 @@ impl WorkMeter {
     /// (`RatFunc::sum_coprime_with` over the tower): for its terms with distinct
     /// denominators, T = Σ degree and B = Σ bits (numerator or denominator, the larger),
     /// the product of the pairwise sum is of degree about T with B-bit coordinates, each
-    /// coefficient a sum of T products in a tower of degree D = 2^L whose rational
-    /// arithmetic costs B² (its gcds): T²·B²·3^L / [`ALPHA_SUM_DIVISOR`] work units.
+    /// of its about T² coefficient products in a tower of degree D = 2^L:
+    /// T²·B·3^L / [`ALPHA_SUM_DIVISOR`] work units (the exponent of B fitted: the sums
+    /// measured grew with it far more slowly than B², `docs/robustness.md`).
     pub fn check_alpha_sum(&mut self, terms: &[RatFunc<Surd>]) -> std::result::Result<(), String> {
         let (t, b, l) = alpha_sum_size(terms);
-        self.add_algebraic(
-            alpha_sum_model(t, b, l),
-            format!(
-                "the exact E_R² sum over the common denominator would have degree {t} in u, \
-                 {b}-bit coordinates and {l} level(s) of square roots"
-            ),
-        )
+        let work = alpha_sum_model(t, b, l);
+        let what = format!(
+            "the exact E_R² sum over the common denominator would have degree {t} in u, \
+             {b}-bit coordinates and {l} level(s) of square roots"
+        );
+        self.record("alpha_sum", work, &what);
+        self.add_algebraic(work, what)
     }
 }
 
@@ -319,14 +384,15 @@ pub fn alpha_sum_size(terms: &[RatFunc<Surd>]) -> (u64, u64, usize) {
 
 /// The model of [`WorkMeter::check_alpha_sum`].
 pub fn alpha_sum_model(t: u64, b: u64, l: usize) -> f64 {
-    (t as f64).powi(2) * (b as f64).powi(2) * 3f64.powi(l.min(64) as i32) / ALPHA_SUM_DIVISOR
+    (t as f64).powi(2) * b as f64 * 3f64.powi(l.min(64) as i32) / ALPHA_SUM_DIVISOR
 }
 
-/// The divisor of [`WorkMeter::check_alpha_sum`]'s model T²·B²·3^L: the smallest ratio
-/// of model to measured milliseconds was 8.7·10⁶ on three measured sums (0.2–0.4 s) of
-/// `tests/data/budget/input_md_15.toml` and of it with fewer sensors (`docs/robustness.md`),
-/// so the model is at or over the measured time on all three.
-pub const ALPHA_SUM_DIVISOR: f64 = 8e6;
+/// The divisor of [`WorkMeter::check_alpha_sum`]'s model T²·B·3^L: the smallest ratio
+/// of model to measured milliseconds of CPU was 5750 on nine sums (0.2–3.4 s) of
+/// `tests/data/budget/input_md_15.toml` and of six variants of it (`docs/robustness.md`),
+/// so the charge is at or over the measured time on all nine (by 1.0 to 29); it was
+/// T²·B²·3^L / 8·10⁶, under the time on five of the nine, by up to 17 times.
+pub const ALPHA_SUM_DIVISOR: f64 = 5500.0;
 
 /// The divisor of [`WorkMeter::check_minimizer`]'s model B²·D³: fitted to the
 /// Descartes isolation and the reduction of the critical points of
@@ -361,7 +427,7 @@ impl WorkMeter {
     /// norm down to Q multiplies degree and bits by 2^L, so [`Self::check_minimizer`]'s
     /// model B²·D³ / 1.2·10⁶ is taken with D = 2·2^L·d − 1 and B = 2·2^L·b +
     /// 2·log₂(2^L(d + 1)), times [`TOWER_MINIMIZER_FACTOR`] for the resultants over the
-    /// tower (calibrated on two inputs only: `docs/robustness.md`).
+    /// tower (fitted on the grid of `docs/robustness.md`).
     pub fn check_tower_minimizer(&mut self, f: &RatFunc<Surd>) -> std::result::Result<(), String> {
         let z = ratfunc_size(f);
         if z.degree == 0 {
@@ -380,24 +446,25 @@ impl WorkMeter {
         let b = 2.0 * l * z.bits as f64 + 2.0 * (l * (z.degree + 1) as f64).log2().ceil();
         // Charged only when within the budget: a refused minimiser is skipped, and the
         // work after it is still metered from what was really done.
+        let work = TOWER_MINIMIZER_FACTOR * b * b * d * d * d / 1.2e6;
+        let what = format!(
+            "the exact E_R²(u) has degree {}, {}-bit coefficients and {} level(s) of square roots",
+            z.degree, z.bits, depth
+        );
         let mut trial = self.clone();
-        trial.add_algebraic(
-            TOWER_MINIMIZER_FACTOR * b * b * d * d * d / 1.2e6,
-            format!(
-                "the exact E_R²(u) has degree {}, {}-bit coefficients and {} level(s) of square roots",
-                z.degree, z.bits, depth
-            ),
-        )?;
+        trial.record("tower_minimizer", work, &what);
+        trial.add_algebraic(work, what)?;
         *self = trial;
         Ok(())
     }
 }
 
 /// How much dearer the minimiser over a tower is than the rational one on the norm
-/// of its E_R² (one resultant over the tower, interpolated, then its norm): measured
-/// 0.08 s for degree 3 with 7-bit coefficients over Q(√2) (the model on the norm: 1.3
-/// units) and over 100 s for degree 10 with 27 bits (688 units).
-pub const TOWER_MINIMIZER_FACTOR: f64 = 150.0;
+/// of its E_R² (one resultant over the tower, interpolated, then its norm): refitted
+/// on the minimisers of the grid of `docs/robustness.md` (`tests/data/tower_family.toml`
+/// and pyramids with fixed surd axes over Q(√2), Q(√2, √3)), where the charge is 1.9 to
+/// 4.1 times the CPU time; 150 before the Descartes isolation.
+pub const TOWER_MINIMIZER_FACTOR: f64 = 40.0;
 
 /// The size of an exact value: the largest numerator or denominator in bits,
 /// and the degree in the variable (0 for a constant).
@@ -508,8 +575,27 @@ pub const MAX_SET_WORK: u64 = 10_000;
 pub const SWEEP_SET_WORDS_PER_UNIT: f64 = 300.0;
 
 /// Coordinate operations of the exact elimination per work unit
-/// ([`WorkMeter::check_fdi`]; measured in `docs/robustness.md`).
-pub const FDI_OPS_PER_UNIT: f64 = 700.0;
+/// ([`WorkMeter::check_fdi`]): the most time per operation on the grid of
+/// `docs/robustness.md` (k = 1 … 4 failures of 8, 12 and 16 sensors, rational and
+/// surd entries) was 3.2 µs (k ≤ 3 of 8 sensors over Q(√2, √3)), so 300 operations a
+/// unit of 1 ms charge at or above it.
+pub const FDI_OPS_PER_UNIT: f64 = 300.0;
+
+/// Coordinate operations per work unit of the parity analysis at an exact angle
+/// ([`WorkMeter::check_parity_at`]; measured in `docs/robustness.md`).
+pub const PARITY_OPS_PER_UNIT: f64 = 700.0;
+
+/// The null-space operations of the exact detection and isolation for each
+/// (k, C(n, k)) of `sizes`: (C(n, k) + C(n, k)(C(n, k) − 1)/2) · (2k)².
+pub fn fdi_null_space_ops(sizes: &[(usize, u64)]) -> f64 {
+    sizes
+        .iter()
+        .map(|&(k, c)| {
+            let (c, k2) = (c as f64, (2 * k) as f64);
+            (c + c * (c - 1.0) / 2.0) * k2 * k2
+        })
+        .sum()
+}
 
 /// The cost of one arithmetic operation on the tower number `x`, in coordinate
 /// operations: D²·(1 + b/64)² for D = 2^depth rational coordinates of b bits (a
@@ -629,26 +715,43 @@ impl WorkMeter {
         )
     }
 
-    /// Charges the exact detection and isolation of n sensors from a parity matrix of
-    /// `rows` rows ([`crate::analyses::fdi`]), before it runs: for each (k, C(n, k)) of
-    /// `sizes`, C(n, k) null spaces of rows × k and C(n, k)(C(n, k) − 1)/2 of rows × 2k,
-    /// each about rows · (2k)² operations of `op_cost` coordinate operations
-    /// ([`surd_op_cost`], [`alpha_op_cost`]), over [`FDI_OPS_PER_UNIT`].
+    /// Charges the exact detection and isolation of n sensors from a parity matrix
+    /// ([`crate::analyses::fdi`]), before it runs: for each (k, C(n, k)) of `sizes`,
+    /// C(n, k) null spaces of k columns and C(n, k)(C(n, k) − 1)/2 of 2k columns, each
+    /// (2k)² operations, and 3n² for the null space of Hᵀ (3 × n) that gave the parity
+    /// matrix, of `op_cost` coordinate operations each ([`surd_op_cost`],
+    /// [`alpha_op_cost`]), over [`FDI_OPS_PER_UNIT`]. The rows of the parity matrix do
+    /// not enter: the time per null space did not grow with them (8, 12 and 16 sensors,
+    /// 5 to 13 rows, on the grid of `docs/robustness.md`).
     pub fn check_fdi(
         &mut self,
         n: usize,
-        rows: usize,
         sizes: &[(usize, u64)],
         op_cost: f64,
     ) -> std::result::Result<(), String> {
-        let mut ops = 0.0;
-        for &(k, c) in sizes {
-            let (c, k2) = (c as f64, (2 * k) as f64);
-            ops += (c + c * (c - 1.0) / 2.0) * rows.max(1) as f64 * k2 * k2;
-        }
+        let ops = 3.0 * (n as f64).powi(2) + fdi_null_space_ops(sizes);
         let kmax = sizes.iter().map(|s| s.0).max().unwrap_or(0);
         self.add_sets(
             ops * op_cost / FDI_OPS_PER_UNIT,
+            format!("the exact detection and isolation of up to {kmax} failure(s) of {n} sensors"),
+        )
+    }
+
+    /// Charges the parity analysis of n sensors at an exact angle (relations, basis,
+    /// FDI of k = 1 … `kmax`, column index over the tower with s and c adjoined), before
+    /// it runs: [`fdi_null_space_ops`] of `sizes` times `kmax`, of `op_cost` coordinate
+    /// operations each, over [`PARITY_OPS_PER_UNIT`] (fitted to the whole analysis of
+    /// 6S, the costliest of the paper's systems, at u of 159 to 2029 bits).
+    pub fn check_parity_at(
+        &mut self,
+        n: usize,
+        kmax: usize,
+        sizes: &[(usize, u64)],
+        op_cost: f64,
+    ) -> std::result::Result<(), String> {
+        let ops = fdi_null_space_ops(sizes) * kmax.max(1) as f64;
+        self.add_sets(
+            ops * op_cost / PARITY_OPS_PER_UNIT,
             format!("the exact detection and isolation of up to {kmax} failure(s) of {n} sensors"),
         )
     }

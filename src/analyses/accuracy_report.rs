@@ -489,6 +489,7 @@ fn by_failures_of(
                     &coprime,
                 )
             });
+            meter.step_done("alpha_sum");
             Alpha::new(a0?, a1?, a2?, a3?)
         }
     };
@@ -549,6 +550,7 @@ fn by_failures_of(
         (None, Some(TowerForm::Even(f))) if parametric => match meter.check_tower_minimizer(f) {
             Ok(()) => {
                 let mm = super::minimize_tower::minimize_tower(f, &arr.tower)?;
+                meter.step_done("tower_minimizer");
                 let v = mm.constant.clone().or_else(|| mm.min_value.clone());
                 let min_er = v.map(|v| v.sqrt()).transpose()?;
                 (Some(mm), min_er)

@@ -596,7 +596,7 @@ fn parity_part(
                     .map(|k| (k, crate::array::failure_sets::binomial_u64(n, k)))
                     .collect();
                 meter
-                    .check_fdi(n, v.len(), &sizes, cost)
+                    .check_fdi(n, &sizes, cost)
                     .map_err(|why| refuse(meter, why))?;
                 fdi(&v, n, kmax).iter().map(FdiSummary::from).collect()
             }

@@ -207,7 +207,7 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
 
 /// Charges the analysis at the exact angle `p` (relations, basis, FDI and column index
 /// over the tower with s and c adjoined) to `meter` before it starts: the
-/// FDI model ([`WorkMeter::check_fdi`]: k = 1 … `kmax` over the n sensors) with the cost
+/// model of [`WorkMeter::check_parity_at`] (k = 1 … `kmax` over the n sensors) with the cost
 /// of one operation on s or c, the larger ([`surd_op_cost`]), which the bits of the u
 /// given set; fitted to the whole analysis at the angle (`docs/robustness.md`). Past
 /// the budget, an error that names the angle (`--u` for the command).
@@ -223,7 +223,7 @@ fn charge_at_point(
         .map(|k| (k, crate::array::failure_sets::binomial_u64(n, k)))
         .collect();
     meter
-        .check_fdi(n, kmax, &sizes, cost)
+        .check_parity_at(n, kmax, &sizes, cost)
         .map_err(|why| crate::algebra::AlgebraError::Domain {
             message: format!(
                 "the parity analysis of {} at sin²α = {}: {why}",

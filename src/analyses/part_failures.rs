@@ -475,7 +475,7 @@ fn fdi_charged(
             let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
             let widest = parts.iter().map(|p| p.sensors.len()).max().unwrap_or(1);
             meter
-                .check_fdi(arr.n(), v.len(), &[(widest, parts.len() as u64)], cost)
+                .check_fdi(arr.n(), &[(widest, parts.len() as u64)], cost)
                 .map_err(|why| refused(meter, &arr.name, PARTS, &why))?;
             (
                 ParityColumns::Exact(v),

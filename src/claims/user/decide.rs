@@ -707,7 +707,7 @@ fn fdi_rows(
         let v = linear::nullspace(&h.transpose());
         let cost = v.iter().flatten().map(alpha_op_cost).fold(1.0, f64::max);
         meter
-            .check_fdi(a.n(), v.len(), &sizes, cost)
+            .check_fdi(a.n(), &sizes, cost)
             .map_err(|why| refuse(meter, why))?;
         Ok(fdi(&v, a.n(), k))
     } else {
@@ -715,7 +715,7 @@ fn fdi_rows(
         let v = linear::nullspace(&h.transpose());
         let cost = v.iter().flatten().map(surd_op_cost).fold(1.0, f64::max);
         meter
-            .check_fdi(a.n(), v.len(), &sizes, cost)
+            .check_fdi(a.n(), &sizes, cost)
             .map_err(|why| refuse(meter, why))?;
         Ok(fdi(&v, a.n(), k))
     }
