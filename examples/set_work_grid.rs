@@ -137,7 +137,12 @@ fn fdi_grid(k: usize, paths: &[String]) {
         let _ = m.check_fdi(n, &sizes, cost);
         let rows = redimu::analyses::fdi::fdi(&v, n, k);
         assert_eq!(rows.len(), k.min(n));
-        row(p, &format!("FDI k ≤ {k} (op cost {cost:.1})"), cpu() - t, &m);
+        row(
+            p,
+            &format!("FDI k ≤ {k} (op cost {cost:.1})"),
+            cpu() - t,
+            &m,
+        );
     }
 }
 

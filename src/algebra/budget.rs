@@ -461,9 +461,9 @@ impl WorkMeter {
 
 /// How much dearer the minimiser over a tower is than the rational one on the norm
 /// of its E_R² (one resultant over the tower, interpolated, then its norm): refitted
-/// on the minimisers of the grid of `docs/robustness.md` (`tests/data/tower_family.toml`
-/// and pyramids with fixed surd axes over Q(√2), Q(√2, √3)), where the charge is 1.9 to
-/// 4.1 times the CPU time; 150 before the Descartes isolation.
+/// on the four minimisers of the grid of `docs/robustness.md` (`tests/data/tower_family.toml`
+/// at m = 0, 1, 2 and a pyramid with a fixed axis over Q(√2, √3)), where the charge is 1.9
+/// to 11 times the CPU time; 150 before the Descartes isolation.
 pub const TOWER_MINIMIZER_FACTOR: f64 = 40.0;
 
 /// The size of an exact value: the largest numerator or denominator in bits,

@@ -222,15 +222,15 @@ fn charge_at_point(
     let sizes: Vec<(usize, u64)> = (1..=kmax)
         .map(|k| (k, crate::array::failure_sets::binomial_u64(n, k)))
         .collect();
-    meter
-        .check_parity_at(n, kmax, &sizes, cost)
-        .map_err(|why| crate::algebra::AlgebraError::Domain {
+    meter.check_parity_at(n, kmax, &sizes, cost).map_err(|why| {
+        crate::algebra::AlgebraError::Domain {
             message: format!(
                 "the parity analysis of {} at sin²α = {}: {why}",
                 arr.name,
                 crate::error::quote(&p.u.to_string())
             ),
-        })
+        }
+    })
 }
 
 /// Half the unit of the last decimal of `deg` as it prints (the shortest decimal that
