@@ -146,6 +146,10 @@ fn fdi_grid(k: usize, paths: &[String]) {
     }
 }
 
+/// One step of a traced report: its model, units, start and end clock, and the sizes
+/// of each charge.
+type Step<'a> = (&'a str, f64, f64, Option<f64>, Vec<&'a str>);
+
 /// The traced charges of the exact accuracy report of each file of `paths`.
 fn report_grid(paths: &[String]) {
     for p in paths {
@@ -160,7 +164,7 @@ fn report_grid(paths: &[String]) {
         let whole = cpu() - t;
         let ok = if r.is_ok() { "ok" } else { "error" };
         // The charges of one step: consecutive ones of a model with one end.
-        let mut steps: Vec<(&str, f64, f64, Option<f64>, Vec<&str>)> = Vec::new();
+        let mut steps: Vec<Step> = Vec::new();
         for c in m.trace() {
             match steps.last_mut() {
                 Some(s) if s.0 == c.model && s.3 == c.end => {
