@@ -5,6 +5,7 @@
 //! * [`tower`]: real quadratic towers [`Tower`] and their elements [`Surd`];
 //! * [`poly`], [`roots`]: polynomials, gcd, square-free parts, Sturm isolation;
 //! * [`descartes`]: roots of integer polynomials by Descartes' rule and bisection;
+//! * [`elementary`]: rational enclosures of e^x, π, sin and cos (bounded remainders);
 //! * [`ratfunc`]: rational functions in lowest terms;
 //! * [`alpha`]: the α-ring of s = sin α, c = cos α over K(u);
 //! * [`alpha_zeros`]: where α-ring elements vanish for α in (0°, 90°), alone
@@ -28,6 +29,7 @@ pub mod alpha;
 pub mod alpha_zeros;
 pub mod budget;
 pub mod descartes;
+pub mod elementary;
 pub mod error;
 pub mod expr;
 pub mod f64_interval;

@@ -8,7 +8,8 @@
 
 use super::parity::{h_alpha, internal, RelationCheck};
 use crate::algebra::alpha_zeros::Vanishing;
-use crate::algebra::{AlgebraError, Alpha, Poly, RatFunc, Result, Surd, ToF64};
+use crate::algebra::f64_interval::F64Interval;
+use crate::algebra::{AlgebraError, Alpha, Poly, RatFunc, Result, Ring, Surd, ToF64};
 use crate::array::SensorArray;
 use crate::numeric::{self, SimConfig, SimReport, DEFAULT_RANK_RTOL};
 
@@ -34,6 +35,59 @@ pub fn alpha_f64(x: &Alpha<Surd>, s: f64, c: f64) -> f64 {
         + ratfunc_f64(&p[1], u) * s
         + ratfunc_f64(&p[2], u) * c
         + ratfunc_f64(&p[3], u) * s * c
+}
+
+/// sin α and cos α at α = `deg` degrees, `deg` taken as the decimal it prints as (the
+/// typed angle), each enclosed: α = deg·π/180 ∈ [deg·π_lo/180, deg·π_hi/180] (π and the
+/// series by [`crate::algebra::elementary`]), sin rising and cos falling on (0°, 90°).
+/// `None` outside (0°, 90°).
+pub fn sin_cos_at_deg(deg: f64) -> Option<(F64Interval, F64Interval)> {
+    use crate::algebra::elementary::{pi_enclosure, sin_cos_enclosure};
+    use crate::algebra::interval::Interval;
+    use num_rational::BigRational;
+    if !(deg > 0.0 && deg < 90.0) {
+        return None;
+    }
+    let d = crate::array::file::decimal(deg)? / BigRational::from_integer(180.into());
+    let r = Interval::point(d).mul(&pi_enclosure(80));
+    let (s_lo, c_hi) = sin_cos_enclosure(&r.lo, 80)?;
+    let (s_hi, c_lo) = sin_cos_enclosure(&r.hi, 80)?;
+    let end = |q: BigRational| F64Interval::enclose(&crate::algebra::Q(q));
+    let hull = |a: F64Interval, b: F64Interval| F64Interval {
+        lo: a.lo.min(b.lo),
+        hi: a.hi.max(b.hi),
+    };
+    Some((
+        hull(end(s_lo.lo)?, end(s_hi.hi)?),
+        hull(end(c_lo.lo)?, end(c_hi.hi)?),
+    ))
+}
+
+/// An α-field element enclosed over sin α ∈ `s`, cos α ∈ `c`: each coefficient by its
+/// f64 rounding and bound ([`F64Interval::enclose`]), numerators and denominators by
+/// Horner in u = s² and a₀ + a₁s + a₂c + a₃sc, all outward-rounded. `None` where a
+/// denominator's enclosure holds 0 or an end is not finite.
+pub fn alpha_enclosure(x: &Alpha<Surd>, s: &F64Interval, c: &F64Interval) -> Option<F64Interval> {
+    let u = s.mul(s);
+    let poly = |p: &Poly<Surd>| -> Option<F64Interval> {
+        let cs: Option<Vec<F64Interval>> = p.coeffs().iter().map(F64Interval::enclose).collect();
+        Some(u.horner(&cs?))
+    };
+    let mut v = F64Interval::point(0.0);
+    for (k, f) in x.parts().iter().enumerate() {
+        if f.is_zero() {
+            continue;
+        }
+        let mut p = poly(f.numer())?.div(&poly(f.denom())?)?;
+        if k == 1 || k == 3 {
+            p = p.mul(s);
+        }
+        if k == 2 || k == 3 {
+            p = p.mul(c);
+        }
+        v = v.add(&p);
+    }
+    v.is_finite().then_some(v)
 }
 
 /// H at sin α = s, cos α = c, in f64.

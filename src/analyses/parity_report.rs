@@ -22,6 +22,22 @@ pub struct ColumnIndex {
     /// The pair with the largest cos², its cos² exactly and |cos| in f64,
     /// when it can be named (constant, or at an exact or float α).
     pub max: Option<(usize, usize, String, f64)>,
+    /// An enclosure [lo, hi] of the largest |cos| itself: √ of the exact cos² with its
+    /// bound ([`crate::numeric::certify::sqrt_bound`]), or at a float α (the decimal
+    /// typed) [√(max lo), √(max hi)] over the enclosures of every pair's cos²
+    /// ([`super::parity_float::alpha_enclosure`]); `None` where not enclosed.
+    pub max_enclosure: Option<(f64, f64)>,
+    /// Whether the cos² depend on α and `max` is the largest at a float α.
+    pub at_float_alpha: bool,
+}
+
+/// [√x − e, √x + e] for an exact cos² x ([`ToF64`] bound, then
+/// [`crate::numeric::certify::sqrt_bound`]).
+fn sqrt_enclosure<T: ToF64>(x: &T) -> (f64, f64) {
+    let v = x.to_f64();
+    let b = x.f64_rel_error_bound();
+    let (r, e) = crate::numeric::certify::sqrt_bound(v, v.abs() * b * (1.0 + b) * (1.0 + 1e-6));
+    (r - e, r + e)
 }
 
 /// The parity analysis of one system.
@@ -160,7 +176,7 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
                 r.residual_at_alpha = Some((res, first));
             }
             let (s, c) = deg.to_radians().sin_cos();
-            let ci = column_index_alpha(&arr, Some((s, c)))?;
+            let ci = column_index_alpha(&arr, Some((s, c)), Some(*deg))?;
             (
                 format!(
                     "α = {deg}° ± {h:e}° (the typed precision; no angle where a relation holds lies in it: relations by their f64 residual against its first-order size there, basis and FDI at generic α)"
@@ -182,7 +198,7 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
             strings(&generic),
             "generic α".to_string(),
             fdi(&generic, arr.n(), kmax),
-            column_index_alpha(&arr, None)?,
+            column_index_alpha(&arr, None, None)?,
         ),
     };
     Ok(ParityReport {
@@ -277,10 +293,15 @@ fn column_index_surd(h: &crate::algebra::Matrix<crate::algebra::Surd>) -> Result
         let (i, j, x) = &cos2[b];
         (*i, *j, x.to_string(), x.to_f64().sqrt())
     });
+    out.max_enclosure = best.map(|b| sqrt_enclosure(&cos2[b].2));
     Ok(out)
 }
 
-fn column_index_alpha(arr: &SensorArray, at: Option<(f64, f64)>) -> Result<ColumnIndex> {
+fn column_index_alpha(
+    arr: &SensorArray,
+    at: Option<(f64, f64)>,
+    deg: Option<f64>,
+) -> Result<ColumnIndex> {
     let h = h_alpha(arr);
     if h.rows() <= linear::rank(&h) {
         return Ok(ColumnIndex::default());
@@ -312,6 +333,7 @@ fn column_index_alpha(arr: &SensorArray, at: Option<(f64, f64)>) -> Result<Colum
                 cs[b].to_f64().sqrt(),
             )
         });
+        out.max_enclosure = best.map(|b| sqrt_enclosure(&cs[b]));
     } else if at.is_some() {
         let mut best: Option<usize> = None;
         for (k, p) in out.pairs.iter().enumerate() {
@@ -323,6 +345,17 @@ fn column_index_alpha(arr: &SensorArray, at: Option<(f64, f64)>) -> Result<Colum
             let p = &out.pairs[b];
             (p.0, p.1, p.2.clone(), p.3.unwrap_or(f64::NAN).sqrt())
         });
+        out.at_float_alpha = true;
+        out.max_enclosure = deg
+            .and_then(super::parity_float::sin_cos_at_deg)
+            .and_then(|(si, ci)| {
+                let mut m = (0.0f64, 0.0f64);
+                for (_, _, x) in &cos2 {
+                    let e = super::parity_float::alpha_enclosure(x, &si, &ci)?;
+                    m = (m.0.max(e.lo), m.1.max(e.hi));
+                }
+                Some((m.0.sqrt().next_down().max(0.0), m.1.sqrt().next_up()))
+            });
     }
     Ok(out)
 }

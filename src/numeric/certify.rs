@@ -345,6 +345,21 @@ pub fn fmt_certified(v: f64, err: f64, max_decimals: usize) -> String {
     format!("{v:.6e} ± {err:.1e}")
 }
 
+/// A value known to lie in [lo, hi] to the most decimals (at most `max_decimals`) on
+/// which both ends round alike: rounding is monotone, so every value between them,
+/// the exact one too, rounds to the same decimal. Past that, `[lo, hi]`.
+pub fn fmt_between(lo: f64, hi: f64, max_decimals: usize) -> String {
+    if lo.is_finite() && hi.is_finite() {
+        for d in (0..=max_decimals).rev() {
+            let a = format!("{lo:.d$}");
+            if a == format!("{hi:.d$}") {
+                return a;
+            }
+        }
+    }
+    format!("[{lo:e}, {hi:e}]")
+}
+
 /// `digits` significant digits of √q, each certified (the decimal is the exact
 /// truncation of √q), for values that f64 cannot hold.
 pub fn sqrt_decimal(q: &BigRational, digits: u32) -> String {

@@ -17,9 +17,11 @@
 //! | [`combinations`](mod@combinations) | lexicographic m-subsets of 0..n |
 //! | [`parity`](mod@parity) | parity basis V (V H = 0, V Vᵀ = I), principal angles |
 //! | [`simulate`](mod@simulate) | seeded Monte Carlo of χ² detection and isolation |
-//! | [`stats`](mod@stats) | χ² and normal quantiles, Wilson interval |
+//! | [`stats`](mod@stats) | χ² and normal quantiles, the χ² threshold, Wilson interval |
+//! | [`chi2_bound`](mod@chi2_bound) | the χ² threshold certified: exact enclosures of P(χ²_k > T) |
 
 pub mod certify;
+pub mod chi2_bound;
 pub mod combinations;
 pub mod failures;
 pub mod lstsq;
@@ -36,7 +38,7 @@ pub use parity::{
     ParityBasis,
 };
 pub use simulate::{simulate, BiasRow, FaultSpec, IsolationRates, SimConfig, SimReport};
-pub use stats::{chi2_quantile, normal_quantile, wilson_interval};
+pub use stats::{chi2_quantile, chi2_upper_quantile, normal_quantile, wilson_interval};
 
 use faer::Mat;
 use std::fmt;

@@ -2,8 +2,8 @@
 //! isolation (generalised likelihood test, optionally a relation pattern).
 
 use super::{
-    chi2_quantile, normal_quantile, parity_basis, relation_residual, wilson_interval, NumericError,
-    DEFAULT_RANK_RTOL,
+    chi2_upper_quantile, parity_basis, relation_residual, wilson_interval,
+    NumericError, DEFAULT_RANK_RTOL,
 };
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -69,7 +69,8 @@ impl<'a> SimConfig<'a> {
 }
 
 /// Outcome rates of an isolation rule, as fractions of all trials of the row, so
-/// that missed + correct + wrong + ambiguous = 1.
+/// that missed + correct + wrong + ambiguous = 1; each an estimate, with its Wilson
+/// score interval at [`SimReport::ci_level`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IsolationRates {
     /// Detected and the declared sensor is the faulty one.
@@ -78,6 +79,12 @@ pub struct IsolationRates {
     pub wrong: f64,
     /// Detected but the rule ties between several sensors.
     pub ambiguous: f64,
+    /// The interval of `correct`.
+    pub correct_ci: (f64, f64),
+    /// The interval of `wrong`.
+    pub wrong_ci: (f64, f64),
+    /// The interval of `ambiguous`.
+    pub ambiguous_ci: (f64, f64),
 }
 
 /// One bias of the study.
@@ -97,6 +104,8 @@ pub struct BiasRow {
     pub false_alarm_ci: Option<(f64, f64)>,
     /// 1 − detection rate, for b ≠ 0 only.
     pub missed_detection_rate: Option<f64>,
+    /// The Wilson interval of the missed-detection rate, for b ≠ 0 only.
+    pub missed_detection_ci: Option<(f64, f64)>,
     /// Generalised likelihood test isolation, for b ≠ 0 and a single fault.
     pub isolation: Option<IsolationRates>,
     /// Relation-pattern isolation, when relations were given (b ≠ 0, single fault).
@@ -113,44 +122,71 @@ pub struct SimReport {
     /// Degrees of freedom of the χ² test: n − rank H.
     pub dof: usize,
     pub p_fa: f64,
-    /// Detection threshold T on ‖p‖²/σ²: P(χ²_dof > T) = P_fa.
+    /// Detection threshold T on ‖p‖²/σ²: P(χ²_dof > T) = P_fa
+    /// ([`chi2_upper_quantile`]); the test the trials ran.
     pub threshold: f64,
+    /// [T_lo, T_hi] ∋ the true threshold for P_fa the decimal it prints as
+    /// ([`super::chi2_bound::certify_threshold`]), `threshold` inside; `None` where not
+    /// certified.
+    pub threshold_bound: Option<(f64, f64)>,
     pub ci_level: f64,
     /// How the intervals were computed.
     pub ci_method: &'static str,
     pub rows: Vec<BiasRow>,
 }
 
+impl SimReport {
+    /// The threshold to its certified digits (at most 6 decimals: those on which both
+    /// ends of [`SimReport::threshold_bound`] agree), else the f64 marked.
+    pub fn threshold_text(&self) -> String {
+        match self.threshold_bound {
+            Some((lo, hi)) => super::certify::fmt_between(lo, hi, 6),
+            None => format!("{:.6} (not certified)", self.threshold),
+        }
+    }
+}
+
+/// A sampled rate and its interval as `rate ±h`, h the larger side of the interval
+/// rounded up at the sixth decimal, so rate ± h holds the interval.
+pub fn rate_cell(rate: f64, ci: (f64, f64)) -> String {
+    let h = (rate - ci.0).max(ci.1 - rate).max(0.0);
+    format!("{rate:.6} ±{:.6}", (h * 1e6).ceil() / 1e6)
+}
+
 impl fmt::Display for SimReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "seed {}  trials {}  sigma {}  dof {}  P_fa {}  threshold {:.6}  ({} {} %)",
+            "seed {}  trials {}  sigma {}  dof {}  P_fa {}  threshold {}",
             self.seed,
             self.trials,
             self.sigma,
             self.dof,
             self.p_fa,
-            self.threshold,
+            self.threshold_text(),
+        )?;
+        writeln!(
+            f,
+            "sampled rates (estimates) ± the {} interval at {} %",
             self.ci_method,
             self.ci_level * 100.0
         )?;
         writeln!(
             f,
-            "{:>8} {:>10} {:>10} {:>10} {:>10} {:>10}",
+            "{:>4} {:>17} {:>17} {:>17} {:>17} {:>17}",
             "b", "detect", "missed", "correct", "wrong", "pattern"
         )?;
         for r in &self.rows {
-            let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.6}"));
+            let opt = |x: Option<(f64, (f64, f64))>| x.map_or("-".to_string(), |(v, c)| rate_cell(v, c));
             writeln!(
                 f,
-                "{:>8} {:>10.6} {:>10} {:>10} {:>10} {:>10}",
+                "{:>4} {:>17} {:>17} {:>17} {:>17} {:>17}",
                 r.b,
-                r.detection_rate,
-                opt(r.missed_detection_rate),
-                opt(r.isolation.map(|i| i.correct)),
-                opt(r.isolation.map(|i| i.wrong)),
-                opt(r.pattern_isolation.map(|i| i.correct)),
+                rate_cell(r.detection_rate, r.detection_ci),
+                opt(r.missed_detection_rate.zip(r.missed_detection_ci)),
+                opt(r.isolation.map(|i| (i.correct, i.correct_ci))),
+                opt(r.isolation.map(|i| (i.wrong, i.wrong_ci))),
+                opt(r.pattern_isolation.map(|i| (i.correct, i.correct_ci))),
             )?;
         }
         Ok(())
@@ -163,15 +199,16 @@ impl fmt::Display for SimReport {
 /// set. Since V Ĥ = 0 the parity vector p = V y does not depend on ω, which is taken 0.
 /// V ((n − r) × n, r = rank Ĥ) comes from [`parity_basis`], once.
 ///
-/// - detection: ‖p‖²/σ² > T, T = χ²-quantile(n − r, 1 − P_fa) (computed by statrs);
+/// - detection: ‖p‖²/σ² > T, P(χ²_(n−r) > T) = P_fa ([`chi2_upper_quantile`], statrs),
+///   T certified in [`SimReport::threshold_bound`];
 /// - isolation (|F| = 1): the sensor j maximising |v_jᵀ p| / ‖v_j‖ over the columns
 ///   v_j of V (the generalised likelihood test);
 /// - pattern isolation (if relations r_i are given): relation i exceeds when
-///   |r_iᵀ y| > Φ⁻¹(1 − P_r/2) σ ‖r_i‖; sensor j "involves" the relations with
+///   |r_iᵀ y| > z σ ‖r_i‖, z = Φ⁻¹(1 − P_r/2) = √(the χ²₁ threshold of P_r); sensor j "involves" the relations with
 ///   r_ij ≠ 0; the sensor whose involvement set is nearest (Hamming) to the exceeded
 ///   set is declared, a tie being "ambiguous".
 ///
-/// Rates are fractions of `trials`; intervals are Wilson score intervals. Row i uses
+/// Rates are fractions of `trials`, estimates; each has its Wilson score interval. Row i uses
 /// its own PCG-64 MCG stream seeded from `seed ^ (i · 0x9E3779B97F4A7C15)`, so a row is
 /// reproducible by itself. The trial loop is plain arithmetic on precomputed arrays:
 /// no allocation and no faer call per trial.
@@ -221,7 +258,9 @@ pub fn simulate(cfg: &SimConfig) -> Result<SimReport, NumericError> {
             "simulate: bias {b} is not finite"
         )));
     }
-    let threshold = chi2_quantile(d, 1.0 - cfg.p_fa)?;
+    let threshold = chi2_upper_quantile(d, cfg.p_fa)?;
+    let threshold_bound = crate::array::file::decimal(cfg.p_fa)
+        .and_then(|p| super::chi2_bound::certify_threshold(d, &p, threshold));
     let faults = Faults::new(&cfg.faults, n)?;
     let pattern = match &cfg.relations {
         Some(rel) => Some(Pattern::new(
@@ -269,11 +308,18 @@ pub fn simulate(cfg: &SimConfig) -> Result<SimReport, NumericError> {
         let detection_rate = counts.detected as f64 / t;
         let detection_ci = wilson_interval(counts.detected, cfg.trials, cfg.ci_level)?;
         let isolating = b != 0.0 && k == 1;
-        let rates = |c: [u64; 3]| IsolationRates {
-            correct: c[0] as f64 / t,
-            wrong: c[1] as f64 / t,
-            ambiguous: c[2] as f64 / t,
+        let ci = |k: u64| wilson_interval(k, cfg.trials, cfg.ci_level);
+        let rates = |c: [u64; 3]| -> Result<IsolationRates, NumericError> {
+            Ok(IsolationRates {
+                correct: c[0] as f64 / t,
+                wrong: c[1] as f64 / t,
+                ambiguous: c[2] as f64 / t,
+                correct_ci: ci(c[0])?,
+                wrong_ci: ci(c[1])?,
+                ambiguous_ci: ci(c[2])?,
+            })
         };
+        let missed = cfg.trials - counts.detected;
         rows.push(BiasRow {
             b,
             detections: counts.detected,
@@ -281,9 +327,12 @@ pub fn simulate(cfg: &SimConfig) -> Result<SimReport, NumericError> {
             detection_ci,
             false_alarm_rate: (b == 0.0).then_some(detection_rate),
             false_alarm_ci: (b == 0.0).then_some(detection_ci),
-            missed_detection_rate: (b != 0.0).then_some(1.0 - detection_rate),
-            isolation: isolating.then(|| rates(counts.glt)),
-            pattern_isolation: (isolating && pattern.is_some()).then(|| rates(counts.pattern)),
+            missed_detection_rate: (b != 0.0).then_some(missed as f64 / t),
+            missed_detection_ci: (b != 0.0).then(|| ci(missed)).transpose()?,
+            isolation: isolating.then(|| rates(counts.glt)).transpose()?,
+            pattern_isolation: (isolating && pattern.is_some())
+                .then(|| rates(counts.pattern))
+                .transpose()?,
         });
     }
     Ok(SimReport {
@@ -293,6 +342,7 @@ pub fn simulate(cfg: &SimConfig) -> Result<SimReport, NumericError> {
         dof: d,
         p_fa: cfg.p_fa,
         threshold,
+        threshold_bound,
         ci_level: cfg.ci_level,
         ci_method: "Wilson score",
         rows,
@@ -364,7 +414,8 @@ impl Pattern {
                 rel.len()
             )));
         }
-        let z = normal_quantile(1.0 - p / 2.0)?;
+        // P(|N(0,1)| > z) = p ⇔ P(χ²₁ > z²) = p: keeps the digits of a small p
+        let z = chi2_upper_quantile(1, p)?.sqrt();
         let mut mask = vec![0u64; n];
         let mut limit = Vec::with_capacity(rel.len());
         for (i, r) in rel.iter().enumerate() {

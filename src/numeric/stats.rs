@@ -1,7 +1,7 @@
 //! Quantiles (computed by statrs, not tabled) and the Wilson score interval.
 
 use super::NumericError;
-use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
+use statrs::distribution::{ChiSquared, Continuous, ContinuousCDF, Normal};
 
 /// The χ² quantile x with P(χ²_dof ≤ x) = p, for dof ≥ 1 and 0 < p < 1.
 ///
@@ -19,6 +19,56 @@ pub fn chi2_quantile(dof: usize, p: f64) -> Result<f64, NumericError> {
     let d = ChiSquared::new(dof as f64)
         .map_err(|e| NumericError::InvalidArgument(format!("chi2_quantile: {e}")))?;
     Ok(d.inverse_cdf(p))
+}
+
+/// The detection threshold T with P(χ²_dof > T) = p, for dof ≥ 1 and 0 < p < 1: statrs's
+/// quantile at 1 − p (where 1 − p rounds below 1; else the start dof + 2|ln p|), then
+/// Newton's method on ln Q(T) − ln p with statrs's survival function Q and density f,
+/// T ← T + (ln Q(T) − ln p)·Q(T)/f(T), so a small p keeps its digits (1 − p in f64 loses
+/// them: p = 10⁻¹² there is known to 10⁻⁴). The threshold is certified by
+/// [`super::chi2_bound::certify_threshold`].
+///
+/// ```
+/// let t = redimu::numeric::chi2_upper_quantile(3, 1e-3).unwrap();
+/// assert!((t - 16.266_236).abs() < 1e-6);
+/// assert!(redimu::numeric::chi2_upper_quantile(3, 1e-20).unwrap() > 90.0);
+/// ```
+pub fn chi2_upper_quantile(dof: usize, p: f64) -> Result<f64, NumericError> {
+    check_p(p, "chi2_upper_quantile: p")?;
+    if dof == 0 {
+        return Err(NumericError::InvalidArgument(
+            "chi2_upper_quantile: dof must be >= 1".into(),
+        ));
+    }
+    let d = ChiSquared::new(dof as f64)
+        .map_err(|e| NumericError::InvalidArgument(format!("chi2_upper_quantile: {e}")))?;
+    let mut t = if 1.0 - p < 1.0 {
+        d.inverse_cdf(1.0 - p)
+    } else {
+        f64::NAN
+    };
+    if !(t.is_finite() && t > 0.0) {
+        t = dof as f64 + 2.0 * p.ln().abs();
+    }
+    for _ in 0..100 {
+        let (q, f) = (d.sf(t), d.pdf(t));
+        if !(q > 0.0 && f > 0.0) {
+            break;
+        }
+        let next = (t + (q.ln() - p.ln()) * q / f).max(0.5 * t);
+        let done = (next - t).abs() <= 4.0 * f64::EPSILON * t;
+        t = next;
+        if done {
+            break;
+        }
+    }
+    if t.is_finite() && t > 0.0 {
+        Ok(t)
+    } else {
+        Err(NumericError::InvalidArgument(format!(
+            "chi2_upper_quantile: no threshold for dof {dof}, p {p}"
+        )))
+    }
 }
 
 /// The standard normal quantile z with Φ(z) = p, 0 < p < 1.

@@ -126,6 +126,8 @@ pub fn json(r: &ParityReport) -> Value {
         "column_index": json!({
             "max_cos2": ci.max.as_ref().map(|m| m.2.clone()),
             "max_abs_cos_f64": ci.max.as_ref().map(|m| m.3),
+            "max_abs_cos_enclosure": ci.max_enclosure.map(|(lo, hi)| [lo, hi]),
+            "max_abs_cos_bound": ci.max.as_ref().zip(ci.max_enclosure).map(|(m, (lo, hi))| (m.3 - lo).max(hi - m.3)),
             "pair": ci.max.as_ref().map(|m| format!("{}{}", r.sensors[m.0], r.sensors[m.1])),
             "pairs": ci.pairs.iter().map(|p| json!({
                 "pair": format!("{}{}", r.sensors[p.0], r.sensors[p.1]), "cos2": p.2, "cos2_f64": p.3,
@@ -291,9 +293,18 @@ pub fn human(r: &ParityReport) -> String {
     }
     match &r.column_index.max {
         Some((i, j, x, f)) => {
+            let value = match r.column_index.max_enclosure {
+                Some((lo, hi)) => crate::numeric::certify::fmt_between(lo, hi, 12),
+                None => format!("{f:.12} (f64, not certified)"),
+            };
+            let at = if r.column_index.at_float_alpha {
+                ", the largest over the pairs at the typed α"
+            } else {
+                ""
+            };
             let _ = writeln!(
                 o,
-                "column index: max |cos| = {f:.12} between {} and {} (cos² = {x})",
+                "column index: max |cos| = {value} between {} and {} (cos² = {x}{at})",
                 r.sensors[*i], r.sensors[*j]
             );
         }
@@ -329,13 +340,20 @@ pub fn simulation_human(s: &SimStudy) -> String {
     )
 }
 
-/// A simulation's table with its legend; each rate with its Wilson score interval.
+/// A simulation's table with its legend; each rate, an estimate, with the larger half
+/// of its Wilson score interval ([`crate::numeric::simulate::rate_cell`]).
 pub fn sim_table(r: &SimReport) -> String {
+    use crate::numeric::simulate::rate_cell;
     let mut o = String::new();
     let _ = writeln!(
         o,
-        "seed {}  trials {} per b  noise σ {}  χ² test with {} degrees of freedom, P_FA {}, threshold {:.6}",
-        r.seed, r.trials, r.sigma, r.dof, r.p_fa, r.threshold
+        "seed {}  trials {} per b  noise σ {}  χ² test with {} degrees of freedom, P_FA {}, threshold {}",
+        r.seed,
+        r.trials,
+        r.sigma,
+        r.dof,
+        r.p_fa,
+        r.threshold_text()
     );
     let _ = writeln!(
         o,
@@ -343,44 +361,34 @@ pub fn sim_table(r: &SimReport) -> String {
          \x20 detect = the χ² test alarms (at b = 0 the false-alarm rate); missed = 1 − detect;\n\
          \x20 correct / wrong = detected and the generalised likelihood test names the faulty / another sensor;\n\
          \x20 pattern = detected and the pattern of the paper's relations names the faulty sensor;\n\
-         \x20 [lo, hi] = {} interval at {} % (rates are fractions of all trials)",
+         \x20 every rate is a Monte Carlo estimate (a fraction of the {} trials of its row); ± h: the larger side of\n\
+         \x20 its {} interval at {} % (rate ± h holds the interval; the JSON gives the intervals);\n\
+         \x20 threshold: {}",
+        r.trials,
         r.ci_method,
-        r.ci_level * 100.0
+        r.ci_level * 100.0,
+        if r.threshold_bound.is_some() {
+            "the digits shown are certified (the true T with P(χ² > T) = P_FA lies in an exact enclosure)"
+        } else {
+            "not certified (the f64 value)"
+        }
     );
     let _ = writeln!(
         o,
-        "{:>6}  {:<29} {:>9}  {:<29} {:>9}  {:<29}",
-        "b", "detect [lo, hi]", "missed", "correct [lo, hi]", "wrong", "pattern [lo, hi]"
+        "{:>6}  {:<17}  {:<17}  {:<17}  {:<17}  {:<17}",
+        "b", "detect", "missed", "correct", "wrong", "pattern"
     );
-    let ci = |rate: f64| -> String {
-        let k = (rate * r.trials as f64).round() as u64;
-        match crate::numeric::wilson_interval(k, r.trials, r.ci_level) {
-            Ok((lo, hi)) => format!("{rate:.6} [{lo:.6}, {hi:.6}]"),
-            Err(_) => format!("{rate:.6}"),
-        }
-    };
-    let opt = |x: Option<f64>, with_ci: bool| {
-        x.map_or("-".to_string(), |v| {
-            if with_ci {
-                ci(v)
-            } else {
-                format!("{v:.6}")
-            }
-        })
-    };
+    let opt = |x: Option<(f64, (f64, f64))>| x.map_or("-".to_string(), |(v, c)| rate_cell(v, c));
     for b in &r.rows {
         let _ = writeln!(
             o,
-            "{:>6}  {:<29} {:>9}  {:<29} {:>9}  {:<29}",
+            "{:>6}  {:<17}  {:<17}  {:<17}  {:<17}  {:<17}",
             b.b,
-            format!(
-                "{:.6} [{:.6}, {:.6}]",
-                b.detection_rate, b.detection_ci.0, b.detection_ci.1
-            ),
-            opt(b.missed_detection_rate, false),
-            opt(b.isolation.map(|i| i.correct), true),
-            opt(b.isolation.map(|i| i.wrong), false),
-            opt(b.pattern_isolation.map(|i| i.correct), true),
+            rate_cell(b.detection_rate, b.detection_ci),
+            opt(b.missed_detection_rate.zip(b.missed_detection_ci)),
+            opt(b.isolation.map(|i| (i.correct, i.correct_ci))),
+            opt(b.isolation.map(|i| (i.wrong, i.wrong_ci))),
+            opt(b.pattern_isolation.map(|i| (i.correct, i.correct_ci))),
         );
     }
     o
@@ -399,8 +407,15 @@ pub fn simulation_json(s: &SimStudy) -> Value {
 
 /// The JSON of a simulation's table (seed, trials, σ, the test, one row per b).
 pub fn sim_report_json(r: &SimReport) -> Value {
+    let pair = |c: (f64, f64)| json!([c.0, c.1]);
     let rates = |x: Option<crate::numeric::IsolationRates>| {
-        x.map(|i| json!({"correct": i.correct, "wrong": i.wrong, "ambiguous": i.ambiguous}))
+        x.map(|i| {
+            json!({
+                "correct": i.correct, "wrong": i.wrong, "ambiguous": i.ambiguous,
+                "correct_ci": pair(i.correct_ci), "wrong_ci": pair(i.wrong_ci),
+                "ambiguous_ci": pair(i.ambiguous_ci),
+            })
+        })
     };
     json!({
         "seed": r.seed,
@@ -409,14 +424,19 @@ pub fn sim_report_json(r: &SimReport) -> Value {
         "dof": r.dof,
         "p_fa": r.p_fa,
         "threshold": r.threshold,
+        "threshold_bound": r.threshold_bound.map(|(lo, hi)| (r.threshold - lo).max(hi - r.threshold)),
+        "threshold_enclosure": r.threshold_bound.map(|(lo, hi)| [lo, hi]),
         "ci_level": r.ci_level,
         "ci_method": r.ci_method,
+        "rates": "Monte Carlo estimates (fractions of trials); each *_ci is its interval at ci_level",
         "rows": r.rows.iter().map(|b| json!({
             "b": b.b,
             "detection_rate": b.detection_rate,
-            "detection_ci": [b.detection_ci.0, b.detection_ci.1],
+            "detection_ci": pair(b.detection_ci),
             "false_alarm_rate": b.false_alarm_rate,
+            "false_alarm_ci": b.false_alarm_ci.map(pair),
             "missed_detection_rate": b.missed_detection_rate,
+            "missed_detection_ci": b.missed_detection_ci.map(pair),
             "isolation": rates(b.isolation),
             "pattern_isolation": rates(b.pattern_isolation),
         })).collect::<Vec<_>>(),

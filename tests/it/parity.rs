@@ -283,3 +283,173 @@ fn simulation_glue_uses_the_paper_relations() {
         redimu::outputs::parity::simulation_json(&s)["rows"][0]["false_alarm_rate"].is_number()
     );
 }
+
+// ---- issue #12: every printed float of `parity` right to its digits ----
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+fn rat(s: &str) -> BigRational {
+    // an exact decimal ("16.266236") as a rational
+    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
+    let digits: BigInt = format!("{int}{frac}").parse().unwrap();
+    BigRational::new(digits, num_traits::pow(BigInt::from(10), frac.len()))
+}
+
+/// Whether P(χ²_dof > t) > p (Some(true)), < p (Some(false)), for dof 2 or 4, decided
+/// here with num-rational alone, by the closed form Q = e^{−x}(1 [+ x]), x = t/2:
+/// Q > p ⇔ S > p·e^x, and e^x lies between its Taylor sum E_N (positive terms) and
+/// E_N + 2·x^{N+1}/(N+1)! (for N + 2 ≥ 2x the tail falls by at least ½ per term).
+fn chi2_above(dof: usize, t: &BigRational, p: &BigRational) -> Option<bool> {
+    let x = t / BigRational::from_integer(2.into());
+    let s = if dof == 2 {
+        BigRational::one()
+    } else {
+        BigRational::one() + &x
+    };
+    let (mut sum, mut term, mut n) = (BigRational::zero(), BigRational::one(), 0u64);
+    while n < 200 || BigRational::from_integer(BigInt::from(n + 2)) < &x * BigRational::from_integer(2.into()) {
+        sum += &term;
+        n += 1;
+        term = term * &x / BigRational::from_integer(BigInt::from(n));
+    }
+    let hi = &sum + &term * BigRational::from_integer(2.into());
+    if s > p * hi {
+        Some(true)
+    } else if s < p * sum {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+#[test]
+fn certified_chi2_threshold_brackets_statrs_and_its_digits_are_right() {
+    use redimu::numeric::chi2_bound::{certify_threshold, chi2_survival};
+    use redimu::numeric::certify::fmt_between;
+    for p_text in ["0.001", "0.05", "1e-6", "1e-12", "0.5"] {
+        let pf: f64 = p_text.parse().unwrap();
+        let p = redimu::array::file::decimal(pf).unwrap();
+        for dof in 1..=6 {
+            let t = numeric::chi2_upper_quantile(dof, pf).unwrap();
+            let (lo, hi) = certify_threshold(dof, &p, t).expect("certified");
+            assert!(lo < t && t < hi, "dof {dof} P {p_text}: {lo} {t} {hi}");
+            assert!(hi - lo <= 1e-9 * t, "dof {dof} P {p_text}: too wide {lo} {hi}");
+            // the printed digits d: the true T lies within half a unit of d's last place
+            let d = fmt_between(lo, hi, 6);
+            let decimals = d.split_once('.').map_or(0, |(_, f)| f.len()) as u32;
+            assert!(decimals >= 5, "dof {dof} P {p_text}: only {d}");
+            let half = BigRational::new(1.into(), BigInt::from(2) * BigInt::from(10).pow(decimals));
+            let (below, above) = (rat(&d) - &half, rat(&d) + &half);
+            if dof == 2 || dof == 4 {
+                // independently: the closed form in num-rational, here
+                assert_eq!(chi2_above(dof, &below, &p), Some(true), "dof {dof} P {p_text} {d}");
+                assert_eq!(chi2_above(dof, &above, &p), Some(false), "dof {dof} P {p_text} {d}");
+                let lo_q = BigRational::from_float(lo).unwrap();
+                let hi_q = BigRational::from_float(hi).unwrap();
+                assert_eq!(chi2_above(dof, &lo_q, &p), Some(true));
+                assert_eq!(chi2_above(dof, &hi_q, &p), Some(false));
+            } else {
+                // odd dof: the crate's enclosure of Q at the printed ends
+                let qa = chi2_survival(dof, &below, 80).unwrap();
+                let qb = chi2_survival(dof, &above, 80).unwrap();
+                assert!(qa.lo > p && qb.hi < p, "dof {dof} P {p_text} {d}");
+            }
+        }
+    }
+    // a P_FA whose 1 − P rounds to 1 still has a certified threshold
+    let p = redimu::array::file::decimal(1e-20).unwrap();
+    let t = numeric::chi2_upper_quantile(4, 1e-20).unwrap();
+    let (lo, hi) = certify_threshold(4, &p, t).unwrap();
+    assert_eq!(chi2_above(4, &BigRational::from_float(lo).unwrap(), &p), Some(true));
+    assert_eq!(chi2_above(4, &BigRational::from_float(hi).unwrap(), &p), Some(false));
+}
+
+#[test]
+fn simulation_json_has_an_interval_for_every_rate() {
+    use redimu::analyses::parity_float::{simulate_at, SimOptions};
+    let mut arr = system("6S").unwrap();
+    let rels = check_relations(&mut arr).unwrap();
+    let deg = (0.5f64 - 0.1 * 5f64.sqrt()).sqrt().asin().to_degrees();
+    let opts = SimOptions {
+        biases: vec![0.0, 3.0, 6.0],
+        trials: 20_000,
+        ..SimOptions::default()
+    };
+    let s = simulate_at(&arr, &rels, deg, &opts).unwrap();
+    let j = redimu::outputs::parity::simulation_json(&s);
+    let t = j["threshold"].as_f64().unwrap();
+    let e = &j["threshold_enclosure"];
+    let (lo, hi) = (e[0].as_f64().unwrap(), e[1].as_f64().unwrap());
+    assert!(lo < t && t < hi);
+    assert!(j["threshold_bound"].as_f64().unwrap() >= (t - lo).max(hi - t));
+    let holds = |obj: &serde_json::Value, key: &str| -> usize {
+        let rate = &obj[key];
+        if rate.is_null() {
+            return 0;
+        }
+        let ci = &obj[key.replace("_rate", "") + "_ci"];
+        let (r, a, b) = (rate.as_f64().unwrap(), ci[0].as_f64().unwrap(), ci[1].as_f64().unwrap());
+        assert!(a <= r && r <= b && a < b, "{key}: {r} not in [{a}, {b}]");
+        1
+    };
+    let mut seen = 0;
+    for row in j["rows"].as_array().unwrap() {
+        for key in ["detection_rate", "false_alarm_rate", "missed_detection_rate"] {
+            seen += holds(row, key);
+        }
+        for iso in ["isolation", "pattern_isolation"] {
+            if row[iso].is_null() {
+                continue;
+            }
+            for key in ["correct", "wrong", "ambiguous"] {
+                let o = serde_json::json!({"x_rate": row[iso][key], "x_ci": row[iso][format!("{key}_ci")]});
+                seen += holds(&o, "x_rate");
+            }
+        }
+        // every number in the row that is a rate has its interval
+        for (k, v) in row.as_object().unwrap() {
+            if k.ends_with("_rate") && v.is_number() {
+                assert!(row[k.replace("_rate", "") + "_ci"].is_array(), "{k}");
+            }
+        }
+    }
+    // b = 0: detect, false alarm; b = 3, 6: detect, missed, 3 GLT, 3 pattern
+    assert_eq!(seen, 2 + 2 * 8);
+    let text = redimu::outputs::parity::simulation_human(&s);
+    assert!(text.contains("Monte Carlo estimate") && text.contains("99.9 %"));
+    assert!(text.contains(&format!("threshold {}", redimu::numeric::certify::fmt_between(lo, hi, 6))));
+}
+
+#[test]
+fn column_index_digits_are_certified() {
+    let line = |r: &redimu::analyses::parity::ParityReport| -> String {
+        let text = redimu::outputs::parity::human(r);
+        let l = text.lines().find(|l| l.starts_with("column index: max |cos| = ")).unwrap();
+        l["column index: max |cos| = ".len()..].split(' ').next().unwrap().to_string()
+    };
+    // exact cos² = 1/5 at the optimum: (d ∓ ½·10⁻¹²)² bracket 1/5, decided exactly
+    let r = report("6S", At::U(OPT.into())).unwrap();
+    let d = line(&r);
+    assert_eq!(d.len(), "0.".len() + 12, "{d}");
+    let half = BigRational::new(1.into(), BigInt::from(2) * BigInt::from(10).pow(12));
+    let fifth = BigRational::new(1.into(), 5.into());
+    let (a, b) = (rat(&d) - &half, rat(&d) + &half);
+    assert!(&a * &a < fifth && fifth < &b * &b, "{d}");
+    let j = redimu::outputs::parity::json(&r);
+    let e = &j["column_index"]["max_abs_cos_enclosure"];
+    let (lo, hi) = (e[0].as_f64().unwrap(), e[1].as_f64().unwrap());
+    let (lo_q, hi_q) = (BigRational::from_float(lo).unwrap(), BigRational::from_float(hi).unwrap());
+    assert!(&lo_q * &lo_q <= fifth && fifth <= &hi_q * &hi_q);
+    assert!(j["column_index"]["max_abs_cos_bound"].as_f64().unwrap() < 1e-15);
+    // at a typed α = 40°, 6S: cos² = u − u², so max |cos| = sin 40° cos 40° = sin 80°/2
+    let r = report("6S", At::Degrees(40.0)).unwrap();
+    let d: f64 = line(&r).parse().unwrap();
+    let want = 80f64.to_radians().sin() / 2.0;
+    assert!((d - want).abs() <= 5e-13 + 1e-15, "{d} vs {want}");
+    let j = redimu::outputs::parity::json(&r);
+    let e = &j["column_index"]["max_abs_cos_enclosure"];
+    // (want is f64, within an ulp or two of sin 80°/2)
+    assert!(e[0].as_f64().unwrap() <= want + 1e-15 && want - 1e-15 <= e[1].as_f64().unwrap());
+}
