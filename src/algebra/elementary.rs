@@ -86,7 +86,7 @@ fn atan_inv(k: u64, bits: u32) -> Interval {
     let mut j: u64 = 0;
     loop {
         let term = BigRational::new(BigInt::one(), BigInt::from(2 * j + 1) * &pow);
-        let next = if j % 2 == 0 {
+        let next = if j.is_multiple_of(2) {
             &sum + &term
         } else {
             &sum - &term
@@ -157,7 +157,9 @@ mod tests {
         assert!(pi.width() < q(1, 1 << 40).pow(2));
         let e = exp_enclosure(&q(1, 1), 80).unwrap();
         let (lo, hi) = (e.lo.to_f64().unwrap(), e.hi.to_f64().unwrap());
-        assert!(lo <= std::f64::consts::E * (1.0 + 1e-15) && hi >= std::f64::consts::E * (1.0 - 1e-15));
+        assert!(
+            lo <= std::f64::consts::E * (1.0 + 1e-15) && hi >= std::f64::consts::E * (1.0 - 1e-15)
+        );
         assert!(e.width() < q(1, 1 << 60));
     }
 
@@ -165,8 +167,14 @@ mod tests {
     fn sin_cos_hold_their_values() {
         let (s, c) = sin_cos_enclosure(&q(1, 2), 80).unwrap();
         let (sf, cf) = (0.5f64.sin(), 0.5f64.cos());
-        assert!(s.lo.to_f64().unwrap() <= sf * (1.0 + 1e-15) && s.hi.to_f64().unwrap() >= sf * (1.0 - 1e-15));
-        assert!(c.lo.to_f64().unwrap() <= cf * (1.0 + 1e-15) && c.hi.to_f64().unwrap() >= cf * (1.0 - 1e-15));
+        assert!(
+            s.lo.to_f64().unwrap() <= sf * (1.0 + 1e-15)
+                && s.hi.to_f64().unwrap() >= sf * (1.0 - 1e-15)
+        );
+        assert!(
+            c.lo.to_f64().unwrap() <= cf * (1.0 + 1e-15)
+                && c.hi.to_f64().unwrap() >= cf * (1.0 - 1e-15)
+        );
         assert!(s.width() < q(1, 1 << 60) && c.width() < q(1, 1 << 60));
         // sin² + cos² = 1 lies in the product enclosure
         let one = s.mul(&s).add(&c.mul(&c));

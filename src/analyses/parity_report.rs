@@ -346,16 +346,16 @@ fn column_index_alpha(
             (p.0, p.1, p.2.clone(), p.3.unwrap_or(f64::NAN).sqrt())
         });
         out.at_float_alpha = true;
-        out.max_enclosure = deg
-            .and_then(super::parity_float::sin_cos_at_deg)
-            .and_then(|(si, ci)| {
-                let mut m = (0.0f64, 0.0f64);
-                for (_, _, x) in &cos2 {
-                    let e = super::parity_float::alpha_enclosure(x, &si, &ci)?;
-                    m = (m.0.max(e.lo), m.1.max(e.hi));
-                }
-                Some((m.0.sqrt().next_down().max(0.0), m.1.sqrt().next_up()))
-            });
+        out.max_enclosure =
+            deg.and_then(super::parity_float::sin_cos_at_deg)
+                .and_then(|(si, ci)| {
+                    let mut m = (0.0f64, 0.0f64);
+                    for (_, _, x) in &cos2 {
+                        let e = super::parity_float::alpha_enclosure(x, &si, &ci)?;
+                        m = (m.0.max(e.lo), m.1.max(e.hi));
+                    }
+                    Some((m.0.sqrt().next_down().max(0.0), m.1.sqrt().next_up()))
+                });
     }
     Ok(out)
 }

@@ -43,7 +43,7 @@ pub fn chi2_survival(dof: usize, t: &BigRational, bits: u32) -> Option<Interval>
     let x = t / BigRational::from_integer(2.into());
     let e = exp_enclosure(&x, bits)?;
     let m = dof / 2;
-    if dof % 2 == 0 {
+    if dof.is_multiple_of(2) {
         // Σ_{i<m} xⁱ/i! = 1 + x/1 (1 + x/2 (… (1 + x/(m−1))))
         let f = Interval::point(horner(x.numer(), x.denom(), 1..m as u64));
         return f.div(&e);
@@ -95,7 +95,7 @@ fn exact(x: f64) -> Option<BigRational> {
 /// assert!(lo < t && t < hi && hi - lo < 1e-9);
 /// ```
 pub fn certify_threshold(dof: usize, p: &BigRational, t: f64) -> Option<(f64, f64)> {
-    if !(t.is_finite() && t > 0.0) || !p.is_positive() || p >= &BigRational::one() {
+    if !(t.is_finite() && t > 0.0 && p.is_positive()) || p >= &BigRational::one() {
         return None;
     }
     let pf = p.to_f64()?;
@@ -129,7 +129,10 @@ mod tests {
                 let s = chi2_survival(dof, &exact(t).unwrap(), 60).unwrap();
                 let f = ChiSquared::new(dof as f64).unwrap().sf(t);
                 let (lo, hi) = (s.lo.to_f64().unwrap(), s.hi.to_f64().unwrap());
-                assert!(lo <= hi && (lo - f).abs() <= 1e-10 * f + 1e-17, "{dof} {t}: {lo} {hi} {f}");
+                assert!(
+                    lo <= hi && (lo - f).abs() <= 1e-10 * f + 1e-17,
+                    "{dof} {t}: {lo} {hi} {f}"
+                );
             }
         }
     }

@@ -2,8 +2,8 @@
 //! isolation (generalised likelihood test, optionally a relation pattern).
 
 use super::{
-    chi2_upper_quantile, parity_basis, relation_residual, wilson_interval,
-    NumericError, DEFAULT_RANK_RTOL,
+    chi2_upper_quantile, parity_basis, relation_residual, wilson_interval, NumericError,
+    DEFAULT_RANK_RTOL,
 };
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -167,7 +167,7 @@ impl fmt::Display for SimReport {
         )?;
         writeln!(
             f,
-            "sampled rates (estimates) ± the {} interval at {} %",
+            "sampled rates (estimates) ± the larger side of their {} interval at {} %",
             self.ci_method,
             self.ci_level * 100.0
         )?;
@@ -177,7 +177,8 @@ impl fmt::Display for SimReport {
             "b", "detect", "missed", "correct", "wrong", "pattern"
         )?;
         for r in &self.rows {
-            let opt = |x: Option<(f64, (f64, f64))>| x.map_or("-".to_string(), |(v, c)| rate_cell(v, c));
+            let opt =
+                |x: Option<(f64, (f64, f64))>| x.map_or("-".to_string(), |(v, c)| rate_cell(v, c));
             writeln!(
                 f,
                 "{:>4} {:>17} {:>17} {:>17} {:>17} {:>17}",

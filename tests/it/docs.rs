@@ -131,8 +131,10 @@ const STEPS: &[Step] = &[
         prose: "A seeded Monte Carlo study of detection (χ² test on the parity vector) and \
                 isolation (generalised likelihood test, and the pattern of the paper's relations) \
                 at the angle given or the paper's optimum; defaults 100000 trials, P_FA = 0.001, \
-                b = 0, 1, …, 10, σ = 1, seed 296 (`--help` shows them). Each rate with its Wilson \
-                score interval; the same seed gives the same table. `analyze FILE --simulate` \
+                b = 0, 1, …, 10, σ = 1, seed 296 (`--help` shows them). Each rate is an estimate, \
+                printed with ± the larger side of its Wilson score interval (the JSON gives \
+                the intervals); the χ² threshold is printed to its certified digits; the same \
+                seed gives the same table. `analyze FILE --simulate` \
                 runs the same study on a user's array.",
         args: &["parity", "5S", "--simulate", "--trials", "20000", "--bias", "0,4,8", "--seed", "7"],
     },

@@ -309,7 +309,9 @@ fn chi2_above(dof: usize, t: &BigRational, p: &BigRational) -> Option<bool> {
         BigRational::one() + &x
     };
     let (mut sum, mut term, mut n) = (BigRational::zero(), BigRational::one(), 0u64);
-    while n < 200 || BigRational::from_integer(BigInt::from(n + 2)) < &x * BigRational::from_integer(2.into()) {
+    while n < 200
+        || BigRational::from_integer(BigInt::from(n + 2)) < &x * BigRational::from_integer(2.into())
+    {
         sum += &term;
         n += 1;
         term = term * &x / BigRational::from_integer(BigInt::from(n));
@@ -326,8 +328,8 @@ fn chi2_above(dof: usize, t: &BigRational, p: &BigRational) -> Option<bool> {
 
 #[test]
 fn certified_chi2_threshold_brackets_statrs_and_its_digits_are_right() {
-    use redimu::numeric::chi2_bound::{certify_threshold, chi2_survival};
     use redimu::numeric::certify::fmt_between;
+    use redimu::numeric::chi2_bound::{certify_threshold, chi2_survival};
     for p_text in ["0.001", "0.05", "1e-6", "1e-12", "0.5"] {
         let pf: f64 = p_text.parse().unwrap();
         let p = redimu::array::file::decimal(pf).unwrap();
@@ -335,7 +337,10 @@ fn certified_chi2_threshold_brackets_statrs_and_its_digits_are_right() {
             let t = numeric::chi2_upper_quantile(dof, pf).unwrap();
             let (lo, hi) = certify_threshold(dof, &p, t).expect("certified");
             assert!(lo < t && t < hi, "dof {dof} P {p_text}: {lo} {t} {hi}");
-            assert!(hi - lo <= 1e-9 * t, "dof {dof} P {p_text}: too wide {lo} {hi}");
+            assert!(
+                hi - lo <= 1e-9 * t,
+                "dof {dof} P {p_text}: too wide {lo} {hi}"
+            );
             // the printed digits d: the true T lies within half a unit of d's last place
             let d = fmt_between(lo, hi, 6);
             let decimals = d.split_once('.').map_or(0, |(_, f)| f.len()) as u32;
@@ -344,8 +349,16 @@ fn certified_chi2_threshold_brackets_statrs_and_its_digits_are_right() {
             let (below, above) = (rat(&d) - &half, rat(&d) + &half);
             if dof == 2 || dof == 4 {
                 // independently: the closed form in num-rational, here
-                assert_eq!(chi2_above(dof, &below, &p), Some(true), "dof {dof} P {p_text} {d}");
-                assert_eq!(chi2_above(dof, &above, &p), Some(false), "dof {dof} P {p_text} {d}");
+                assert_eq!(
+                    chi2_above(dof, &below, &p),
+                    Some(true),
+                    "dof {dof} P {p_text} {d}"
+                );
+                assert_eq!(
+                    chi2_above(dof, &above, &p),
+                    Some(false),
+                    "dof {dof} P {p_text} {d}"
+                );
                 let lo_q = BigRational::from_float(lo).unwrap();
                 let hi_q = BigRational::from_float(hi).unwrap();
                 assert_eq!(chi2_above(dof, &lo_q, &p), Some(true));
@@ -362,8 +375,14 @@ fn certified_chi2_threshold_brackets_statrs_and_its_digits_are_right() {
     let p = redimu::array::file::decimal(1e-20).unwrap();
     let t = numeric::chi2_upper_quantile(4, 1e-20).unwrap();
     let (lo, hi) = certify_threshold(4, &p, t).unwrap();
-    assert_eq!(chi2_above(4, &BigRational::from_float(lo).unwrap(), &p), Some(true));
-    assert_eq!(chi2_above(4, &BigRational::from_float(hi).unwrap(), &p), Some(false));
+    assert_eq!(
+        chi2_above(4, &BigRational::from_float(lo).unwrap(), &p),
+        Some(true)
+    );
+    assert_eq!(
+        chi2_above(4, &BigRational::from_float(hi).unwrap(), &p),
+        Some(false)
+    );
 }
 
 #[test]
@@ -390,13 +409,21 @@ fn simulation_json_has_an_interval_for_every_rate() {
             return 0;
         }
         let ci = &obj[key.replace("_rate", "") + "_ci"];
-        let (r, a, b) = (rate.as_f64().unwrap(), ci[0].as_f64().unwrap(), ci[1].as_f64().unwrap());
+        let (r, a, b) = (
+            rate.as_f64().unwrap(),
+            ci[0].as_f64().unwrap(),
+            ci[1].as_f64().unwrap(),
+        );
         assert!(a <= r && r <= b && a < b, "{key}: {r} not in [{a}, {b}]");
         1
     };
     let mut seen = 0;
     for row in j["rows"].as_array().unwrap() {
-        for key in ["detection_rate", "false_alarm_rate", "missed_detection_rate"] {
+        for key in [
+            "detection_rate",
+            "false_alarm_rate",
+            "missed_detection_rate",
+        ] {
             seen += holds(row, key);
         }
         for iso in ["isolation", "pattern_isolation"] {
@@ -419,15 +446,25 @@ fn simulation_json_has_an_interval_for_every_rate() {
     assert_eq!(seen, 2 + 2 * 8);
     let text = redimu::outputs::parity::simulation_human(&s);
     assert!(text.contains("Monte Carlo estimate") && text.contains("99.9 %"));
-    assert!(text.contains(&format!("threshold {}", redimu::numeric::certify::fmt_between(lo, hi, 6))));
+    assert!(text.contains(&format!(
+        "threshold {}",
+        redimu::numeric::certify::fmt_between(lo, hi, 6)
+    )));
 }
 
 #[test]
 fn column_index_digits_are_certified() {
     let line = |r: &redimu::analyses::parity::ParityReport| -> String {
         let text = redimu::outputs::parity::human(r);
-        let l = text.lines().find(|l| l.starts_with("column index: max |cos| = ")).unwrap();
-        l["column index: max |cos| = ".len()..].split(' ').next().unwrap().to_string()
+        let l = text
+            .lines()
+            .find(|l| l.starts_with("column index: max |cos| = "))
+            .unwrap();
+        l["column index: max |cos| = ".len()..]
+            .split(' ')
+            .next()
+            .unwrap()
+            .to_string()
     };
     // exact cos² = 1/5 at the optimum: (d ∓ ½·10⁻¹²)² bracket 1/5, decided exactly
     let r = report("6S", At::U(OPT.into())).unwrap();
@@ -440,7 +477,10 @@ fn column_index_digits_are_certified() {
     let j = redimu::outputs::parity::json(&r);
     let e = &j["column_index"]["max_abs_cos_enclosure"];
     let (lo, hi) = (e[0].as_f64().unwrap(), e[1].as_f64().unwrap());
-    let (lo_q, hi_q) = (BigRational::from_float(lo).unwrap(), BigRational::from_float(hi).unwrap());
+    let (lo_q, hi_q) = (
+        BigRational::from_float(lo).unwrap(),
+        BigRational::from_float(hi).unwrap(),
+    );
     assert!(&lo_q * &lo_q <= fifth && fifth <= &hi_q * &hi_q);
     assert!(j["column_index"]["max_abs_cos_bound"].as_f64().unwrap() < 1e-15);
     // at a typed α = 40°, 6S: cos² = u − u², so max |cos| = sin 40° cos 40° = sin 80°/2

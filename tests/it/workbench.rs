@@ -306,7 +306,11 @@ fn simulation_options_legend_and_intervals() {
         text.contains("legend: b = fault size") && text.contains("seed 7 "),
         "{text}"
     );
-    assert!(text.contains(" ["), "no intervals: {text}");
+    assert!(text.contains(" ±"), "no intervals: {text}");
+    assert!(text.contains("Monte Carlo estimate"), "{text}");
+    for row in s["rows"].as_array().unwrap() {
+        assert!(row["detection_ci"].is_array(), "{row}");
+    }
     // the same seed, the same table
     assert_eq!(text, ok(&args));
     let help = ok(&["parity", "--help"]);
