@@ -1013,3 +1013,39 @@ parts = [
         "conditional",
     );
 }
+
+/// A family whose E_R² has coefficients in Q(√2) (tests/data/tower_family.toml): an `er2`
+/// claim about it is refused with the reason (exit 2), never decided as "undefined"
+/// (before, it read as a set that never spans and failed).
+#[test]
+fn er2_claim_over_tower_coefficients_is_refused_not_failed() {
+    let src = r#"
+[[array]]
+id = "pyr"
+[array.inline]
+sensor = [
+  { name = "a", axis = ["s", "0", "c"] },
+  { name = "b", axis = ["-s", "0", "c"] },
+  { name = "c", axis = ["0", "s", "c"] },
+  { name = "d", axis = ["0", "-s", "c"] },
+  { name = "e", axis = ["1", "1+sqrt(2)", "1"] },
+]
+
+[[claim]]
+id = "x"
+statement = "s"
+source = "test"
+kind = "er2"
+array = "pyr"
+m = 0
+value = "1"
+"#;
+    match check_str(src, "t.toml", Path::new(".")) {
+        Err(Error::Input(m)) => {
+            assert!(m.starts_with("t.toml: claim 'x'"), "{m}");
+            assert!(m.contains("coefficients beyond Q"), "{m}");
+        }
+        Err(e) => panic!("not an input error: {e}"),
+        Ok(c) => panic!("decided: {:?}", c.results[0].verdict),
+    }
+}

@@ -272,6 +272,7 @@ impl<'a> Decider<'a> {
     /// The quantity of a family as a rational function of u (`Err` text: why undefined).
     fn family_value(
         &self,
+        id: &str,
         i: usize,
         q: &Quantity,
     ) -> Result<std::result::Result<RatFunc<Q>, String>> {
@@ -280,6 +281,19 @@ impl<'a> Decider<'a> {
             Quantity::Er2(m) => {
                 let r = self.report(i)?;
                 let b = &r.by_failures[*m];
+                if b.er2.is_none() && b.er2_tower.is_some() {
+                    // Not undefined: E_R² exists, with coefficients beyond Q (the tower or
+                    // the α-field); a claim about it is not decided here (exit 2).
+                    return Err(self.bad(
+                        id,
+                        format!(
+                            "E_R({},{m})² of this array has coefficients beyond Q (in the tower or \
+                             depending on the signs of sin α and cos α): claims about it are \
+                             decided only where E_R² is a rational function of u",
+                            a.n()
+                        ),
+                    ));
+                }
                 Ok(b.er2.clone().ok_or_else(|| {
                     format!(
                         "E_R({},{m}) is undefined: the failure sets {} never span three axes",
@@ -358,7 +372,7 @@ impl<'a> Decider<'a> {
                 json!({"quantity": what, "value": lhs.to_string(), "value_f64": crate::algebra::ToF64::to_f64(&lhs), "claimed": format!("{} {value}", op.as_str()), "sign_of_difference": sign, "at": at_text(spec)}),
             ));
         }
-        let lhs = match self.family_value(i, q)? {
+        let lhs = match self.family_value(&c.id, i, q)? {
             Ok(f) => f,
             Err(e) => return Ok(undefined(e)),
         };
