@@ -287,10 +287,8 @@ impl WorkMeter {
         if z.degree == 0 {
             return Ok(());
         }
-        let d = (2 * z.degree - 1) as f64;
-        let b = 2.0 * z.bits as f64 + 2.0 * ((z.degree + 1) as f64).log2().ceil();
         self.add_algebraic(
-            b * b * d * d * d / MINIMIZER_DIVISOR,
+            minimizer_work(z.degree, z.bits),
             format!(
                 "the exact E_R²(u) has degree {} and {}-bit coefficients",
                 z.degree, z.bits
@@ -441,12 +439,9 @@ impl WorkMeter {
             .map(Surd::depth)
             .max()
             .unwrap_or(0);
-        let l = f64::from(1u32 << depth.min(16));
-        let d = 2.0 * l * z.degree as f64 - 1.0;
-        let b = 2.0 * l * z.bits as f64 + 2.0 * (l * (z.degree + 1) as f64).log2().ceil();
         // Charged only when within the budget: a refused minimiser is skipped, and the
         // work after it is still metered from what was really done.
-        let work = TOWER_MINIMIZER_FACTOR * b * b * d * d * d / 1.2e6;
+        let work = tower_minimizer_work(z.degree, z.bits, depth);
         let what = format!(
             "the exact E_R²(u) has degree {}, {}-bit coefficients and {} level(s) of square roots",
             z.degree, z.bits, depth
@@ -457,6 +452,68 @@ impl WorkMeter {
         *self = trial;
         Ok(())
     }
+
+    /// Refuses, before E_R² = `x` (an α-field element) is put in t = tan(α/2)
+    /// ([`crate::algebra::Alpha::in_half_tan`], whose gcds over the tower are themselves
+    /// costly), a minimiser whose function of t would be past the budget, charging
+    /// nothing: each part a(u) of degree d becomes a function of t of degree at most
+    /// 2d + 4, and their sum at most the sum of those degrees with the sum of the bits,
+    /// so the minimiser's own model ([`Self::check_minimizer`],
+    /// [`Self::check_tower_minimizer`]) is taken at that size (an estimate of the size of
+    /// the function of t, not a bound of it; the real charge comes after, on the
+    /// function itself).
+    pub fn check_half_tan(
+        &mut self,
+        x: &crate::algebra::Alpha<Surd>,
+    ) -> std::result::Result<(), String> {
+        let (mut degree, mut bits, mut depth) = (0usize, 0u64, 0usize);
+        for p in x.parts().iter().filter(|p| !super::Ring::is_zero(*p)) {
+            let z = ratfunc_size(p);
+            degree += 2 * z.degree + 4;
+            bits += z.bits;
+            depth = depth.max(
+                p.numer()
+                    .coeffs()
+                    .iter()
+                    .chain(p.denom().coeffs())
+                    .map(Surd::depth)
+                    .max()
+                    .unwrap_or(0),
+            );
+        }
+        let work = if depth == 0 {
+            minimizer_work(degree, bits)
+        } else {
+            tower_minimizer_work(degree, bits, depth)
+        };
+        let mut trial = self.clone();
+        trial.add_algebraic(
+            work,
+            format!(
+                "the exact E_R² in t = tan(α/2) would have degree about {degree}, \
+                 {bits}-bit coefficients and {depth} level(s) of square roots"
+            ),
+        )
+    }
+}
+
+/// The minimiser's model on E_R² of `degree` in its variable with `bits`-bit
+/// coefficients over Q: B²·D³ / [`MINIMIZER_DIVISOR`] with D = 2d − 1 (the numerator of
+/// f′) and B = 2b + 2⌈log₂(d + 1)⌉.
+pub fn minimizer_work(degree: usize, bits: u64) -> f64 {
+    let d = (2 * degree).saturating_sub(1) as f64;
+    let b = 2.0 * bits as f64 + 2.0 * ((degree + 1) as f64).log2().ceil();
+    b * b * d * d * d / MINIMIZER_DIVISOR
+}
+
+/// The tower minimiser's model ([`WorkMeter::check_tower_minimizer`]) at `depth` levels
+/// of square roots: the rational model with degree and bits times 2^L, times
+/// [`TOWER_MINIMIZER_FACTOR`].
+pub fn tower_minimizer_work(degree: usize, bits: u64, depth: usize) -> f64 {
+    let l = f64::from(1u32 << depth.min(16));
+    let d = 2.0 * l * degree as f64 - 1.0;
+    let b = 2.0 * l * bits as f64 + 2.0 * (l * (degree + 1) as f64).log2().ceil();
+    TOWER_MINIMIZER_FACTOR * b * b * d * d * d / 1.2e6
 }
 
 /// How much dearer the minimiser over a tower is than the rational one on the norm

@@ -59,6 +59,11 @@ pub fn minimize_alpha(
     tower: &Tower,
     meter: &mut WorkMeter,
 ) -> Result<std::result::Result<Minimum, String>> {
+    // The substitution's own gcds over the tower cost about what the minimiser does:
+    // refuse before forming it when the function of t would be past the budget.
+    if let Err(why) = meter.check_half_tan(x) {
+        return Ok(Err(why));
+    }
     let rational: std::result::Result<Vec<RatFunc<Q>>, _> =
         x.parts().iter().map(ratfunc_to_q).collect();
     let found = match rational {
