@@ -592,6 +592,28 @@ impl RealAlg {
     pub fn refine(&mut self, w: &BigRational) {
         self.iv = self.poly.refine(&self.iv, w);
     }
+    /// An f64 interval holding the value: the isolating interval narrowed to a width of
+    /// 2⁻⁶⁰ of its larger end (2⁻¹²⁰ at least), each end rounded to f64 and moved one ulp
+    /// outward (a rational is enclosed by its rounding and the ulps either side).
+    pub fn f64_enclosure(&self) -> super::f64_interval::F64Interval {
+        let r = |q: &BigRational| super::rational::rational_to_f64(q);
+        let iv = if let Some(q) = self.as_rational() {
+            RootInterval {
+                lo: q.clone(),
+                hi: q,
+            }
+        } else {
+            let scale = self.iv.lo.abs().max(self.iv.hi.abs());
+            let tiny = BigRational::new(BigInt::one(), BigInt::one() << 60usize);
+            let w = (scale * &tiny).max(&tiny * &tiny);
+            self.poly.refine(&self.iv, &w)
+        };
+        super::f64_interval::F64Interval {
+            lo: r(&iv.lo).next_down(),
+            hi: r(&iv.hi).next_up(),
+        }
+    }
+
     /// The value as an f64 (refined to a relative 2⁻⁶⁰ first).
     pub fn to_f64(&self) -> f64 {
         if let Some(q) = self.as_rational() {

@@ -110,6 +110,19 @@ impl F64Interval {
         acc
     }
 
+    /// √x over x ∈ `self` (the ends clamped at 0), `None` when `hi` < 0 or an end is
+    /// not finite. IEEE square root is correctly rounded, so one ulp outward holds it.
+    pub fn sqrt(&self) -> Option<Self> {
+        if !(self.is_finite() && self.hi >= 0.0) {
+            return None;
+        }
+        let lo = self.lo.max(0.0).sqrt().next_down().max(0.0);
+        Some(F64Interval {
+            lo,
+            hi: self.hi.sqrt().next_up(),
+        })
+    }
+
     /// The midpoint.
     pub fn mid(&self) -> f64 {
         self.lo / 2.0 + self.hi / 2.0

@@ -9,6 +9,7 @@
 
 use super::accuracy_report::{accuracy_metered, weighted_gram_parts, AccuracyReport, Weights};
 use super::at_angle::{eval, At};
+use super::design::certified::{parity_cos2_pair, EXACT_PARITY_MAX_N};
 use super::exact_sweep::ExactSweep;
 use super::fdi::{fdi, Ability};
 use super::fdi_ranks::fdi_by_ranks;
@@ -22,10 +23,11 @@ use crate::algebra::{linear, Field, Matrix, Poly, Ring, Surd, ToF64, Q};
 use crate::array::failure_sets::survivors;
 use crate::array::file::UserArray;
 use crate::error::{Error, Result};
-use crate::numeric::certify::ExactRows;
+use crate::numeric::certify::{Bounded, ExactRows};
 use crate::numeric::sweep::{binomial_sat, sweep, Sweep, SweepInput, SweepOptions};
 use crate::numeric::SimReport;
 use crate::numeric::{column_separation, parity_basis, ColumnSeparation, DEFAULT_RANK_RTOL};
+use num_rational::BigRational;
 
 /// Options of [`analyze`].
 #[derive(Clone, Debug, Default)]
@@ -128,6 +130,10 @@ pub struct Parity {
     pub fdi_method: String,
     /// The column index (f64, unit axes).
     pub columns: Option<ColumnSeparation>,
+    /// The column index exactly on the rational axes ([`rational_axes`], 4 ≤ n ≤
+    /// [`EXACT_PARITY_MAX_N`]): √(max cos²) with its bound and the first pair attaining
+    /// it; `None` where not certified (the f64 `columns` are then printed as such).
+    pub index_certified: Option<(Bounded, Option<(usize, usize)>)>,
 }
 
 /// The report.
@@ -155,9 +161,10 @@ pub struct AnalyzeReport {
     pub options: Options,
     /// The unit axes âⱼ at the α evaluated (rows of H as the float parts use them).
     pub unit_axes: Vec<[f64; 3]>,
-    /// The columns of M = (HᵀWH)⁻¹HᵀW of the full set (one [f64; 3] per sensor), `None`
-    /// when H has rank < 3 at the α evaluated.
-    pub m_columns: Option<Vec<[f64; 3]>>,
+    /// The columns of M = (HᵀWH)⁻¹HᵀW of the full set (one per sensor, each entry with
+    /// its absolute error bound, [`m_matrix`]), `None` when H has rank < 3 at the α
+    /// evaluated.
+    pub m_columns: Option<Vec<[Bounded; 3]>>,
     /// (t, P(t), a bound on its absolute error) at the times of `--t`.
     pub p_at: Vec<(f64, f64, f64)>,
     /// The Monte Carlo study of `--simulate`.
@@ -165,16 +172,38 @@ pub struct AnalyzeReport {
 }
 
 /// M = (HᵀWH)⁻¹HᵀW of unit axes âⱼ with weights wⱼ = 1/σⱼ² (W = diag wⱼ), the weighted
-/// least-squares estimator x̂ = M y; its column j is wⱼ G⁻¹âⱼ with G = Σⱼ wⱼ âⱼâⱼᵀ.
-/// `None` when the axes do not span by the one rank rule ([`crate::algebra::sym3::spans`]
-/// on the *unweighted* Gram matrix: σ never decides rank, so σ = 1e-50 beside σ = 1 still
-/// has an M).
-pub fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {
-    use crate::algebra::sym3::{add, adj_det, gram, mul_vec, outer, spans};
+/// least-squares estimator x̂ = M y; its column j is wⱼ G⁻¹âⱼ with G = Σⱼ wⱼ âⱼâⱼᵀ, each
+/// entry with an absolute error bound against the exact M: exact rationals on `exact`
+/// where given ([`ExactRows::m_matrix`], each entry rounded once), else the f64 closed
+/// form with its bound ([`crate::numeric::certify::m_matrix_bound`]; entries with an
+/// infinite bound where neither certifies). `None` when the axes do not span by the one
+/// rank rule ([`crate::algebra::sym3::spans`] on the *unweighted* Gram matrix: σ never
+/// decides rank, so σ = 1e-50 beside σ = 1 still has an M).
+pub fn m_matrix(
+    unit: &[[f64; 3]],
+    w: &[f64],
+    exact: Option<&ExactRows>,
+) -> Option<Vec<[Bounded; 3]>> {
+    use crate::algebra::sym3::{adj_det, gram, spans};
     let gu = gram(unit.iter());
     if !spans(&gu, adj_det(&gu).1) {
         return None;
     }
+    if let Some(m) = exact.and_then(ExactRows::m_matrix) {
+        return Some(m);
+    }
+    crate::numeric::certify::m_matrix_bound(unit, w).or_else(|| {
+        m_columns(unit, w).map(|c| {
+            c.into_iter()
+                .map(|col| col.map(|x| (x, f64::INFINITY)))
+                .collect()
+        })
+    })
+}
+
+/// M of [`m_matrix`] in plain f64 (no bound): `None` when det G is not positive.
+fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {
+    use crate::algebra::sym3::{add, adj_det, mul_vec, outer};
     let g = unit
         .iter()
         .zip(w)
@@ -190,6 +219,34 @@ pub fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {
             .map(|(a, &x)| mul_vec(&gi, a).map(|v| v * x))
             .collect(),
     )
+}
+
+/// The axes and σ² of an array as exact rationals, where they are: a float array's
+/// decimals ([`crate::array::file::Decimals`]), or an exact array that does not depend
+/// on α whose entries and σ are all rational. The reference of [`m_matrix`] and of the
+/// exact column index.
+pub fn rational_axes(arr: &UserArray) -> Option<(Vec<[BigRational; 3]>, Vec<BigRational>)> {
+    if let Some(d) = &arr.decimals {
+        return Some((d.axes.clone(), d.sigma2.clone()));
+    }
+    let e = arr.exact.as_ref().filter(|_| !arr.parametric)?;
+    let h = &e.array.h;
+    let entry = |i: usize, k: usize| -> Option<BigRational> {
+        let p = h.get(i, k).parts();
+        if p[1..].iter().any(|c| !c.is_zero()) || p[0].degree().unwrap_or(0) > 0 {
+            return None;
+        }
+        p[0].coeff(0).as_rational().cloned()
+    };
+    let axes = (0..h.rows())
+        .map(|i| Some([entry(i, 0)?, entry(i, 1)?, entry(i, 2)?]))
+        .collect::<Option<Vec<_>>>()?;
+    let sigma2 = e
+        .sigma
+        .iter()
+        .map(|s| s.as_rational().map(|q| q * q))
+        .collect::<Option<Vec<_>>>()?;
+    Some((axes, sigma2))
 }
 
 /// The exact accuracy report of an array with exact axes (weighted when σ differ),
@@ -284,6 +341,7 @@ pub fn analyze_with(
         .decimals
         .as_ref()
         .and_then(|d| ExactRows::new(&d.axes, &d.sigma2));
+    let rational = rational_axes(arr);
     let input = SweepInput {
         unit: &unit,
         sigma: &arr.sigma_f64,
@@ -368,7 +426,12 @@ pub fn analyze_with(
         Some(Err(why)) => Err(why.clone()),
         None => reliability_part(arr, &rows, &reliability_report, mmax, &unit),
     };
-    let parity = parity_part(arr, &unit, &mut meter)?;
+    let parity = parity_part(
+        arr,
+        &unit,
+        rational.as_ref().map(|r| r.0.as_slice()),
+        &mut meter,
+    )?;
     let p_at = match &reliability {
         Ok(rel) => opts
             .times
@@ -380,6 +443,11 @@ pub fn analyze_with(
             .collect(),
         Err(_) => Vec::new(),
     };
+    // An exact array's rational axes give M exactly too (its sweep is exact already).
+    let exact_m_rows = match (&exact_rows, &rational) {
+        (None, Some((a, s2))) => ExactRows::new(a, s2),
+        _ => None,
+    };
     let simulation = match &opts.simulate {
         Some(o) => Some(
             simulate_axes(&unit, &[], o)
@@ -388,9 +456,10 @@ pub fn analyze_with(
         None => None,
     };
     Ok(AnalyzeReport {
-        m_columns: m_columns(
+        m_columns: m_matrix(
             &unit,
             &crate::numeric::sweep::scaled_weights(&arr.sigma_f64).1,
+            exact_rows.as_ref().or(exact_m_rows.as_ref()),
         ),
         unit_axes: unit,
         p_at,
@@ -553,6 +622,7 @@ fn reliability_part(
 fn parity_part(
     arr: &UserArray,
     unit: &[[f64; 3]],
+    rational: Option<&[[BigRational; 3]]>,
     meter: &mut WorkMeter,
 ) -> Result<std::result::Result<Parity, String>> {
     let n = arr.n();
@@ -572,6 +642,14 @@ fn parity_part(
             Err(e) => return Ok(Err(e.to_string())),
         }
     };
+    // The exact index (as optimize certifies it): cos²ⱼₖ rational on the axes.
+    let index_certified = rational
+        .filter(|a| (4..=EXACT_PARITY_MAX_N).contains(&a.len()))
+        .and_then(parity_cos2_pair)
+        .map(|(c2, pair)| {
+            let (x, e) = crate::numeric::certify::rational_f64(&c2);
+            (crate::numeric::certify::sqrt_bound(x, e), pair)
+        });
     if let (Some(e), false) = (&arr.exact, arr.parametric) {
         let kmax = dimension.min(if n <= 8 { 3 } else { 2 });
         const WHAT: &str = "the exact detection and isolation";
@@ -600,22 +678,24 @@ fn parity_part(
                     .map_err(|why| refuse(meter, why))?;
                 fdi(&v, n, kmax).iter().map(FdiSummary::from).collect()
             }
-            None => return Ok(float_fdi(dimension, columns)),
+            None => return Ok(float_fdi(dimension, columns, index_certified)),
         };
         return Ok(Ok(Parity {
             dimension,
             fdi,
             fdi_method: format!("exact, k ≤ {kmax}"),
             columns,
+            index_certified,
         }));
     }
-    Ok(float_fdi(dimension, columns))
+    Ok(float_fdi(dimension, columns, index_certified))
 }
 
 /// The f64 rule for k = 1 from the column index.
 fn float_fdi(
     dimension: usize,
     columns: Option<ColumnSeparation>,
+    index_certified: Option<(Bounded, Option<(usize, usize)>)>,
 ) -> std::result::Result<Parity, String> {
     let fdi = match &columns {
         None => vec![],
@@ -643,5 +723,6 @@ fn float_fdi(
         fdi,
         fdi_method: "f64, k = 1: detected iff no zero column of V, isolated iff no two columns parallel (|cos| < 1 − 1e-9)".into(),
         columns,
+        index_certified,
     })
 }

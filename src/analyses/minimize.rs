@@ -27,6 +27,7 @@
 //! budget has refused: the error is that refusal.
 
 use crate::algebra::algebraic_eval::enclose_poly;
+use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::interval::Interval;
 use crate::algebra::{AlgebraError, Field, Poly, RatFunc, RealAlg, Result, Ring, Q};
 
@@ -438,6 +439,34 @@ impl<'a> Enclosures<'a> {
 /// α in degrees for u = sin²α: asin(√u)·180/π.
 pub fn alpha_deg(u: &RealAlg) -> f64 {
     u.to_f64().clamp(0.0, 1.0).sqrt().asin().to_degrees()
+}
+
+/// An interval of degrees holding the exact α = asin(√u)·180/π of an exact u ∈ [0, 1]:
+/// u enclosed in f64 ([`RealAlg::f64_enclosure`], clamped to [0, 1]), √ at both ends
+/// rounded outward, then the increasing asin and the conversion to degrees at each end,
+/// widened outward by 8u of the angle. The model (as for the arccos of
+/// `design::certified`): libm's asin within 4 ulp (glibc states 1), the constant 180/π
+/// and the product within 2u, so 8u of the angle covers both with room.
+pub fn alpha_deg_enclosure(u: &RealAlg) -> F64Interval {
+    let e = u.f64_enclosure();
+    let e = F64Interval {
+        lo: e.lo.clamp(0.0, 1.0),
+        hi: e.hi.clamp(0.0, 1.0),
+    };
+    let s = e.sqrt().unwrap_or(F64Interval { lo: 0.0, hi: 1.0 });
+    let deg = |x: f64| x.min(1.0).asin().to_degrees();
+    let (lo, hi) = (deg(s.lo), deg(s.hi));
+    let w = 8.0 * (f64::EPSILON / 2.0);
+    F64Interval {
+        lo: (lo - w * lo).next_down().max(0.0),
+        hi: (hi + w * hi).next_up().min(90.0),
+    }
+}
+
+/// [`alpha_deg_enclosure`] as a value and an absolute bound (midpoint, radius).
+pub fn alpha_deg_bounded(u: &RealAlg) -> (f64, f64) {
+    let e = alpha_deg_enclosure(u);
+    (e.mid(), e.radius())
 }
 
 /// What it costs to take E_R at u₀ instead of at its minimiser u*, in the paper's terms:

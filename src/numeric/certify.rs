@@ -101,6 +101,52 @@ pub fn inv_trace_bound(g: &Sym3, delta: f64) -> Option<(f64, f64)> {
 /// its own rounding.
 #[inline(always)]
 pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
+    let p = inv_parts(g, delta)?;
+    let round = 1.0 + 1.0 / 1048576.0;
+    let tr_adj = p.adj[0] + p.adj[3] + p.adj[5];
+    let e_tr = p.g4 * (p.abs[0] + p.abs[3] + p.abs[5]);
+    let (t, e_eval) = p.quotient(tr_adj, e_tr);
+    let e_pert = delta * p.big_f * p.big_f / (1.0 - p.df);
+    let trace = (t, (e_eval + e_pert) * round);
+    let diag = std::array::from_fn(|i| {
+        let k = DIAG[i];
+        let (x, e_x) = p.quotient(p.adj[k], p.g4 * p.abs[k]);
+        (x, (e_x + delta * p.col2[i] / (1.0 - p.df)) * round)
+    });
+    let ok = trace.1.is_finite() && t > 0.0 && diag.iter().all(|&(x, e)| e.is_finite() && x > 0.0);
+    ok.then_some(InvBound { trace, diag })
+}
+
+/// What [`inv_bound`] and [`m_matrix_bound`] share: adj Ĝ and det Ĝ with the sums of
+/// the absolute values of the terms of each minor (`abs`), the determinant's running
+/// error `e_det`, Fᵢ² (`col2`), F and δF (< 1); `None` where Ĝ is not certainly
+/// positive definite or δF ≥ 1.
+struct InvParts {
+    adj: Sym3,
+    det: f64,
+    abs: [f64; 6],
+    e_det: f64,
+    g4: f64,
+    col2: [f64; 3],
+    big_f: f64,
+    df: f64,
+}
+
+impl InvParts {
+    /// x/det Ĝ with its bound against the quotient of the exact-in-Ĝ values, from the
+    /// running error `e_x` of x.
+    #[inline(always)]
+    fn quotient(&self, x: f64, e_x: f64) -> Bounded {
+        let q = x / self.det;
+        (
+            q,
+            (e_x + q.abs() * self.e_det) / (self.det - self.e_det) + U * q.abs(),
+        )
+    }
+}
+
+#[inline(always)]
+fn inv_parts(g: &Sym3, delta: f64) -> Option<InvParts> {
     let [a, b, c, d, e, f] = *g;
     let (adj, det) = sym3::adj_det(g);
     // |terms| of each minor.
@@ -115,7 +161,6 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
     let g4 = gamma(4.0);
     let e_det = g4 * (a.abs() * abs[0] + b.abs() * abs[1] + c.abs() * abs[2]);
     let tr_adj = adj[0] + adj[3] + adj[5];
-    let e_tr = g4 * (abs[0] + abs[3] + abs[5]);
     // Sylvester: a > 0, ad − b² > its error, det > its error.
     if !(det.is_finite() && tr_adj.is_finite()) || a <= 0.0 || adj[5] <= g4 * abs[5] {
         return None;
@@ -123,10 +168,6 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
     if det <= e_det {
         return None;
     }
-    let quotient = |x: f64, e_x: f64| {
-        let q = x / det;
-        (q, (e_x + q.abs() * e_det) / (det - e_det) + U * q.abs())
-    };
     // Fᵢ² ≥ ‖Ĝ⁻¹eᵢ‖²: every |adj entry| enlarged by its error.
     let sq = |k: usize| {
         let x = adj[k].abs() + g4 * abs[k];
@@ -140,17 +181,71 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
     if df.partial_cmp(&1.0) != Some(std::cmp::Ordering::Less) {
         return None;
     }
+    Some(InvParts {
+        adj,
+        det,
+        abs,
+        e_det,
+        g4,
+        col2,
+        big_f,
+        df,
+    })
+}
+
+/// M = (ĤᵀWĤ)⁻¹ĤᵀW of unit axes in f64, entrywise with a bound against the exact M of
+/// the exact unit axes aⱼ and weights wⱼ when each computed axis âⱼ is within
+/// [`AXIS_ERR_U`]·u per entry of aⱼ and each weight ŵⱼ within 8u of wⱼ; column j is
+/// wⱼ G⁻¹aⱼ, G = Σ wⱼaⱼaⱼᵀ. `None` where [`inv_bound`]'s conditions fail.
+///
+/// With Ĝ formed by n additions (‖Ĝ − G‖₂ ≤ δ = [`gram_error`]`(n, Σŵ)`), the shared Fᵢ
+/// and F of [`inv_bound`] (‖G⁻¹eᵢ‖₂ ≤ Fᵢ/(1 − δF), ‖Ĝ⁻¹‖₂ ≤ F) and ‖aⱼ‖ = 1:
+///
+/// |eᵢᵀ(wG⁻¹a − ŵĜ⁻¹â)| ≤ |w − ŵ|·Fᵢ/(1 − δF) + ŵ(δFᵢF/(1 − δF) + Fᵢ‖a − â‖₂ + e_q) + u|M̂ᵢⱼ|,
+///
+/// the three terms from w − ŵ, from G⁻¹ − Ĝ⁻¹ = G⁻¹(Ĝ − G)Ĝ⁻¹ and from a − â; e_q is
+/// the running error of fl(Σₖ(adj Ĝ)ᵢₖâₖ / det Ĝ): each adjugate entry within γ₄ of the
+/// sum of its terms' absolute values, the dot product within γ₃ of Σ|(adj Ĝ)ᵢₖâₖ|, the
+/// quotient as in [`inv_bound`]. ‖a − â‖₂ ≤ √3·16u, |w − ŵ| ≤ 8u·ŵ(1 + 16u) (the weight's
+/// 4u of the sweep's model, doubled for an f64 σ read from a decimal); every bound
+/// times 1 + 2⁻²⁰.
+pub fn m_matrix_bound(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[Bounded; 3]>> {
+    let g = unit
+        .iter()
+        .zip(w)
+        .fold([0.0; 6], |g, (a, &x)| sym3::add(&g, &sym3::outer(a, x)));
+    let w_sum: f64 = w.iter().sum();
+    let delta = gram_error(unit.len(), w_sum * (1.0 + 4.0 * U * unit.len() as f64));
+    let p = inv_parts(&g, delta)?;
     let round = 1.0 + 1.0 / 1048576.0;
-    let (t, e_eval) = quotient(tr_adj, e_tr);
-    let e_pert = delta * big_f * big_f / (1.0 - df);
-    let trace = (t, (e_eval + e_pert) * round);
-    let diag = std::array::from_fn(|i| {
-        let k = DIAG[i];
-        let (x, e_x) = quotient(adj[k], g4 * abs[k]);
-        (x, (e_x + delta * col2[i] / (1.0 - df)) * round)
-    });
-    let ok = trace.1.is_finite() && t > 0.0 && diag.iter().all(|&(x, e)| e.is_finite() && x > 0.0);
-    ok.then_some(InvBound { trace, diag })
+    let da = 3f64.sqrt() * AXIS_ERR_U * U * (1.0 + 4.0 * U);
+    let g3 = gamma(3.0);
+    let cols = unit
+        .iter()
+        .zip(w)
+        .map(|(a, &wj)| {
+            std::array::from_fn(|i| {
+                let row = COLUMNS[i];
+                let dot = row.iter().zip(a).map(|(&k, x)| p.adj[k] * x).sum::<f64>();
+                let e_dot = row
+                    .iter()
+                    .zip(a)
+                    .map(|(&k, x)| p.g4 * p.abs[k] * x.abs() + g3 * (p.adj[k] * x).abs())
+                    .sum::<f64>()
+                    * (1.0 + 4.0 * U);
+                let (q, e_q) = p.quotient(dot, e_dot);
+                let m = wj * q;
+                let fi = p.col2[i].sqrt() * (1.0 + 2.0 * U);
+                let e_w = 8.0 * U * wj * (1.0 + 16.0 * U) * fi / (1.0 - p.df);
+                let e_g = delta * fi * p.big_f / (1.0 - p.df);
+                let e = e_w + wj * (e_g + fi * da + e_q) * (1.0 + 2.0 * U) + U * m.abs();
+                (m, e * round)
+            })
+        })
+        .collect::<Vec<[Bounded; 3]>>();
+    cols.iter()
+        .all(|c| c.iter().all(|(m, e)| m.is_finite() && e.is_finite()))
+        .then_some(cols)
 }
 
 /// The exact Gram rows of a float array, over the decimals the input gives, in
@@ -160,6 +255,8 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
 /// gcds of numbers thousands of digits long), and the values are rounded once.
 #[derive(Clone, Debug)]
 pub struct ExactRows {
+    /// a of each row (xⱼ times the lcm of its denominators).
+    a: Vec<[BigInt; 3]>,
     /// aᵢaₖ of each row, packed like [`Sym3`].
     num: Vec<[BigInt; 6]>,
     /// Σa² of each row.
@@ -175,6 +272,7 @@ impl ExactRows {
         use num_integer::Integer;
         let mut num = Vec::with_capacity(axes.len());
         let mut den = Vec::with_capacity(axes.len());
+        let mut rows = Vec::with_capacity(axes.len());
         for x in axes {
             let l = x.iter().fold(BigInt::one(), |l, q| l.lcm(q.denom()));
             let a: Vec<BigInt> = x.iter().map(|q| q.numer() * (&l / q.denom())).collect();
@@ -185,11 +283,13 @@ impl ExactRows {
             let o = |i: usize, k: usize| &a[i] * &a[k];
             num.push([o(0, 0), o(0, 1), o(0, 2), o(1, 1), o(1, 2), o(2, 2)]);
             den.push(l2);
+            rows.push([a[0].clone(), a[1].clone(), a[2].clone()]);
         }
         if sigma2.iter().any(|s| !s.is_positive()) {
             return None;
         }
         Some(ExactRows {
+            a: rows,
             num,
             den,
             wnum: sigma2.iter().map(|s| s.denom().clone()).collect(),
@@ -259,6 +359,47 @@ impl ExactRows {
     }
 }
 
+impl ExactRows {
+    /// M = (HᵀWH)⁻¹HᵀW of the whole array on the decimals, entrywise: column j is
+    /// wⱼG⁻¹aⱼ/|aⱼ| (G = N/D the weighted Gram matrix, aⱼ the integer row, wⱼ =
+    /// wnumⱼ/wdenⱼ), so Mᵢⱼ = sᵢⱼ/√lⱼ with sᵢⱼ = wnumⱼ·D·(adj N aⱼ)ᵢ/(wdenⱼ·det N)
+    /// rational and lⱼ = |aⱼ|² an integer. sᵢⱼ and lⱼ are each rounded once (2u), then
+    /// √ and the quotient (u each): |M̂ᵢⱼ − Mᵢⱼ| ≤ 6u|M̂ᵢⱼ| (first order 5u), or an
+    /// infinite bound outside the normal f64 range. `None` when det G = 0.
+    pub fn m_matrix(&self) -> Option<Vec<[Bounded; 3]>> {
+        let all: Vec<usize> = (0..self.a.len()).collect();
+        let (g, d) = self.gram(&all, true);
+        let (adj, det) = sym3::adj_det(&g);
+        if det.is_zero() {
+            return None;
+        }
+        let cols = (0..self.a.len())
+            .map(|j| {
+                let a = &self.a[j];
+                let (l, el) = ratio_f64(self.den[j].clone(), BigInt::one());
+                let scale = &self.wnum[j] * &d;
+                let den = &self.wden[j] * &det;
+                std::array::from_fn(|i| {
+                    let c = COLUMNS[i];
+                    let v = &adj[c[0]] * &a[0] + &adj[c[1]] * &a[1] + &adj[c[2]] * &a[2];
+                    let (s, es) = ratio_f64(&scale * v, den.clone());
+                    let m = s / l.sqrt();
+                    let ok = es.is_finite() && el.is_finite() && m.is_finite();
+                    let e = if s == 0.0 && es == 0.0 {
+                        0.0
+                    } else if ok {
+                        6.0 * U * m.abs()
+                    } else {
+                        f64::INFINITY
+                    };
+                    (m, e)
+                })
+            })
+            .collect();
+        Some(cols)
+    }
+}
+
 /// The certified figures of one failure set: E_T² = tr G⁻¹ and E_xi² = (G⁻¹)ᵢᵢ with
 /// their bounds, and the Pejsa bound 9/tr G with its bound.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -324,25 +465,37 @@ pub fn fmt_certified(v: f64, err: f64, max_decimals: usize) -> String {
     if !v.is_finite() || !err.is_finite() {
         return format!("{v:e} (not certified)");
     }
-    if v.abs() < 1e15 {
-        for d in (0..=max_decimals).rev() {
-            let lo = format!("{:.*}", d, v - err);
-            let hi = format!("{:.*}", d, v + err);
-            if lo == hi {
-                return lo;
-            }
-        }
-    } else {
-        // large values: significant digits in scientific notation, same rule
-        for d in (0..=max_decimals).rev() {
-            let lo = format!("{:.*e}", d, v - err);
-            let hi = format!("{:.*e}", d, v + err);
-            if lo == hi {
-                return lo;
-            }
-        }
+    common_digits(v - err, v + err, v.abs() >= 1e15, max_decimals)
+        .unwrap_or_else(|| format!("{v:.6e} ± {err:.1e}"))
+}
+
+/// The digits common to every number of [lo, hi]: the most decimals d ≤
+/// `max_decimals` at which both ends round to the same d-decimal number (so that number
+/// is the correct rounding of any value inside; −0 and 0 count as one), in scientific
+/// notation from 10¹⁵ on;
+/// `None` when not even 0 decimals agree or an end is not finite.
+pub fn fmt_enclosed(lo: f64, hi: f64, max_decimals: usize) -> Option<String> {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
     }
-    format!("{v:.6e} ± {err:.1e}")
+    common_digits(lo, hi, lo.abs().max(hi.abs()) >= 1e15, max_decimals)
+}
+
+fn common_digits(lo: f64, hi: f64, big: bool, max_decimals: usize) -> Option<String> {
+    (0..=max_decimals).rev().find_map(|d| {
+        let (a, b) = if big {
+            (format!("{:.*e}", d, lo), format!("{:.*e}", d, hi))
+        } else {
+            (format!("{:.*}", d, lo), format!("{:.*}", d, hi))
+        };
+        // −0.000 and 0.000 are one number: an interval about 0 prints as 0.
+        let zero = |x: &str| !x.contains(|c: char| c.is_ascii_digit() && c != '0');
+        let unsigned = |x: String| x.strip_prefix('-').map_or(x.clone(), str::to_string);
+        if zero(&a) && zero(&b) {
+            return Some(unsigned(a));
+        }
+        (a == b).then_some(a)
+    })
 }
 
 /// `digits` significant digits of √q, each certified (the decimal is the exact
@@ -394,6 +547,13 @@ mod tests {
     fn formats() {
         assert_eq!(fmt_certified(1.0, 0.0, 3), "1.000");
         assert_eq!(fmt_certified(0.9999999, 1e-6, 3), "1.000");
+        assert_eq!(fmt_certified(0.0, 1e-15, 9), "0.000000000");
+        assert_eq!(fmt_certified(-1e-12, 1e-15, 9), "0.000000000");
+        assert_eq!(fmt_enclosed(1.23444, 1.23446, 4).as_deref(), Some("1.234"));
+        assert_eq!(
+            fmt_enclosed(54.73561031724534, 54.73561031724536, 4).as_deref(),
+            Some("54.7356")
+        );
         let s = sqrt_decimal(&BigRational::from_integer(2.into()), 6);
         assert_eq!(s, "1.41421e0");
         let big = BigRational::from_integer(num_traits::pow(BigInt::from(10), 600));

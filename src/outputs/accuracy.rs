@@ -2,10 +2,12 @@
 
 use super::exact_text::dec;
 use crate::algebra::algebraic::sqrt_text;
+use crate::algebra::RealAlg;
 use crate::algebra::{Surd, ToF64};
 use crate::analyses::accuracy_report::{AccuracyReport, ByFailures, TowerKind};
 use crate::analyses::at_angle::{er2_at, near_exception, sqrt_f64, At};
-use crate::analyses::minimize::{alpha_deg, Limit};
+use crate::analyses::minimize::{alpha_deg_bounded, alpha_deg_enclosure, Limit};
+use crate::numeric::certify::fmt_enclosed;
 use crate::words::count;
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -56,13 +58,13 @@ fn minimum_lines(out: &mut String, b: &ByFailures, m: &crate::analyses::minimize
     for u in &m.minimizers {
         let _ = writeln!(
             out,
-            "  minimiser    u = {u} = {}   α = {:.4}°",
-            dec(u.to_f64()),
-            alpha_deg(u)
+            "  minimiser    u = {u} = {}   α = {}°",
+            real_text(u, 6),
+            alpha_text(u)
         );
     }
     if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
-        let _ = writeln!(out, "  minimum      E_R = {t} = {}", dec(x.to_f64()));
+        let _ = writeln!(out, "  minimum      E_R = {t} = {}", real_text(x, 6));
     }
     if let Some(e) = &b.min_er_enclosure {
         let (lo, hi) = enclosure_decimals(&e.er);
@@ -79,6 +81,20 @@ fn minimum_lines(out: &mut String, b: &ByFailures, m: &crate::analyses::minimize
             );
         }
     }
+}
+
+/// An exact real in at most `decimals` decimals, each certified: the digits common to
+/// both ends of its f64 enclosure ([`RealAlg::f64_enclosure`]).
+pub fn real_text(x: &RealAlg, decimals: usize) -> String {
+    let e = x.f64_enclosure();
+    fmt_enclosed(e.lo, e.hi, decimals).unwrap_or_else(|| format!("{:e} (not certified)", e.mid()))
+}
+
+/// α = asin(√u) in degrees of an exact u, to at most 4 decimals, each certified: the
+/// digits common to both ends of [`alpha_deg_enclosure`].
+pub fn alpha_text(u: &RealAlg) -> String {
+    let e = alpha_deg_enclosure(u);
+    fmt_enclosed(e.lo, e.hi, 4).unwrap_or_else(|| format!("{:.4} (not certified)", e.mid()))
 }
 
 /// The ends of an enclosure as decimals of 17 significant digits, rounded outward
@@ -134,7 +150,8 @@ pub fn json(r: &AccuracyReport) -> Value {
                     m.minimizers
                         .iter()
                         .map(|u| {
-                            json!({"u": u.to_string(), "u_f64": u.to_f64(), "alpha_deg": alpha_deg(u)})
+                            let (a, e) = alpha_deg_bounded(u);
+                            json!({"u": u.to_string(), "u_f64": u.to_f64(), "alpha_deg": a, "alpha_deg_bound": e})
                         })
                         .collect()
                 })
@@ -158,10 +175,11 @@ pub fn json(r: &AccuracyReport) -> Value {
                 "infimum": infimum,
                 "min_er": min_er_text(b),
                 "min_er_f64": b.min_er.as_ref().map(|x| x.to_f64()),
-                "singular_alpha_deg": b.singular.iter().map(|s| s.alpha_deg).collect::<Vec<_>>(),
+                "singular_alpha_deg": b.singular.iter().map(|s| alpha_deg_bounded(&s.u).0).collect::<Vec<_>>(),
                 "singular": b.singular.iter().map(|s| json!({
                     "u": s.u.to_string(),
-                    "alpha_deg": s.alpha_deg,
+                    "alpha_deg": alpha_deg_bounded(&s.u).0,
+                    "alpha_deg_bound": alpha_deg_bounded(&s.u).1,
                     "failure_sets": s.sets.iter().map(|x| names(r, x)).collect::<Vec<_>>(),
                 })).collect::<Vec<_>>(),
                 "never_spanning": b.never_spanning.iter().map(|x| names(r, x)).collect::<Vec<_>>(),
@@ -236,7 +254,7 @@ pub fn human(r: &AccuracyReport) -> String {
                     }
                     (None, None) => {
                         if let Some(x) = &b.min_er {
-                            let _ = writeln!(out, "  constant     E_R = {x} = {}", dec(x.to_f64()));
+                            let _ = writeln!(out, "  constant     E_R = {x} = {}", real_text(x, 6));
                         }
                     }
                 }
@@ -258,7 +276,7 @@ pub fn human(r: &AccuracyReport) -> String {
                 let _ = writeln!(out, "  E_R({n},{})²  = {}", b.m, f.fmt_var("u"));
                 if is_constant(b) {
                     if let (Some(t), Some(x)) = (min_er_text(b), &b.min_er) {
-                        let _ = writeln!(out, "  constant     E_R = {t} = {}", dec(x.to_f64()));
+                        let _ = writeln!(out, "  constant     E_R = {t} = {}", real_text(x, 6));
                     }
                 } else if let Some(m) = &b.minimum {
                     minimum_lines(&mut out, b, m);
@@ -273,9 +291,9 @@ pub fn human(r: &AccuracyReport) -> String {
                 .collect();
             let _ = writeln!(
                 out,
-                "  singular at  u = {} (α = {:.4}°): losing {}",
+                "  singular at  u = {} (α = {}°): losing {}",
                 s.u,
-                s.alpha_deg,
+                alpha_text(&s.u),
                 sets.join(", ")
             );
         }

@@ -4,7 +4,7 @@ use super::csv::{field, num, table};
 use crate::algebra::ToF64;
 use crate::analyses::analyze::AnalyzeReport;
 use crate::analyses::part_failures::PartReport;
-use crate::numeric::certify::fmt_certified;
+use crate::numeric::certify::{fmt_certified, AXIS_ERR_U, U};
 use crate::numeric::sweep::SWEEP_DET_RTOL;
 use crate::words::count;
 use serde_json::{json, Value};
@@ -80,11 +80,16 @@ pub fn json(r: &AnalyzeReport) -> Value {
                 "k": f.k, "detected": f.detected.as_str(), "isolated": f.isolated.as_str()
             })).collect::<Vec<_>>(),
             "fdi_method": p.fdi_method,
-            "column_index": p.columns.as_ref().map(|c| json!({
-                "max_abs_cos": c.max_abs_cos,
-                "pair": c.pair.map(|(a, b)| vec![r.array.sensors[a].clone(), r.array.sensors[b].clone()]),
-                "zero_columns": names(r, &c.zero_columns),
-            })),
+            "column_index": p.columns.as_ref().map(|c| {
+                let pair = p.index_certified.map_or(c.pair, |x| x.1);
+                json!({
+                    "max_abs_cos": p.index_certified.map_or(c.max_abs_cos, |x| x.0 .0),
+                    "max_abs_cos_bound": p.index_certified.map(|x| x.0 .1),
+                    "max_abs_cos_f64": c.max_abs_cos,
+                    "pair": pair.map(|(a, b)| vec![r.array.sensors[a].clone(), r.array.sensors[b].clone()]),
+                    "zero_columns": names(r, &c.zero_columns),
+                })
+            }),
         }),
         Err(why) => json!({ "not_computed": why }),
     };
@@ -97,7 +102,8 @@ pub fn json(r: &AnalyzeReport) -> Value {
         "alpha_deg": r.alpha_deg,
         "u": r.options.at.as_ref().map(|a| a.u.to_string()),
         "array": array_json(r),
-        "m_matrix": r.m_columns.as_ref().map(|c| (0..3).map(|i| c.iter().map(|col| col[i]).collect::<Vec<_>>()).collect::<Vec<_>>()),
+        "m_matrix": r.m_columns.as_ref().map(|c| (0..3).map(|i| c.iter().map(|col| col[i].0).collect::<Vec<_>>()).collect::<Vec<_>>()),
+        "m_matrix_bound": r.m_columns.as_ref().map(|c| (0..3).map(|i| c.iter().map(|col| finite(col[i].1)).collect::<Vec<_>>()).collect::<Vec<_>>()),
         "p_at": r.p_at.iter().map(|&(t, p, e)| json!({"t": t, "p_f64": p, "p_error_bound": e})).collect::<Vec<_>>(),
         "simulation": r.simulation.as_ref().map(super::parity::sim_report_json),
         "alpha_source": if r.alpha_deg.is_some() { Some(&r.alpha_source) } else { None },
@@ -106,7 +112,7 @@ pub fn json(r: &AnalyzeReport) -> Value {
             "seed": r.options.sweep.seed,
             "det_rtol": SWEEP_DET_RTOL,
             "rank_rule": RANK_RULE,
-            "bounds": "er_bound, worst_et_bound, ex_rms_bound and ex_worst_bound are rigorous absolute error bounds of er_f64, worst_et_f64, ex_rms_f64 and ex_worst_f64 against exact arithmetic on the input (docs/numeric.md); a sampled row (exhaustive false) is an estimate with er_standard_error and er_ci95 (its ex_rms_f64 too, over the sets drawn)",
+            "bounds": "er_bound, worst_et_bound, ex_rms_bound and ex_worst_bound are rigorous absolute error bounds of er_f64, worst_et_f64, ex_rms_f64 and ex_worst_f64 against exact arithmetic on the input (docs/numeric.md); a sampled row (exhaustive false) is an estimate with er_standard_error and er_ci95 (its ex_rms_f64 too, over the sets drawn); m_matrix_bound bounds each entry of m_matrix and parity.column_index.max_abs_cos_bound the column index likewise (null: not certified)",
         },
         "by_failures": rows,
         "reliability": reliability,
@@ -118,6 +124,11 @@ pub fn json(r: &AnalyzeReport) -> Value {
             Err(why) => json!({ "not_computed": why }),
         }),
     })
+}
+
+/// A bound for JSON: `null` where it is infinite (not certified).
+fn finite(e: f64) -> Option<f64> {
+    e.is_finite().then_some(e)
 }
 
 /// The `array` of the JSON: each sensor as built (unit axis at the α evaluated, σ, λ,
@@ -345,7 +356,8 @@ failure groups: {} part{} ({}{})",
 /// `--t`, `p_at.csv`.
 pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
     let a = &r.array;
-    let col = |j: usize, i: usize| num(r.m_columns.as_ref().map(|c| c[j][i]));
+    let col = |j: usize, i: usize| num(r.m_columns.as_ref().map(|c| c[j][i].0));
+    let col_bound = |j: usize, i: usize| num(r.m_columns.as_ref().and_then(|c| finite(c[j][i].1)));
     let sensors: Vec<Vec<String>> = (0..a.n())
         .map(|j| {
             let mut row = vec![field(&a.sensors[j])];
@@ -353,6 +365,7 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
             row.push(num(Some(a.sigma_f64[j])));
             row.push(num(Some(a.failure_rates[j].to_f64())));
             row.extend((0..3).map(|i| col(j, i)));
+            row.extend((0..3).map(|i| col_bound(j, i)));
             row
         })
         .collect();
@@ -369,6 +382,9 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
                 "m1",
                 "m2",
                 "m3",
+                "m1_bound",
+                "m2_bound",
+                "m3_bound",
             ],
             &sensors,
         ),
@@ -403,6 +419,8 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
             row.extend((0..3).map(|i| ex(b.sweep.ex_worst(), i)));
             row.push(b.sweep.singular_count.to_string());
             row.push(field(b.er2.as_deref().unwrap_or("")));
+            row.push(num(b.er_bound()));
+            row.push(num(b.worst_et_bound()));
             row
         })
         .collect();
@@ -426,6 +444,8 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
                 "ex3_worst",
                 "singular_count",
                 "er2",
+                "er_bound",
+                "worst_et_bound",
             ],
             &rows,
         ),
@@ -526,7 +546,7 @@ pub fn human(r: &AnalyzeReport) -> String {
     );
     let _ = writeln!(
         s,
-        "every E_R, E_T and E_x digit printed is certified against exact arithmetic on the input (docs/numeric.md)"
+        "every E_R, E_T, E_x, M and column-index digit printed is certified against exact arithmetic on the input, unless marked (not certified) (docs/numeric.md)"
     );
     let unit_sigma = a.sigma_f64.iter().all(|&x| x == 1.0);
     let bound_label = if unit_sigma {
@@ -680,11 +700,14 @@ pub fn human(r: &AnalyzeReport) -> String {
             }
             let _ = writeln!(s, "  ({})", p.fdi_method);
             if let Some(c) = &p.columns {
+                let (value, pair) = match p.index_certified {
+                    Some((v, pair)) => (cert(Some(v)), pair),
+                    None => (format!("{:.9} (not certified)", c.max_abs_cos), c.pair),
+                };
                 let _ = writeln!(
                     s,
-                    "  column index max |cos| = {:.9}{}{}",
-                    c.max_abs_cos,
-                    c.pair.map_or(String::new(), |(i, j)| format!(
+                    "  column index max |cos| = {value}{}{}",
+                    pair.map_or(String::new(), |(i, j)| format!(
                         " ({}, {})",
                         a.sensors[i], a.sensors[j]
                     )),
@@ -747,14 +770,17 @@ fn sensors_table(r: &AnalyzeReport, s: &mut String) {
     for j in 0..a.n() {
         let h = r.unit_axes[j];
         let m = r.m_columns.as_ref().map(|c| c[j]);
-        let mc = |i: usize| m.map_or("—".to_string(), |c| format!("{:.9}", c[i]));
+        let mc = |i: usize| m.map_or("—".to_string(), |c| cert(Some(c[i])));
+        // Each unit-axis entry within AXIS_ERR_U·u of the exact one (the model of the
+        // certified sweep, docs/numeric.md).
+        let hc = |x: f64| fmt_certified(x, AXIS_ERR_U * U, 9);
         let _ = writeln!(
             s,
-            "  {:<w$} {:>12.9} {:>12.9} {:>12.9} {:>8} {:>8}   {:>12} {:>12} {:>12}",
+            "  {:<w$} {:>12} {:>12} {:>12} {:>8} {:>8}   {:>12} {:>12} {:>12}",
             a.sensors[j],
-            h[0],
-            h[1],
-            h[2],
+            hc(h[0]),
+            hc(h[1]),
+            hc(h[2]),
             a.sigma_f64[j],
             a.failure_rates[j].to_string(),
             mc(0),

@@ -288,12 +288,131 @@ fn check_array(axes: &[[f64; 3]], sigma: &[f64], max_sets: u64) -> Result<(), St
             }
         }
     }
+    check_m_matrix(&rep, &refr, axes)?;
+    check_column_index(&rep, axes)
+}
+
+/// A signed printed decimal p is the correct rounding of s·√x2 (s the sign, x2 ≥ 0):
+/// the signs agree (or p is zero) and |p| rounds √x2.
+fn printed_rounds_signed(x2: &Q, negative: bool, printed: &str) -> bool {
+    let (neg_p, digits) = printed
+        .strip_prefix('-')
+        .map_or((false, printed), |r| (true, r));
+    let zero = parse_decimal(digits).is_some_and(|p| p.is_zero());
+    (zero || neg_p == negative) && printed_rounds(x2, digits)
+}
+
+/// Every entry of M = G⁻¹HᵀW printed (the sensor table) is the correct rounding of the
+/// exact entry on the decimals, Mᵢⱼ = wⱼ(G⁻¹xⱼ)ᵢ/|xⱼ|, and within its bound.
+fn check_m_matrix(
+    rep: &redimu::analyses::analyze::AnalyzeReport,
+    refr: &Reference,
+    axes: &[[f64; 3]],
+) -> Result<(), String> {
+    let n = axes.len();
+    let Some(cols) = &rep.m_columns else {
+        return Err("no M for an array that spans".into());
+    };
+    let all: Vec<usize> = (0..n).collect();
+    let g = refr.gram(&all, true);
+    let [a, b, c, d, e, f] = &g;
+    let adj = [
+        [d * f - e * e, c * e - b * f, b * e - c * d],
+        [c * e - b * f, a * f - c * c, b * c - a * e],
+        [b * e - c * d, b * c - a * e, a * d - b * b],
+    ];
+    let (_, det) = Reference::parts(&g);
+    for (j, col) in cols.iter().enumerate() {
+        let x = axes[j].map(q);
+        let l = &x[0] * &x[0] + &x[1] * &x[1] + &x[2] * &x[2];
+        for (i, &(v, bd)) in col.iter().enumerate() {
+            let s =
+                (&adj[i][0] * &x[0] + &adj[i][1] * &x[1] + &adj[i][2] * &x[2]) * &refr.w[j] / &det;
+            let m2 = &s * &s / &l;
+            let printed = fmt9(v, bd);
+            if !bd.is_finite()
+                || !sqrt_within(&m2, v.abs(), bd)
+                || (v != 0.0 && s.is_negative() != (v < 0.0) && !s.is_zero())
+                || !printed_rounds_signed(&m2, s.is_negative(), &printed)
+            {
+                return Err(format!(
+                    "M[{i}][{j}] = {v} ± {bd:e}, printed {printed}, exact² {m2}"
+                ));
+            }
+        }
+    }
     Ok(())
+}
+
+/// The column index printed is the correct rounding of √(max cos²) over the columns of
+/// the parity projector P = I − Â G⁻¹Âᵀ of the unit decimal axes, exactly, and its pair
+/// attains the maximum.
+fn check_column_index(
+    rep: &redimu::analyses::analyze::AnalyzeReport,
+    axes: &[[f64; 3]],
+) -> Result<(), String> {
+    let n = axes.len();
+    let Ok(p) = &rep.parity else { return Ok(()) };
+    if n < 4 {
+        return Ok(());
+    }
+    let x: Vec<[Q; 3]> = axes.iter().map(|a| a.map(q)).collect();
+    let l: Vec<Q> = x
+        .iter()
+        .map(|v| &v[0] * &v[0] + &v[1] * &v[1] + &v[2] * &v[2])
+        .collect();
+    let refr = Reference::new(axes, &vec![1.0; n]);
+    let all: Vec<usize> = (0..n).collect();
+    let g = refr.gram(&all, false);
+    let [a, b, c, d, e, f] = &g;
+    let adj = [
+        [d * f - e * e, c * e - b * f, b * e - c * d],
+        [c * e - b * f, a * f - c * c, b * c - a * e],
+        [b * e - c * d, b * c - a * e, a * d - b * b],
+    ];
+    let (_, det) = Reference::parts(&g);
+    let qf = |j: usize, k: usize| -> Q {
+        (0..3)
+            .map(|r| {
+                &x[j][r] * (&adj[r][0] * &x[k][0] + &adj[r][1] * &x[k][1] + &adj[r][2] * &x[k][2])
+            })
+            .fold(Q::zero(), |s, t| s + t)
+            / &det
+    };
+    let pjj: Vec<Q> = (0..n)
+        .map(|j| Q::from_integer(1.into()) - qf(j, j) / &l[j])
+        .collect();
+    if pjj.iter().any(|v| !v.is_positive()) {
+        return Ok(()); // a sensor no relation sees: not certified, printed as such
+    }
+    let cos2 = |j: usize, k: usize| {
+        let v = qf(j, k);
+        &v * &v / (&l[j] * &l[k] * &pjj[j] * &pjj[k])
+    };
+    let mut best = Q::zero();
+    for j in 0..n {
+        for k in j + 1..n {
+            best = best.max(cos2(j, k));
+        }
+    }
+    let Some(((v, bd), pair)) = p.index_certified else {
+        return Err("the column index is not certified for rational axes, n ≤ 32".into());
+    };
+    let printed = fmt9(v, bd);
+    if !sqrt_within(&best, v, bd) || !printed_rounds(&best, &printed) {
+        return Err(format!(
+            "column index {v} ± {bd:e}, printed {printed}, exact² {best}"
+        ));
+    }
+    match pair {
+        Some((j, k)) if cos2(j, k) == best => Ok(()),
+        _ => Err(format!("column index pair {pair:?} does not attain {best}")),
+    }
 }
 
 /// The seeded property of issue 12: ill-conditioned float arrays (nearly coplanar,
 /// nearly parallel, σ over 12 decades); every E_R, worst E_T, Pejsa bound, RMS and
-/// worst E_x1…E_x3 within its
+/// worst E_x1…E_x3, every entry of M and the parity-column index within its
 /// certified bound of the exact value on the same decimals, and every printed digit
 /// the correct rounding. REDIMU_CERT_SEED and REDIMU_CERT_CASES override.
 #[test]
@@ -1035,6 +1154,61 @@ fn optimize_value_is_certified_at_the_written_axes() {
     let theta = cmax.sqrt().acos().to_degrees();
     let sa = v["smallest_angle_deg"].as_f64().unwrap();
     assert!((sa - theta).abs() <= v["smallest_angle_deg_bound"].as_f64().unwrap() + 1e-12);
+}
+
+/// The α labels of exact minimisers and singular angles: each within its bound of the
+/// exact angle and printed to the digits both ends of its enclosure share. 6S:
+/// u = (5 ∓ √5)/10, α = 31.71747441146101° and 58.28252558853899°; the tetrahedral
+/// u = 2/3, α = arctan √2 = 54.73561031724535°; a singular angle at u = 1/2 is 45°.
+#[test]
+fn minimiser_labels_are_certified() {
+    let exact = [31.717474411461005, 58.282525588538995];
+    let out = run(&["accuracy", "6S", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mins = v["by_failures"][2]["minimizers"].as_array().unwrap();
+    assert_eq!(mins.len(), 2);
+    for (m, want) in mins.iter().zip(exact) {
+        let a = m["alpha_deg"].as_f64().unwrap();
+        let b = m["alpha_deg_bound"].as_f64().unwrap();
+        assert!(b > 0.0 && b < 1e-12, "bound {b}");
+        assert!((a - want).abs() <= b + 1e-14, "α {a} ± {b} against {want}");
+    }
+    let sing = &v["by_failures"][3]["singular"][0];
+    assert_eq!(sing["u"], "1/2");
+    let (a, b) = (
+        sing["alpha_deg"].as_f64().unwrap(),
+        sing["alpha_deg_bound"].as_f64().unwrap(),
+    );
+    assert!((a - 45.0).abs() <= b && b < 1e-12, "singular α {a} ± {b}");
+    let text = String::from_utf8(run(&["accuracy", "6S"]).stdout).unwrap();
+    assert!(
+        text.contains("u = (5 - sqrt(5))/10 = 0.276393   α = 31.7175°")
+            && text.contains("singular at  u = 1/2 (α = 45.0000°)"),
+        "{text}"
+    );
+    let five: serde_json::Value =
+        serde_json::from_slice(&run(&["accuracy", "5S", "--json"]).stdout).unwrap();
+    let m = &five["by_failures"][0]["minimizers"][0];
+    assert_eq!(m["u"], "2/3");
+    let (a, b) = (
+        m["alpha_deg"].as_f64().unwrap(),
+        m["alpha_deg_bound"].as_f64().unwrap(),
+    );
+    assert!(
+        (a - 54.735610317245345).abs() <= b + 1e-14 && b < 1e-12,
+        "α {a} ± {b}"
+    );
+    for (u, deg) in [("1/2", 45.0), ("1/4", 30.0), ("3/4", 60.0)] {
+        let q: Q = u.parse().unwrap();
+        let e = redimu::analyses::minimize::alpha_deg_enclosure(
+            &redimu::algebra::RealAlg::from_rational(&q),
+        );
+        assert!(
+            e.lo <= deg && deg <= e.hi && e.hi - e.lo < 1e-12,
+            "{u}: {e:?}"
+        );
+    }
 }
 
 /// The u64 in the environment variable `name`, or `default` when it is unset or not a number.

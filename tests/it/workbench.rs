@@ -150,7 +150,10 @@ fn analyze_csv_round_trips_against_the_json() {
                 "failure_rate",
                 "m1",
                 "m2",
-                "m3"
+                "m3",
+                "m1_bound",
+                "m2_bound",
+                "m3_bound"
             ]
         );
         for (j, row) in array[1..].iter().enumerate() {
@@ -159,6 +162,7 @@ fn analyze_csv_round_trips_against_the_json() {
             for k in 0..3 {
                 assert_eq!(cell(&row[1 + k]), s["axis"][k].as_f64());
                 assert_eq!(cell(&row[6 + k]), v["m_matrix"][k][j].as_f64());
+                assert_eq!(cell(&row[9 + k]), v["m_matrix_bound"][k][j].as_f64());
             }
             assert_eq!(cell(&row[4]), s["sigma"].as_f64());
             assert_eq!(cell(&row[5]), s["failure_rate"].as_f64());

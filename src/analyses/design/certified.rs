@@ -216,6 +216,14 @@ fn lower_bound_error(objective: &Objective, table: &FailureTable, lb: f64) -> f6
 /// max over j < k of cos² between the columns j, k of the parity projector, exactly on
 /// the decimals; `None` for rank < 3 or a column of P that vanishes (Pⱼⱼ = 0).
 pub fn parity_cos2(axes: &[[BigRational; 3]]) -> Option<BigRational> {
+    parity_cos2_pair(axes).map(|(c2, _)| c2)
+}
+
+/// [`parity_cos2`] with the pair (j, k), j < k, first in lexicographic order to attain
+/// it (`None` for n < 2).
+pub fn parity_cos2_pair(
+    axes: &[[BigRational; 3]],
+) -> Option<(BigRational, Option<(usize, usize)>)> {
     let n = axes.len();
     let l: Vec<BigRational> = axes.iter().map(|x| dot(x, x)).collect();
     if l.iter().any(|x| x.is_zero()) {
@@ -247,16 +255,18 @@ pub fn parity_cos2(axes: &[[BigRational; 3]]) -> Option<BigRational> {
         return None;
     }
     let mut best = BigRational::zero();
+    let mut pair = None;
     for j in 0..n {
         for k in j + 1..n {
             let q = dot(&axes[j], &kx[k]);
             let c2 = &q * &q / (&l[j] * &l[k] * &p[j] * &p[k]);
-            if c2 > best {
+            if c2 > best || pair.is_none() {
                 best = c2;
+                pair = Some((j, k));
             }
         }
     }
-    Some(best)
+    Some((best, pair))
 }
 
 fn dot(a: &[BigRational; 3], b: &[BigRational; 3]) -> BigRational {
