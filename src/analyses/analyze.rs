@@ -174,9 +174,10 @@ pub struct AnalyzeReport {
 /// M = (HᵀWH)⁻¹HᵀW of unit axes âⱼ with weights wⱼ = 1/σⱼ² (W = diag wⱼ), the weighted
 /// least-squares estimator x̂ = M y; its column j is wⱼ G⁻¹âⱼ with G = Σⱼ wⱼ âⱼâⱼᵀ, each
 /// entry with an absolute error bound against the exact M: exact rationals on `exact`
-/// where given ([`ExactRows::m_matrix`], each entry rounded once), else the f64 closed
-/// form with its bound ([`crate::numeric::certify::m_matrix_bound`]; entries with an
-/// infinite bound where neither certifies). `None` when the axes do not span by the one
+/// the f64 closed form with its bound ([`crate::numeric::certify::m_matrix_bound`])
+/// where that certifies every printed decimal ([`M_DECIMALS`]), else exact rationals on
+/// `exact` where given ([`ExactRows::m_matrix`], each entry rounded once), else the f64
+/// bound as it is (entries with an infinite bound where neither certifies). `None` when the axes do not span by the one
 /// rank rule ([`crate::algebra::sym3::spans`] on the *unweighted* Gram matrix: σ never
 /// decides rank, so σ = 1e-50 beside σ = 1 still has an M).
 pub fn m_matrix(
@@ -189,10 +190,14 @@ pub fn m_matrix(
     if !spans(&gu, adj_det(&gu).1) {
         return None;
     }
+    let f64_route = crate::numeric::certify::m_matrix_bound(unit, w);
+    if let Some(m) = f64_route.as_ref().filter(|m| certifies_all_digits(m)) {
+        return Some(m.clone());
+    }
     if let Some(m) = exact.and_then(ExactRows::m_matrix) {
         return Some(m);
     }
-    crate::numeric::certify::m_matrix_bound(unit, w).or_else(|| {
+    f64_route.or_else(|| {
         m_columns(unit, w).map(|c| {
             c.into_iter()
                 .map(|col| col.map(|x| (x, f64::INFINITY)))
@@ -200,6 +205,19 @@ pub fn m_matrix(
         })
     })
 }
+
+/// Whether every entry's bound certifies all [`M_DECIMALS`] decimals the sensor table
+/// prints (the text of the enclosure is that of the value itself): then the exact
+/// rationals of [`m_matrix`] could print nothing more.
+fn certifies_all_digits(m: &[[Bounded; 3]]) -> bool {
+    use crate::numeric::certify::fmt_certified;
+    m.iter().flatten().all(|&(v, e)| {
+        e.is_finite() && fmt_certified(v, e, M_DECIMALS) == fmt_certified(v, 0.0, M_DECIMALS)
+    })
+}
+
+/// The decimals the sensor table prints of M (at most; fewer where not certified).
+pub const M_DECIMALS: usize = 9;
 
 /// M of [`m_matrix`] in plain f64 (no bound): `None` when det G is not positive.
 fn m_columns(unit: &[[f64; 3]], w: &[f64]) -> Option<Vec<[f64; 3]>> {

@@ -221,52 +221,124 @@ pub fn parity_cos2(axes: &[[BigRational; 3]]) -> Option<BigRational> {
 
 /// [`parity_cos2`] with the pair (j, k), j < k, first in lexicographic order to attain
 /// it (`None` for n < 2).
+///
+/// In integers, without a gcd until the end: with aⱼ = xⱼ times the lcm of its
+/// denominators (cos²ⱼₖ does not change when an axis is scaled), lⱼ = |aⱼ|²,
+/// D = Πⱼ lⱼ and N = D·G = Σⱼ (D/lⱼ) aⱼaⱼᵀ, adj G / det G = D adj N / det N, so with
+/// tⱼₖ = aⱼᵀ adj N aₖ and πⱼ = lⱼ det N − D tⱼⱼ (Pⱼⱼ = πⱼ/(lⱼ det N)),
+/// cos²ⱼₖ = D² tⱼₖ² / (πⱼπₖ). The pairs are compared by cross-multiplication
+/// (every πⱼ > 0), and only the maximum is formed as a rational, not reduced (its
+/// value, order and f64 conversion do not need it; a gcd of such long integers would
+/// cost more than the rest).
 pub fn parity_cos2_pair(
     axes: &[[BigRational; 3]],
 ) -> Option<(BigRational, Option<(usize, usize)>)> {
+    use num_bigint::BigInt;
+    use num_integer::Integer;
     let n = axes.len();
-    let l: Vec<BigRational> = axes.iter().map(|x| dot(x, x)).collect();
+    let a: Vec<[BigInt; 3]> = axes
+        .iter()
+        .map(|x| {
+            let m = x.iter().fold(BigInt::one(), |m, q| m.lcm(q.denom()));
+            std::array::from_fn(|i| x[i].numer() * (&m / x[i].denom()))
+        })
+        .collect();
+    let idot = |u: &[BigInt; 3], v: &[BigInt; 3]| &u[0] * &v[0] + &u[1] * &v[1] + &u[2] * &v[2];
+    let l: Vec<BigInt> = a.iter().map(|x| idot(x, x)).collect();
     if l.iter().any(|x| x.is_zero()) {
         return None;
     }
-    let mut g: [BigRational; 6] = std::array::from_fn(|_| BigRational::zero());
-    for (x, lj) in axes.iter().zip(&l) {
+    // D/lⱼ as the product of the others (prefix · suffix), no division.
+    let mut prefix = Vec::with_capacity(n + 1);
+    prefix.push(BigInt::one());
+    for lj in &l {
+        let p = prefix.last().unwrap() * lj;
+        prefix.push(p);
+    }
+    let d = prefix[n].clone();
+    let mut suffix = BigInt::one();
+    let mut g: [BigInt; 6] = std::array::from_fn(|_| BigInt::zero());
+    for j in (0..n).rev() {
+        let others = &prefix[j] * &suffix;
+        let x = &a[j];
         let o = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
-        for (k, (a, b)) in o.iter().enumerate() {
-            g[k] += &x[*a] * &x[*b] / lj;
+        for (k, (r, c)) in o.iter().enumerate() {
+            g[k] += &x[*r] * &x[*c] * &others;
         }
+        suffix *= &l[j];
     }
     let (adj, det) = sym3::adj_det(&g);
-    if det.is_zero() {
+    if !det.is_positive() {
         return None;
     }
-    // adj G · xₖ / det G
-    let kx: Vec<[BigRational; 3]> = axes
+    // adj N · aₖ
+    let ka: Vec<[BigInt; 3]> = a
         .iter()
         .map(|x| {
             let m = |i: usize, k: usize| &adj[[[0, 1, 2], [1, 3, 4], [2, 4, 5]][i][k]];
-            std::array::from_fn(|i| (m(i, 0) * &x[0] + m(i, 1) * &x[1] + m(i, 2) * &x[2]) / &det)
+            std::array::from_fn(|i| m(i, 0) * &x[0] + m(i, 1) * &x[1] + m(i, 2) * &x[2])
         })
         .collect();
-    let p: Vec<BigRational> = (0..n)
-        .map(|j| BigRational::one() - dot(&axes[j], &kx[j]) / &l[j])
+    let pi: Vec<BigInt> = (0..n)
+        .map(|j| &l[j] * &det - &d * idot(&a[j], &ka[j]))
         .collect();
-    if p.iter().any(|x| !x.is_positive()) {
+    if pi.iter().any(|x| !x.is_positive()) {
         return None;
     }
-    let mut best = BigRational::zero();
-    let mut pair = None;
+    // Each pair by key = log₂ tⱼₖ² − log₂ πⱼπₖ in f64 (each log within 1e-9 of the
+    // exact, [`log2_int`]); where two keys are within 1e-6 the order is
+    // decided exactly, t₁²·π′ vs t₂²·π by cross-multiplication.
+    let lpi: Vec<f64> = pi.iter().map(log2_int).collect();
+    let mut best: Option<(BigInt, f64, (usize, usize))> = None;
     for j in 0..n {
         for k in j + 1..n {
-            let q = dot(&axes[j], &kx[k]);
-            let c2 = &q * &q / (&l[j] * &l[k] * &p[j] * &p[k]);
-            if c2 > best || pair.is_none() {
-                best = c2;
-                pair = Some((j, k));
+            let t = idot(&a[j], &ka[k]);
+            let key = if t.is_zero() {
+                f64::NEG_INFINITY
+            } else {
+                2.0 * log2_int(&t) - lpi[j] - lpi[k]
+            };
+            let better = match &best {
+                None => true,
+                Some((bt, bkey, (bj, bk))) => {
+                    if t.is_zero() {
+                        false
+                    } else if bt.is_zero() {
+                        true
+                    } else if key > bkey + 1e-6 {
+                        true
+                    } else if key < bkey - 1e-6 {
+                        false
+                    } else {
+                        &t * &t * (&pi[*bj] * &pi[*bk]) > bt * bt * (&pi[j] * &pi[k])
+                    }
+                }
+            };
+            if better {
+                best = Some((t, key, (j, k)));
             }
         }
     }
-    Some((best, pair))
+    Some(match best {
+        // Not reduced: a gcd of numbers this long would cost more than all the rest.
+        Some((t, _, (j, k))) => (
+            BigRational::new_raw(&d * &d * &t * &t, &pi[j] * &pi[k]),
+            Some((j, k)),
+        ),
+        None => (BigRational::zero(), None),
+    })
+}
+
+/// log₂|x| of a nonzero integer from its top 64 bits: x = m·2ˢ with the truncation
+/// and the conversion of m to f64 within 2⁻⁵² relative, libm's log₂ within a few ulp,
+/// and the sum with s rounded once, so within 1e-9 of log₂|x| for x of fewer than
+/// 2²⁰ bits (those here: n ≤ [`EXACT_PARITY_MAX_N`] rows of decimals).
+fn log2_int(x: &num_bigint::BigInt) -> f64 {
+    let bits = x.bits();
+    let shift = bits.saturating_sub(64);
+    let top: num_bigint::BigUint = x.magnitude() >> shift;
+    let m = num_traits::ToPrimitive::to_f64(&top).unwrap_or(f64::NAN);
+    m.log2() + shift as f64
 }
 
 fn dot(a: &[BigRational; 3], b: &[BigRational; 3]) -> BigRational {
@@ -330,5 +402,76 @@ mod tests {
         let t = o.table(3, &[]).unwrap();
         let (v, e) = value_at(&o, &t, &a).unwrap();
         assert!((v - 3f64.sqrt()).abs() <= e && e < 1e-12, "{v} ± {e}");
+    }
+
+    /// The integer route of [`parity_cos2_pair`] against cos²ⱼₖ = qⱼₖ²/(lⱼlₖPⱼⱼPₖₖ)
+    /// in BigRational directly (the formula of the module docs), on seeded 17-digit
+    /// decimal axes, n = 4…32: the same maximum and the same first pair; and a
+    /// repeated axis (an exact tie of all its pairs) keeps the first pair.
+    #[test]
+    fn integer_route_matches_the_rationals() {
+        fn direct(x: &[[BigRational; 3]]) -> (BigRational, (usize, usize)) {
+            let n = x.len();
+            let l: Vec<BigRational> = x.iter().map(|v| dot(v, v)).collect();
+            let mut g: [BigRational; 6] = std::array::from_fn(|_| BigRational::zero());
+            for (v, lj) in x.iter().zip(&l) {
+                let o = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+                for (k, (a, b)) in o.iter().enumerate() {
+                    g[k] += &v[*a] * &v[*b] / lj;
+                }
+            }
+            let (adj, det) = sym3::adj_det(&g);
+            let m = |i: usize, k: usize| &adj[[[0, 1, 2], [1, 3, 4], [2, 4, 5]][i][k]];
+            let kx: Vec<[BigRational; 3]> = x
+                .iter()
+                .map(|v| {
+                    std::array::from_fn(|i| {
+                        (m(i, 0) * &v[0] + m(i, 1) * &v[1] + m(i, 2) * &v[2]) / &det
+                    })
+                })
+                .collect();
+            let p: Vec<BigRational> = (0..n)
+                .map(|j| BigRational::one() - dot(&x[j], &kx[j]) / &l[j])
+                .collect();
+            let mut best = (BigRational::zero(), (0, 0));
+            for j in 0..n {
+                for k in j + 1..n {
+                    let q = dot(&x[j], &kx[k]);
+                    let c2 = &q * &q / (&l[j] * &l[k] * &p[j] * &p[k]);
+                    if c2 > best.0 || (j, k) == (0, 1) {
+                        best = (c2, (j, k));
+                    }
+                }
+            }
+            best
+        }
+        let mut state: u64 = 296;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 1) as i64 % 200_000_000_000_000_000 - 100_000_000_000_000_000
+        };
+        for n in [4usize, 5, 7, 12, 32] {
+            let mut x: Vec<[BigRational; 3]> = (0..n)
+                .map(|_| std::array::from_fn(|_| q(next(), 100_000_000_000_000_000)))
+                .collect();
+            let (c2, pair) = parity_cos2_pair(&x).unwrap();
+            let (want, want_pair) = direct(&x);
+            assert_eq!(c2, want, "n = {n}");
+            assert_eq!(pair, Some(want_pair), "n = {n}");
+            // Axis 1 twice more (scaled) at the end: cos² = 1 exactly for (1, n),
+            // (1, n + 1) and (n, n + 1), a tie kept at the first pair.
+            x.push(x[1].clone().map(|v| v * q(-3, 7)));
+            x.push(x[1].clone().map(|v| v * q(5, 11)));
+            let (c2, pair) = parity_cos2_pair(&x).unwrap();
+            let (want, want_pair) = direct(&x);
+            assert_eq!((c2.clone(), pair), (want, Some(want_pair)), "n = {n} + 2");
+            assert_eq!(
+                (c2, pair),
+                (BigRational::one(), Some((1, n))),
+                "n = {n} + 2"
+            );
+        }
     }
 }
