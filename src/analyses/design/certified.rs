@@ -461,7 +461,8 @@ mod tests {
             assert_eq!(c2, want, "n = {n}");
             assert_eq!(pair, Some(want_pair), "n = {n}");
             // Axis 1 twice more (scaled) at the end: cos² = 1 exactly for (1, n),
-            // (1, n + 1) and (n, n + 1), a tie kept at the first pair.
+            // (1, n + 1) and (n, n + 1) (and more pairs for n = 4), a tie that both
+            // routes keep at the same first pair.
             x.push(x[1].clone().map(|v| v * q(-3, 7)));
             x.push(x[1].clone().map(|v| v * q(5, 11)));
             let (c2, pair) = parity_cos2_pair(&x).unwrap();
