@@ -301,14 +301,10 @@ pub fn parity_cos2_pair(
             let better = match &best {
                 None => true,
                 Some((bt, bkey, (bj, bk))) => {
-                    if t.is_zero() {
+                    if t.is_zero() || key < bkey - 1e-6 {
                         false
-                    } else if bt.is_zero() {
+                    } else if bt.is_zero() || key > bkey + 1e-6 {
                         true
-                    } else if key > bkey + 1e-6 {
-                        true
-                    } else if key < bkey - 1e-6 {
-                        false
                     } else {
                         &t * &t * (&pi[*bj] * &pi[*bk]) > bt * bt * (&pi[j] * &pi[k])
                     }
@@ -406,8 +402,9 @@ mod tests {
 
     /// The integer route of [`parity_cos2_pair`] against cos²ⱼₖ = qⱼₖ²/(lⱼlₖPⱼⱼPₖₖ)
     /// in BigRational directly (the formula of the module docs), on seeded 17-digit
-    /// decimal axes, n = 4…32: the same maximum and the same first pair; and a
-    /// repeated axis (an exact tie of all its pairs) keeps the first pair.
+    /// decimal axes, n = 4…32: the same maximum and the same first pair; and the
+    /// tetrahedron with its axes scaled (cos² = 1 for all six pairs, an exact tie that
+    /// the f64 keys cannot decide) keeps the first pair (0, 1).
     #[test]
     fn integer_route_matches_the_rationals() {
         fn direct(x: &[[BigRational; 3]]) -> (BigRational, (usize, usize)) {
@@ -460,19 +457,13 @@ mod tests {
             let (want, want_pair) = direct(&x);
             assert_eq!(c2, want, "n = {n}");
             assert_eq!(pair, Some(want_pair), "n = {n}");
-            // Axis 1 twice more (scaled) at the end: cos² = 1 exactly for (1, n),
-            // (1, n + 1) and (n, n + 1) (and more pairs for n = 4), a tie that both
-            // routes keep at the same first pair.
-            x.push(x[1].clone().map(|v| v * q(-3, 7)));
-            x.push(x[1].clone().map(|v| v * q(5, 11)));
-            let (c2, pair) = parity_cos2_pair(&x).unwrap();
-            let (want, want_pair) = direct(&x);
-            assert_eq!((c2.clone(), pair), (want, Some(want_pair)), "n = {n} + 2");
-            assert_eq!(
-                (c2, pair),
-                (BigRational::one(), Some((1, n))),
-                "n = {n} + 2"
-            );
         }
+        let t = [[1, 1, 1], [-3, 3, 3], [-1, 1, -1], [-7, -7, 7]]
+            .map(|r| r.map(|x: i64| q(x, 3)))
+            .to_vec();
+        assert_eq!(
+            parity_cos2_pair(&t),
+            Some((BigRational::one(), Some((0, 1))))
+        );
     }
 }
