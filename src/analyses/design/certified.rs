@@ -450,7 +450,7 @@ mod tests {
             (state >> 1) as i64 % 200_000_000_000_000_000 - 100_000_000_000_000_000
         };
         for n in [4usize, 5, 7, 12, 32] {
-            let mut x: Vec<[BigRational; 3]> = (0..n)
+            let x: Vec<[BigRational; 3]> = (0..n)
                 .map(|_| std::array::from_fn(|_| q(next(), 100_000_000_000_000_000)))
                 .collect();
             let (c2, pair) = parity_cos2_pair(&x).unwrap();
