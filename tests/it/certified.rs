@@ -58,6 +58,15 @@ impl Reference {
         }
         g
     }
+    /// adj G of the packed symmetric G, as a full 3 × 3 matrix.
+    fn adj(g: &[Q; 6]) -> [[Q; 3]; 3] {
+        let [a, b, c, d, e, f] = g;
+        [
+            [d * f - e * e, c * e - b * f, b * e - c * d],
+            [c * e - b * f, a * f - c * c, b * c - a * e],
+            [b * e - c * d, b * c - a * e, a * d - b * b],
+        ]
+    }
     /// (tr adj, det).
     fn parts(g: &[Q; 6]) -> (Q, Q) {
         let [a, b, c, d, e, f] = g;
@@ -315,12 +324,7 @@ fn check_m_matrix(
     };
     let all: Vec<usize> = (0..n).collect();
     let g = refr.gram(&all, true);
-    let [a, b, c, d, e, f] = &g;
-    let adj = [
-        [d * f - e * e, c * e - b * f, b * e - c * d],
-        [c * e - b * f, a * f - c * c, b * c - a * e],
-        [b * e - c * d, b * c - a * e, a * d - b * b],
-    ];
+    let adj = Reference::adj(&g);
     let (_, det) = Reference::parts(&g);
     for (j, col) in cols.iter().enumerate() {
         let x = axes[j].map(q);
@@ -364,12 +368,7 @@ fn check_column_index(
     let refr = Reference::new(axes, &vec![1.0; n]);
     let all: Vec<usize> = (0..n).collect();
     let g = refr.gram(&all, false);
-    let [a, b, c, d, e, f] = &g;
-    let adj = [
-        [d * f - e * e, c * e - b * f, b * e - c * d],
-        [c * e - b * f, a * f - c * c, b * c - a * e],
-        [b * e - c * d, b * c - a * e, a * d - b * b],
-    ];
+    let adj = Reference::adj(&g);
     let (_, det) = Reference::parts(&g);
     let qf = |j: usize, k: usize| -> Q {
         (0..3)
@@ -1063,13 +1062,8 @@ fn optimize_value_is_certified_at_the_written_axes() {
     let dot = |a: &[Q; 3], b: &[Q; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
     let l: Vec<Q> = x.iter().map(|a| dot(a, a)).collect();
     let g = r.gram(&(0..n).collect::<Vec<_>>(), false);
-    let [a, b, c, d, e, f] = &g;
-    let adj = [
-        [d * f - e * e, c * e - b * f, b * e - c * d],
-        [c * e - b * f, a * f - c * c, b * c - a * e],
-        [b * e - c * d, b * c - a * e, a * d - b * b],
-    ];
-    let det = a * &adj[0][0] + b * &adj[0][1] + c * &adj[0][2];
+    let adj = Reference::adj(&g);
+    let (_, det) = Reference::parts(&g);
     let kx: Vec<[Q; 3]> = x
         .iter()
         .map(|v| std::array::from_fn(|i| dot(&adj[i], v) / &det))
