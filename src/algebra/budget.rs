@@ -938,10 +938,18 @@ impl WorkMeter {
 /// The size of the entries of a family's H (α-ring elements) and the depth of their
 /// tower: what [`WorkMeter::check_gram_det`] prices a set's determinant from.
 pub fn alpha_poly_matrix_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize) {
+    largest_entry(h, alpha_poly_size)
+}
+
+/// The largest [`Size`] and tower depth over the entries of `m`, each measured by `size`.
+pub fn largest_entry<T: super::Ring>(
+    m: &super::Matrix<T>,
+    size: impl Fn(&T) -> (Size, usize),
+) -> (Size, usize) {
     let (mut z, mut depth) = (Size::default(), 0usize);
-    for i in 0..h.rows() {
-        for j in 0..h.cols() {
-            let (s, l) = alpha_poly_size(h.get(i, j));
+    for i in 0..m.rows() {
+        for j in 0..m.cols() {
+            let (s, l) = size(m.get(i, j));
             z = z.max(s);
             depth = depth.max(l);
         }

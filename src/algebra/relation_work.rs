@@ -9,7 +9,7 @@
 //! [`WorkMeter::check_rank`]: super::budget::WorkMeter::check_rank
 
 use super::alpha::Alpha;
-use super::budget::{alpha_size, alpha_size_op_cost, poly_size, Size};
+use super::budget::{alpha_size, alpha_size_op_cost, largest_entry, poly_size, Size};
 use super::field::Ring;
 use super::matrix::Matrix;
 use super::poly::Poly;
@@ -128,13 +128,5 @@ pub fn rank_model(rows: usize, cols: usize, z: Size, depth: usize) -> f64 {
 
 /// The size and tower depth of the entries of a matrix over the α-field.
 pub fn matrix_size(m: &Matrix<Alpha<Surd>>) -> (Size, usize) {
-    let (mut z, mut depth) = (Size::default(), 0usize);
-    for i in 0..m.rows() {
-        for j in 0..m.cols() {
-            let (s, l) = alpha_size(m.get(i, j));
-            z = z.max(s);
-            depth = depth.max(l);
-        }
-    }
-    (z, depth)
+    largest_entry(m, alpha_size)
 }
