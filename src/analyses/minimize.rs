@@ -80,6 +80,31 @@ pub struct Minimum {
     pub half_tan: Option<Vec<RealAlg>>,
 }
 
+impl Minimum {
+    /// The minimum of an f that does not depend on u: its one value, with f's limits at
+    /// 0⁺ and 1⁻ and its poles in (0, 1) (no minimiser, no critical point; f′ = 0).
+    pub(crate) fn constant(
+        value: RealAlg,
+        at_zero: Limit,
+        at_one: Limit,
+        poles: Vec<RealAlg>,
+    ) -> Self {
+        Minimum {
+            constant: Some(value),
+            minimizers: Vec::new(),
+            min_value: None,
+            critical: Vec::new(),
+            enclosed: Vec::new(),
+            min_enclosure: None,
+            derivative_numerator: Poly::zero(),
+            at_zero,
+            at_one,
+            poles,
+            half_tan: None,
+        }
+    }
+}
+
 fn order_at_zero(p: &Poly<Q>) -> (usize, Q) {
     let k = p.coeffs().iter().position(|c| !c.is_zero()).unwrap_or(0);
     (k, p.coeff(k))
@@ -159,19 +184,12 @@ pub fn minimize_unit_with(
     let dn = derivative_numerator(f);
     if dn.is_zero() {
         let v = f.numer().coeff(0).div(&f.denom().coeff(0))?;
-        return Ok(Minimum {
-            constant: Some(RealAlg::from_rational(&v.0)),
-            minimizers: Vec::new(),
-            min_value: None,
-            critical: Vec::new(),
-            enclosed: Vec::new(),
-            min_enclosure: None,
-            derivative_numerator: Poly::zero(),
+        return Ok(Minimum::constant(
+            RealAlg::from_rational(&v.0),
             at_zero,
             at_one,
             poles,
-            half_tan: None,
-        });
+        ));
     }
     let mut critical = Vec::new();
     let mut pending = Vec::new();

@@ -67,19 +67,12 @@ pub fn minimize_tower(f: &RatFunc<Surd>, tower: &Tower) -> Result<Minimum> {
     let fp = f.derivative();
     if fp.is_zero() {
         let v = n.coeff(0).div(&d.coeff(0))?;
-        return Ok(Minimum {
-            constant: Some(surd_to_real_alg(&v, tower)?),
-            minimizers: Vec::new(),
-            min_value: None,
-            critical: Vec::new(),
-            enclosed: Vec::new(),
-            min_enclosure: None,
-            derivative_numerator: Poly::zero(),
+        return Ok(Minimum::constant(
+            surd_to_real_alg(&v, tower)?,
             at_zero,
             at_one,
             poles,
-            half_tan: None,
-        });
+        ));
     }
     let numerator = fp.numer().squarefree_part();
     let roots = roots_in_unit(&numerator)?;
