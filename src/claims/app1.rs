@@ -57,9 +57,8 @@ fn derived(
                 .parse()
                 .map_err(|e| err(id, e))?;
             let mut acc = Alpha::zero();
-            let sets =
-                crate::analyses::accuracy::all_set_errors(&arr.h, m).map_err(|e| err(id, e))?;
-            for s in &sets {
+            let sets = ctx.set_errors(id, system, m)?;
+            for s in sets.iter() {
                 acc = acc + &s.et2;
             }
             acc.div(&Alpha::from_int(sets.len() as i64))

@@ -7,7 +7,6 @@ use super::support::{angle_in, at, contains, minimizers, paper_number, u_json};
 use super::verdict::{CheckResult, ClaimResult, Method, Verdict};
 use crate::algebra::algebraic::sqrt_text;
 use crate::algebra::{parse_real_alg, RealAlg, Ring, Surd};
-use crate::analyses::accuracy::all_set_errors;
 use crate::analyses::minimize::{alpha_deg, cost_of};
 use crate::array::systems::SKEWED_NAMES;
 use crate::paper::formulas::{IMPROVEMENTS, TABLE3};
@@ -197,9 +196,9 @@ fn axes_differ(ctx: &Ctx) -> CheckResult {
         let u = paper_number(id, t.u)?;
         let (_, s, c) = angle_in(id, &u, &arr.tower)?;
         for m in 0..=arr.n() - 3 {
-            let sets = all_set_errors(&arr.h, m).map_err(|e| err(id, e))?;
+            let sets = ctx.set_errors(id, t.system, m)?;
             let mut acc = [Surd::zero(), Surd::zero(), Surd::zero()];
-            for set in &sets {
+            for set in sets.iter() {
                 for (k, a) in acc.iter_mut().enumerate() {
                     *a = a.clone() + &at(id, &set.ex2[k], &s, &c)?;
                 }

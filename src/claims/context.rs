@@ -1,8 +1,12 @@
-//! What several checkers share, computed once per run: the arrays and
-//! their accuracy reports.
+//! What several checkers share, computed once per run: the arrays, their
+//! accuracy reports, the errors of their failure sets and the reliability reports
+//! of the paper's systems.
 
 use super::verdict::CheckError;
+use crate::algebra::{Alpha, Surd};
+use crate::analyses::accuracy::{all_set_errors, SetErrors};
 use crate::analyses::accuracy_report::{accuracy, AccuracyReport, ByFailures};
+use crate::analyses::reliability::{self, ReliabilityReport};
 use crate::array::{system, SensorArray};
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -13,6 +17,8 @@ use std::rc::Rc;
 pub struct Ctx {
     arrays: RefCell<HashMap<String, Rc<SensorArray>>>,
     reports: RefCell<HashMap<String, Rc<AccuracyReport>>>,
+    set_errors: RefCell<HashMap<(String, usize), Rc<Vec<SetErrors<Alpha<Surd>>>>>>,
+    reliability: RefCell<HashMap<String, Rc<ReliabilityReport>>>,
 }
 
 impl Ctx {
@@ -37,6 +43,37 @@ impl Ctx {
         let a = self.array(id, name)?;
         let r = Rc::new(accuracy(&a).map_err(|e| err(id, e))?);
         self.reports
+            .borrow_mut()
+            .insert(name.to_string(), r.clone());
+        Ok(r)
+    }
+    /// The errors of every set of m failures of a system as functions of α
+    /// ([`all_set_errors`]), built once per run: §5's set dependence, §7's per-axis
+    /// errors and Appendix 1 read the same ones.
+    pub fn set_errors(
+        &self,
+        id: &str,
+        name: &str,
+        m: usize,
+    ) -> Result<Rc<Vec<SetErrors<Alpha<Surd>>>>, CheckError> {
+        let key = (name.to_string(), m);
+        if let Some(s) = self.set_errors.borrow().get(&key) {
+            return Ok(s.clone());
+        }
+        let a = self.array(id, name)?;
+        let s = Rc::new(all_set_errors(&a.h, m).map_err(|e| err(id, e))?);
+        self.set_errors.borrow_mut().insert(key, s.clone());
+        Ok(s)
+    }
+    /// The reliability report of one of the paper's systems ([`reliability::report`]),
+    /// built once per run: Table 1, the abstract, Fig. 13 and the tolerance claims read
+    /// the same ten reports 45 times.
+    pub fn reliability(&self, id: &str, name: &str) -> Result<Rc<ReliabilityReport>, CheckError> {
+        if let Some(r) = self.reliability.borrow().get(name) {
+            return Ok(r.clone());
+        }
+        let r = Rc::new(reliability::report(name).map_err(|e| err(id, e))?);
+        self.reliability
             .borrow_mut()
             .insert(name.to_string(), r.clone());
         Ok(r)

@@ -3,9 +3,9 @@
 use super::context::{err, Ctx};
 use super::registry::Checker;
 use super::support::{angle_in, contains, minimizers, paper_function, paper_number, u_json};
-use super::verdict::{CheckResult, ClaimResult, Method, Verdict};
-use crate::algebra::{AlphaPoly, Matrix, Ring, Surd};
-use crate::analyses::accuracy::all_set_errors;
+use super::verdict::{CheckError, CheckResult, ClaimResult, Method, Verdict};
+use crate::algebra::{Alpha, AlphaPoly, Matrix, Ring, Surd};
+use crate::analyses::accuracy::SetErrors;
 use crate::analyses::minimize::{alpha_deg, cost_of};
 use crate::array::systems::SKEWED_NAMES;
 use crate::paper::formulas::{
@@ -14,6 +14,7 @@ use crate::paper::formulas::{
 };
 use serde_json::json;
 use std::cmp::Ordering;
+use std::rc::Rc;
 
 /// The checkers of this module.
 pub fn checkers() -> Vec<(String, Checker)> {
@@ -315,25 +316,35 @@ fn fail_sets_differ(ctx: &Ctx) -> CheckResult {
     for &name in SKEWED_NAMES {
         arrays.push(ctx.array(id, name)?);
     }
-    set_dependence(id, arrays.iter().map(|a| (a.name.as_str(), &a.h)))
+    set_dependence(
+        id,
+        arrays.iter().map(|a| (a.name.as_str(), &a.h)),
+        &|name, _, m| ctx.set_errors(id, name, m),
+    )
 }
+
+/// The errors of the failure sets of size m of an array (name, H).
+type SetsOf<'s> = dyn Fn(&str, &Matrix<AlphaPoly<Surd>>, usize) -> Result<Rc<Vec<SetErrors<Alpha<Surd>>>>, CheckError>
+    + 's;
 
 /// The rule of `err.fail-sets-differ` over some arrays: for each array and
 /// each m ≥ 1 with three sensors left, whether the E_T² of the C(n, m) sets
 /// (as exact functions of α) are not all one function. `holds` when that is
 /// so in every case, `fails` when in none, `conditional` naming the cases
-/// where every set gives the same E_T.
+/// where every set gives the same E_T. The sets come from `sets_of` (the run's
+/// cache, [`Ctx::set_errors`], for the paper's systems).
 fn set_dependence<'a>(
     id: &str,
     arrays: impl IntoIterator<Item = (&'a str, &'a Matrix<AlphaPoly<Surd>>)>,
+    sets_of: &SetsOf<'_>,
 ) -> CheckResult {
     let mut rows = Vec::new();
     let mut equal_cases = Vec::new();
     for (name, h) in arrays {
         for m in 1..=h.rows().saturating_sub(3) {
-            let sets = all_set_errors(h, m).map_err(|e| err(id, e))?;
+            let sets = sets_of(name, h, m)?;
             let mut distinct: Vec<&crate::algebra::Alpha<Surd>> = Vec::new();
-            for s in &sets {
+            for s in sets.iter() {
                 if !distinct.contains(&&s.et2) {
                     distinct.push(&s.et2);
                 }
@@ -461,12 +472,17 @@ fn select(ctx: &Ctx, s: &Selection) -> CheckResult {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analyses::accuracy::all_set_errors;
     use crate::array::systems::{from_rows, system};
 
     fn verdict_of(arrays: &[&crate::array::SensorArray]) -> Verdict {
-        set_dependence("t", arrays.iter().map(|a| (a.name.as_str(), &a.h)))
-            .expect("decided")
-            .verdict
+        set_dependence(
+            "t",
+            arrays.iter().map(|a| (a.name.as_str(), &a.h)),
+            &|_, h, m| Ok(Rc::new(all_set_errors(h, m).map_err(|e| err("t", e))?)),
+        )
+        .expect("decided")
+        .verdict
     }
 
     /// The rule can give each of its three verdicts: a regular tetrahedron

@@ -28,7 +28,7 @@ pub fn checkers() -> Vec<(String, Checker)> {
     all.extend(
         super::rel::checkers()
             .into_iter()
-            .map(|(id, f)| (id.to_string(), plain(f))),
+            .map(|(id, f)| (id.to_string(), Box::new(f) as Checker)),
     );
     all
 }

@@ -2,10 +2,11 @@
 //! eq (37): each computes its verdict from [`crate::analyses::reliability`]
 //! and [`crate::analyses::blocks`] when it runs.
 
-use super::verdict::{fail_check, CheckResult, ClaimResult, Method, Verdict};
+use super::context::Ctx;
+use super::verdict::{fail_check, CheckError, CheckResult, ClaimResult, Method, Verdict};
 use crate::algebra::{Poly, Result, ToF64, Q};
 use crate::analyses::blocks::{eq27, Block};
-use crate::analyses::reliability::{report, table1_poly, ReliabilityReport};
+use crate::analyses::reliability::{table1_poly, ReliabilityReport};
 use crate::analyses::reliability_poly::factored_text;
 use crate::analyses::reliability_poly::{compare, from_working_sizes, Comparison};
 use crate::array::failure_sets::{binomial, combinations};
@@ -13,8 +14,9 @@ use crate::paper::formulas::{EQ37_COUNTS, TABLE1, TABLE1_COMPARISONS};
 use crate::paper::systems::{self as paper, FailureTolerance};
 use serde_json::{json, Value};
 
-/// A checker: decides one claim when called.
-pub type Checker = fn() -> CheckResult;
+/// A checker: decides one claim when called; the reliability reports of the systems
+/// come from the run's cache ([`Ctx::reliability`]: several claims read the same one).
+pub type Checker = fn(&Ctx) -> CheckResult;
 
 /// Every checker of this module, by ledger id.
 pub fn checkers() -> Vec<(&'static str, Checker)> {
@@ -60,7 +62,7 @@ fn cmp_json(c: &Comparison) -> Value {
 
 // ---- eq (27) ----
 
-fn eq27_claim() -> CheckResult {
+fn eq27_claim(_: &Ctx) -> CheckResult {
     let id = "rel.eq27";
     let mut checked = 0;
     let mut bad = Vec::new();
@@ -100,7 +102,7 @@ fn eq27_claim() -> CheckResult {
 
 // ---- Table 1 ----
 
-fn table1_claim(id: &str, name: &str) -> CheckResult {
+fn table1_claim(ctx: &Ctx, id: &str, name: &str) -> CheckResult {
     let entry = TABLE1
         .iter()
         .find(|e| e.name == name)
@@ -109,7 +111,7 @@ fn table1_claim(id: &str, name: &str) -> CheckResult {
     let mut per_system = Vec::new();
     let (mut wrong, mut excluded, mut model_only) = (Vec::new(), Vec::new(), Vec::new());
     for sys in entry.systems {
-        let r = report(sys).map_err(fail_check(id))?;
+        let r = ctx.reliability(id, sys)?;
         let design = r.polynomial == printed;
         let geo = r.geometric.polynomial == printed;
         if !design {
@@ -216,29 +218,29 @@ fn alpha_list(r: &ReliabilityReport) -> String {
         .join(", ")
 }
 
-fn p1() -> CheckResult {
-    table1_claim("rel.table1.P1", "P1")
+fn p1(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P1", "P1")
 }
-fn p2() -> CheckResult {
-    table1_claim("rel.table1.P2", "P2")
+fn p2(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P2", "P2")
 }
-fn p3() -> CheckResult {
-    table1_claim("rel.table1.P3", "P3")
+fn p3(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P3", "P3")
 }
-fn p4() -> CheckResult {
-    table1_claim("rel.table1.P4", "P4")
+fn p4(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P4", "P4")
 }
-fn p5() -> CheckResult {
-    table1_claim("rel.table1.P5", "P5")
+fn p5(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P5", "P5")
 }
-fn p6() -> CheckResult {
-    table1_claim("rel.table1.P6", "P6")
+fn p6(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P6", "P6")
 }
-fn p7() -> CheckResult {
-    table1_claim("rel.table1.P7", "P7")
+fn p7(ctx: &Ctx) -> CheckResult {
+    table1_claim(ctx, "rel.table1.P7", "P7")
 }
 
-fn table1_cmp() -> CheckResult {
+fn table1_cmp(_: &Ctx) -> CheckResult {
     let id = "rel.table1.cmp";
     let mut ev = Vec::new();
     let mut all = true;
@@ -281,12 +283,18 @@ fn variants(r: &ReliabilityReport) -> Vec<(String, Poly<Q>)> {
 
 /// Compares every variant of `hi` with every variant of `lo`; `strict`
 /// asks for > on (0, 1), else ≥ on [0, 1]. (generic ok, all ok, evidence)
-fn dominates(hi: &str, lo: &str, strict: bool) -> Result<(bool, bool, Value)> {
-    let (rh, rl) = (report(hi)?, report(lo)?);
+fn dominates(
+    ctx: &Ctx,
+    id: &str,
+    hi: &str,
+    lo: &str,
+    strict: bool,
+) -> std::result::Result<(bool, bool, Value), CheckError> {
+    let (rh, rl) = (ctx.reliability(id, hi)?, ctx.reliability(id, lo)?);
     let (mut generic, mut all, mut ev) = (true, true, Vec::new());
     for (i, (wh, ph)) in variants(&rh).iter().enumerate() {
         for (j, (wl, pl)) in variants(&rl).iter().enumerate() {
-            let c = compare(ph, pl)?;
+            let c = compare(ph, pl).map_err(fail_check(id))?;
             let ok = if strict { c.gt_inside() } else { c.ge() };
             all &= ok;
             if i == 0 && j == 0 {
@@ -302,13 +310,14 @@ fn dominates(hi: &str, lo: &str, strict: bool) -> Result<(bool, bool, Value)> {
 }
 
 fn chain(
+    ctx: &Ctx,
     id: &str,
     pairs: &[(&str, &str)],
     strict: bool,
-) -> std::result::Result<(bool, bool, Value), super::verdict::CheckError> {
+) -> std::result::Result<(bool, bool, Value), CheckError> {
     let (mut generic, mut all, mut ev) = (true, true, Vec::new());
     for (hi, lo) in pairs {
-        let (g, a, e) = dominates(hi, lo, strict).map_err(fail_check(id))?;
+        let (g, a, e) = dominates(ctx, id, hi, lo, strict)?;
         generic &= g;
         all &= a;
         ev.push(e);
@@ -324,7 +333,7 @@ fn verdict_of(generic: bool, all: bool) -> Verdict {
     }
 }
 
-fn abstract_claim() -> CheckResult {
+fn abstract_claim(ctx: &Ctx) -> CheckResult {
     let id = "rel.abstract";
     let pairs = [
         ("4S-1", "O4"),
@@ -334,7 +343,7 @@ fn abstract_claim() -> CheckResult {
         ("6S", "O6-1"),
         ("6S", "O6-2"),
     ];
-    let (g, a, ev) = chain(id, &pairs, true)?;
+    let (g, a, ev) = chain(ctx, id, &pairs, true)?;
     done(
         id,
         verdict_of(g, a),
@@ -350,7 +359,7 @@ fn abstract_claim() -> CheckResult {
     )
 }
 
-fn fig13() -> CheckResult {
+fn fig13(ctx: &Ctx) -> CheckResult {
     let id = "rel.fig13";
     let pairs = [
         ("6S", "5S"),
@@ -361,7 +370,7 @@ fn fig13() -> CheckResult {
         ("4S-2", "3S"),
         ("4S-3", "3S"),
     ];
-    let (g, a, ev) = chain(id, &pairs, false)?;
+    let (g, a, ev) = chain(ctx, id, &pairs, false)?;
     done(
         id,
         verdict_of(g, a),
@@ -381,12 +390,12 @@ fn fig13() -> CheckResult {
 
 // ---- tolerance of §3 ----
 
-fn tolerance(id: &str, sys: &str) -> CheckResult {
+fn tolerance(ctx: &Ctx, id: &str, sys: &str) -> CheckResult {
     let info = paper::system(sys).ok_or_else(|| fail_check(id)(format!("no system {sys}")))?;
     let FailureTolerance::AnyUpTo(m) = info.tolerance else {
         return Err(fail_check(id)(format!("{sys} is not a skewed system")));
     };
-    let r = report(sys).map_err(fail_check(id))?;
+    let r = ctx.reliability(id, sys)?;
     let sets: Vec<_> = r
         .geometric
         .sets
@@ -475,28 +484,28 @@ fn tolerance(id: &str, sys: &str) -> CheckResult {
     )
 }
 
-fn tol_4s1() -> CheckResult {
-    tolerance("geom.tolerance.4S-1", "4S-1")
+fn tol_4s1(ctx: &Ctx) -> CheckResult {
+    tolerance(ctx, "geom.tolerance.4S-1", "4S-1")
 }
-fn tol_4s2() -> CheckResult {
-    tolerance("geom.tolerance.4S-2", "4S-2")
+fn tol_4s2(ctx: &Ctx) -> CheckResult {
+    tolerance(ctx, "geom.tolerance.4S-2", "4S-2")
 }
-fn tol_4s3() -> CheckResult {
-    tolerance("geom.tolerance.4S-3", "4S-3")
+fn tol_4s3(ctx: &Ctx) -> CheckResult {
+    tolerance(ctx, "geom.tolerance.4S-3", "4S-3")
 }
-fn tol_5s() -> CheckResult {
-    tolerance("geom.tolerance.5S", "5S")
+fn tol_5s(ctx: &Ctx) -> CheckResult {
+    tolerance(ctx, "geom.tolerance.5S", "5S")
 }
-fn tol_6s() -> CheckResult {
-    tolerance("geom.tolerance.6S", "6S")
+fn tol_6s(ctx: &Ctx) -> CheckResult {
+    tolerance(ctx, "geom.tolerance.6S", "6S")
 }
 
-fn tol_orth() -> CheckResult {
+fn tol_orth(ctx: &Ctx) -> CheckResult {
     let id = "geom.tolerance.orth";
     let mut ev = Vec::new();
     let (mut stricter, mut looser) = (Vec::new(), Vec::new());
     for sys in ["3S", "O4", "O5", "O6-1", "O6-2"] {
-        let r = report(sys).map_err(fail_check(id))?;
+        let r = ctx.reliability(id, sys)?;
         let model = r.block.as_ref().map(|b| b.model.to_string());
         let extra: Vec<String> = r
             .differences
@@ -567,7 +576,7 @@ fn tol_orth() -> CheckResult {
 
 // ---- eq (37) ----
 
-fn eq37() -> CheckResult {
+fn eq37(_: &Ctx) -> CheckResult {
     let id = "tm.eq37";
     let mut ev = Vec::new();
     let mut all = true;

@@ -204,9 +204,16 @@ fn claims_of_this_module() {
     ];
     let got = redimu::claims::rel::checkers();
     assert_eq!(got.len(), expected.len());
+    // One cache for the module, as in a verify run; each claim also decided with a
+    // fresh cache gives the same result (a report read from the cache is the report).
+    let shared = redimu::claims::context::Ctx::new();
     for ((id, f), (eid, verdict)) in got.into_iter().zip(expected) {
         assert_eq!(id, eid);
-        let r = f().unwrap();
+        let r = f(&shared).unwrap();
+        let alone = f(&redimu::claims::context::Ctx::new()).unwrap();
+        assert_eq!(r.verdict, alone.verdict, "{id}");
+        assert_eq!(r.summary, alone.summary, "{id}");
+        assert_eq!(r.evidence, alone.evidence, "{id}");
         assert_eq!(r.id, id);
         assert_eq!(r.verdict.as_str(), verdict, "{id}: {}", r.summary);
         assert_eq!(r.method.as_str(), "exact");
