@@ -12,12 +12,15 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 
+/// The errors of every failure set of one size of an array ([`Ctx::set_errors`]).
+pub type Sets = Rc<Vec<SetErrors<Alpha<Surd>>>>;
+
 /// A cache of exact results for one `verify` run.
 #[derive(Default)]
 pub struct Ctx {
     arrays: RefCell<HashMap<String, Rc<SensorArray>>>,
     reports: RefCell<HashMap<String, Rc<AccuracyReport>>>,
-    set_errors: RefCell<HashMap<(String, usize), Rc<Vec<SetErrors<Alpha<Surd>>>>>>,
+    set_errors: RefCell<HashMap<(String, usize), Sets>>,
     reliability: RefCell<HashMap<String, Rc<ReliabilityReport>>>,
 }
 
@@ -50,12 +53,7 @@ impl Ctx {
     /// The errors of every set of m failures of a system as functions of α
     /// ([`all_set_errors`]), built once per run: §5's set dependence, §7's per-axis
     /// errors and Appendix 1 read the same ones.
-    pub fn set_errors(
-        &self,
-        id: &str,
-        name: &str,
-        m: usize,
-    ) -> Result<Rc<Vec<SetErrors<Alpha<Surd>>>>, CheckError> {
+    pub fn set_errors(&self, id: &str, name: &str, m: usize) -> Result<Sets, CheckError> {
         let key = (name.to_string(), m);
         if let Some(s) = self.set_errors.borrow().get(&key) {
             return Ok(s.clone());

@@ -1,11 +1,10 @@
 //! §6: the closed forms (57)–(63), Table 3, and what §6 says of E_R.
 
-use super::context::{err, Ctx};
+use super::context::{err, Ctx, Sets};
 use super::registry::Checker;
 use super::support::{angle_in, contains, minimizers, paper_function, paper_number, u_json};
 use super::verdict::{CheckError, CheckResult, ClaimResult, Method, Verdict};
-use crate::algebra::{Alpha, AlphaPoly, Matrix, Ring, Surd};
-use crate::analyses::accuracy::SetErrors;
+use crate::algebra::{AlphaPoly, Matrix, Ring, Surd};
 use crate::analyses::minimize::{alpha_deg, cost_of};
 use crate::array::systems::SKEWED_NAMES;
 use crate::paper::formulas::{
@@ -14,7 +13,6 @@ use crate::paper::formulas::{
 };
 use serde_json::json;
 use std::cmp::Ordering;
-use std::rc::Rc;
 
 /// The checkers of this module.
 pub fn checkers() -> Vec<(String, Checker)> {
@@ -324,8 +322,7 @@ fn fail_sets_differ(ctx: &Ctx) -> CheckResult {
 }
 
 /// The errors of the failure sets of size m of an array (name, H).
-type SetsOf<'s> = dyn Fn(&str, &Matrix<AlphaPoly<Surd>>, usize) -> Result<Rc<Vec<SetErrors<Alpha<Surd>>>>, CheckError>
-    + 's;
+type SetsOf<'s> = dyn Fn(&str, &Matrix<AlphaPoly<Surd>>, usize) -> Result<Sets, CheckError> + 's;
 
 /// The rule of `err.fail-sets-differ` over some arrays: for each array and
 /// each m ≥ 1 with three sensors left, whether the E_T² of the C(n, m) sets
@@ -474,6 +471,7 @@ mod tests {
     use super::*;
     use crate::analyses::accuracy::all_set_errors;
     use crate::array::systems::{from_rows, system};
+    use std::rc::Rc;
 
     fn verdict_of(arrays: &[&crate::array::SensorArray]) -> Verdict {
         set_dependence(
