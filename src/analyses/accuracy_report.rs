@@ -81,6 +81,48 @@ pub struct ByFailures {
     pub singular: Vec<SingularAngle>,
     /// The float cross-check.
     pub float: Option<FloatCheck>,
+    /// Why the closed form of E_R(n,m)² was not formed (past the work budget of exact
+    /// analysis, [`Er2Skipped`]): then every exact field above is empty and the float
+    /// figures stand alone.
+    pub er2_skipped: Option<Er2Skipped>,
+}
+
+/// Why the closed form of one E_R(n,m)² was not formed.
+///
+/// The sum E_R(n,m)² = (1/C(n,m)) Σ_S tr adj G_S / det G_S is charged to the work meter
+/// before it is formed ([`WorkMeter::charge`], [`WorkMeter::charge_alpha`],
+/// [`WorkMeter::check_alpha_sum`]); a charge past the budget skips that m, and its
+/// charges are given back, so the other m are metered on what was really done. Every
+/// larger m' with C(n,m') ≥ C(n,m) is then skipped without any work (`after` = m): its
+/// sum has at least as many terms over the same tower, decided from the count alone
+/// (a rule, not a proof that its sum is as large); the larger m' with fewer sets are
+/// tried under the meter.
+#[derive(Clone, Debug)]
+pub struct Er2Skipped {
+    /// The refusal of the meter (the skipped m's own), or the rule that skipped it.
+    pub why: String,
+    /// The m whose refusal this m followed, by the rule above; `None` for its own.
+    pub after: Option<usize>,
+}
+
+impl ByFailures {
+    /// The row of an m whose closed form is not formed.
+    fn skipped(m: usize, sets: u128, why: Er2Skipped) -> ByFailures {
+        ByFailures {
+            m,
+            sets,
+            er2: None,
+            er2_tower: None,
+            never_spanning: Vec::new(),
+            minimum: None,
+            minimum_skipped: None,
+            min_er: None,
+            min_er_enclosure: None,
+            singular: Vec::new(),
+            float: None,
+            er2_skipped: Some(why),
+        }
+    }
 }
 
 /// What kind of [`TowerForm`] an E_R² is.
@@ -230,6 +272,16 @@ pub struct AccuracyReport {
     pub by_failures: Vec<ByFailures>,
 }
 
+impl AccuracyReport {
+    /// How many m have no closed form ([`ByFailures::er2_skipped`]).
+    pub fn er2_skipped_count(&self) -> usize {
+        self.by_failures
+            .iter()
+            .filter(|b| b.er2_skipped.is_some())
+            .count()
+    }
+}
+
 /// Least relative tolerance of the float cross-check; where the SVD route's own bound
 /// (κ-scaled, [`numeric::failures::svd_rel_error`]) is wider, that bound is the tolerance.
 pub const FLOAT_TOLERANCE: f64 = 1e-12;
@@ -279,16 +331,32 @@ pub fn accuracy_metered(
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
     let fixed = ExactSweep::new(arr, w.map(|w| w.gram));
+    // The first m whose closed form was past the budget, and its number of sets.
+    let mut refused: Option<(usize, u128)> = None;
     for m in 0..=n.saturating_sub(3) {
-        by_failures.push(by_failures_of(
-            arr,
-            m,
-            parametric,
-            w,
-            with_float,
-            fixed.as_ref(),
-            meter,
-        )?);
+        let sets = binomial(n, m);
+        if let Some((m0, sets0)) = refused.filter(|&(_, s0)| sets >= s0) {
+            by_failures.push(ByFailures::skipped(
+                m,
+                sets,
+                Er2Skipped {
+                    why: format!(
+                        "not attempted: its sum has {sets} failure sets, at least the {sets0} of \
+                         m = {m0} over the same tower, whose closed form was past the budget"
+                    ),
+                    after: Some(m0),
+                },
+            ));
+            continue;
+        }
+        // A skipped m gives its charges back (`before`): it did not form its sum.
+        let before = meter.clone();
+        let row = by_failures_of(arr, m, parametric, w, with_float, fixed.as_ref(), meter)?;
+        if row.er2_skipped.is_some() {
+            *meter = before;
+            refused.get_or_insert((m, sets));
+        }
+        by_failures.push(row);
     }
     Ok(AccuracyReport {
         system: arr.name.clone(),
@@ -408,16 +476,26 @@ fn by_failures_of(
         // A fixed array: numbers of the tower, G_S downdated exactly.
         Some(sw) => {
             let mut by_det = SumsByDenominator::new(sw);
-            sw.for_each(m, &mut |failed, g| {
+            let swept = sw.for_each(m, &mut |failed, g| {
                 let (det, tr) = sw.det_adj_trace(g);
                 if sw.basis().is_zero(&det) {
                     never.push(failed.to_vec());
                     return Ok(());
                 }
+                // E_R is undefined once a set never spans: its sum is not needed.
+                if !never.is_empty() {
+                    return Ok(());
+                }
                 by_det.add(det, tr, meter)
-            })
-            .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-            Alpha::scalar(RatFunc::constant(by_det.total()?))
+            });
+            if let Err(why) = swept {
+                return Ok(ByFailures::skipped(m, k, Er2Skipped { why, after: None }));
+            }
+            if never.is_empty() {
+                Alpha::scalar(RatFunc::constant(by_det.total()?))
+            } else {
+                Alpha::zero()
+            }
         }
         None => {
             // Equal determinants (a symmetric array has many) share their singular
@@ -447,9 +525,9 @@ fn by_failures_of(
                     never.push(failed);
                     continue;
                 }
-                meter
-                    .charge_alpha(&det)
-                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+                if let Err(why) = meter.charge_alpha(&det) {
+                    return Ok(ByFailures::skipped(m, k, Er2Skipped { why, after: None }));
+                }
                 // A hash key: equal elements have equal f64 images at one angle.
                 let bucket = by_image
                     .entry(det.eval_alpha_f64(0.7).to_bits())
@@ -476,7 +554,8 @@ fn by_failures_of(
             // (RatFunc::sum: one gcd per small denominator, one reduction).
             let mut parts: [Vec<RatFunc<Surd>>; 4] = Default::default();
             let modp = TowerModP::new(&arr.tower);
-            for (det, tr, _) in groups {
+            // E_R is undefined once a set never spans: no sum to form.
+            for (det, tr, _) in groups.into_iter().filter(|_| never.is_empty()) {
                 for (k, p) in alpha_quotient(&tr, &det, modp.as_ref())?
                     .into_iter()
                     .enumerate()
@@ -490,10 +569,11 @@ fn by_failures_of(
                 |f: &Poly<Surd>, g: &Poly<Surd>| modp.as_ref().is_some_and(|m| m.coprime(f, g));
             // Charged before it is formed: over a deep tower it is the slow step.
             for terms in &parts {
-                meter
-                    .check_alpha_sum(terms)
-                    .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+                if let Err(why) = meter.check_alpha_sum(terms) {
+                    return Ok(ByFailures::skipped(m, k, Er2Skipped { why, after: None }));
+                }
             }
+
             let [a0, a1, a2, a3] = parts.map(|terms| {
                 RatFunc::sum_coprime_with(
                     terms,
@@ -630,6 +710,7 @@ fn by_failures_of(
         min_er_enclosure,
         singular,
         float,
+        er2_skipped: None,
     })
 }
 
@@ -660,7 +741,7 @@ fn alpha_quotient(
 }
 
 /// The rows of H that do not depend on α, by index, as tower numbers.
-fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
+pub(crate) fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
     (0..arr.n())
         .filter_map(|i| {
             let e = |j: usize| {
@@ -680,7 +761,7 @@ fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
 /// every weight wⱼ > 0 and every term ≥ 0 for real α) is at least the term of that
 /// triple, a positive constant, so G_S has rank 3 at every angle and its determinant
 /// no zero in (0°, 90°) to seek.
-fn fixed_triple_spans(rows: &[(usize, [Surd; 3])], failed: &[usize]) -> bool {
+pub(crate) fn fixed_triple_spans(rows: &[(usize, [Surd; 3])], failed: &[usize]) -> bool {
     let kept: Vec<&[Surd; 3]> = rows
         .iter()
         .filter(|(i, _)| !failed.contains(i))

@@ -68,6 +68,10 @@ pub struct Row {
     /// A sampled E_R against the exact one: the distance |E_R(sampled) − E_R(exact)|
     /// beyond its arithmetic bound, over the standard error (0 within the bound).
     pub exact_z: Option<f64>,
+    /// Why the exact E_R(n,m)² was not formed (past the work budget of exact analysis;
+    /// [`super::accuracy_report::ByFailures::er2_skipped`]): the row's figures are the
+    /// certified floats alone.
+    pub er2_skipped: Option<super::accuracy_report::Er2Skipped>,
 }
 
 impl Row {
@@ -377,9 +381,11 @@ pub fn analyze_with(
             worst_et2: None,
             er2_at: None,
             exact_z: None,
+            er2_skipped: None,
         };
         if let (Some(acc), Some(e)) = (&accuracy, &arr.exact) {
             let b = &acc.by_failures[m];
+            row.er2_skipped = b.er2_skipped.clone();
             row.er2 = match (&b.er2, &b.er2_tower) {
                 (Some(f), _) => Some(f.fmt_var("u")),
                 (None, Some(t)) => Some(t.text.clone()),

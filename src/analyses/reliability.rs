@@ -18,6 +18,7 @@
 //! IMUs) the routes differ, and both are reported with the failure sets on
 //! which they disagree.
 
+use super::accuracy_report::{fixed_triple_spans, rows_without_alpha};
 use super::blocks::{paper_model, Block};
 use super::exact_sweep::ExactSweep;
 use super::reliability_poly::{factor, from_working_sizes, mttf, Factored};
@@ -104,7 +105,9 @@ const ANALYSIS: &str = "the exact reliability (rank of every set of kept sensors
 /// The geometric route, charged to `meter` before its work: a fixed array's sweep
 /// over Σ_{m ≤ n−3} C(n, m) sets ([`WorkMeter::check_sweep`]); otherwise (a family)
 /// each set's det G_S before it is formed ([`WorkMeter::check_gram_det`]) and the angles
-/// of each spanning set ([`WorkMeter::check_angles`]); past the budget, exit 2.
+/// of each spanning set ([`WorkMeter::check_angles`]) but one holding three independent
+/// α-free rows, which spans at every angle ([`fixed_triple_spans`]); past the budget,
+/// exit 2.
 pub fn geometric_metered(
     arr: &SensorArray,
     meter: &mut WorkMeter,
@@ -125,6 +128,8 @@ pub fn geometric_metered(
     // The sizes a family's (or an unswept array's) det G_S is charged from, before it
     // is formed (`WorkMeter::check_gram_det`).
     let entries = alpha_poly_matrix_size(&arr.h);
+    // The rows free of α: a kept set holding three independent ones spans at every angle.
+    let fixed_rows = rows_without_alpha(arr);
     for m in 0..=n.saturating_sub(3) {
         let mut dets = Vec::new();
         match &fixed {
@@ -153,17 +158,18 @@ pub fn geometric_metered(
         for (failed, gram_det) in dets {
             let kept = survivors(n, &failed);
             let spans = !gram_det.is_zero();
-            let singular_u = if spans && arr.is_parametric() {
-                meter
-                    .check_angles(&gram_det)
-                    .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
-                singular_angles(&gram_det).unwrap_or_else(|why| {
-                    unsupported.push(format!("kept {}: {why}", names(arr, &kept)));
+            let singular_u =
+                if spans && arr.is_parametric() && !fixed_triple_spans(&fixed_rows, &failed) {
+                    meter
+                        .check_angles(&gram_det)
+                        .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
+                    singular_angles(&gram_det).unwrap_or_else(|why| {
+                        unsupported.push(format!("kept {}: {why}", names(arr, &kept)));
+                        vec![]
+                    })
+                } else {
                     vec![]
-                })
-            } else {
-                vec![]
-            };
+                };
             sets.push(SetRank {
                 kept,
                 failed,

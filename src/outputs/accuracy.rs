@@ -4,7 +4,7 @@ use super::exact_text::dec;
 use crate::algebra::algebraic::sqrt_text;
 use crate::algebra::RealAlg;
 use crate::algebra::{Surd, ToF64};
-use crate::analyses::accuracy_report::{AccuracyReport, ByFailures, TowerKind};
+use crate::analyses::accuracy_report::{AccuracyReport, ByFailures, Er2Skipped, TowerKind};
 use crate::analyses::at_angle::{er2_at, near_exception, sqrt_f64, At};
 use crate::analyses::minimize::{alpha_deg_bounded, alpha_deg_enclosure, Limit};
 use crate::numeric::certify::fmt_enclosed;
@@ -144,6 +144,37 @@ pub fn common_digits(lo: &str, hi: &str) -> String {
         .collect()
 }
 
+/// The closed forms not formed, once per run of m: (the run's first m, its line). A run
+/// is an m whose own charge was refused and the m skipped after it
+/// ([`Er2Skipped::after`]); `n` is the number of sensors.
+pub fn er2_skipped_lines<'a>(
+    n: usize,
+    rows: impl IntoIterator<Item = (usize, &'a Er2Skipped)>,
+) -> Vec<(usize, String)> {
+    let mut runs: Vec<(usize, usize, &str)> = Vec::new();
+    for (m, s) in rows {
+        match (s.after, runs.last_mut()) {
+            (Some(m0), Some(run)) if run.0 == m0 && run.1 + 1 == m => run.1 = m,
+            _ => runs.push((m, m, s.why.as_str())),
+        }
+    }
+    runs.into_iter()
+        .map(|(a, b, why)| {
+            let more = match b - a {
+                0 => String::new(),
+                1 => format!(
+                    "; nor that of m = {b}, not attempted (as many failure sets or more, same tower)"
+                ),
+                _ => format!(
+                    "; nor those of m = {} … {b}, not attempted (as many failure sets or more, same tower)",
+                    a + 1
+                ),
+            };
+            (a, format!("E_R({n},{a})²: closed form not formed: {why}{more}"))
+        })
+        .collect()
+}
+
 /// The JSON document of the contract.
 pub fn json(r: &AccuracyReport) -> Value {
     let rows: Vec<Value> = r
@@ -213,6 +244,9 @@ pub fn json(r: &AccuracyReport) -> Value {
             if let Some(why) = &b.minimum_skipped {
                 row["minimizers_not_computed"] = json!(why);
             }
+            if let Some(s) = &b.er2_skipped {
+                row["er2_skipped"] = json!(s.why);
+            }
             if let Some(e) = &b.min_er_enclosure {
                 // The minimisers are exact; min E_R is enclosed (outward decimals, and
                 // the exact rational ends of E_R² where they come from the minimiser).
@@ -230,6 +264,7 @@ pub fn json(r: &AccuracyReport) -> Value {
         "sensors": r.sensors,
         "parametric": r.parametric,
         "by_failures": rows,
+        "er2_skipped_count": r.er2_skipped_count(),
     })
 }
 
@@ -250,6 +285,12 @@ pub fn human(r: &AccuracyReport) -> String {
             "a fixed array (no angle α)"
         }
     );
+    let skipped = er2_skipped_lines(
+        n,
+        r.by_failures
+            .iter()
+            .filter_map(|b| Some((b.m, b.er2_skipped.as_ref()?))),
+    );
     for b in &r.by_failures {
         let _ = writeln!(
             out,
@@ -257,6 +298,12 @@ pub fn human(r: &AccuracyReport) -> String {
             b.m,
             count(b.sets, "failure set", "failure sets")
         );
+        if b.er2_skipped.is_some() {
+            for (_, line) in skipped.iter().filter(|(m, _)| *m == b.m) {
+                let _ = writeln!(out, "  {line}");
+            }
+            continue;
+        }
         match (&b.er2, &b.er2_tower) {
             (None, Some(t)) => {
                 let _ = writeln!(out, "  E_R({n},{})²  = {}", b.m, t.text);
@@ -372,6 +419,11 @@ pub fn at_angle_human(r: &AccuracyReport, at: &At) -> String {
     for (b, v) in r.by_failures.iter().zip(er2_at(r, at)) {
         let _ = match v {
             Some(x) => writeln!(out, "  m = {}: {}", b.m, at_value(&x, at)),
+            None if b.er2_skipped.is_some() => writeln!(
+                out,
+                "  m = {}: E_R({n},{}) not computed here (its closed form was not formed)",
+                b.m, b.m
+            ),
             None => writeln!(
                 out,
                 "  m = {}: E_R({n},{}) undefined here (a failure set loses rank)",

@@ -59,6 +59,7 @@ pub fn json(r: &AnalyzeReport) -> Value {
                 "er_at_f64": b.er2_at.as_ref().map(|x| x.to_f64().sqrt()),
                 "singular_count": b.sweep.singular_count,
                 "singular_sets": b.sweep.singular.iter().map(|s| names(r, s)).collect::<Vec<_>>(),
+                "er2_skipped": b.er2_skipped.as_ref().map(|s| &s.why),
             })
         })
         .collect();
@@ -115,6 +116,7 @@ pub fn json(r: &AnalyzeReport) -> Value {
             "bounds": "er_bound, worst_et_bound, ex_rms_bound and ex_worst_bound are rigorous absolute error bounds of er_f64, worst_et_f64, ex_rms_f64 and ex_worst_f64 against exact arithmetic on the input (docs/numeric.md); a sampled row (exhaustive false) is an estimate with er_standard_error and er_ci95 (its ex_rms_f64 too, over the sets drawn); m_matrix_bound bounds each entry of m_matrix and parity.column_index.max_abs_cos_bound the column index likewise (null: not certified)",
         },
         "by_failures": rows,
+        "er2_skipped_count": r.rows.iter().filter(|b| b.er2_skipped.is_some()).count(),
         "reliability": reliability,
         "parity": parity,
         "accuracy": r.accuracy.as_ref().map(super::accuracy::json),
@@ -560,6 +562,17 @@ pub fn human(r: &AnalyzeReport) -> String {
          equality iff G_S is a multiple of I; 9/tr G_S = 9/(n − m) for unit σ); \
          efficiency = bound/E_R; E_x1…E_x3 = √(G_S⁻¹)ᵢᵢ, the error of each body axis"
     );
+    // The closed forms not formed, once per run of m, with the angle of the float rows.
+    let skipped = super::accuracy::er2_skipped_lines(
+        a.n(),
+        r.rows
+            .iter()
+            .filter_map(|b| Some((b.m, b.er2_skipped.as_ref()?))),
+    );
+    let floats = match r.alpha_deg {
+        Some(d) => format!("the figures at α = {d:.6}°"),
+        None => "the figures".to_string(),
+    };
     for b in &r.rows {
         let _ = writeln!(
             s,
@@ -574,6 +587,9 @@ pub fn human(r: &AnalyzeReport) -> String {
         );
         if let Some(e) = &b.er2 {
             let _ = writeln!(s, "  E_R² = {e}");
+        }
+        for (_, line) in skipped.iter().filter(|(m, _)| *m == b.m) {
+            let _ = writeln!(s, "  {line}; {floats} below are certified floats");
         }
         if let Some(at) = &r.options.at {
             match &b.er2_at {

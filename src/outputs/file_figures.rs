@@ -152,12 +152,25 @@ pub fn figures(
             let acc = exact_accuracy(arr)?.ok_or_else(|| {
                 Error::Inconsistency(format!("{}: exact array without accuracy", arr.name))
             })?;
-            let mut c = er_chart(&acc, 0, &arr.name)?;
-            c.title = format!("E_R curves of {}", arr.name);
-            out.figures.push(Figure {
-                file: format!("{stem}_er.svg"),
-                svg: render(&c)?,
-            });
+            // A closed form not formed has no curve: the figure says which are missing.
+            let missing = super::accuracy::er2_skipped_lines(
+                arr.n(),
+                acc.by_failures
+                    .iter()
+                    .filter_map(|b| Some((b.m, b.er2_skipped.as_ref()?))),
+            );
+            if acc.er2_skipped_count() < acc.by_failures.len() {
+                let mut c = er_chart(&acc, 0, &arr.name)?;
+                c.title = format!("E_R curves of {}", arr.name);
+                out.figures.push(Figure {
+                    file: format!("{stem}_er.svg"),
+                    svg: render(&c)?,
+                });
+            }
+            for (_, line) in missing {
+                out.skipped
+                    .push(format!("{stem}_er.svg: no curve for {line}"));
+            }
         }
         (Some(_), false) => out
             .skipped

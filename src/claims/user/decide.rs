@@ -135,6 +135,25 @@ impl<'a> Decider<'a> {
         Ok(r)
     }
 
+    /// Refuses claim `id` (exit 2, with the reason) when it needs the closed form of
+    /// E_R(n,m)² of array `i` and that was not formed (past the work budget of exact
+    /// analysis): a claim is never decided without it.
+    pub fn need_er2(&self, id: &str, i: usize, m: usize) -> Result<()> {
+        let r = self.report(i)?;
+        match r.by_failures.get(m).and_then(|b| b.er2_skipped.as_ref()) {
+            Some(s) => Err(self.bad(
+                id,
+                format!(
+                    "array '{}': E_R({},{m})²: closed form not formed, so the claim cannot be decided: {}",
+                    self.file.arrays[i].id,
+                    r.sensors.len(),
+                    s.why
+                ),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// Decides a claim: one outcome per array, combined.
     pub fn decide(&self, c: &ClaimSpec) -> Result<ClaimResult> {
         let o = self.outcome(c)?;
@@ -372,6 +391,12 @@ impl<'a> Decider<'a> {
                 json!({"quantity": what, "value": lhs.to_string(), "value_f64": crate::algebra::ToF64::to_f64(&lhs), "claimed": format!("{} {value}", op.as_str()), "sign_of_difference": sign, "at": at_text(spec)}),
             ));
         }
+        if let Quantity::Er2(m) = q {
+            self.need_er2(&c.id, i, *m)?;
+        }
+        if let Place::Minimiser(m) = place {
+            self.need_er2(&c.id, i, *m)?;
+        }
         let lhs = match self.family_value(&c.id, i, q)? {
             Ok(f) => f,
             Err(e) => return Ok(undefined(e)),
@@ -485,12 +510,13 @@ impl<'a> Decider<'a> {
 
     fn minimisers(
         &self,
-        _c: &ClaimSpec,
+        c: &ClaimSpec,
         i: usize,
         m: usize,
         count: Option<usize>,
         u: Option<&[RealAlg]>,
     ) -> Result<Outcome> {
+        self.need_er2(&c.id, i, m)?;
         let a = &self.file.arrays[i].array;
         let r = self.report(i)?;
         let b = &r.by_failures[m];

@@ -84,6 +84,7 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
             Lemma::TraceBound => {
                 let nine_n = Surd::frac(9, n as i64);
                 if a.is_parametric() {
+                    d.need_er2(&c.id, i, 0)?;
                     let f = d.report(i)?.by_failures[0]
                         .er2
                         .clone()
