@@ -17,11 +17,18 @@
 //! ([`WorkMeter::check_alpha_sum`], its four parts together) and each minimiser over
 //! the tower ([`WorkMeter::check_tower_minimizer`]): the units charged and the CPU
 //! time of the step.
+//! `-- --angles SECS FILE…` seeks, for each set of kept sensors of each family file that
+//! spans and holds no three independent α-free rows (as the exact reliability does), the
+//! angles where it loses rank ([`quadrant_zeros`]) and prints one row per set: the sizes
+//! of its det (degree, bits, tower depth), the CPU time of the search and
+//! [`WorkMeter::check_angles`]'s charge (the smallest sets first); a file stops after SECS of CPU time (a set that
+//! runs longer is stopped from outside: its charge is printed before it starts).
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
-use redimu::algebra::budget::{surd_op_cost, WorkMeter};
-use redimu::algebra::{linear, Matrix, Surd};
+use redimu::algebra::alpha_zeros::quadrant_zeros;
+use redimu::algebra::budget::{alpha_poly_size, angles_size, surd_op_cost, WorkMeter};
+use redimu::algebra::{linear, Matrix, Ring, Surd};
 use redimu::analyses::exact_sweep::ExactSweep;
 use redimu::analyses::fdi_ranks::{fdi_by_ranks, rank_sets};
 use redimu::array::failure_sets::binomial_u64;
@@ -315,6 +322,58 @@ fn claims(paths: &[String]) {
     }
 }
 
+/// The angles of every spanning set of each family of `paths` that needs them, one row
+/// per set, each file stopped after `secs` of CPU time.
+fn angles_grid(secs: f64, paths: &[String]) {
+    use redimu::analyses::accuracy_report::{fixed_triple_spans, rows_without_alpha};
+    use redimu::array::failure_sets::{combinations, survivors};
+    use std::io::Write;
+    for p in paths {
+        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
+        let Some(e) = arr.exact.as_ref().filter(|_| arr.parametric) else {
+            println!("| {p} | not an exact family | | | |");
+            continue;
+        };
+        let (a, n) = (&e.array, arr.n());
+        let fixed_rows = rows_without_alpha(a);
+        let started = cpu();
+        // The smallest sets first: the cheapest searches.
+        'file: for k in (0..=n.saturating_sub(3)).rev() {
+            for failed in combinations(n, k) {
+                if cpu() - started > secs {
+                    println!("| {p} | (stopped after {secs} s) | | | |");
+                    break 'file;
+                }
+                let det = a.h.select_rows(&survivors(n, &failed)).gram().det();
+                if det.is_zero() || fixed_triple_spans(&fixed_rows, &failed) {
+                    continue;
+                }
+                let (z, depth) = alpha_poly_size(&det);
+                let (conj, zn, _) = angles_size(&det);
+                let mut m = WorkMeter::unlimited();
+                let _ = m.check_angles(&det);
+                let what = format!(
+                    "angles, failed {failed:?} (det degree {}, {} bits, depth {depth}; k = {conj}, \
+                     D_N = {}, B = {})",
+                    z.degree, z.bits, zn.degree, zn.bits
+                );
+                // Seen before the search starts, should it be stopped from outside.
+                eprintln!("{p}: {what}: {:.1} units charged", m.set_work_units());
+                let _ = std::io::stderr().flush();
+                let t = cpu();
+                let found = quadrant_zeros(&det).map(|z| z.len());
+                let spent = cpu() - t;
+                let how = match found {
+                    Ok(z) => format!("{what}, {z} zero(s)"),
+                    Err(_) => format!("{what}, undecided"),
+                };
+                row(p, &how, spent, &m);
+                let _ = std::io::stdout().flush();
+            }
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     println!("| input | analysis | CPU time (s) | charged (work units) | charged / ms |");
@@ -324,6 +383,9 @@ fn main() {
         Some("--claims") => claims(&args[1..]),
         Some("--fdi") if args.len() > 2 => fdi_grid(args[1].parse().expect("K"), &args[2..]),
         Some("--report") => report_grid(&args[1..]),
+        Some("--angles") if args.len() > 2 => {
+            angles_grid(args[1].parse().expect("SECS"), &args[2..])
+        }
         _ => files(&args),
     }
 }

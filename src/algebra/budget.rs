@@ -638,6 +638,56 @@ pub const SWEEP_SET_WORDS_PER_UNIT: f64 = 300.0;
 /// unit of 1 ms charge at or above it.
 pub const FDI_OPS_PER_UNIT: f64 = 300.0;
 
+/// The power of D and the divisor of [`WorkMeter::check_angles`]'s model
+/// ([`angles_model`]) for k = 1, 2 and 4 conjugates: fitted in `docs/robustness.md` ("The
+/// angles where a set loses rank"), the least divisor over the sets measured, so that the
+/// charge is at or above the CPU time of every one (the time grew about as D² for k = 1,
+/// D⁴ for k = 2 and D⁶ or more for k = 4, D = 2^depth).
+pub const ANGLES_FIT: [(u32, i32, f64); 3] = [(1, 2, 1.2e4), (2, 4, 1.9e6), (4, 6, 5.5e5)];
+
+/// The polynomial whose roots in (0, 1) [`crate::algebra::alpha_zeros::quadrant_zeros`]
+/// seeks for a nonzero α-ring element `det` whose parts have degree d and b-bit
+/// coefficients, by its size, without forming it: (k, its degree and bits, the tower
+/// depth), k the number of distinct conjugates x(±s, ±c): k = 1 for a function of u alone
+/// (det itself: degree d, b bits); k = 2 when det is fixed by (s, c) → (−s, −c) (parts in
+/// 1 and sc only, as every Gram determinant of rows that change sign with (s, c)): the
+/// norm is the square of x·x(c → −c), whose square-free part has degree 2(d + 1) and about
+/// 2b + 8 bits; otherwise k = 4, the norm of degree 4(d + 1) and about 4b + 8 bits.
+pub fn angles_size(det: &AlphaPoly<Surd>) -> (u32, Size, usize) {
+    let (z, depth) = alpha_poly_size(det);
+    let p = det.parts();
+    let k: u32 = if det.is_even() {
+        1
+    } else if p[1].is_zero() && p[2].is_zero() {
+        2
+    } else {
+        4
+    };
+    let size = if k == 1 {
+        z
+    } else {
+        Size {
+            degree: (k as usize).saturating_mul(z.degree.saturating_add(1)),
+            bits: u64::from(k).saturating_mul(z.bits).saturating_add(8),
+        }
+    };
+    (k, size, depth)
+}
+
+/// [`WorkMeter::check_angles`]'s units for the polynomial of [`angles_size`]:
+/// 0.2 + D^e·B²·D_N³ / c for degree D_N and B bits over a tower of degree D = 2^depth,
+/// (e, c) of [`ANGLES_FIT`] for its k.
+pub fn angles_model(k: u32, z: Size, depth: usize) -> f64 {
+    let (_, e, c) = ANGLES_FIT
+        .iter()
+        .copied()
+        .find(|f| f.0 == k)
+        .unwrap_or(ANGLES_FIT[2]);
+    let d = f64::from(1u32 << depth.min(16));
+    let (dn, b) = (z.degree as f64, z.bits as f64);
+    0.2 + d.powi(e) * b * b * dn * dn * dn / c
+}
+
 /// Coordinate operations per work unit of the parity analysis at an exact angle
 /// ([`WorkMeter::check_parity_at`]; measured in `docs/robustness.md`).
 pub const PARITY_OPS_PER_UNIT: f64 = 700.0;
@@ -776,24 +826,19 @@ impl WorkMeter {
     }
 
     /// Charges the exact angles at which one set of a family loses rank
-    /// ([`crate::algebra::alpha_zeros::quadrant_zeros`]: the real roots in (0, 1) of
-    /// the norm N(x) = ∏ x(±s, ±c), degree 4(d + 1) and about 4b + 8 bits for parts of
-    /// degree d with b-bit coefficients, over a tower of degree D), before they are
-    /// sought: 0.2 + D²·B²·D_N³ / 1.2·10⁸ units (the det and rank of the set, about
-    /// 0.2 ms, and the root search, fitted in `docs/robustness.md`).
+    /// ([`crate::algebra::alpha_zeros::quadrant_zeros`]: the real roots in (0, 1) of the
+    /// polynomial of [`angles_size`], degree D_N with B-bit coefficients over a tower of
+    /// degree D = 2^L, with k distinct conjugates), before they are sought:
+    /// 0.2 + D^e·B²·D_N³ / c units, e and c fitted for each k ([`ANGLES_FIT`]: D², D⁴, D⁶;
+    /// the root search is the square-free part over the tower, its norm down to Q of
+    /// degree D·D_N and the roots of both, and grew with D far faster than the old D²).
     pub fn check_angles(&mut self, det: &AlphaPoly<Surd>) -> std::result::Result<(), String> {
-        let (mut z, mut depth) = (Size::default(), 0usize);
-        for p in det.parts() {
-            z = z.max(poly_size(p));
-            depth = depth.max(p.coeffs().iter().map(Surd::depth).max().unwrap_or(0));
-        }
-        let dn = 4.0 * (z.degree as f64 + 1.0);
-        let bn = 4.0 * z.bits as f64 + 8.0;
-        let t = f64::from(1u32 << depth.min(16));
+        let (k, z, depth) = angles_size(det);
         self.add_sets(
-            0.2 + t * t * bn * bn * dn * dn * dn / 1.2e8,
+            angles_model(k, z, depth),
             format!(
-                "the angles where a set of kept sensors loses rank (det of degree {} with {}-bit coefficients)",
+                "the angles where a set of kept sensors loses rank (a polynomial of degree {} \
+                 with {}-bit coefficients over {depth} level(s) of square roots)",
                 z.degree, z.bits
             ),
         )

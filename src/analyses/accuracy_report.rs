@@ -538,7 +538,16 @@ fn by_failures_of(
                         g
                     }
                     None => {
+                        // The singular angles of E_R: charged before they are sought;
+                        // past the budget the closed form of this m is skipped.
                         let zeros = if parametric && !fixed_triple_spans(&fixed_rows, &failed) {
+                            if let Err(why) = meter.check_angles(&det) {
+                                return Ok(ByFailures::skipped(
+                                    m,
+                                    k,
+                                    Er2Skipped { why, after: None },
+                                ));
+                            }
                             quadrant_zeros(&det)?
                         } else {
                             Vec::new()
@@ -741,7 +750,7 @@ fn alpha_quotient(
 }
 
 /// The rows of H that do not depend on α, by index, as tower numbers.
-pub(crate) fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
+pub fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
     (0..arr.n())
         .filter_map(|i| {
             let e = |j: usize| {
@@ -761,7 +770,7 @@ pub(crate) fn rows_without_alpha(arr: &SensorArray) -> Vec<(usize, [Surd; 3])> {
 /// every weight wⱼ > 0 and every term ≥ 0 for real α) is at least the term of that
 /// triple, a positive constant, so G_S has rank 3 at every angle and its determinant
 /// no zero in (0°, 90°) to seek.
-pub(crate) fn fixed_triple_spans(rows: &[(usize, [Surd; 3])], failed: &[usize]) -> bool {
+pub fn fixed_triple_spans(rows: &[(usize, [Surd; 3])], failed: &[usize]) -> bool {
     let kept: Vec<&[Surd; 3]> = rows
         .iter()
         .filter(|(i, _)| !failed.contains(i))

@@ -318,9 +318,16 @@ pub fn analyze_with(
         Some(e) => WorkMeter::default().at(e.work_place.clone()),
         None => WorkMeter::default(),
     };
+    // Why the exact reliability was not run: its input errors are the refusals of the
+    // work budget (`reliability::geometric_metered`); the float route then stands.
+    let mut exact_refused = None;
     if let Some(e) = &arr.exact {
         accuracy = exact_accuracy_metered(arr, &mut meter)?;
-        reliability_report = Some(report_for_array(&e.array, &mut meter)?);
+        match report_for_array(&e.array, &mut meter) {
+            Ok(r) => reliability_report = Some(r),
+            Err(Error::Input(why)) => exact_refused = Some(why),
+            Err(e) => return Err(e),
+        }
     }
     if opts.at.is_some() && !arr.parametric {
         return Err(Error::Usage(format!(
@@ -448,7 +455,30 @@ pub fn analyze_with(
             working_sets: p.reliability.working as u64,
         }),
         Some(Err(why)) => Err(why.clone()),
-        None => reliability_part(arr, &rows, &reliability_report, mmax, &unit),
+        None => {
+            // What the exact route left out: all of it (refused), or the angles where a
+            // set loses rank (P(R) then holds at generic α only).
+            let note = match (&exact_refused, &reliability_report) {
+                (Some(w), _) => Some(format!("the exact route was not run: {w}")),
+                (None, Some(r)) => r
+                    .geometric
+                    .angles_skipped
+                    .as_ref()
+                    .map(|s| format!("at generic α only: {}", s.text())),
+                (None, None) => None,
+            };
+            match (
+                reliability_part(arr, &rows, &reliability_report, mmax, &unit),
+                note,
+            ) {
+                (Ok(mut r), Some(w)) => {
+                    r.method = format!("{}; {w}", r.method);
+                    Ok(r)
+                }
+                (Err(e), Some(w)) => Err(format!("{e}; {w}")),
+                (r, None) => r,
+            }
+        }
     };
     let parity = parity_part(
         arr,

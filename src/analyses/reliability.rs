@@ -71,6 +71,30 @@ pub struct Geometric {
     pub exceptions: Vec<RankException>,
     /// Sets whose exceptional α could not be decided, and why.
     pub unsupported: Vec<String>,
+    /// Why the angles where a set loses rank were not sought (past the work budget,
+    /// [`WorkMeter::check_angles`]): from the set whose charge passed it on, no set's;
+    /// then [`Self::exceptions`] is incomplete and P(R) holds at generic α only.
+    pub angles_skipped: Option<AnglesSkipped>,
+}
+
+/// The angles where sets of kept sensors lose rank, not sought past the work budget.
+#[derive(Clone, Debug)]
+pub struct AnglesSkipped {
+    /// The meter's refusal at the first set not sought.
+    pub why: String,
+    /// How many spanning sets' angles were not sought.
+    pub sets: usize,
+}
+
+impl AnglesSkipped {
+    /// One line: how many sets, and why.
+    pub fn text(&self) -> String {
+        format!(
+            "the angles where {} set(s) of kept sensors lose rank were not sought, so the \
+             rank exceptions are not known: {}",
+            self.sets, self.why
+        )
+    }
 }
 
 impl Geometric {
@@ -102,12 +126,29 @@ pub fn geometric(arr: &SensorArray) -> Result<Geometric> {
 /// What a refusal of the geometric route names.
 const ANALYSIS: &str = "the exact reliability (rank of every set of kept sensors)";
 
+/// One charge of the geometric route to `meter`; refused, the meter is as it was
+/// before it (the work done stays charged, the step refused does not) and the error
+/// names the array and the analysis.
+fn charge(
+    meter: &mut WorkMeter,
+    array: &str,
+    f: impl FnOnce(&mut WorkMeter) -> std::result::Result<(), String>,
+) -> crate::error::Result<()> {
+    let before = meter.clone();
+    f(meter).map_err(|why| {
+        let e = refused(meter, array, ANALYSIS, &why);
+        *meter = before;
+        e
+    })
+}
+
 /// The geometric route, charged to `meter` before its work: a fixed array's sweep
 /// over Σ_{m ≤ n−3} C(n, m) sets ([`WorkMeter::check_sweep`]); otherwise (a family)
 /// each set's det G_S before it is formed ([`WorkMeter::check_gram_det`]) and the angles
 /// of each spanning set ([`WorkMeter::check_angles`]) but one holding three independent
 /// α-free rows, which spans at every angle ([`fixed_triple_spans`]); past the budget,
-/// exit 2.
+/// exit 2, but for the angles: past it they are not sought from that set on
+/// ([`Geometric::angles_skipped`], the charge given back), P(R) at generic α still exact.
 pub fn geometric_metered(
     arr: &SensorArray,
     meter: &mut WorkMeter,
@@ -115,15 +156,16 @@ pub fn geometric_metered(
     let n = arr.n();
     let mut sets = Vec::new();
     let mut unsupported = Vec::new();
+    let mut angles_skipped: Option<AnglesSkipped> = None;
     // A fixed array: det G_S in the tower by the exact sweep's stack of downdates.
     let fixed = ExactSweep::new(arr, None);
     if let Some(sw) = &fixed {
         let count = (0..=n.saturating_sub(3))
             .map(|m| binomial_u64(n, m))
             .fold(0u64, u64::saturating_add);
-        meter
-            .check_sweep(count, sw.basis().len(), sw.coordinate_bits())
-            .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
+        charge(meter, &arr.name, |m| {
+            m.check_sweep(count, sw.basis().len(), sw.coordinate_bits())
+        })?;
     }
     // The sizes a family's (or an unswept array's) det G_S is charged from, before it
     // is formed (`WorkMeter::check_gram_det`).
@@ -147,9 +189,9 @@ pub fn geometric_metered(
             }
             None => {
                 for failed in combinations(n, m) {
-                    meter
-                        .check_gram_det(n - m, entries.0, entries.1)
-                        .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
+                    charge(meter, &arr.name, |w| {
+                        w.check_gram_det(n - m, entries.0, entries.1)
+                    })?;
                     let det = arr.h.select_rows(&survivors(n, &failed)).gram().det();
                     dets.push((failed, det));
                 }
@@ -158,18 +200,29 @@ pub fn geometric_metered(
         for (failed, gram_det) in dets {
             let kept = survivors(n, &failed);
             let spans = !gram_det.is_zero();
-            let singular_u =
-                if spans && arr.is_parametric() && !fixed_triple_spans(&fixed_rows, &failed) {
-                    meter
-                        .check_angles(&gram_det)
-                        .map_err(|why| refused(meter, &arr.name, ANALYSIS, &why))?;
-                    singular_angles(&gram_det).unwrap_or_else(|why| {
-                        unsupported.push(format!("kept {}: {why}", names(arr, &kept)));
-                        vec![]
-                    })
-                } else {
+            let seek = spans && arr.is_parametric() && !fixed_triple_spans(&fixed_rows, &failed);
+            let singular_u = match (&mut angles_skipped, seek) {
+                (_, false) => vec![],
+                (Some(skip), true) => {
+                    skip.sets += 1;
                     vec![]
-                };
+                }
+                (None, true) => {
+                    // A refused charge is given back: the other analyses keep the budget.
+                    let before = meter.clone();
+                    match meter.check_angles(&gram_det) {
+                        Ok(()) => singular_angles(&gram_det).unwrap_or_else(|why| {
+                            unsupported.push(format!("kept {}: {why}", names(arr, &kept)));
+                            vec![]
+                        }),
+                        Err(why) => {
+                            *meter = before;
+                            angles_skipped = Some(AnglesSkipped { why, sets: 1 });
+                            vec![]
+                        }
+                    }
+                }
+            };
             sets.push(SetRank {
                 kept,
                 failed,
@@ -215,6 +268,7 @@ pub fn geometric_metered(
         polynomial,
         exceptions,
         unsupported,
+        angles_skipped,
     })
 }
 

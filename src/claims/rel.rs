@@ -438,6 +438,9 @@ fn tolerance(id: &str, sys: &str) -> CheckResult {
             r.geometric.unsupported.join("; ")
         )));
     }
+    if let Some(skip) = &r.geometric.angles_skipped {
+        return Err(fail_check(id)(format!("undecided: {}", skip.text())));
+    }
     if !singular.is_empty() {
         let mut lost = Vec::new();
         for e in &r.geometric.exceptions {

@@ -123,6 +123,9 @@ pub fn human(r: &ReliabilityReport) -> String {
     for u in &r.geometric.unsupported {
         let _ = writeln!(o, "  not decided (unsupported): {u}");
     }
+    if let Some(skip) = &r.geometric.angles_skipped {
+        let _ = writeln!(o, "  not decided (work budget): {}", skip.text());
+    }
     o
 }
 
@@ -190,6 +193,7 @@ pub fn json(r: &ReliabilityReport) -> Value {
         "failing_sets": sets(r, false),
         "rank_exceptions": exceptions,
         "unsupported": r.geometric.unsupported,
+        "angles_skipped": r.geometric.angles_skipped.as_ref().map(|s| json!({"why": s.why, "sets": s.sets})),
     })
 }
 
@@ -248,6 +252,13 @@ impl<'a> Extra<'a> {
     ) -> crate::error::Result<Extra<'a>> {
         use crate::analyses::at_angle::{near_exception, reliability_at};
         let (poly, at) = match at {
+            Some(_) if r.geometric.angles_skipped.is_some() => {
+                let skip = r.geometric.angles_skipped.as_ref().expect("checked");
+                return Err(crate::error::Error::Input(format!(
+                    "the reliability at the angle given is not decided: {}",
+                    skip.text()
+                )));
+            }
             Some(a) => {
                 let (p, exc) = reliability_at(r, a)?;
                 (p, Some((a, p, exc.is_some())))

@@ -625,23 +625,100 @@ fn the_15_sensor_example_skips_its_large_closed_forms_in_bounded_time() {
 }
 
 /// Runs the binary with `args` as a child measured by `wait4` (killed past `bound` of
-/// wall time), stdout discarded: its end and its standard error.
-fn run_measured(args: &[&str], bound: Duration) -> (Ended, String) {
+/// wall time): its end, its standard error and its standard output.
+fn run_measured_out(args: &[&str], bound: Duration) -> (Ended, String, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_redimu"))
         .args(args)
-        .stdout(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let started = Instant::now();
-    let mut err = child.stderr.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut err, &mut s).unwrap();
-        s
-    });
+    let read = |mut r: Box<dyn std::io::Read + Send>| {
+        std::thread::spawn(move || {
+            let mut s = String::new();
+            r.read_to_string(&mut s).unwrap();
+            s
+        })
+    };
+    let err = read(Box::new(child.stderr.take().unwrap()));
+    let out = read(Box::new(child.stdout.take().unwrap()));
     let ended = wait_measured(child, started, bound);
-    (ended, reader.join().unwrap())
+    (ended, err.join().unwrap(), out.join().unwrap())
+}
+
+/// [`run_measured_out`] without the standard output.
+fn run_measured(args: &[&str], bound: Duration) -> (Ended, String) {
+    let (ended, err, _) = run_measured_out(args, bound);
+    (ended, err)
+}
+
+/// The whole `analyze` of the 15-sensor example (`tests/data/budget/input_md_15.toml`)
+/// ends with status 0 in bounded CPU time of the child (`wait4`; about 2 s measured, it
+/// ran past 600 s in the angles before they were charged as measured): the closed forms
+/// of m = 0 and 1, the skip of m ≥ 2 with its reason, and the exact reliability refused
+/// by the work budget and said so, the float route's P(R) in its place.
+#[test]
+fn the_15_sensor_example_is_analysed_in_bounded_time() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/input_md_15.toml"
+    );
+    let (ended, err, out) = run_measured_out(&["analyze", file], Duration::from_secs(300));
+    assert_eq!(ended.status, Some(0), "{err}");
+    assert!(ended.cpu_secs < 20.0, "{} s CPU", ended.cpu_secs);
+    for part in [
+        "E_R(15,2)²: closed form not formed",
+        "nor those of m = 3 … 12",
+        "(float rank)",
+        "the exact route was not run",
+        "the exact reliability",
+        "work budget",
+    ] {
+        assert!(out.contains(part), "{part:?} not in {out}");
+    }
+}
+
+/// A family whose dets have parts in s and c over Q(√2, √3)
+/// (`tests/data/budget/angles_deep.toml`; its first set's angles ran past 240 s of CPU
+/// unmetered): `WorkMeter::check_angles` refuses the angles before they are sought.
+/// `analyze` of it ends with status 0, every closed form whose singular angles are past
+/// the budget skipped with that reason and the reliability said to hold at generic α
+/// only, its rank exceptions not known; a `tolerates` claim on a family of unit axes over
+/// the same tower (`claims_angles_deep.toml`, which needs the angles) is refused with
+/// status 2 naming the claim and the angles. Each within 10 s of the child's CPU time.
+#[test]
+fn deep_tower_angles_are_refused_before_the_work() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/angles_deep.toml"
+    );
+    let (ended, err, out) = run_measured_out(&["analyze", file], Duration::from_secs(300));
+    assert_eq!(ended.status, Some(0), "{err}");
+    assert!(ended.cpu_secs < 10.0, "analyze: {} s CPU", ended.cpu_secs);
+    for part in [
+        "closed form not formed: the angles where a set of kept sensors loses rank",
+        "at generic α only",
+        "rank exceptions are not known",
+        "work budget",
+    ] {
+        assert!(out.contains(part), "{part:?} not in {out}");
+    }
+    let claims = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/claims_angles_deep.toml"
+    );
+    let (ended, err) = run_measured(&["check", claims], Duration::from_secs(300));
+    assert_eq!(ended.status, Some(2), "{err}");
+    assert!(ended.cpu_secs < 10.0, "check: {} s CPU", ended.cpu_secs);
+    for part in [
+        "claim 'deep.tolerates'",
+        "lose rank were not sought",
+        "the angles where a set of kept sensors loses rank",
+        "work budget",
+    ] {
+        assert!(err.contains(part), "{part:?} not in {err}");
+    }
 }
 
 /// The parity-relation kinds of a claims file and a family's determinants (issue 13):

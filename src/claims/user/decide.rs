@@ -242,7 +242,9 @@ impl<'a> Decider<'a> {
                 place,
             } => self.compare(c, i, quantity, *op, value, place),
             Kind::Minimisers { m, count, u } => self.minimisers(c, i, *m, *count, u.as_deref()),
-            Kind::Tolerates(k) => tolerates(a, *k, &mut self.meter.borrow_mut()),
+            Kind::Tolerates(k) => tolerates(a, *k, &mut self.meter.borrow_mut(), |why| {
+                self.bad(&c.id, why)
+            }),
             Kind::Reliability { polynomial, mttf } => {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
@@ -557,6 +559,9 @@ impl<'a> Decider<'a> {
         mttf: Option<&str>,
     ) -> Result<Outcome> {
         let r = report_for_array(&a.array, &mut self.meter.borrow_mut())?;
+        if let Some(skip) = &r.geometric.angles_skipped {
+            return Err(self.bad(&c.id, format!("array '{}': {}", a.id, skip.text())));
+        }
         let mut ok = true;
         let mut ev = serde_json::Map::new();
         ev.insert(
@@ -668,9 +673,18 @@ pub fn quantity_text(a: &SensorArray, q: &Quantity) -> String {
 }
 
 /// Every set of k failures leaves three spanning axes: for every α, except at the
-/// exceptional angles, or not (the exact rank of every set of kept sensors).
-pub fn tolerates(a: &ArraySpec, k: usize, meter: &mut WorkMeter) -> Result<Outcome> {
+/// exceptional angles, or not (the exact rank of every set of kept sensors); refused
+/// (`bad`, exit 2) when the angles were not sought (past the work budget).
+pub fn tolerates(
+    a: &ArraySpec,
+    k: usize,
+    meter: &mut WorkMeter,
+    bad: impl Fn(String) -> Error,
+) -> Result<Outcome> {
     let g = geometric_metered(&a.array, meter)?;
+    if let Some(skip) = &g.angles_skipped {
+        return Err(bad(format!("array '{}': {}", a.id, skip.text())));
+    }
     let sets: Vec<_> = g.sets.iter().filter(|s| s.failed.len() == k).collect();
     let never: Vec<String> = sets
         .iter()
