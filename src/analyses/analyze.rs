@@ -68,6 +68,10 @@ pub struct Row {
     /// A sampled E_R against the exact one: the distance |E_R(sampled) − E_R(exact)|
     /// beyond its arithmetic bound, over the standard error (0 within the bound).
     pub exact_z: Option<f64>,
+    /// Why the exact E_R(n,m)² was not formed (past the work budget of exact analysis;
+    /// [`super::accuracy_report::ByFailures::er2_skipped`]): the row's figures are the
+    /// certified floats alone.
+    pub er2_skipped: Option<super::accuracy_report::Er2Skipped>,
 }
 
 impl Row {
@@ -314,9 +318,16 @@ pub fn analyze_with(
         Some(e) => WorkMeter::default().at(e.work_place.clone()),
         None => WorkMeter::default(),
     };
+    // Why the exact reliability was not run: its input errors are the refusals of the
+    // work budget (`reliability::geometric_metered`); the float route then stands.
+    let mut exact_refused = None;
     if let Some(e) = &arr.exact {
         accuracy = exact_accuracy_metered(arr, &mut meter)?;
-        reliability_report = Some(report_for_array(&e.array, &mut meter)?);
+        match report_for_array(&e.array, &mut meter) {
+            Ok(r) => reliability_report = Some(r),
+            Err(Error::Input(why)) => exact_refused = Some(why),
+            Err(e) => return Err(e),
+        }
     }
     if opts.at.is_some() && !arr.parametric {
         return Err(Error::Usage(format!(
@@ -377,9 +388,11 @@ pub fn analyze_with(
             worst_et2: None,
             er2_at: None,
             exact_z: None,
+            er2_skipped: None,
         };
         if let (Some(acc), Some(e)) = (&accuracy, &arr.exact) {
             let b = &acc.by_failures[m];
+            row.er2_skipped = b.er2_skipped.clone();
             row.er2 = match (&b.er2, &b.er2_tower) {
                 (Some(f), _) => Some(f.fmt_var("u")),
                 (None, Some(t)) => Some(t.text.clone()),
@@ -442,7 +455,30 @@ pub fn analyze_with(
             working_sets: p.reliability.working as u64,
         }),
         Some(Err(why)) => Err(why.clone()),
-        None => reliability_part(arr, &rows, &reliability_report, mmax, &unit),
+        None => {
+            // What the exact route left out: all of it (refused), or the angles where a
+            // set loses rank (P(R) then holds at generic α only).
+            let note = match (&exact_refused, &reliability_report) {
+                (Some(w), _) => Some(format!("the exact route was not run: {w}")),
+                (None, Some(r)) => r
+                    .geometric
+                    .angles_skipped
+                    .as_ref()
+                    .map(|s| format!("at generic α only: {}", s.text())),
+                (None, None) => None,
+            };
+            match (
+                reliability_part(arr, &rows, &reliability_report, mmax, &unit),
+                note,
+            ) {
+                (Ok(mut r), Some(w)) => {
+                    r.method = format!("{}; {w}", r.method);
+                    Ok(r)
+                }
+                (Err(e), Some(w)) => Err(format!("{e}; {w}")),
+                (r, None) => r,
+            }
+        }
     };
     let parity = parity_part(
         arr,

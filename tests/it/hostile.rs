@@ -68,7 +68,9 @@ const CASES: &[Case] = &[
     Case { files: &[("a.toml", "[[cone]]\nn = 40\nhalf_angle_deg = 50.3\n")], args: &["analyze", "a.toml", "--limit", "18446744073709551615"], status: 2, words: &["--limit", "between 1 and"] },
     Case { files: &[("a.toml", "[[sensor]]\nname = \"a\"\naxis = [1, 0, 0]\nsigma = \"((2^1000)^1000)^1000\"\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:4:", "over the budget", "bits"] },
     // Work: accepted values whose exact analysis is over the work budget.
-    Case { files: &[("a.toml", include_str!("../data/budget/exact16_120digits.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: the array as a whole", "array 'a'", "work budget", "131072 bits", "plain TOML float"] },
+    // budget/exact16_120digits.toml: its closed forms of m ≥ 1 are past the sums' bits and
+    // skipped with the reason, exit 0 in 6.1 s of CPU (43.7 s wall at load average 12):
+    // too slow for this table's 60 s wall bound under load (docs/robustness.md).
     Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml: the array as a whole", "degree 16", "work budget", "units of about 1 ms", "plain TOML float"] },
     Case { files: &[("a.toml", include_str!("../data/budget/6S_sigma_tiny.toml"))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:12:9: sensor 'c': sigma makes the work", "E_R²(u)", "work budget", "units of about 1 ms"] },
     Case { files: &[("a.toml", include_str!("../data/budget/tower4_6.toml"))], args: &["plot", "a.toml", "--out", "."], status: 2, words: &["a.toml: the array as a whole", "work budget"] },
@@ -578,47 +580,145 @@ fn wait_measured(mut child: std::process::Child, started: Instant, bound: Durati
 }
 
 /// The 15-sensor example of docs/input.md (`tests/data/budget/input_md_15.toml`: a cone in α
-/// over a tower of depth 4) is refused with status 2 at m = 2, before its E_R² sum is
-/// formed (`WorkMeter::check_alpha_sum`), naming the file and the array as a whole, in
-/// bounded CPU time of the child (measured 1.2 s; it ran past 112 s before the charge).
+/// over a tower of depth 4): its exact accuracy report forms the closed forms of m = 0 and
+/// m = 1 and skips that of m = 2 (its α-field sum past the work budget,
+/// `WorkMeter::check_alpha_sum`) with the reason, and every larger m (at least as many
+/// failure sets) without work, in bounded CPU time of this thread (it was refused with
+/// exit 2 at m = 2 before). The binary's `analyze` of it is not timed here: its exact
+/// reliability (the angles of every set) is the slow part now (docs/robustness.md).
 #[test]
-fn the_15_sensor_example_is_refused_in_bounded_time() {
+fn the_15_sensor_example_skips_its_large_closed_forms_in_bounded_time() {
     let file = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/budget/input_md_15.toml"
     );
-    let (ended, message) = run_measured(&["analyze", file], Duration::from_secs(120));
-    assert_eq!(ended.status, Some(2), "{message}");
-    assert!(ended.cpu_secs < 20.0, "{} s CPU", ended.cpu_secs);
+    let arr = redimu::array::file::read(Path::new(file)).unwrap();
+    let before = thread_cpu_seconds();
+    let acc = redimu::analyses::analyze::exact_accuracy(&arr)
+        .unwrap()
+        .expect("an exact array");
+    let cpu = thread_cpu_seconds() - before;
+    assert!(cpu < 20.0, "{cpu} s CPU");
+    let rows = &acc.by_failures;
+    assert_eq!(rows.len(), 13);
+    for b in &rows[..2] {
+        assert!(b.er2_skipped.is_none(), "m = {}", b.m);
+        assert!(b.er2.is_some() || b.er2_tower.is_some(), "m = {}", b.m);
+    }
+    let own = rows[2].er2_skipped.as_ref().expect("m = 2 skipped");
+    assert_eq!(own.after, None);
     for part in [
-        "input_md_15.toml",
-        "the array as a whole",
-        "m = 2",
         "the exact E_R² sum over the common denominator",
         "work budget",
     ] {
-        assert!(message.contains(part), "{part:?} not in {message}");
+        assert!(own.why.contains(part), "{part:?} not in {}", own.why);
     }
+    for b in &rows[3..] {
+        let s = b.er2_skipped.as_ref().expect("skipped after m = 2");
+        assert_eq!(s.after, Some(2), "m = {}", b.m);
+        assert!(b.er2.is_none() && b.er2_tower.is_none() && b.minimum.is_none());
+    }
+    assert_eq!(acc.er2_skipped_count(), 11);
+    let text = redimu::outputs::accuracy::human(&acc);
+    assert_eq!(text.matches("closed form not formed").count(), 1, "{text}");
+    assert!(text.contains("nor those of m = 3 … 12"), "{text}");
 }
 
 /// Runs the binary with `args` as a child measured by `wait4` (killed past `bound` of
-/// wall time), stdout discarded: its end and its standard error.
-fn run_measured(args: &[&str], bound: Duration) -> (Ended, String) {
+/// wall time): its end, its standard error and its standard output.
+fn run_measured_out(args: &[&str], bound: Duration) -> (Ended, String, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_redimu"))
         .args(args)
-        .stdout(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let started = Instant::now();
-    let mut err = child.stderr.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut err, &mut s).unwrap();
-        s
-    });
+    let read = |mut r: Box<dyn std::io::Read + Send>| {
+        std::thread::spawn(move || {
+            let mut s = String::new();
+            r.read_to_string(&mut s).unwrap();
+            s
+        })
+    };
+    let err = read(Box::new(child.stderr.take().unwrap()));
+    let out = read(Box::new(child.stdout.take().unwrap()));
     let ended = wait_measured(child, started, bound);
-    (ended, reader.join().unwrap())
+    (ended, err.join().unwrap(), out.join().unwrap())
+}
+
+/// [`run_measured_out`] without the standard output.
+fn run_measured(args: &[&str], bound: Duration) -> (Ended, String) {
+    let (ended, err, _) = run_measured_out(args, bound);
+    (ended, err)
+}
+
+/// The whole `analyze` of the 15-sensor example (`tests/data/budget/input_md_15.toml`)
+/// ends with status 0 in bounded CPU time of the child (`wait4`; about 2 s measured, it
+/// ran past 600 s in the angles before they were charged as measured): the closed forms
+/// of m = 0 and 1, the skip of m ≥ 2 with its reason, and the exact reliability refused
+/// by the work budget and said so, the float route's P(R) in its place.
+#[test]
+fn the_15_sensor_example_is_analysed_in_bounded_time() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/input_md_15.toml"
+    );
+    let (ended, err, out) = run_measured_out(&["analyze", file], Duration::from_secs(300));
+    assert_eq!(ended.status, Some(0), "{err}");
+    assert!(ended.cpu_secs < 20.0, "{} s CPU", ended.cpu_secs);
+    for part in [
+        "E_R(15,2)²: closed form not formed",
+        "nor those of m = 3 … 12",
+        "(float rank)",
+        "the exact route was not run",
+        "the exact reliability",
+        "work budget",
+    ] {
+        assert!(out.contains(part), "{part:?} not in {out}");
+    }
+}
+
+/// A family whose dets have parts in s and c over Q(√2, √3)
+/// (`tests/data/budget/angles_deep.toml`; its first set's angles ran past 240 s of CPU
+/// unmetered): `WorkMeter::check_angles` refuses the angles before they are sought.
+/// `analyze` of it ends with status 0, every closed form whose singular angles are past
+/// the budget skipped with that reason and the reliability said to hold at generic α
+/// only, its rank exceptions not known; a `tolerates` claim on a family of unit axes over
+/// the same tower (`claims_angles_deep.toml`, which needs the angles) is refused with
+/// status 2 naming the claim and the angles. Each within 10 s of the child's CPU time.
+#[test]
+fn deep_tower_angles_are_refused_before_the_work() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/angles_deep.toml"
+    );
+    let (ended, err, out) = run_measured_out(&["analyze", file], Duration::from_secs(300));
+    assert_eq!(ended.status, Some(0), "{err}");
+    assert!(ended.cpu_secs < 10.0, "analyze: {} s CPU", ended.cpu_secs);
+    for part in [
+        "closed form not formed: the angles where a set of kept sensors loses rank",
+        "at generic α only",
+        "rank exceptions are not known",
+        "work budget",
+    ] {
+        assert!(out.contains(part), "{part:?} not in {out}");
+    }
+    let claims = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/budget/claims_angles_deep.toml"
+    );
+    let (ended, err) = run_measured(&["check", claims], Duration::from_secs(300));
+    assert_eq!(ended.status, Some(2), "{err}");
+    assert!(ended.cpu_secs < 10.0, "check: {} s CPU", ended.cpu_secs);
+    for part in [
+        "claim 'deep.tolerates'",
+        "lose rank were not sought",
+        "the angles where a set of kept sensors loses rank",
+        "work budget",
+    ] {
+        assert!(err.contains(part), "{part:?} not in {err}");
+    }
 }
 
 /// The parity-relation kinds of a claims file and a family's determinants (issue 13):

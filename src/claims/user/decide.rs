@@ -135,6 +135,25 @@ impl<'a> Decider<'a> {
         Ok(r)
     }
 
+    /// Refuses claim `id` (exit 2, with the reason) when it needs the closed form of
+    /// E_R(n,m)² of array `i` and that was not formed (past the work budget of exact
+    /// analysis): a claim is never decided without it.
+    pub fn need_er2(&self, id: &str, i: usize, m: usize) -> Result<()> {
+        let r = self.report(i)?;
+        match r.by_failures.get(m).and_then(|b| b.er2_skipped.as_ref()) {
+            Some(s) => Err(self.bad(
+                id,
+                format!(
+                    "array '{}': E_R({},{m})²: closed form not formed, so the claim cannot be decided: {}",
+                    self.file.arrays[i].id,
+                    r.sensors.len(),
+                    s.why
+                ),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// Decides a claim: one outcome per array, combined.
     pub fn decide(&self, c: &ClaimSpec) -> Result<ClaimResult> {
         let o = self.outcome(c)?;
@@ -223,7 +242,9 @@ impl<'a> Decider<'a> {
                 place,
             } => self.compare(c, i, quantity, *op, value, place),
             Kind::Minimisers { m, count, u } => self.minimisers(c, i, *m, *count, u.as_deref()),
-            Kind::Tolerates(k) => tolerates(a, *k, &mut self.meter.borrow_mut()),
+            Kind::Tolerates(k) => tolerates(a, *k, &mut self.meter.borrow_mut(), |why| {
+                self.bad(&c.id, why)
+            }),
             Kind::Reliability { polynomial, mttf } => {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
@@ -372,6 +393,12 @@ impl<'a> Decider<'a> {
                 json!({"quantity": what, "value": lhs.to_string(), "value_f64": crate::algebra::ToF64::to_f64(&lhs), "claimed": format!("{} {value}", op.as_str()), "sign_of_difference": sign, "at": at_text(spec)}),
             ));
         }
+        if let Quantity::Er2(m) = q {
+            self.need_er2(&c.id, i, *m)?;
+        }
+        if let Place::Minimiser(m) = place {
+            self.need_er2(&c.id, i, *m)?;
+        }
         let lhs = match self.family_value(&c.id, i, q)? {
             Ok(f) => f,
             Err(e) => return Ok(undefined(e)),
@@ -485,12 +512,13 @@ impl<'a> Decider<'a> {
 
     fn minimisers(
         &self,
-        _c: &ClaimSpec,
+        c: &ClaimSpec,
         i: usize,
         m: usize,
         count: Option<usize>,
         u: Option<&[RealAlg]>,
     ) -> Result<Outcome> {
+        self.need_er2(&c.id, i, m)?;
         let a = &self.file.arrays[i].array;
         let r = self.report(i)?;
         let b = &r.by_failures[m];
@@ -531,6 +559,9 @@ impl<'a> Decider<'a> {
         mttf: Option<&str>,
     ) -> Result<Outcome> {
         let r = report_for_array(&a.array, &mut self.meter.borrow_mut())?;
+        if let Some(skip) = &r.geometric.angles_skipped {
+            return Err(self.bad(&c.id, format!("array '{}': {}", a.id, skip.text())));
+        }
         let mut ok = true;
         let mut ev = serde_json::Map::new();
         ev.insert(
@@ -642,9 +673,18 @@ pub fn quantity_text(a: &SensorArray, q: &Quantity) -> String {
 }
 
 /// Every set of k failures leaves three spanning axes: for every α, except at the
-/// exceptional angles, or not (the exact rank of every set of kept sensors).
-pub fn tolerates(a: &ArraySpec, k: usize, meter: &mut WorkMeter) -> Result<Outcome> {
+/// exceptional angles, or not (the exact rank of every set of kept sensors); refused
+/// (`bad`, exit 2) when the angles were not sought (past the work budget).
+pub fn tolerates(
+    a: &ArraySpec,
+    k: usize,
+    meter: &mut WorkMeter,
+    bad: impl Fn(String) -> Error,
+) -> Result<Outcome> {
     let g = geometric_metered(&a.array, meter)?;
+    if let Some(skip) = &g.angles_skipped {
+        return Err(bad(format!("array '{}': {}", a.id, skip.text())));
+    }
     let sets: Vec<_> = g.sets.iter().filter(|s| s.failed.len() == k).collect();
     let never: Vec<String> = sets
         .iter()
