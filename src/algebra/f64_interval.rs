@@ -123,6 +123,37 @@ impl F64Interval {
         })
     }
 
+    /// The degrees α = asin(√u)·180/π over u ∈ `self` (u = sin²α, clamped to [0, 1]): √
+    /// at both ends rounded outward (IEEE square root is correctly rounded), then the
+    /// increasing asin and the conversion to degrees at each end, widened outward by 8u
+    /// of the angle and kept in [0°, 90°]. The model (as for the arccos of
+    /// `analyses::design::certified`): libm's asin within 4 ulp (glibc states 1), the
+    /// constant 180/π and the product within 2u, so 8u of the angle covers both with room.
+    /// The one conversion of an enclosed sin²α to degrees (minimisers, singular angles,
+    /// the angles where a relation holds, β of Appendix 2).
+    pub fn sin2_to_degrees(&self) -> Self {
+        let lo = if self.lo.is_finite() {
+            self.lo.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let hi = if self.hi.is_finite() {
+            self.hi.clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        let s = F64Interval { lo, hi }
+            .sqrt()
+            .unwrap_or(F64Interval { lo: 0.0, hi: 1.0 });
+        let deg = |x: f64| x.min(1.0).asin().to_degrees();
+        let (lo, hi) = (deg(s.lo), deg(s.hi));
+        let w = 8.0 * (f64::EPSILON / 2.0);
+        F64Interval {
+            lo: (lo - w * lo).next_down().max(0.0),
+            hi: (hi + w * hi).next_up().min(90.0),
+        }
+    }
+
     /// The midpoint.
     pub fn mid(&self) -> f64 {
         self.lo / 2.0 + self.hi / 2.0

@@ -13,7 +13,7 @@ use super::design::certified::{parity_cos2_pair, EXACT_PARITY_MAX_N};
 use super::exact_sweep::ExactSweep;
 use super::fdi::{fdi, Ability};
 use super::fdi_ranks::fdi_by_ranks;
-use super::minimize::alpha_deg;
+use super::minimize::alpha_deg_enclosure;
 use super::mission::Mission;
 use super::parity_float::{simulate_axes, SimOptions};
 use super::reliability::{report_for_array, ReliabilityReport};
@@ -145,6 +145,11 @@ pub struct AnalyzeReport {
     pub alpha_deg: Option<f64>,
     /// Where that α came from.
     pub alpha_source: String,
+    /// Where `alpha_deg` stands for an exact angle (a minimiser, `--u`): an enclosure of
+    /// that angle in degrees, which holds the f64 `alpha_deg` too (its midpoint);
+    /// `None` where `alpha_deg` is the input itself (`--alpha`, the file's `alpha_deg`)
+    /// or 45°.
+    pub alpha_enclosure: Option<crate::algebra::f64_interval::F64Interval>,
     /// One row per m.
     pub rows: Vec<Row>,
     /// The exact accuracy report (exact arrays).
@@ -324,16 +329,18 @@ pub fn analyze_with(
             arr.name
         )));
     }
+    let mut alpha_enclosure = None;
     let (alpha, alpha_source) = if let Some(at) = &opts.at {
         let src = if at.exact {
             format!("--u {}", at.u)
         } else {
-            "--alpha".to_string()
+            "--alpha, as typed".to_string()
         };
+        alpha_enclosure = at.alpha_enclosure;
         (Some(at.alpha_deg), src)
     } else if arr.parametric {
         match (arr.alpha_deg, &accuracy) {
-            (Some(d), _) => (Some(d), "alpha_deg of the file".to_string()),
+            (Some(d), _) => (Some(d), "alpha_deg of the file, as written".to_string()),
             (None, Some(acc)) => match acc.by_failures.iter().find_map(|b| {
                 b.minimum
                     .as_ref()
@@ -341,7 +348,11 @@ pub fn analyze_with(
                     .map(|u| (b.m, u))
             }) {
                 Some((m, u)) => (
-                    Some(alpha_deg(u)),
+                    {
+                        let e = alpha_deg_enclosure(u);
+                        alpha_enclosure = Some(e);
+                        Some(e.mid())
+                    },
                     format!("the minimiser of E_R(n,{m}), the first m whose E_R depends on α"),
                 ),
                 None => (
@@ -485,6 +496,7 @@ pub fn analyze_with(
         array: arr.clone(),
         alpha_deg: alpha,
         alpha_source,
+        alpha_enclosure,
         rows,
         accuracy,
         reliability_report,

@@ -24,8 +24,12 @@ pub enum AngleArg {
 /// The angle, resolved.
 #[derive(Clone, Debug)]
 pub struct At {
-    /// α in degrees.
+    /// α in degrees: the `--alpha` typed, or the midpoint of `alpha_enclosure`.
     pub alpha_deg: f64,
+    /// With `--u`: an enclosure of the exact α = asin(√u) in degrees
+    /// ([`crate::algebra::f64_interval::F64Interval::sin2_to_degrees`]); `None` for a typed
+    /// `--alpha`, which is the input itself.
+    pub alpha_enclosure: Option<crate::algebra::f64_interval::F64Interval>,
     /// u exactly: the expression of `--u`, or the rational value of the f64 sin²α.
     pub u: Surd,
     /// Whether u came exactly from `--u`.
@@ -36,6 +40,19 @@ impl At {
     /// u in f64.
     pub fn u_f64(&self) -> f64 {
         self.u.to_f64()
+    }
+    /// α in degrees for text: with `--u` the digits of the enclosure (at most 6
+    /// decimals), with `--alpha` the number typed, said so.
+    pub fn alpha_text(&self) -> String {
+        match &self.alpha_enclosure {
+            Some(e) => format!("{}°", crate::numeric::certify::fmt_degrees(e, 6)),
+            None => format!("{}° (as typed)", self.alpha_deg),
+        }
+    }
+    /// The absolute bound of `alpha_deg` (JSON `alpha_deg_bound`): the radius of the
+    /// enclosure with `--u`, `None` (null) for the `--alpha` typed, echoed.
+    pub fn alpha_deg_bound(&self) -> Option<f64> {
+        self.alpha_enclosure.map(|e| e.radius())
     }
     /// The flag and its value, for messages: `--alpha 30` or `--u 1/4`.
     pub fn given(&self, arg: &AngleArg) -> String {
@@ -67,6 +84,7 @@ pub fn resolve(arg: &AngleArg, tower: &mut Tower) -> Result<At> {
                 .ok_or_else(|| Error::Usage(format!("--alpha {d}: sin²α is not finite")))?;
             Ok(At {
                 alpha_deg: *d,
+                alpha_enclosure: None,
                 u: Surd::Rat(q),
                 exact: false,
             })
@@ -82,6 +100,7 @@ pub fn resolve(arg: &AngleArg, tower: &mut Tower) -> Result<At> {
                 AngleValue::from_u(&u, tower).map_err(|x| Error::Input(format!("--u {e}: {x}")))?;
             Ok(At {
                 alpha_deg: a.degrees,
+                alpha_enclosure: Some(a.degrees_enclosure),
                 u,
                 exact: true,
             })
@@ -135,10 +154,14 @@ pub fn reliability_at<'a>(
 }
 
 /// With `--alpha`, an exceptional angle (a rank exception or a singular angle of E_R)
-/// within 10⁻⁹° of α, which only `--u` can hit exactly: (its u, its α).
-pub fn near_exception(alpha_deg: f64, exceptional: &[(String, f64)]) -> Option<(String, f64)> {
+/// within 10⁻⁹° of α, which only `--u` can hit exactly: (its u, an enclosure of its α
+/// in degrees), the first whose enclosure comes that near.
+pub fn near_exception(
+    alpha_deg: f64,
+    exceptional: &[(String, crate::algebra::f64_interval::F64Interval)],
+) -> Option<(String, crate::algebra::f64_interval::F64Interval)> {
     exceptional
         .iter()
-        .find(|(_, a)| (a - alpha_deg).abs() < 1e-9)
+        .find(|(_, e)| e.lo - 1e-9 < alpha_deg && alpha_deg < e.hi + 1e-9)
         .cloned()
 }

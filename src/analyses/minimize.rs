@@ -475,31 +475,17 @@ impl<'a> Enclosures<'a> {
     }
 }
 
-/// α in degrees for u = sin²α: asin(√u)·180/π.
+/// α in degrees for u = sin²α: asin(√u)·180/π, the midpoint of [`alpha_deg_enclosure`]
+/// (print it by its enclosure: `outputs::accuracy::alpha_text`).
 pub fn alpha_deg(u: &RealAlg) -> f64 {
-    u.to_f64().clamp(0.0, 1.0).sqrt().asin().to_degrees()
+    alpha_deg_enclosure(u).mid()
 }
 
 /// An interval of degrees holding the exact α = asin(√u)·180/π of an exact u ∈ [0, 1]:
-/// u enclosed in f64 ([`RealAlg::f64_enclosure`], clamped to [0, 1]), √ at both ends
-/// rounded outward, then the increasing asin and the conversion to degrees at each end,
-/// widened outward by 8u of the angle. The model (as for the arccos of
-/// `design::certified`): libm's asin within 4 ulp (glibc states 1), the constant 180/π
-/// and the product within 2u, so 8u of the angle covers both with room.
+/// u enclosed in f64 ([`RealAlg::f64_enclosure`]), then
+/// [`F64Interval::sin2_to_degrees`] (its model of asin and of the conversion).
 pub fn alpha_deg_enclosure(u: &RealAlg) -> F64Interval {
-    let e = u.f64_enclosure();
-    let e = F64Interval {
-        lo: e.lo.clamp(0.0, 1.0),
-        hi: e.hi.clamp(0.0, 1.0),
-    };
-    let s = e.sqrt().unwrap_or(F64Interval { lo: 0.0, hi: 1.0 });
-    let deg = |x: f64| x.min(1.0).asin().to_degrees();
-    let (lo, hi) = (deg(s.lo), deg(s.hi));
-    let w = 8.0 * (f64::EPSILON / 2.0);
-    F64Interval {
-        lo: (lo - w * lo).next_down().max(0.0),
-        hi: (hi + w * hi).next_up().min(90.0),
-    }
+    u.f64_enclosure().sin2_to_degrees()
 }
 
 /// [`alpha_deg_enclosure`] as a value and an absolute bound (midpoint, radius).

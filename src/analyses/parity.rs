@@ -112,9 +112,19 @@ pub struct RelationCheck {
     pub validity: Vanishing,
     /// Whether it holds at the report's exact α (`None` at generic α).
     pub holds_at_alpha: Option<bool>,
-    /// At a typed angle with no exact angle of a relation in its interval: the f64
-    /// relative residual ‖rᵀH‖/‖r‖ there and its first-order size over the interval.
-    pub residual_at_alpha: Option<(f64, f64)>,
+    /// At a typed angle with no exact angle of a relation in its interval: enclosures
+    /// of the relative residual ‖rᵀĤ‖/‖r‖ at the typed decimal, and over the whole
+    /// typed interval ([`super::parity_float::relation_residual_enclosure`]).
+    pub residual_at_alpha: Option<ResidualAt>,
+}
+
+/// A relation's relative residual at a typed angle, enclosed.
+#[derive(Clone, Copy, Debug)]
+pub struct ResidualAt {
+    /// ‖rᵀĤ‖/‖r‖ at α = the typed decimal (sin α, cos α enclosed from its π/180).
+    pub at: crate::algebra::f64_interval::F64Interval,
+    /// Its range over the typed interval α ± half a unit of the last decimal.
+    pub over: crate::algebra::f64_interval::F64Interval,
 }
 
 /// Decides a paper relation against the array (which must be its system).
@@ -218,7 +228,11 @@ pub fn span_checks(arr: &SensorArray, checks: &[RelationCheck]) -> Result<Vec<Sp
             }
         }
         out.push(SpanCheck {
-            place: format!("sin²α = {} (α = {:.6}°)", p.u, p.degrees),
+            place: format!(
+                "sin²α = {} (α = {}°)",
+                p.u,
+                crate::numeric::certify::fmt_degrees(&p.degrees_enclosure, 6)
+            ),
             relations: names,
             rank: linear::rank(&Matrix::from_rows(rows)),
             dimension: arr.n() - linear::rank(&hp),

@@ -90,6 +90,81 @@ pub fn alpha_enclosure(x: &Alpha<Surd>, s: &F64Interval, c: &F64Interval) -> Opt
     v.is_finite().then_some(v)
 }
 
+/// x² over x ∈ `x` (0 at the bottom where `x` holds 0).
+fn square(x: &F64Interval) -> F64Interval {
+    if x.lo >= 0.0 || x.hi <= 0.0 {
+        x.mul(x)
+    } else {
+        F64Interval {
+            lo: 0.0,
+            hi: (x.lo * x.lo).max(x.hi * x.hi).next_up(),
+        }
+    }
+}
+
+/// √(Σ xᵢ²) over the boxes `xs`.
+fn norm(xs: &[F64Interval]) -> Option<F64Interval> {
+    xs.iter()
+        .fold(F64Interval::point(0.0), |a, x| a.add(&square(x)))
+        .sqrt()
+}
+
+/// The relative residual ‖rᵀĤ‖₂/‖r‖₂ of a relation r (`coeffs`, elements of the α
+/// field) at sin α ∈ `s`, cos α ∈ `c`, enclosed: the quantity of
+/// [`numeric::relation_residual`] (Ĥ the rows of H over their lengths), each entry of H
+/// and of r by [`alpha_enclosure`], every sum, product, quotient and square root
+/// rounded outward. Any (s, c) of the boxes is covered, so boxes of a whole interval of
+/// angles give the residual's range over it. `None` where an enclosure fails (a row or
+/// r whose length's enclosure holds 0).
+pub fn relation_residual_enclosure(
+    arr: &SensorArray,
+    coeffs: &[Alpha<Surd>],
+    s: &F64Interval,
+    c: &F64Interval,
+) -> Option<F64Interval> {
+    let h = h_alpha(arr);
+    let r: Vec<F64Interval> = coeffs
+        .iter()
+        .map(|x| alpha_enclosure(x, s, c))
+        .collect::<Option<_>>()?;
+    if r.len() != h.rows() {
+        return None;
+    }
+    let mut res = [F64Interval::point(0.0); 3];
+    for (i, rj) in r.iter().enumerate() {
+        let row: Vec<F64Interval> = (0..3)
+            .map(|k| alpha_enclosure(h.get(i, k), s, c))
+            .collect::<Option<_>>()?;
+        let len = norm(&row)?;
+        for (k, x) in row.iter().enumerate() {
+            res[k] = res[k].add(&rj.mul(&x.div(&len)?));
+        }
+    }
+    let v = norm(&res)?.div(&norm(&r)?)?;
+    // A quotient of lengths: never below 0.
+    v.is_finite().then_some(F64Interval {
+        lo: v.lo.max(0.0),
+        hi: v.hi,
+    })
+}
+
+/// The boxes of sin α and cos α over α ∈ [lo°, hi°] ⊂ (0°, 90°) (sin rising, cos
+/// falling there), from [`sin_cos_at_deg`] at the two ends.
+pub fn sin_cos_over_deg(lo: f64, hi: f64) -> Option<(F64Interval, F64Interval)> {
+    let (s0, c0) = sin_cos_at_deg(lo)?;
+    let (s1, c1) = sin_cos_at_deg(hi)?;
+    Some((
+        F64Interval {
+            lo: s0.lo,
+            hi: s1.hi,
+        },
+        F64Interval {
+            lo: c1.lo,
+            hi: c0.hi,
+        },
+    ))
+}
+
 /// H at sin α = s, cos α = c, in f64.
 pub fn h_f64(arr: &SensorArray, s: f64, c: f64) -> Vec<[f64; 3]> {
     let h = h_alpha(arr);

@@ -9,6 +9,7 @@ use super::parity_beta::{check_beta, BetaCheck};
 use super::parity_float::{alpha_f64, float_check, FloatCheck};
 use crate::algebra::alpha_zeros::AngleValue;
 use crate::algebra::budget::{surd_op_cost, WorkMeter};
+use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::{linear, OrderedField, Result, SurdAlgebra, ToF64};
 use crate::array::systems::system;
 use crate::array::SensorArray;
@@ -137,7 +138,11 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
             }
             let hp = h_at(&arr, &p.s, &p.c);
             let b = parity_basis(&hp);
-            let exact_place = format!("sin²α = {} (α = {:.6}°)", p.u, p.degrees);
+            let exact_place = format!(
+                "sin²α = {} (α = {}°)",
+                p.u,
+                crate::numeric::certify::fmt_degrees(&p.degrees_enclosure, 6)
+            );
             let place = match typed {
                 Some((d, h)) => format!(
                     "α = {d}° ± {h:e}° (the typed precision), which holds the exact angle {exact_place}: relations, basis and FDI there"
@@ -156,30 +161,40 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
         }
         (None, At::Degrees(deg)) => {
             let h = typed_half_width(*deg);
-            let res_at = |d: f64, r: &super::parity::RelationCheck| {
-                let (s, c) = d.to_radians().sin_cos();
-                let hf = super::parity_float::h_f64(&arr, s, c);
-                let v: Vec<f64> = r.coefficients.iter().map(|x| alpha_f64(x, s, c)).collect();
-                crate::numeric::relation_residual(&hf, &v).unwrap_or(f64::INFINITY)
-            };
+            // No exact angle of a relation lies in the typed interval (`special_within`),
+            // so only a relation that holds identically holds there. The residuals are
+            // enclosed at the typed decimal and over the interval, which confirms it
+            // where the range excludes 0.
+            let at_deg = super::parity_float::sin_cos_at_deg(*deg);
+            let over = super::parity_float::sin_cos_over_deg(
+                (deg - h).next_down().next_down(),
+                (deg + h).next_up().next_up(),
+            );
             for r in relations.iter_mut() {
-                let res = res_at(*deg, r);
-                // first-order size of the residual over the typed interval
-                let first =
-                    ((res_at(deg + h, r) - res).abs()).max((res_at(deg - h, r) - res).abs());
+                let enclose = |b: Option<(F64Interval, F64Interval)>| {
+                    b.and_then(|(s, c)| {
+                        super::parity_float::relation_residual_enclosure(
+                            &arr,
+                            &r.coefficients,
+                            &s,
+                            &c,
+                        )
+                    })
+                };
                 let identically = matches!(
                     r.validity,
                     crate::algebra::alpha_zeros::Vanishing::Identically
                 );
-                r.holds_at_alpha =
-                    Some(identically || res <= first + super::parity_float::FLOAT_TOL);
-                r.residual_at_alpha = Some((res, first));
+                r.holds_at_alpha = Some(identically);
+                r.residual_at_alpha = enclose(at_deg)
+                    .zip(enclose(over))
+                    .map(|(at, over)| super::parity::ResidualAt { at, over });
             }
             let (s, c) = deg.to_radians().sin_cos();
             let ci = column_index_alpha(&arr, Some((s, c)), Some(*deg))?;
             (
                 format!(
-                    "α = {deg}° ± {h:e}° (the typed precision; no angle where a relation holds lies in it: relations by their f64 residual against its first-order size there, basis and FDI at generic α)"
+                    "α = {deg}° ± {h:e}° (the typed precision; no angle where a relation holds lies in it: only relations that hold identically hold there, basis and FDI at generic α)"
                 ),
                 None,
                 Some(*deg),

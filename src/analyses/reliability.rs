@@ -197,7 +197,7 @@ pub fn geometric_metered(
                     .map(|s| s.kept.len()),
             );
             RankException {
-                alpha_deg: alpha_deg(&u),
+                alpha_deg: super::minimize::alpha_deg_bounded(&u).0,
                 u,
                 singular,
                 polynomial,

@@ -94,7 +94,7 @@ fn validity_json(v: &Vanishing) -> Value {
     let at: Vec<Value> = match v {
         Vanishing::At(z) => z
             .iter()
-            .map(|a| json!({"u": surd_text(&a.u), "alpha_deg": a.degrees}))
+            .map(|a| json!({"u": surd_text(&a.u), "alpha_deg": a.degrees, "alpha_deg_bound": a.degrees_enclosure.radius()}))
             .collect(),
         _ => Vec::new(),
     };
@@ -177,7 +177,10 @@ fn rel(id: &str, name: &str, rname: &str) -> CheckResult {
             } else {
                 Verdict::Conditional
             },
-            format!("{name} {rname}: holds only at α = {:.6}°", z[0].degrees),
+            format!(
+                "{name} {rname}: holds only at α = {}°",
+                crate::numeric::certify::fmt_degrees(&z[0].degrees_enclosure, 6)
+            ),
             Vec::new(),
         ),
         (Vanishing::Never, _) => (

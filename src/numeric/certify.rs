@@ -481,6 +481,67 @@ pub fn fmt_enclosed(lo: f64, hi: f64, max_decimals: usize) -> Option<String> {
     common_digits(lo, hi, lo.abs().max(hi.abs()) >= 1e15, max_decimals)
 }
 
+/// An angle in degrees known to lie in `e` (an enclosure such as
+/// [`crate::algebra::f64_interval::F64Interval::sin2_to_degrees`]), to at most `decimals`
+/// decimals, each certified ([`fmt_enclosed`]: the digits both ends share), or the
+/// midpoint marked "(not certified)" where not even the units agree.
+pub fn fmt_degrees(e: &crate::algebra::f64_interval::F64Interval, decimals: usize) -> String {
+    fmt_enclosed(e.lo, e.hi, decimals)
+        .unwrap_or_else(|| format!("{:.decimals$} (not certified)", e.mid()))
+}
+
+/// A nonnegative value known to lie in [lo, hi], in scientific notation to the most
+/// significant digits (at most `max_decimals` after the point) on which both ends
+/// round alike; where not even one digit agrees, `≤ hi` with hi rounded up to three
+/// digits ([`fmt_sci_outward`]).
+pub fn fmt_enclosed_sci(lo: f64, hi: f64, max_decimals: usize) -> String {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return format!("[{lo:e}, {hi:e}] (not certified)");
+    }
+    if lo > 0.0 {
+        if let Some(t) = common_digits(lo, hi, true, max_decimals) {
+            return t;
+        }
+    }
+    format!("≤ {}", fmt_sci_outward(hi, true))
+}
+
+/// `x` to three significant digits in scientific notation, rounded up (`up`) or down,
+/// so that the decimal printed is ≥ x (or ≤ x): the end of an enclosure printed
+/// outward. The mantissa is moved a further relative 10⁻¹² outward before rounding, to
+/// cover the rounding of the scaling.
+pub fn fmt_sci_outward(x: f64, up: bool) -> String {
+    if !x.is_finite() {
+        return format!("{x:e}");
+    }
+    if x.abs() < 1e-300 {
+        // 0 itself, or too small for the scaling below: 0 is below it, 1e-300 above.
+        return if (up && x <= 0.0) || (!up && x >= 0.0) {
+            "0".into()
+        } else if up {
+            "1e-300".into()
+        } else {
+            "-1e-300".into()
+        };
+    }
+    let e = x.abs().log10().floor() as i32;
+    let m = x / 10f64.powi(e - 2);
+    let m = if up {
+        (m + m.abs() * 1e-12).ceil()
+    } else {
+        (m - m.abs() * 1e-12).floor()
+    };
+    // m has at most four digits (999.9… rounds up to 1000): print m·10^(e − 2) exactly.
+    let (digits, e) = if m.abs() >= 1000.0 {
+        ((m / 10.0).round() as i64, e + 1)
+    } else {
+        (m as i64, e)
+    };
+    let sign = if digits < 0 { "-" } else { "" };
+    let a = digits.unsigned_abs();
+    format!("{sign}{}.{:02}e{e}", a / 100, a % 100)
+}
+
 fn common_digits(lo: f64, hi: f64, big: bool, max_decimals: usize) -> Option<String> {
     (0..=max_decimals).rev().find_map(|d| {
         let (a, b) = if big {

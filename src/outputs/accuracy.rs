@@ -100,8 +100,7 @@ pub fn real_text(x: &RealAlg, decimals: usize) -> String {
 /// α = asin(√u) in degrees of an exact u, to at most 4 decimals, each certified: the
 /// digits common to both ends of [`alpha_deg_enclosure`].
 pub fn alpha_text(u: &RealAlg) -> String {
-    let e = alpha_deg_enclosure(u);
-    fmt_enclosed(e.lo, e.hi, 4).unwrap_or_else(|| format!("{:.4} (not certified)", e.mid()))
+    crate::numeric::certify::fmt_degrees(&alpha_deg_enclosure(u), 4)
 }
 
 /// The ends of an enclosure as decimals of 17 significant digits, rounded outward
@@ -350,11 +349,11 @@ fn at_value(x: &Surd, at: &At) -> String {
 /// The angle's place in text: `α = 30° (u = sin²α = 1/4)`.
 fn place(at: &At) -> String {
     if at.exact {
-        format!("α = {:.6}° (u = sin²α = {})", at.alpha_deg, at.u)
+        format!("α = {} (u = sin²α = {})", at.alpha_text(), at.u)
     } else {
         format!(
-            "α = {}° (u = sin²α rounded to f64 = {}, taken exactly)",
-            at.alpha_deg,
+            "α = {} (u = sin²α rounded to f64 = {}, taken exactly)",
+            at.alpha_text(),
             at.u_f64()
         )
     }
@@ -364,10 +363,14 @@ fn place(at: &At) -> String {
 pub fn at_angle_human(r: &AccuracyReport, at: &At) -> String {
     let n = r.sensors.len();
     let mut out = format!("\nat {}:\n", place(at));
-    let singular: Vec<(String, f64)> = r
+    let singular: Vec<(String, crate::algebra::f64_interval::F64Interval)> = r
         .by_failures
         .iter()
-        .flat_map(|b| b.singular.iter().map(|s| (s.u.to_string(), s.alpha_deg)))
+        .flat_map(|b| {
+            b.singular
+                .iter()
+                .map(|s| (s.u.to_string(), alpha_deg_enclosure(&s.u)))
+        })
         .collect();
     for (b, v) in r.by_failures.iter().zip(er2_at(r, at)) {
         let _ = match v {
@@ -383,7 +386,8 @@ pub fn at_angle_human(r: &AccuracyReport, at: &At) -> String {
         if let Some((u, a)) = near_exception(at.alpha_deg, &singular) {
             let _ = writeln!(
                 out,
-                "  note: α is within 1e-9° of the singular angle {a:.9}° (u = {u}); --u gives it exactly"
+                "  note: α is within 1e-9° of the singular angle {}° (u = {u}); --u gives it exactly",
+                crate::numeric::certify::fmt_degrees(&a, 9)
             );
         }
     }
@@ -395,6 +399,7 @@ pub fn at_angle_human(r: &AccuracyReport, at: &At) -> String {
 /// undefined there) to each `by_failures` row.
 pub fn add_at_angle_json(r: &AccuracyReport, at: &At, v: &mut Value) {
     v["alpha_deg"] = json!(at.alpha_deg);
+    v["alpha_deg_bound"] = json!(at.alpha_deg_bound());
     v["u"] = json!(at.u.to_string());
     v["u_f64"] = json!(at.u_f64());
     v["u_exact"] = json!(at.exact);

@@ -100,6 +100,7 @@ pub fn json(r: &AnalyzeReport) -> Value {
         "parametric": r.array.parametric,
         "sensors": r.array.sensors,
         "alpha_deg": r.alpha_deg,
+        "alpha_deg_bound": r.alpha_enclosure.map(|e| e.radius()),
         "u": r.options.at.as_ref().map(|a| a.u.to_string()),
         "array": array_json(r),
         "m_matrix": r.m_columns.as_ref().map(|c| (0..3).map(|i| c.iter().map(|col| col[i].0).collect::<Vec<_>>()).collect::<Vec<_>>()),
@@ -531,7 +532,16 @@ pub fn human(r: &AnalyzeReport) -> String {
         if a.parametric { ", depends on α" } else { "" }
     );
     if let Some(d) = r.alpha_deg {
-        let _ = writeln!(s, "float figures at α = {d:.6}° ({})", r.alpha_source);
+        // The f64 the float parts use, as it reads back (shortest round trip); where it
+        // stands for an exact angle, that angle's certified digits and the distance.
+        let exact = r.alpha_enclosure.map_or(String::new(), |e| {
+            format!(
+                "; the exact angle is {}°, within {:.1e}° of it",
+                crate::numeric::certify::fmt_degrees(&e, 6),
+                e.radius()
+            )
+        });
+        let _ = writeln!(s, "float figures at α = {d}° ({}{exact})", r.alpha_source);
     }
     sensors_table(r, &mut s);
     let _ = writeln!(

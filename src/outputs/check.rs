@@ -49,8 +49,8 @@ fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec) {
         a.u.as_ref()
             .map(|u| {
                 format!(
-                    ", at $u = \\sin^2\\alpha = {u}$ ($\\alpha \\approx {:.4}°$)",
-                    crate::analyses::minimize::alpha_deg(u)
+                    ", at $u = \\sin^2\\alpha = {u}$ ($\\alpha \\approx {}°$)",
+                    super::accuracy::alpha_text(u)
                 )
             })
             .unwrap_or_default();

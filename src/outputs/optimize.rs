@@ -204,7 +204,7 @@ pub fn human(r: &DesignReport) -> String {
     let _ = writeln!(s);
     let _ = writeln!(
         s,
-        "the best array by failures (E_R and E_T certified, checked against the SVD of each H_F):"
+        "the best array by failures (E_R and E_T certified at the written decimals, checked against the SVD of each H_F):"
     );
     let _ = writeln!(
         s,
@@ -226,10 +226,12 @@ pub fn human(r: &DesignReport) -> String {
             .map_or(("—".into(), String::new()), |(set, v)| {
                 (cert(*v, row.worst_bound, 9), set_text(set))
             });
+        // 3/√(n − m): the correctly rounded square root and one division, within 2u.
+        let bound = cert(row.bound, row.bound * 2.0 * f64::EPSILON, 9);
         let _ = writeln!(
             s,
-            "  {:>2}  {:>12}  {:>12.9}  {:>10}  {:>12}  {ws}",
-            row.m, er, row.bound, eff, wt
+            "  {:>2}  {:>12}  {:>12}  {:>10}  {:>12}  {ws}",
+            row.m, er, bound, eff, wt
         );
     }
     if let (Some(p), Some(w)) = (r.parity_index, r.parity_bound) {

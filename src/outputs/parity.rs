@@ -5,6 +5,7 @@ use crate::algebra::expr::surd_text;
 use crate::analyses::fdi::{Confusion, FdiRow, Unseen};
 use crate::analyses::parity::ParityReport;
 use crate::analyses::parity_float::SimStudy;
+use crate::numeric::certify::fmt_degrees as degrees_text;
 use crate::numeric::SimReport;
 use crate::words::count;
 use serde_json::{json, Value};
@@ -79,6 +80,7 @@ pub fn json(r: &ParityReport) -> Value {
                 "name": c.name,
                 "valid": c.validity.word(),
                 "valid_alpha_deg": angles(&c.validity).iter().map(|a| a.degrees).collect::<Vec<_>>(),
+                "valid_alpha_deg_bound": angles(&c.validity).iter().map(|a| a.degrees_enclosure.radius()).collect::<Vec<_>>(),
                 "valid_u": angles(&c.validity).iter().map(|a| surd_text(&a.u)).collect::<Vec<_>>(),
                 "coefficients": c.coefficients.iter().map(|x| x.to_string()).collect::<Vec<_>>(),
                 "residual": c.residual.iter().map(|x| x.to_string()).collect::<Vec<_>>(),
@@ -86,9 +88,10 @@ pub fn json(r: &ParityReport) -> Value {
             if let Some(h) = c.holds_at_alpha {
                 o["holds_at_alpha"] = json!(h);
             }
-            if let Some((res, first)) = c.residual_at_alpha {
-                o["residual_at_alpha"] = json!(res);
-                o["residual_first_order"] = json!(first);
+            if let Some(r) = c.residual_at_alpha {
+                o["residual_at_alpha"] = json!(r.at.mid());
+                o["residual_at_alpha_bound"] = json!(r.at.radius());
+                o["residual_over_interval"] = json!([r.over.lo, r.over.hi]);
             }
             o
         })
@@ -108,6 +111,7 @@ pub fn json(r: &ParityReport) -> Value {
             "name": b.name,
             "valid": b.validity.word(),
             "valid_beta_deg": angles(&b.validity).iter().map(|a| 2.0 * a.degrees).collect::<Vec<_>>(),
+            "valid_beta_deg_bound": angles(&b.validity).iter().map(|a| 2.0 * a.degrees_enclosure.radius()).collect::<Vec<_>>(),
             "valid_half_beta_u": angles(&b.validity).iter().map(|a| surd_text(&a.u)).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
         "span": r.span.iter().map(|s| json!({
@@ -164,15 +168,28 @@ pub fn human(r: &ParityReport) -> String {
     for c in &r.relations {
         let at: Vec<String> = angles(&c.validity)
             .iter()
-            .map(|a| format!("sin²α = {} (α = {:.6}°)", surd_text(&a.u), a.degrees))
+            .map(|a| {
+                format!(
+                    "sin²α = {} (α = {}°)",
+                    surd_text(&a.u),
+                    degrees_text(&a.degrees_enclosure, 6)
+                )
+            })
             .collect();
         let holds = c.holds_at_alpha.map_or(String::new(), |h| {
             format!(
                 "; at this α: {}{}",
                 if h { "holds" } else { "fails" },
-                c.residual_at_alpha.map_or(String::new(), |(r, f)| format!(
-                    " (residual ‖rᵀH‖/‖r‖ = {r:.2e}, first-order size over the typed interval {f:.2e})"
-                ))
+                c.residual_at_alpha.map_or(String::new(), |r| {
+                    use crate::numeric::certify::{fmt_enclosed_sci, fmt_sci_outward};
+                    let at = fmt_enclosed_sci(r.at.lo, r.at.hi, 6);
+                    format!(
+                        " (residual ‖rᵀĤ‖/‖r‖ {}{at} at the typed decimal, in [{}, {}] over the typed interval)",
+                        if at.starts_with('≤') { "" } else { "= " },
+                        fmt_sci_outward(r.over.lo, false),
+                        fmt_sci_outward(r.over.hi, true)
+                    )
+                })
             )
         });
         // 5S: the same relation with the azimuth step β free (eqs 13–18 with β in place of 72°)
@@ -184,9 +201,14 @@ pub fn human(r: &ParityReport) -> String {
                 let at: Vec<String> = angles(&b.validity)
                     .iter()
                     .map(|a| {
+                        let e = a.degrees_enclosure;
+                        let beta = crate::algebra::f64_interval::F64Interval {
+                            lo: 2.0 * e.lo,
+                            hi: 2.0 * e.hi,
+                        };
                         format!(
-                            "β = {:.6}° (sin²(β/2) = {})",
-                            2.0 * a.degrees,
+                            "β = {}° (sin²(β/2) = {})",
+                            degrees_text(&beta, 6),
                             surd_text(&a.u)
                         )
                     })

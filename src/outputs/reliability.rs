@@ -2,6 +2,7 @@
 //! and as JSON, and the data of Fig. 13 (P against t/t0 with R = e^(−t/t0)).
 
 use crate::algebra::ToF64;
+use crate::analyses::minimize::{alpha_deg_bounded, alpha_deg_enclosure};
 use crate::analyses::reliability::{report, Derivation, ReliabilityReport};
 use crate::analyses::reliability_poly::{at_time, factored_text};
 use serde_json::{json, Value};
@@ -113,9 +114,9 @@ pub fn human(r: &ReliabilityReport) -> String {
         let lost: Vec<String> = e.singular.iter().map(|k| r.names(k)).collect();
         let _ = writeln!(
             o,
-            "  at sin²α = {} (α = {:.4}°) also {} lose rank: P = {}",
+            "  at sin²α = {} (α = {}°) also {} lose rank: P = {}",
             e.u,
-            e.alpha_deg,
+            super::accuracy::alpha_text(&e.u),
             lost.join(" "),
             factored_text(&e.polynomial)
         );
@@ -142,6 +143,7 @@ pub fn json(r: &ReliabilityReport) -> Value {
                 "u": e.u.to_string(),
                 "u_f64": e.u.to_f64(),
                 "alpha_deg": e.alpha_deg,
+                "alpha_deg_bound": alpha_deg_bounded(&e.u).1,
                 "singular_sets": e.singular.iter().map(|k| r.names(k)).collect::<Vec<_>>(),
                 "polynomial": e.polynomial.fmt_var("R"),
                 "factored": factored_text(&e.polynomial),
@@ -235,7 +237,7 @@ pub struct Extra<'a> {
     mission: crate::analyses::mission::Mission,
     mttf_at: Option<crate::algebra::Q>,
     p_at: Vec<(f64, f64, f64)>,
-    near: Option<(String, f64)>,
+    near: Option<(String, crate::algebra::f64_interval::F64Interval)>,
 }
 
 impl<'a> Extra<'a> {
@@ -257,11 +259,11 @@ impl<'a> Extra<'a> {
         let mission =
             crate::analyses::mission::Mission::from_polynomial(poly, &crate::algebra::Q::int(1));
         let near = at.filter(|a| !a.0.exact).and_then(|a| {
-            let exc: Vec<(String, f64)> = r
+            let exc: Vec<(String, crate::algebra::f64_interval::F64Interval)> = r
                 .geometric
                 .exceptions
                 .iter()
-                .map(|e| (e.u.to_string(), e.alpha_deg))
+                .map(|e| (e.u.to_string(), alpha_deg_enclosure(&e.u)))
                 .collect();
             near_exception(a.0.alpha_deg, &exc)
         });
@@ -289,11 +291,7 @@ impl<'a> Extra<'a> {
             let _ = writeln!(
                 o,
                 "at α = {} (u = sin²α = {}{}): P(R) = {}{}",
-                if a.exact {
-                    format!("{:.6}°", a.alpha_deg)
-                } else {
-                    format!("{}°", a.alpha_deg)
-                },
+                a.alpha_text(),
                 if a.exact {
                     a.u.to_string()
                 } else {
@@ -319,7 +317,8 @@ impl<'a> Extra<'a> {
             if let Some((u, d)) = &self.near {
                 let _ = writeln!(
                     o,
-                    "  note: α is within 1e-9° of the exceptional angle {d:.9}° (u = {u}); --u gives it exactly"
+                    "  note: α is within 1e-9° of the exceptional angle {}° (u = {u}); --u gives it exactly",
+                    crate::numeric::certify::fmt_degrees(d, 9)
                 );
             }
         }
@@ -340,6 +339,7 @@ impl<'a> Extra<'a> {
     pub fn add_json(&self, v: &mut Value) {
         if let (Some((a, p, exc)), Some(m)) = (&self.at, &self.mttf_at) {
             v["alpha_deg"] = json!(a.alpha_deg);
+            v["alpha_deg_bound"] = json!(a.alpha_deg_bound());
             v["u"] = json!(a.u.to_string());
             v["u_exact"] = json!(a.exact);
             v["at_angle"] = json!({

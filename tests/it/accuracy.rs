@@ -953,3 +953,55 @@ fn the_fast_alpha_sum_is_the_one_by_one_sum() {
         }
     }
 }
+
+/// `accuracy --u`'s "α = …°" beside the exact u: within its JSON `alpha_deg_bound` of
+/// the exact angle and printed to that angle's digits (mpmath, 40 digits: u = 1/4 →
+/// 30°, u = (5 − √5)/10 → 31.71747441146100532…°, and the ill-conditioned
+/// u = 1 − 10⁻²⁰ → 89.99999999427042204…°, where asin is steep and fewer digits
+/// survive); `--alpha` is echoed as typed, with a null bound.
+#[test]
+fn the_alpha_of_an_exact_u_is_certified() {
+    use std::process::Command;
+    let run = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    for (u, want) in [
+        ("1/4", 30.0),
+        ("(5 - sqrt(5))/10", 31.717_474_411_461_005),
+        (
+            "99999999999999999999/100000000000000000000",
+            89.999_999_994_270_42,
+        ),
+    ] {
+        let v: serde_json::Value =
+            serde_json::from_str(&run(&["accuracy", "6S", "--u", u, "--json"])).unwrap();
+        let (a, b) = (
+            v["alpha_deg"].as_f64().unwrap(),
+            v["alpha_deg_bound"].as_f64().unwrap(),
+        );
+        assert!(
+            (a - want).abs() <= b + 1e-14 && b < 1e-5,
+            "{u}: {a} ± {b} against {want}"
+        );
+        let text = run(&["accuracy", "6S", "--u", u]);
+        let line = text.lines().find(|l| l.starts_with("at α = ")).unwrap();
+        let shown = line["at α = ".len()..].split('°').next().unwrap();
+        let decimals = shown.split_once('.').map_or(0, |(_, f)| f.len());
+        assert!(decimals >= 4 || u.starts_with("9999"), "{line}");
+        assert_eq!(shown, format!("{want:.decimals$}"), "{line}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&run(&["accuracy", "6S", "--alpha", "30", "--json"])).unwrap();
+    assert!(v["alpha_deg_bound"].is_null());
+    assert!(run(&["accuracy", "6S", "--alpha", "30"]).contains("at α = 30° (as typed)"));
+}

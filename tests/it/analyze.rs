@@ -395,3 +395,67 @@ fn fuzz_mutated_files() {
     );
     let _ = std::fs::remove_dir_all(fuzz_dir());
 }
+
+/// "float figures at α = …": the f64 angle the float parts use, printed as it reads
+/// back, and where it stands for an exact angle (the minimiser u = 2/3 of 5S's
+/// E_R(5,0), mpmath: arctan √2 = 54.73561031724534568…°; `--u (5 - sqrt(5))/10`, an
+/// irrational u, 31.71747441146100532…°) within its JSON `alpha_deg_bound` of it, with
+/// that angle's certified digits; a typed `--alpha` is echoed as typed, bound null.
+#[test]
+fn the_angle_of_the_float_figures_is_certified_or_typed() {
+    let p = data("5S.toml");
+    let f = p.to_str().unwrap();
+    for (args, want) in [
+        (vec![], 54.735_610_317_245_346),
+        (vec!["--u", "(5 - sqrt(5))/10"], 31.717_474_411_461_005),
+    ] {
+        let mut a = vec!["analyze", f, "--max-failures", "1"];
+        a.extend(&args);
+        let text = String::from_utf8(run(&a).stdout).unwrap();
+        a.push("--json");
+        let out = run(&a);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let (d, b) = (
+            v["alpha_deg"].as_f64().unwrap(),
+            v["alpha_deg_bound"].as_f64().unwrap(),
+        );
+        assert!(
+            b > 0.0 && b < 1e-12 && (d - want).abs() <= b + 1e-14,
+            "{d} ± {b} against {want}"
+        );
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("float figures at α = "))
+            .unwrap();
+        assert!(line.contains(&format!("α = {d}°")), "{line}");
+        assert!(
+            line.contains(&format!("the exact angle is {want:.6}°")),
+            "{line}"
+        );
+    }
+    let out = run(&[
+        "analyze",
+        f,
+        "--max-failures",
+        "1",
+        "--alpha",
+        "50",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["alpha_deg"], 50.0);
+    assert!(v["alpha_deg_bound"].is_null());
+    let text =
+        String::from_utf8(run(&["analyze", f, "--max-failures", "1", "--alpha", "50"]).stdout)
+            .unwrap();
+    assert!(
+        text.contains("float figures at α = 50° (--alpha, as typed)"),
+        "{text}"
+    );
+}

@@ -19,19 +19,19 @@ fn run(args: &[&str]) -> Output {
         .expect("run redimu")
 }
 
-fn q(x: f64) -> Q {
+pub(crate) fn q(x: f64) -> Q {
     decimal(x).unwrap()
 }
 
 /// The reference: tr G⁻¹ of the weighted Gram of the kept sensors, exactly, and the
 /// rank rule det G_u > 1e-10 (tr G_u/3)³ on the unweighted one.
-struct Reference {
+pub(crate) struct Reference {
     unit: Vec<[Q; 6]>,
     w: Vec<Q>,
 }
 
 impl Reference {
-    fn new(axes: &[[f64; 3]], sigma: &[f64]) -> Reference {
+    pub(crate) fn new(axes: &[[f64; 3]], sigma: &[f64]) -> Reference {
         let unit = axes
             .iter()
             .map(|a| {
@@ -76,14 +76,14 @@ impl Reference {
         let det = a * &m0 + b * &m1 + c * &m2;
         (m0 + (a * f - c * c) + (a * d - b * b), det)
     }
-    fn spans(&self, kept: &[usize]) -> bool {
+    pub(crate) fn spans(&self, kept: &[usize]) -> bool {
         let g = self.gram(kept, false);
         let (_, det) = Self::parts(&g);
         let t = (&g[0] + &g[3] + &g[5]) / Q::from_integer(3.into());
         det > Q::from_float(1e-10).unwrap() * &t * &t * &t
     }
     /// (E_T², [E_x1², E_x2², E_x3²]) = (tr adj G, (adj G)ᵢᵢ)/det G.
-    fn et2_ex2(&self, kept: &[usize]) -> (Q, [Q; 3]) {
+    pub(crate) fn et2_ex2(&self, kept: &[usize]) -> (Q, [Q; 3]) {
         let g = self.gram(kept, true);
         let (tr, det) = Self::parts(&g);
         let [a, b, c, d, e, f] = &g;
@@ -96,7 +96,7 @@ impl Reference {
     }
 }
 
-fn subsets(n: usize, m: usize) -> Vec<Vec<usize>> {
+pub(crate) fn subsets(n: usize, m: usize) -> Vec<Vec<usize>> {
     let mut out = Vec::new();
     let mut idx: Vec<usize> = (0..m).collect();
     loop {
@@ -119,7 +119,7 @@ fn subsets(n: usize, m: usize) -> Vec<Vec<usize>> {
 }
 
 /// √x lies within b of v: (v − b)² ≤ x ≤ (v + b)², in rationals.
-fn sqrt_within(x: &Q, v: f64, b: f64) -> bool {
+pub(crate) fn sqrt_within(x: &Q, v: f64, b: f64) -> bool {
     let lo = (v - b).max(0.0);
     let (lo, hi) = (q(lo), Q::from_float(v + b).unwrap());
     &(&lo * &lo) <= x && x <= &(&hi * &hi)
@@ -888,8 +888,10 @@ fn typed_alpha_is_read_at_its_precision() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let v2 = &v["relations"][1];
     assert_eq!(v2["holds_at_alpha"], false);
+    let over = v2["residual_over_interval"].as_array().unwrap();
+    assert!(over[0].as_f64().unwrap() > 0.0);
     assert!(
-        v2["residual_at_alpha"].as_f64().unwrap() > v2["residual_first_order"].as_f64().unwrap()
+        v2["residual_at_alpha"].as_f64().unwrap() > v2["residual_at_alpha_bound"].as_f64().unwrap()
     );
 }
 

@@ -619,3 +619,84 @@ fn given_start_holds_its_exact_value() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The per-m rows (E_R(n,m) and the worst E_T) are certified at the decimals `--write`
+/// writes (the JSON `axes`, each the decimal it prints as, 0 below 5·10⁻¹⁶): each lies
+/// within its bound of exact rational arithmetic on those decimals
+/// (`certified::Reference`, written independently of the library), on a converged search
+/// and on the barely moved random start of a one-iteration one.
+#[test]
+fn per_m_rows_are_certified_at_the_written_decimals() {
+    use crate::certified::{sqrt_within, subsets, Reference};
+    use num_rational::BigRational;
+    for args in [
+        vec!["optimize", "--n", "6", "--starts", "2", "--json"],
+        vec![
+            "optimize",
+            "--n",
+            "7",
+            "--objective",
+            "er(1)",
+            "--starts",
+            "1",
+            "--iters",
+            "1",
+            "--json",
+        ],
+    ] {
+        let v = json(&args);
+        let axes: Vec<[f64; 3]> = v["axes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| {
+                let x = |k: usize| a[k].as_f64().unwrap();
+                [x(0), x(1), x(2)].map(|x| if x.abs() < 5e-16 { 0.0 } else { x })
+            })
+            .collect();
+        let n = axes.len();
+        let refr = Reference::new(&axes, &vec![1.0; n]);
+        let rows = v["by_failures"].as_array().unwrap();
+        assert!(rows.len() >= 3, "{args:?}");
+        for row in rows {
+            let m = row["m"].as_u64().unwrap() as usize;
+            let mut sum = BigRational::from_integer(0.into());
+            let mut worst = BigRational::from_integer(0.into());
+            let mut singular = false;
+            let sets = subsets(n, m);
+            for failed in &sets {
+                let kept: Vec<usize> = (0..n).filter(|j| !failed.contains(j)).collect();
+                if !refr.spans(&kept) {
+                    singular = true;
+                    continue;
+                }
+                let (et2, _) = refr.et2_ex2(&kept);
+                if et2 > worst {
+                    worst = et2.clone();
+                }
+                sum += et2;
+            }
+            if singular {
+                assert!(row["er_f64"].is_null(), "{args:?} m = {m}");
+                continue;
+            }
+            let er2 = sum / BigRational::from_integer((sets.len() as u64).into());
+            let (er, b) = (
+                row["er_f64"].as_f64().unwrap(),
+                row["er_bound"].as_f64().unwrap(),
+            );
+            assert!(
+                b < 1e-9 && sqrt_within(&er2, er, b),
+                "{args:?} m = {m}: E_R {er} ± {b}"
+            );
+            let (w, bw) = (
+                row["worst_et_f64"].as_f64().unwrap(),
+                row["worst_et_bound"].as_f64().unwrap(),
+            );
+            assert!(
+                bw < 1e-9 && sqrt_within(&worst, w, bw),
+                "{args:?} m = {m}: worst {w} ± {bw}"
+            );
+        }
+    }
+}

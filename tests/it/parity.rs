@@ -493,3 +493,160 @@ fn column_index_digits_are_certified() {
     // (want is f64, within an ulp or two of sin 80°/2)
     assert!(e[0].as_f64().unwrap() <= want + 1e-15 && want - 1e-15 <= e[1].as_f64().unwrap());
 }
+
+/// The digits `text` prints of a value known to be `want` (a reference computed
+/// independently, to far more digits than printed): the printed decimal must be the
+/// rounding of `want` to its own number of decimals (a scientific mantissa likewise).
+fn digits_right(text: &str, want: f64) -> bool {
+    let (mant, exp) = text
+        .split_once('e')
+        .map_or((text, 0), |(m, e)| (m, e.parse().unwrap()));
+    let decimals = mant.split_once('.').map_or(0, |(_, f)| f.len());
+    let scaled = want / 10f64.powi(exp);
+    let unit = 10f64.powi(-(decimals as i32));
+    let printed: f64 = mant.parse().unwrap();
+    (printed - scaled).abs() <= unit / 2.0 * (1.0 + 1e-9)
+}
+
+/// β of 5S's relations with the azimuth step free, by sin²(β/2) as printed (mpmath at
+/// 40 digits: 2·asin √((5 − √5)/8) = 72° exactly, sin 36° = √((5 − √5)/8)).
+const BETA_REFS: &[(&str, f64)] = &[("(5 - sqrt(5))/8", 72.0)];
+
+/// The angles where a relation holds (6S, `valid_alpha_deg`) and 5S's β range
+/// (`valid_beta_deg`), each within its printed bound of the exact angle (references by
+/// mpmath at 40 digits: asin(√((5 ∓ √5)/10)) = 31.71747441146100532…°,
+/// 58.28252558853899467…°), and printed to digits that are the exact angle's.
+#[test]
+fn relation_angles_and_beta_are_certified() {
+    let r = report("6S", At::Generic).unwrap();
+    let j = redimu::outputs::parity::json(&r);
+    let text = redimu::outputs::parity::human(&r);
+    let v2 = &j["relations"][1];
+    let (a, b) = (
+        v2["valid_alpha_deg"][0].as_f64().unwrap(),
+        v2["valid_alpha_deg_bound"][0].as_f64().unwrap(),
+    );
+    assert!(b > 0.0 && b < 1e-12, "bound {b}");
+    assert!((a - 31.717_474_411_461_005).abs() <= b + 1e-14, "{a} ± {b}");
+    assert!(text.contains("(α = 31.717474°)"), "{text}");
+    assert!(digits_right("31.717474", 31.717_474_411_461_005));
+    for rel in j["relations"].as_array().unwrap() {
+        for (k, u) in rel["valid_u"].as_array().unwrap().iter().enumerate() {
+            let want = if u.as_str().unwrap().contains("5 - ") {
+                31.717_474_411_461_005
+            } else {
+                58.282_525_588_538_995
+            };
+            let (a, b) = (
+                rel["valid_alpha_deg"][k].as_f64().unwrap(),
+                rel["valid_alpha_deg_bound"][k].as_f64().unwrap(),
+            );
+            assert!((a - want).abs() <= b + 1e-14, "{}: {a} ± {b}", rel["name"]);
+        }
+    }
+    // 5S: β where a relation holds with the azimuth step free. β/2 = asin √u for the
+    // exact u printed; each β checked against BETA_REFS (mpmath, 40 digits).
+    let r = report("5S", At::Generic).unwrap();
+    let j = redimu::outputs::parity::json(&r);
+    let text = redimu::outputs::parity::human(&r);
+    let mut seen = 0;
+    for b in j["beta"].as_array().unwrap() {
+        for (k, u) in b["valid_half_beta_u"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            let want = BETA_REFS
+                .iter()
+                .find(|(t, _)| *t == u.as_str().unwrap())
+                .unwrap_or_else(|| panic!("no reference for u = {u}"))
+                .1;
+            let (a, e) = (
+                b["valid_beta_deg"][k].as_f64().unwrap(),
+                b["valid_beta_deg_bound"][k].as_f64().unwrap(),
+            );
+            assert!(
+                e > 0.0 && e < 1e-12 && (a - want).abs() <= e + 1e-13,
+                "β {a} ± {e} against {want}"
+            );
+            let shown = format!("β = {want:.6}°");
+            assert!(text.contains(&shown), "{shown} in {text}");
+            seen += 1;
+        }
+    }
+    assert!(seen > 0);
+}
+
+/// An ill-conditioned angle: u = 1 − 10⁻²⁰, α = 90° − 5.73·10⁻⁹° (mpmath:
+/// 89.99999999427042204869…°), where asin's slope is 10¹⁰ times its value's: the
+/// enclosure holds the exact angle and the text keeps only the digits it certifies.
+#[test]
+fn an_angle_near_90_degrees_keeps_only_its_certified_digits() {
+    use redimu::algebra::{alpha_zeros::AngleValue, Surd, Tower};
+    let ten20 = BigInt::from(10).pow(20);
+    let u = Surd::Rat(BigRational::new(&ten20 - 1, ten20));
+    let a = AngleValue::from_u(&u, &mut Tower::new()).unwrap();
+    let e = a.degrees_enclosure;
+    let want = 89.999_999_994_270_42;
+    assert!(e.lo <= want && want <= e.hi, "{e:?}");
+    let t = redimu::numeric::certify::fmt_degrees(&e, 6);
+    assert!(digits_right(&t, want), "{t}");
+}
+
+/// `parity 6S --alpha 40` (no angle of a relation within 40 ± 0.5°) and `--alpha
+/// 31.71748` (5.6·10⁻⁶° from v2's angle, just outside ± 5·10⁻⁶°: residuals of 2·10⁻⁷,
+/// small beside the entries): every residual is enclosed at the typed decimal around the
+/// mpmath value (‖rᵀĤ‖/‖r‖ at 40 digits from the H of eqs (20)–(22) and the printed
+/// coefficients: 0.31875569883917368…
+/// at 40°, 2.1810250585996524…·10⁻⁷ at 31.71748°, 0 for v1, v6, v15 which hold
+/// identically), the printed digits are that value's, the range over the typed interval
+/// holds it, and only the identically holding relations hold.
+#[test]
+fn residuals_at_a_typed_alpha_are_enclosed() {
+    for (deg, want) in [
+        (40.0, 0.318_755_698_839_173_7),
+        (31.71748, 2.181_025_058_599_652_5e-7),
+    ] {
+        let r = report("6S", At::Degrees(deg)).unwrap();
+        let j = redimu::outputs::parity::json(&r);
+        let text = redimu::outputs::parity::human(&r);
+        for rel in j["relations"].as_array().unwrap() {
+            let name = rel["name"].as_str().unwrap();
+            let identically = ["v1", "v6", "v15"].contains(&name);
+            let want = if identically { 0.0 } else { want };
+            assert_eq!(rel["holds_at_alpha"], identically, "{name} at {deg}");
+            let (m, b) = (
+                rel["residual_at_alpha"].as_f64().unwrap(),
+                rel["residual_at_alpha_bound"].as_f64().unwrap(),
+            );
+            assert!(
+                (m - want).abs() <= b + 1e-16 * want,
+                "{name} at {deg}: {m} ± {b} against {want}"
+            );
+            assert!(b <= 1e-13, "{name}: bound {b}");
+            let over = rel["residual_over_interval"].as_array().unwrap();
+            let (lo, hi) = (over[0].as_f64().unwrap(), over[1].as_f64().unwrap());
+            assert!(lo <= want && want <= hi, "{name}: [{lo}, {hi}]");
+            // Far from the relation's angle the range confirms that it fails
+            // throughout; 6·10⁻⁷° from it the boxes of sin and cos reach 0.
+            if !identically && deg == 40.0 {
+                assert!(lo > 0.0, "{name} fails everywhere in the typed interval");
+            }
+        }
+        // The printed residual of v2: its digits are the reference's.
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with("v2 "))
+            .unwrap();
+        let printed = line
+            .split("‖rᵀĤ‖/‖r‖ = ")
+            .nth(1)
+            .and_then(|x| x.split(' ').next())
+            .unwrap();
+        assert!(
+            digits_right(printed, want),
+            "{printed} against {want} in {line}"
+        );
+    }
+}

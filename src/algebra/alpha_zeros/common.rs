@@ -3,6 +3,7 @@
 
 use crate::algebra::alpha::Alpha;
 use crate::algebra::error::{AlgebraError, Result};
+use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::field::{Field, OrderedField, Ring, ToF64};
 use crate::algebra::poly::Poly;
 use crate::algebra::tower::{Surd, Tower};
@@ -25,8 +26,11 @@ pub struct AngleValue {
     pub c: Surd,
     /// u as an f64.
     pub u_f64: f64,
-    /// α in degrees.
+    /// α in degrees: the midpoint of [`Self::degrees_enclosure`].
     pub degrees: f64,
+    /// An enclosure of the exact α in degrees (u enclosed by its f64 rounding and
+    /// error bound, then [`F64Interval::sin2_to_degrees`]).
+    pub degrees_enclosure: F64Interval,
 }
 
 impl AngleValue {
@@ -41,12 +45,16 @@ impl AngleValue {
         let s = tower.sqrt(u)?;
         let c = tower.sqrt(&(Surd::one() - u))?;
         let u_f64 = u.to_f64();
+        let degrees_enclosure = F64Interval::enclose(u)
+            .unwrap_or(F64Interval { lo: 0.0, hi: 1.0 })
+            .sin2_to_degrees();
         Ok(AngleValue {
             u: u.clone(),
             s,
             c,
             u_f64,
-            degrees: u_f64.sqrt().asin().to_degrees(),
+            degrees: degrees_enclosure.mid(),
+            degrees_enclosure,
         })
     }
 }

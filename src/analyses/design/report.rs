@@ -190,7 +190,10 @@ pub fn run_with_parts(
         )));
     }
     let result = search(obj, &table, &given, &req.options, progress).map_err(Error::Usage)?;
-    let rows = rows(&result.axes)?;
+    let axes = canonical(&result.axes);
+    let written = super::certified::decimals(&super::certified::written_axes(&axes))
+        .ok_or_else(|| Error::Inconsistency("a found axis is not finite".into()))?;
+    let rows = rows(&written)?;
     let cross_checked = cross_check(obj, &table, &result.axes, &rows)?;
     let bound = lower_bound(obj, &table);
     if result.value < bound * (1.0 - 1e-12) {
@@ -214,9 +217,6 @@ pub fn run_with_parts(
             )));
         }
     }
-    let axes = canonical(&result.axes);
-    let written = super::certified::decimals(&super::certified::written_axes(&axes))
-        .ok_or_else(|| Error::Inconsistency("a found axis is not finite".into()))?;
     let certified = super::certified::certify(obj, &table, &written, bound);
     Ok(DesignReport {
         certified,
@@ -249,19 +249,34 @@ pub fn run_with_parts(
     })
 }
 
-/// E_R and the worst E_T for every m with at most [`ROW_SET_LIMIT`] sets, by the
-/// certified sweep ([`crate::numeric::sweep`], the rank rule of `sym3::spans`), and
-/// against the SVD of each H_F: the same singular sets, and E_R within the certified
-/// bound or 1e-9 relative (the SVD's own rounding).
-fn rows(axes: &[[f64; 3]]) -> Result<Vec<Row>> {
-    let n = axes.len();
+/// E_R and the worst E_T for every m with at most [`ROW_SET_LIMIT`] sets, certified at
+/// the decimal axes `written` (those `--write` writes, in the canonical frame): the
+/// certified sweep ([`crate::numeric::sweep`], the rank rule of `sym3::spans`) on their
+/// f64 values with their exact rows (exact rationals where the f64 bound is too wide),
+/// as [`super::certified::value_at`] values the objective, and against the SVD of each
+/// H_F: the same singular sets, and E_R within the certified bound or 1e-9 relative
+/// (the SVD's own rounding).
+fn rows(written: &[[num_rational::BigRational; 3]]) -> Result<Vec<Row>> {
+    let n = written.len();
     let opts = LstsqOptions::default();
+    let axes: Vec<[f64; 3]> = written
+        .iter()
+        .map(|a| {
+            a.clone()
+                .map(|q| crate::numeric::certify::rational_f64(&q).0)
+        })
+        .collect();
+    let axes = &axes;
+    let exact = crate::numeric::certify::ExactRows::new(
+        written,
+        &vec![num_rational::BigRational::from_integer(1.into()); n],
+    );
     let unit = crate::algebra::sym3::unit_rows(axes);
     let sigma = vec![1.0; n];
     let input = crate::numeric::sweep::SweepInput {
         unit: &unit,
         sigma: &sigma,
-        exact: None,
+        exact: exact.as_ref(),
     };
     (0..=n - 3)
         .take_while(|&m| binomial(n, m) <= ROW_SET_LIMIT)

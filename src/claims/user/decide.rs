@@ -612,7 +612,13 @@ fn verdict_word(v: Verdict, op: Op, value: &str) -> String {
 
 fn at_text(a: &ArraySpec) -> String {
     match &a.u {
-        Some(u) => format!("u = {u} (α = {:.4}°)", alpha_deg(u)),
+        Some(u) => format!(
+            "u = {u} (α = {}°)",
+            crate::numeric::certify::fmt_degrees(
+                &crate::analyses::minimize::alpha_deg_enclosure(u),
+                4
+            )
+        ),
         None => "fixed array".into(),
     }
 }

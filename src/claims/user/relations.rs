@@ -143,7 +143,7 @@ fn angles(v: &Vanishing) -> Vec<Value> {
     match v {
         Vanishing::At(z) => z
             .iter()
-            .map(|p| json!({"u": p.u.to_string(), "alpha_deg": p.degrees}))
+            .map(|p| json!({"u": p.u.to_string(), "alpha_deg": p.degrees, "alpha_deg_bound": p.degrees_enclosure.radius()}))
             .collect(),
         _ => Vec::new(),
     }
@@ -213,7 +213,13 @@ fn truth_word(a: &ArraySpec, v: &Vanishing) -> String {
         (true, Vanishing::At(z)) => format!(
             "vᵀH = 0 only at {}",
             z.iter()
-                .map(|p| format!("u = {} (α = {:.4}°)", p.u, p.degrees))
+                .map(|p| {
+                    format!(
+                        "u = {} (α = {}°)",
+                        p.u,
+                        crate::numeric::certify::fmt_degrees(&p.degrees_enclosure, 4)
+                    )
+                })
                 .collect::<Vec<_>>()
                 .join(", ")
         ),

@@ -225,7 +225,13 @@ pub fn document(run: &Run) -> Result<String> {
                 Vanishing::Never => ("at no $\\alpha$".to_string(), None),
                 Vanishing::At(z) => (
                     z.iter()
-                        .map(|a| format!("at $u = {}$ ({:.4}°)", a.u.tex(), a.degrees))
+                        .map(|a| {
+                            format!(
+                                "at $u = {}$ ({}°)",
+                                a.u.tex(),
+                                crate::numeric::certify::fmt_degrees(&a.degrees_enclosure, 4)
+                            )
+                        })
                         .collect::<Vec<_>>()
                         .join(", "),
                     z.first().map(|a| a.u.to_string()),

@@ -276,7 +276,10 @@ impl<'a> ClaimCerts<'a> {
                 d.cert(&cert::printed(
                     &ka,
                     "α in degrees",
-                    &format!("{:.6}", crate::analyses::minimize::alpha_deg(&us[0])),
+                    &crate::numeric::certify::fmt_degrees(
+                        &crate::analyses::minimize::alpha_deg_enclosure(&us[0]),
+                        6,
+                    ),
                     &about,
                 ));
                 d.cert(&cert::verdict(

@@ -7,7 +7,7 @@ use super::latex::{real_alg, set_name, Tex};
 use super::{m, Doc, Run};
 use crate::algebra::{Alpha, Field, RatFunc, Ring, Surd, Q};
 use crate::analyses::accuracy::{as_rational_function, GramRing};
-use crate::analyses::minimize::{alpha_deg, Limit};
+use crate::analyses::minimize::Limit;
 use crate::array::failure_sets::binomial;
 use crate::array::systems::SKEWED_NAMES;
 use crate::claims::ledger::CLAIMS;
@@ -152,7 +152,7 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                     super::latex::rational(&iv.lo),
                     super::latex::rational(&iv.hi)
                 ),
-                format!("{:.4}°", alpha_deg(u)),
+                format!("{}°", crate::outputs::accuracy::alpha_text(u)),
                 m(&real_alg(v)),
                 if is_min {
                     "**global minimum**".into()
@@ -195,7 +195,7 @@ fn system_section(d: &mut Doc, run: &Run, name: &str) -> Result<()> {
                 real_alg(e),
                 min.minimizers
                     .iter()
-                    .map(|u| format!("$u = {}$ ($\\alpha = {:.4}°$)", real_alg(u), alpha_deg(u)))
+                    .map(|u| format!("$u = {}$ ($\\alpha = {}°$)", real_alg(u), crate::outputs::accuracy::alpha_text(u)))
                     .collect::<Vec<_>>()
                     .join(" and ")
             )),

@@ -4,7 +4,6 @@ use super::cert;
 use super::latex::real_alg;
 use super::s6_error_analysis::{er_facts, skewed_cases, table3_m, verdict_block};
 use super::{Doc, Run};
-use crate::analyses::minimize::alpha_deg;
 use crate::array::systems::SKEWED_NAMES;
 use crate::claims::ledger::CLAIMS;
 use crate::error::{Error, Result};
@@ -90,7 +89,13 @@ pub fn document(run: &Run) -> Result<String> {
                 Some(mm) => (
                     mm.minimizers
                         .iter()
-                        .map(|u| format!("$u = {}$ ({:.4}°)", real_alg(u), alpha_deg(u)))
+                        .map(|u| {
+                            format!(
+                                "$u = {}$ ({}°)",
+                                real_alg(u),
+                                crate::outputs::accuracy::alpha_text(u)
+                            )
+                        })
                         .collect::<Vec<_>>()
                         .join(", "),
                     "minimum",
