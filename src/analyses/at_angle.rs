@@ -46,7 +46,7 @@ impl At {
     pub fn alpha_text(&self) -> String {
         match &self.alpha_enclosure {
             Some(e) => format!("{}°", crate::numeric::certify::fmt_degrees(e, 6)),
-            None => format!("{}° (as typed)", self.alpha_deg),
+            None => format!("{}° as typed", self.alpha_deg),
         }
     }
     /// The absolute bound of `alpha_deg` (JSON `alpha_deg_bound`): the radius of the

@@ -110,19 +110,18 @@ fn norm(xs: &[F64Interval]) -> Option<F64Interval> {
 }
 
 /// The relative residual ‖rᵀĤ‖₂/‖r‖₂ of a relation r (`coeffs`, elements of the α
-/// field) at sin α ∈ `s`, cos α ∈ `c`, enclosed: the quantity of
+/// field) against H (`h`, from `h_alpha`) at sin α ∈ `s`, cos α ∈ `c`, enclosed: the quantity of
 /// [`numeric::relation_residual`] (Ĥ the rows of H over their lengths), each entry of H
 /// and of r by [`alpha_enclosure`], every sum, product, quotient and square root
 /// rounded outward. Any (s, c) of the boxes is covered, so boxes of a whole interval of
 /// angles give the residual's range over it. `None` where an enclosure fails (a row or
 /// r whose length's enclosure holds 0).
 pub fn relation_residual_enclosure(
-    arr: &SensorArray,
+    h: &crate::algebra::Matrix<Alpha<Surd>>,
     coeffs: &[Alpha<Surd>],
     s: &F64Interval,
     c: &F64Interval,
 ) -> Option<F64Interval> {
-    let h = h_alpha(arr);
     let r: Vec<F64Interval> = coeffs
         .iter()
         .map(|x| alpha_enclosure(x, s, c))

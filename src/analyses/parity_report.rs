@@ -170,11 +170,12 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
                 (deg - h).next_down().next_down(),
                 (deg + h).next_up().next_up(),
             );
+            let h_a = super::parity::h_alpha(&arr);
             for r in relations.iter_mut() {
                 let enclose = |b: Option<(F64Interval, F64Interval)>| {
                     b.and_then(|(s, c)| {
                         super::parity_float::relation_residual_enclosure(
-                            &arr,
+                            &h_a,
                             &r.coefficients,
                             &s,
                             &c,

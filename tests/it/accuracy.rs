@@ -1003,5 +1003,5 @@ fn the_alpha_of_an_exact_u_is_certified() {
     let v: serde_json::Value =
         serde_json::from_str(&run(&["accuracy", "6S", "--alpha", "30", "--json"])).unwrap();
     assert!(v["alpha_deg_bound"].is_null());
-    assert!(run(&["accuracy", "6S", "--alpha", "30"]).contains("at α = 30° (as typed)"));
+    assert!(run(&["accuracy", "6S", "--alpha", "30"]).contains("at α = 30° as typed (u = "));
 }
