@@ -8,7 +8,11 @@
 //! charged. `-- --parity SYSTEM U…` does the same for `redimu parity SYSTEM --u U`,
 //! and `-- --claims FILE…` for each relation of the `relation`, `parity_span` and
 //! `moves` claims of claims files (vᵀH and its common zeros, one relation at a time,
-//! then the rank of the relations of a `parity_span`).
+//! then the rank of the relations of a `parity_span`), for each `er2` claim on a fixed
+//! array (its sum, as `check` computes it) and each `et2` or `ex2` claim (one set).
+//! The first row of each array file is the Gram determinant of the whole array, as the
+//! reader forms it ([`WorkMeter::check_rows_gram`]); with `GRID_GRAM_ONLY` set, the
+//! only one.
 //! `-- --fdi K FILE…` times the exact detection and isolation of k = 1 … K failures
 //! from the parity matrix of each fixed array (what `check` does for an `fdi` claim,
 //! the null space of Hᵀ included) beside [`WorkMeter::check_fdi`]'s charge.
@@ -25,7 +29,7 @@ use redimu::algebra::{linear, Matrix, Surd};
 use redimu::analyses::exact_sweep::ExactSweep;
 use redimu::analyses::fdi_ranks::{fdi_by_ranks, rank_sets};
 use redimu::array::failure_sets::binomial_u64;
-use redimu::claims::user::spec::{ClaimSpec, Kind, Relations};
+use redimu::claims::user::spec::{ClaimSpec, Kind, Quantity, Relations};
 
 /// CPU seconds of this thread so far.
 fn cpu() -> f64 {
@@ -58,6 +62,26 @@ fn files(paths: &[String]) {
             println!("| {p} | not exact | | | |");
             continue;
         };
+        // The Gram determinant of the whole array, as the reader forms it.
+        let mut m = WorkMeter::unlimited();
+        let _ = m.check_rows_gram(arr.n(), &e.array.h);
+        let (z, depth) = redimu::algebra::budget::alpha_poly_matrix_size(&e.array.h);
+        let t = cpu();
+        std::hint::black_box(e.array.h.gram().det());
+        row(
+            p,
+            &format!(
+                "det HᵀH ({} rows, degree {}, {} bits, depth {depth})",
+                arr.n(),
+                z.degree,
+                z.bits
+            ),
+            cpu() - t,
+            &m,
+        );
+        if std::env::var_os("GRID_GRAM_ONLY").is_some() {
+            continue;
+        }
         let mut m = WorkMeter::unlimited();
         let t = cpu();
         redimu::analyses::reliability::report_for_array(&e.array, &mut m).expect("reliability");
@@ -242,6 +266,76 @@ fn relation_claims(c: &ClaimSpec, out: &mut Vec<(String, usize, Relations, bool)
     }
 }
 
+/// The `er2`, `et2` and `ex2` claims of a file: (claim, array, quantity).
+fn quantity_claims(c: &ClaimSpec, out: &mut Vec<(String, usize, Quantity)>) {
+    match &c.kind {
+        Kind::Compare { quantity, .. } => {
+            for &a in &c.arrays {
+                out.push((c.id.clone(), a, quantity.clone()));
+            }
+        }
+        Kind::All(parts) => parts.iter().for_each(|p| quantity_claims(p, out)),
+        _ => {}
+    }
+}
+
+/// Each `er2` claim on a fixed array (the report's sum for one m: the sweep and the
+/// distinct determinants charged) and each `et2` or `ex2` claim (one set's det, adj and
+/// E_T²), timed beside its charge.
+fn quantities(p: &str, file: &redimu::claims::user::spec::ClaimsFile) {
+    use redimu::analyses::accuracy::set_errors;
+    let mut found = Vec::new();
+    file.claims
+        .iter()
+        .for_each(|c| quantity_claims(c, &mut found));
+    for (id, a, q) in found {
+        let arr = &file.arrays[a].array;
+        let mut m = WorkMeter::unlimited();
+        match &q {
+            Quantity::Er2(k) if !arr.is_parametric() => {
+                let t = cpu();
+                let r = redimu::analyses::accuracy_report::fixed_er2(arr, *k, &mut m);
+                let secs = cpu() - t;
+                let (bits, _) = m.charged();
+                row(
+                    &format!("{p} {id}"),
+                    &format!(
+                        "E_R({},{k})² (sweep; {bits} bits of sums){}",
+                        arr.n(),
+                        if matches!(r, Ok(Ok(Some(_)))) {
+                            ""
+                        } else {
+                            ", not summed"
+                        }
+                    ),
+                    secs,
+                    &m,
+                );
+            }
+            Quantity::Et2(f) | Quantity::Ex2(_, f) => {
+                let _ = m.check_rows_gram(arr.n() - f.len(), &arr.h);
+                let t = cpu();
+                let r = if arr.is_parametric() {
+                    set_errors(&arr.h, f).map(|_| ())
+                } else {
+                    set_errors(&redimu::claims::user::decide::fixed_h(arr), f).map(|_| ())
+                };
+                row(
+                    &format!("{p} {id}"),
+                    &format!(
+                        "E_T² of {} sensors{}",
+                        arr.n() - f.len(),
+                        if r.is_ok() { "" } else { ", not spanning" }
+                    ),
+                    cpu() - t,
+                    &m,
+                );
+            }
+            _ => {}
+        }
+    }
+}
+
 fn claims(paths: &[String]) {
     use redimu::algebra::relation_work::residual_size;
     use redimu::analyses::parity::residual;
@@ -249,6 +343,7 @@ fn claims(paths: &[String]) {
     for p in paths {
         let file =
             redimu::claims::user::spec::read(std::path::Path::new(p)).expect("a claims file");
+        quantities(p, &file);
         let mut found = Vec::new();
         file.claims
             .iter()

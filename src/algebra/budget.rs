@@ -44,7 +44,8 @@ pub const MAX_NESTING: usize = 1000;
 /// Bytes of one expression text.
 pub const MAX_EXPR_BYTES: usize = 4096;
 
-/// Bytes of an array file read by `analyze`.
+/// Bytes of a file a user gives: an array file, a claims file and the array files it names
+/// (`array::file::read_user_file`).
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
 /// Work budget of one exact accuracy report: the bits of its exact E_R(n,m)²
@@ -1008,5 +1009,72 @@ impl WorkMeter {
                 z.degree, z.bits
             ),
         )
+    }
+}
+
+/// The model of [`WorkMeter::check_fixed_gram_det`], in coordinate-word operations: the
+/// products of [`gram_det_ops`] (9k for G = H_Sᵀ H_S, k = `rows`, 18 for adj G, 3 for
+/// det G) between numbers of a tower of degree D = 2^`depth`, for entries of b bits,
+/// Gram entries of g = 2b + ⌈log₂ k⌉ + 1 bits and minors of 2g; one product of numbers
+/// of b_x and b_y bits costs D²·(1 + (b_x + b_y)/128) (every pair of rational
+/// coordinates; linear in the words: on the grid of `docs/robustness.md`, 64 to 1000
+/// bits at depth 1 to 4, the time per D² grew as the words, not their square).
+pub fn fixed_gram_det_ops(rows: usize, bits: u64, depth: usize) -> f64 {
+    let d = f64::from(1u32 << depth.min(16));
+    let w = |x: u64, y: u64| 1.0 + (x as f64 + y as f64) / 128.0;
+    let log = (rows.max(1) as f64).log2().ceil() as u64;
+    let g = bits.saturating_mul(2).saturating_add(log + 1);
+    d * d * (9.0 * rows as f64 * w(bits, bits) + 18.0 * w(g, g) + 3.0 * w(g, 2 * g))
+}
+
+/// Coordinate-word operations of a fixed array's Gram determinant per work unit
+/// ([`WorkMeter::check_fixed_gram_det`]): the fewest per ms of CPU on the grid of
+/// `docs/robustness.md` (16 rows of dense tower numbers, 64 to 1000 bits, depth 1 to
+/// 4) was 180, so 100 a unit charge at least 1.8 times the time measured.
+pub const FIXED_GRAM_DET_OPS_PER_UNIT: f64 = 100.0;
+
+/// Whether every entry of `h` is a number (no u, no s, no c): the rows of a fixed array.
+pub fn is_fixed(h: &super::Matrix<AlphaPoly<Surd>>) -> bool {
+    (0..h.rows()).all(|i| {
+        (0..h.cols()).all(|j| {
+            let p = h.get(i, j).parts();
+            p[0].degree().unwrap_or(0) == 0 && p[1..].iter().all(|q| q.is_zero())
+        })
+    })
+}
+
+impl WorkMeter {
+    /// Charges the Gram determinant (and adjugate) of `rows` kept rows of a fixed array's
+    /// H, entries of `bits` bits over a tower of depth `depth`, before they are formed:
+    /// [`fixed_gram_det_ops`] / [`FIXED_GRAM_DET_OPS_PER_UNIT`] units.
+    pub fn check_fixed_gram_det(
+        &mut self,
+        rows: usize,
+        bits: u64,
+        depth: usize,
+    ) -> std::result::Result<(), String> {
+        self.add_sets(
+            fixed_gram_det_ops(rows, bits, depth) / FIXED_GRAM_DET_OPS_PER_UNIT,
+            format!(
+                "the determinant of a set of {rows} kept sensors (numbers with {bits}-bit \
+                 coordinates, {depth} level(s) of square roots)"
+            ),
+        )
+    }
+
+    /// Charges det G and adj G of `rows` kept rows of `h` (any array) before they are
+    /// formed: a fixed array's by [`Self::check_fixed_gram_det`], a family's by
+    /// [`Self::check_gram_det`], each at the size of the largest entry of `h`.
+    pub fn check_rows_gram(
+        &mut self,
+        rows: usize,
+        h: &super::Matrix<AlphaPoly<Surd>>,
+    ) -> std::result::Result<(), String> {
+        let (z, depth) = alpha_poly_matrix_size(h);
+        if is_fixed(h) {
+            self.check_fixed_gram_det(rows, z.bits, depth)
+        } else {
+            self.check_gram_det(rows, z, depth)
+        }
     }
 }

@@ -380,6 +380,70 @@ impl<'a> SumsByDenominator<'a> {
     }
 }
 
+/// Σ_S tr adj G_S / det G_S over the C(n,m) failure sets S of a fixed array, by the
+/// exact sweep `sw` and [`SumsByDenominator`], each distinct det G_S charged to `meter`
+/// as it is met ([`WorkMeter::charge`]); the sets whose sensors left never span are
+/// pushed to `never` and left out. `Ok(Err(why))`: a charge past the budget.
+fn fixed_sum(
+    sw: &ExactSweep,
+    m: usize,
+    never: &mut Vec<Vec<usize>>,
+    meter: &mut WorkMeter,
+) -> Result<std::result::Result<Surd, String>> {
+    let mut by_det = SumsByDenominator::new(sw);
+    let swept = sw.for_each(m, &mut |failed, g| {
+        let (det, tr) = sw.det_adj_trace(g);
+        if sw.basis().is_zero(&det) {
+            never.push(failed.to_vec());
+            return Ok(());
+        }
+        by_det.add(det, tr, meter)
+    });
+    match swept {
+        Ok(()) => Ok(Ok(by_det.total()?)),
+        Err(why) => Ok(Err(why)),
+    }
+}
+
+/// E_R(n,m)² of a fixed array computed as its accuracy report computes it
+/// ([`fixed_sum`] over C(n,m)), for a claim about one m: the sweep charged to `meter`
+/// first ([`WorkMeter::check_sweep`], its C(n,m) sets, as the reliability charges its
+/// own), then each distinct det G_S as the report charges it ([`WorkMeter::charge`]).
+/// `Ok(Ok(None))` when the array depends on α or its tower is past the sweep (2^16
+/// coordinates); `Ok(Ok(Some(Err(sets))))`: the failure sets that never span;
+/// `Ok(Err(why))`: a charge past the budget.
+pub fn fixed_er2(
+    arr: &SensorArray,
+    m: usize,
+    meter: &mut WorkMeter,
+) -> Result<std::result::Result<Option<FixedEr2>, String>> {
+    let Some(sw) = ExactSweep::new(arr, None) else {
+        return Ok(Ok(None));
+    };
+    let k = crate::array::failure_sets::binomial_u64(arr.n(), m);
+    if let Err(why) = meter.check_sweep(k, sw.basis().len(), sw.coordinate_bits()) {
+        return Ok(Err(why));
+    }
+    let mut never = Vec::new();
+    let total = match fixed_sum(&sw, m, &mut never, meter)? {
+        Ok(t) => t,
+        Err(why) => return Ok(Err(why)),
+    };
+    if !never.is_empty() {
+        return Ok(Ok(Some(FixedEr2::NeverSpans(never))));
+    }
+    Ok(Ok(Some(FixedEr2::Value(total.div(&Surd::int(k as i64))?))))
+}
+
+/// E_R(n,m)² of a fixed array ([`fixed_er2`]).
+#[derive(Clone, Debug)]
+pub enum FixedEr2 {
+    /// The exact value, a number of the tower.
+    Value(Surd),
+    /// The failure sets whose sensors left never span three axes (E_R² undefined).
+    NeverSpans(Vec<Vec<usize>>),
+}
+
 /// The error of an exact analysis over the work budget: bad input (status 2),
 /// with the way to an answer anyway.
 fn over_budget(arr: &SensorArray, m: usize, why: &str, place: Option<&str>) -> Error {
@@ -407,17 +471,9 @@ fn by_failures_of(
     let sum: Alpha<Surd> = match fixed {
         // A fixed array: numbers of the tower, G_S downdated exactly.
         Some(sw) => {
-            let mut by_det = SumsByDenominator::new(sw);
-            sw.for_each(m, &mut |failed, g| {
-                let (det, tr) = sw.det_adj_trace(g);
-                if sw.basis().is_zero(&det) {
-                    never.push(failed.to_vec());
-                    return Ok(());
-                }
-                by_det.add(det, tr, meter)
-            })
-            .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-            Alpha::scalar(RatFunc::constant(by_det.total()?))
+            let total = fixed_sum(sw, m, &mut never, meter)?
+                .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
+            Alpha::scalar(RatFunc::constant(total))
         }
         None => {
             // Equal determinants (a symmetric array has many) share their singular

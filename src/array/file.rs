@@ -357,44 +357,50 @@ struct Raw {
 }
 
 /// Reads and checks an array file. Every problem is an [`Error::Input`] naming
-/// the file and the line and column (or the sensor). Only a regular file (or a
-/// link to one) of at most [`budget::MAX_FILE_BYTES`] is read: its type is
-/// checked before it is opened, so a FIFO never blocks and a device is never read.
+/// the file and the line and column (or the sensor). The text is read by
+/// [`read_user_file`] (a regular file of at most [`budget::MAX_FILE_BYTES`]).
 pub fn read(path: &Path) -> Result<UserArray> {
+    let text = read_user_file(path, "an array file")
+        .map_err(|m| Error::Input(format!("{}: {m}", path.display())))?;
+    parse_str(&text, &path.display().to_string())
+}
+
+/// The UTF-8 text of a file a user gives (`kind`: "an array file", "a claims file"),
+/// or why it is refused (the caller names the path): only a regular file (or a link to
+/// one) of at most [`budget::MAX_FILE_BYTES`] is read. Its type is checked before it is
+/// opened, so a FIFO never blocks and a device is never read, and no more than the cap
+/// plus one byte is read, so a file that grows after the check is refused too.
+pub fn read_user_file(path: &Path, kind: &str) -> std::result::Result<String, String> {
     use std::io::Read;
-    let fail = |m: String| Error::Input(format!("{}: {m}", path.display()));
-    let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
     if !meta.is_file() {
         let what = if meta.is_dir() {
             "a folder"
         } else {
             "not a regular file (a FIFO, a device or a socket)"
         };
-        return Err(fail(format!(
-            "is {what}; an array file must be a regular file"
-        )));
+        return Err(format!("is {what}; {kind} must be a regular file"));
     }
     let cap = budget::MAX_FILE_BYTES;
     if meta.len() > cap {
-        return Err(fail(format!(
-            "{} bytes: an array file may have at most {cap} bytes",
+        return Err(format!(
+            "{} bytes: {kind} may have at most {cap} bytes",
             meta.len()
-        )));
+        ));
     }
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .and_then(|f| f.take(cap + 1).read_to_end(&mut bytes))
-        .map_err(|e| fail(format!("cannot read: {e}")))?;
+        .map_err(|e| format!("cannot read: {e}"))?;
     if bytes.len() as u64 > cap {
-        return Err(fail(format!("an array file may have at most {cap} bytes")));
+        return Err(format!("{kind} may have at most {cap} bytes"));
     }
-    let text = String::from_utf8(bytes).map_err(|e| {
-        fail(format!(
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
             "not UTF-8 text (byte {} is not valid UTF-8)",
             e.utf8_error().valid_up_to() + 1
-        ))
-    })?;
-    parse_str(&text, &path.display().to_string())
+        )
+    })
 }
 
 /// [`read`] on a string; `path` names it in messages.
@@ -731,14 +737,23 @@ fn build(
             weights.push(w);
         }
         let parametric = array.is_parametric();
-        if array.h.gram().det().is_zero() {
-            return Err(cx.file("the axes span fewer than three dimensions (rank H < 3)"));
-        }
         if n > MAX_EXACT_SENSORS {
             return Err(cx.file(format!(
                 "{n} exact sensors: the exhaustive exact analysis takes at most {MAX_EXACT_SENSORS} \
                  (write one entry as a plain float to analyse in f64)"
             )));
+        }
+        // det HᵀH of the whole array, charged first (WorkMeter::check_rows_gram: a
+        // family's as the reliability charges each set's), on a meter of its own.
+        budget::WorkMeter::default()
+            .check_rows_gram(n, &array.h)
+            .map_err(|why| {
+                Error::Input(format!(
+                    "{work_place}: the rank of H (det HᵀH of every sensor): {why}"
+                ))
+            })?;
+        if array.h.gram().det().is_zero() {
+            return Err(cx.file("the axes span fewer than three dimensions (rank H < 3)"));
         }
         let unit_axes = if parametric {
             alpha_deg.map(|d| crate::algebra::sym3::unit_rows(&array.h_f64(d.to_radians())))

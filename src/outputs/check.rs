@@ -1,7 +1,7 @@
 //! `redimu check FILE`: the report of a claims file (the rows of `verify`), its JSON,
 //! and its derivation document (`--derive DIR`, written through [`super::derive`]).
 
-use super::derive::claims_certs::ClaimCerts;
+use super::derive::claims_certs::{charge_grams, ClaimCerts};
 use super::derive::{cert, Doc};
 use crate::claims::user::spec::ArraySpec;
 use crate::claims::user::Checked;
@@ -43,7 +43,7 @@ fn stem(c: &Checked) -> String {
 /// An array's section. Its certificates are named `STEM/ID` (the claims file's stem and
 /// the array's id), so that they never take the ids of `proofs/`'s systems when the
 /// documents share a folder.
-fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec) {
+fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec, certs: &mut ClaimCerts) -> Result<()> {
     d.h(3, &format!("Array `{}`", a.id));
     let at =
         a.u.as_ref()
@@ -67,8 +67,17 @@ fn array_section(d: &mut Doc, scope: &str, a: &ArraySpec) {
         &a.array.sensors,
         &vec![[true; 3]; a.array.sensors.len()],
     ));
+    // G, adj G and det G of every sensor, charged first.
+    charge_grams(
+        certs.meter(),
+        &a.array,
+        "the gram certificate",
+        a.array.n(),
+        1,
+    )?;
     let (g, _, _, _) = cert::gram(&name, &a.array.sensors, &[], &a.array.h);
     d.cert(&g);
+    Ok(())
 }
 
 /// The derivation document: the arrays with their certificates, then each claim with
@@ -87,13 +96,13 @@ pub fn document(c: &Checked) -> Result<String> {
             count(Verdict::Conditional)
         ),
     );
-    d.h(2, "Arrays");
-    for a in &c.file.arrays {
-        array_section(&mut d, &stem(c), a);
-    }
-    d.h(2, "Claims");
     let scope = stem(c);
     let mut certs = ClaimCerts::new(&c.file, &scope);
+    d.h(2, "Arrays");
+    for a in &c.file.arrays {
+        array_section(&mut d, &scope, a, &mut certs)?;
+    }
+    d.h(2, "Claims");
     for (spec, r) in c.file.claims.iter().zip(&c.results) {
         d.h(3, &format!("`{}`", spec.id));
         d.p(&format!("> {}\n>\n> — {}", spec.statement, spec.source));

@@ -445,6 +445,50 @@ fn fifos_and_links_are_refused() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A claims file, and an array file it names, are read as an array file is
+/// (`array::file::read_user_file`): a FIFO is refused without blocking, a file over
+/// 1 MiB is refused without being read, each with exit 2 naming the path.
+#[test]
+fn claims_files_are_capped_and_fifos_refused() {
+    let dir = scratch("claims-cap");
+    let claim = "[[claim]]\nid = \"c\"\nstatement = \"s\"\nsource = \"t\"\narray = \"a\"\n\
+                 kind = \"parity_dimension\"\nvalue = \"1\"\n";
+    // Over the cap: a comment line long enough, then a valid file.
+    let big = format!(
+        "# {}\n[[array]]\nid = \"a\"\nsystem = \"4S-1\"\n{claim}",
+        "x".repeat(1 << 20)
+    );
+    std::fs::write(dir.join("big.toml"), big).unwrap();
+    let named = format!("[[array]]\nid = \"a\"\nfile = \"ff\"\n{claim}");
+    std::fs::write(dir.join("named.toml"), named).unwrap();
+    let mut cases = vec![(
+        "big.toml",
+        "big.toml: 1048",
+        "a claims file may have at most 1048576 bytes",
+    )];
+    let fifo = Command::new("mkfifo").arg(dir.join("ff")).status();
+    if fifo.is_ok_and(|s| s.success()) {
+        cases.push((
+            "ff",
+            "ff: is not a regular file",
+            "a claims file must be a regular file",
+        ));
+        cases.push((
+            "named.toml",
+            "array 'a':",
+            "ff: is not a regular file (a FIFO",
+        ));
+    }
+    for (file, place, what) in cases {
+        // A read that blocked would be killed (and fail) at the bound.
+        let (out, _) = run_in(&dir, &["check", file], Duration::from_secs(10));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{file}: {err}");
+        assert!(err.contains(place) && err.contains(what), "{file}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// `derive` replaces only the files it writes, leaves hand-written files and
 /// other folders of `--out` alone, and leaves no staging folder behind; a
 /// refused run changes nothing.
@@ -695,6 +739,101 @@ fn relation_kinds_and_family_dets_are_metered() {
             ended.cpu_secs
         );
     }
+}
+
+/// The last unmetered paths of issue 13 (file of `tests/data/budget/`, command, status,
+/// words of the message): the Gram determinant of the whole array when a file is read,
+/// an `er2` claim on a fixed array, `et2` and `ex2` (one set), the lemmas' rank of each
+/// set. Each hostile file is refused by its own charge, with exit 2 naming the file and
+/// what would be over the budget; each modest one is decided with exit 0.
+const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
+    ("claims_whole_gram_modest.toml", "check", 0, &[]),
+    (
+        "array_gram_big.toml",
+        "analyze",
+        2,
+        &[
+            "array_gram_big.toml: the array as a whole",
+            "the rank of H (det HᵀH of every sensor)",
+            "the determinant of a set of 16 kept sensors",
+            "work budget",
+        ],
+    ),
+    ("claims_er2_fixed_modest.toml", "check", 0, &[]),
+    (
+        "claims_er2_fixed_big.toml",
+        "check",
+        2,
+        &[
+            "claims_er2_fixed_big.toml: claim 'er2.pos': array 'a', E_R(16,8)²",
+            "the exact E_R² sums would hold over",
+            "work budget",
+        ],
+    ),
+    ("claims_et2_modest.toml", "check", 0, &[]),
+    (
+        "claims_et2_big.toml",
+        "check",
+        2,
+        &[
+            "claims_et2_big.toml: claim 'et2.pos': array 'a', E_T² without",
+            "work budget",
+        ],
+    ),
+    ("claims_lemma_modest.toml", "check", 0, &[]),
+    (
+        "claims_lemma_big.toml",
+        "check",
+        2,
+        &[
+            "claims_lemma_big.toml: claim 'lem': array 'a', the rank of a set of sensors",
+            "work budget",
+        ],
+    ),
+];
+
+/// [`UNMETERED_FILES`], each run as a child: its status and words, a refusal within 5 s
+/// of the child's CPU time (`wait4`), a decided file within 30 s; then `check --derive`
+/// on the modest `er2` file (its certificates charged before they are formed), exit 0.
+#[test]
+fn whole_gram_fixed_er2_set_errors_and_lemmas_are_metered() {
+    for (file, cmd, status, words) in UNMETERED_FILES {
+        let path = format!("{}/tests/data/budget/{file}", env!("CARGO_MANIFEST_DIR"));
+        let (ended, err) = run_measured(&[cmd, &path], Duration::from_secs(300));
+        assert!(!err.contains("panicked"), "{file} panicked: {err}");
+        assert_eq!(ended.status, Some(*status), "{file}: {err}");
+        for w in *words {
+            assert!(err.contains(w), "{file}: '{w}' not in: {err}");
+        }
+        let bound = if *status == 2 { 5.0 } else { 30.0 };
+        assert!(
+            ended.cpu_secs < bound,
+            "{file}: {:.1} s of CPU (bound {bound} s)",
+            ended.cpu_secs
+        );
+    }
+    let dir = scratch("unmetered-derive");
+    let path = format!(
+        "{}/tests/data/budget/claims_er2_fixed_modest.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = dir.display().to_string();
+    let (ended, err) = run_measured(
+        &["check", &path, "--derive", &out],
+        Duration::from_secs(300),
+    );
+    assert_eq!(ended.status, Some(0), "--derive: {err}");
+    let doc = std::fs::read_to_string(dir.join("claims_er2_fixed_modest.md")).unwrap();
+    assert!(
+        doc.contains("\"kind\":\"er2\""),
+        "no er2 certificate written"
+    );
+    assert!(
+        ended.cpu_secs < 30.0,
+        "--derive: {:.1} s of CPU",
+        ended.cpu_secs
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The wall-time bound of one fuzz input (a child is killed past it).

@@ -11,7 +11,7 @@ use crate::algebra::{
     RatFunc, RealAlg, Ring, Surd, Q,
 };
 use crate::analyses::accuracy::{as_rational_function, er2, set_errors};
-use crate::analyses::accuracy_report::{accuracy, AccuracyReport};
+use crate::analyses::accuracy_report::{accuracy, fixed_er2, AccuracyReport, FixedEr2};
 use crate::analyses::fdi::fdi;
 use crate::analyses::minimize::alpha_deg;
 use crate::analyses::parity::h_alpha;
@@ -89,6 +89,8 @@ pub struct Decider<'a> {
     /// parity-relation kinds),
     /// one for the whole file, naming it in a refusal.
     meter: RefCell<WorkMeter>,
+    /// E_R(n,m)² of a fixed array by (array, m), computed once ([`Self::fixed_er2`]).
+    fixed_er2s: RefCell<HashMap<(usize, usize), std::result::Result<Surd, String>>>,
 }
 
 /// H of a fixed array, over its tower.
@@ -112,7 +114,69 @@ impl<'a> Decider<'a> {
             file,
             reports: RefCell::new(HashMap::new()),
             meter: RefCell::new(WorkMeter::default().at(file.path.clone())),
+            fixed_er2s: RefCell::new(HashMap::new()),
         }
+    }
+
+    /// Charges `count` Gram determinants (and adjugates) of `rows` kept sensors of
+    /// array `i` to the run's meter before they are formed ([`WorkMeter::check_rows_gram`]:
+    /// a family's as the reliability and the report charge each set's, at the size of the
+    /// array's entries); a refusal names the file, claim `id`, the array and `what`.
+    pub fn charge_sets(
+        &self,
+        id: &str,
+        i: usize,
+        what: &str,
+        rows: usize,
+        count: u64,
+    ) -> Result<()> {
+        let spec = &self.file.arrays[i];
+        let mut m = self.meter();
+        for _ in 0..count {
+            m.check_rows_gram(rows, &spec.array.h)
+                .map_err(|why| super::relations::refused(&m, id, &spec.id, what, &why))?;
+        }
+        Ok(())
+    }
+
+    /// E_R(n,m)² of the fixed array `i`, computed as its accuracy report computes it and
+    /// charged to the run's meter as the report charges it
+    /// ([`crate::analyses::accuracy_report::fixed_er2`]), once per (array, m); a refusal
+    /// names the file, claim `id` and the array. `Ok(Err(why))`: E_R² is undefined.
+    pub fn fixed_er2(
+        &self,
+        id: &str,
+        i: usize,
+        m: usize,
+    ) -> Result<std::result::Result<Surd, String>> {
+        if let Some(v) = self.fixed_er2s.borrow().get(&(i, m)) {
+            return Ok(v.clone());
+        }
+        let spec = &self.file.arrays[i];
+        let a = &spec.array;
+        let what = format!("E_R({},{m})²", a.n());
+        let got = fixed_er2(a, m, &mut self.meter())?;
+        let v = match got {
+            Ok(Some(FixedEr2::Value(v))) => Ok(v),
+            Ok(Some(FixedEr2::NeverSpans(sets))) => Err(format!(
+                "E_R({},{m}) is undefined: the failure sets {} never span three axes",
+                a.n(),
+                sets_text(a, &sets)
+            )),
+            Ok(None) => {
+                // Past the sweep (a tower of over 2^16 coordinates): every set by the
+                // α-ring route, each det charged first.
+                let k = crate::array::failure_sets::binomial_u64(a.n(), m);
+                self.charge_sets(id, i, &what, a.n() - m, k)?;
+                er2(&fixed_h(a), m).map_err(|e| e.to_string())
+            }
+            Err(why) => {
+                let m = self.meter();
+                return Err(super::relations::refused(&m, id, &spec.id, &what, &why));
+            }
+        };
+        self.fixed_er2s.borrow_mut().insert((i, m), v.clone());
+        Ok(v)
     }
 
     /// The work meter of the run's set analyses.
@@ -302,29 +366,45 @@ impl<'a> Decider<'a> {
                     )
                 }))
             }
-            Quantity::Et2(f) | Quantity::Ex2(_, f) => match set_errors(&a.h, f) {
+            Quantity::Et2(f) | Quantity::Ex2(_, f) => match self
+                .charge_sets(id, i, &quantity_text(a, q), a.n() - f.len(), 1)
+                .map(|()| set_errors(&a.h, f))?
+            {
                 Err(e) => Ok(Err(e.to_string())),
                 Ok(s) => {
                     let x = match q {
                         Quantity::Ex2(k, _) => &s.ex2[*k],
                         _ => &s.et2,
                     };
-                    Ok(Ok(as_rational_function(x, &quantity_text(a, q))?))
+                    // Beyond Q (the tower, or the signs of s and c): not decided here,
+                    // as for E_R² (exit 2, not a defect).
+                    let f = as_rational_function(x, &quantity_text(a, q))
+                        .map_err(|e| self.bad(id, format!("{e}: claims about it are decided only where it is a rational function of u")))?;
+                    Ok(Ok(f))
                 }
             },
         }
     }
 
-    fn fixed_value(&self, i: usize, q: &Quantity) -> std::result::Result<Surd, String> {
+    /// The quantity of a fixed array (`Err` text: why undefined), each exact step
+    /// charged to the run's meter before it runs ([`Self::fixed_er2`],
+    /// [`Self::charge_sets`]).
+    fn fixed_value(
+        &self,
+        id: &str,
+        i: usize,
+        q: &Quantity,
+    ) -> Result<std::result::Result<Surd, String>> {
         let a = &self.file.arrays[i].array;
-        let h = fixed_h(a);
-        match q {
-            Quantity::Er2(m) => er2(&h, *m).map_err(|e| e.to_string()),
-            Quantity::Et2(f) => set_errors(&h, f).map(|s| s.et2).map_err(|e| e.to_string()),
-            Quantity::Ex2(k, f) => set_errors(&h, f)
-                .map(|s| s.ex2[*k].clone())
-                .map_err(|e| e.to_string()),
-        }
+        let set = |f: &[usize]| -> Result<_> {
+            self.charge_sets(id, i, &quantity_text(a, q), a.n() - f.len(), 1)?;
+            Ok(set_errors(&fixed_h(a), f).map_err(|e| e.to_string()))
+        };
+        Ok(match q {
+            Quantity::Er2(m) => return self.fixed_er2(id, i, *m),
+            Quantity::Et2(f) => set(f)?.map(|s| s.et2),
+            Quantity::Ex2(k, f) => set(f)?.map(|s| s.ex2[*k].clone()),
+        })
     }
 
     fn compare(
@@ -348,7 +428,7 @@ impl<'a> Decider<'a> {
             )
         };
         if !a.is_parametric() {
-            let lhs = match self.fixed_value(i, q) {
+            let lhs = match self.fixed_value(&c.id, i, q)? {
                 Ok(x) => x,
                 Err(e) => return Ok(undefined(e)),
             };

@@ -28,10 +28,8 @@ use super::decide::{fdi_ability, fixed_h, is_tight, one_failure_values, Decider,
 use super::spec::{ClaimSpec, Lemma};
 use crate::algebra::unit_sign::{pieces, Piece};
 use crate::algebra::{OrderedField, RatFunc, Ring, Surd, Q};
-use crate::analyses::accuracy::er2;
 use crate::analyses::fdi::Ability;
 use crate::array::failure_sets::combinations;
-use crate::array::SensorArray;
 use crate::claims::verdict::{Method, Verdict};
 use crate::error::{Error, Result};
 use serde_json::{json, Value};
@@ -63,14 +61,37 @@ fn broken(c: &ClaimSpec, l: Lemma, array: &str, what: String) -> Error {
     ))
 }
 
-/// Whether the rows `set` of `a` span R³ (generic α for a family).
-fn spans(a: &SensorArray, set: &[usize]) -> bool {
-    !a.h.select_rows(set).gram().det().is_zero()
+/// Whether the rows `set` of array `i` span R³ (generic α for a family), its det G
+/// charged to the run's meter first ([`Decider::charge_sets`]).
+fn spans(d: &Decider, id: &str, i: usize, set: &[usize]) -> Result<bool> {
+    d.charge_sets(id, i, "the rank of a set of sensors", set.len(), 1)?;
+    Ok(!d.file.arrays[i]
+        .array
+        .h
+        .select_rows(set)
+        .gram()
+        .det()
+        .is_zero())
 }
 
-/// Every `size`-subset spans R³.
-fn all_span(a: &SensorArray, size: usize) -> bool {
-    (3..=a.n()).contains(&size) && combinations(a.n(), size).all(|s| spans(a, &s))
+/// Every `size`-subset of array `i` spans R³.
+fn all_span(d: &Decider, id: &str, i: usize, size: usize) -> Result<bool> {
+    if !(3..=d.file.arrays[i].array.n()).contains(&size) {
+        return Ok(false);
+    }
+    for s in combinations(d.file.arrays[i].array.n(), size) {
+        if !spans(d, id, i, &s)? {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// E_R(n,m)² of the fixed array `i` ([`Decider::fixed_er2`]), which a lemma's
+/// instance needs defined.
+fn fixed_er2(d: &Decider, c: &ClaimSpec, l: Lemma, i: usize, m: usize) -> Result<Surd> {
+    d.fixed_er2(&c.id, i, m)?
+        .map_err(|why| broken(c, l, &d.file.arrays[i].id, why))
 }
 
 /// The claim decided: `holds` by the lemma, each instance computed.
@@ -107,8 +128,9 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
                     json!({"array": spec.id, "n": n, "er2": f.fmt_var("u"), "bound": format!("9/{n}"), "equal_at_u": eq})
                 } else {
                     let h = fixed_h(a);
-                    let t = er2(&h, 0)?;
+                    let t = fixed_er2(d, c, l, i, 0)?;
                     let sign = (t.clone() - &nine_n).signum();
+                    d.charge_sets(&c.id, i, "G = HᵀH", n, 1)?;
                     let tight = is_tight(&h);
                     if sign < 0 || (sign == 0) != tight {
                         return Err(broken(
@@ -126,8 +148,10 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
                     return Err(d.bad(&c.id, format!("lemma sherman-morrison instantiates on fixed arrays; '{}' depends on α (declare it with u)", spec.id)));
                 }
                 let h = fixed_h(a);
+                d.charge_sets(&c.id, i, "G = HᵀH", n, 1)?;
                 let tight = is_tight(&h);
                 let want = Surd::frac(9 * (n as i64 - 2), (n * (n - 3)) as i64);
+                d.charge_sets(&c.id, i, "E_T² after one failure", n - 1, n as u64)?;
                 let vals = one_failure_values(&h)?;
                 if tight && vals.iter().any(|v| v != &want) {
                     return Err(broken(
@@ -137,20 +161,22 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
                         "a one-failure E_T² differs from 9(n−2)/(n(n−3))".into(),
                     ));
                 }
-                let e1 = er2(&h, 1)?;
+                let e1 = fixed_er2(d, c, l, i, 1)?;
                 json!({"array": spec.id, "n": n, "tight": tight, "one_failure_et2": vals.iter().map(|v| v.to_string()).collect::<Vec<_>>(), "er2_1": e1.to_string(), "formula": want.to_string()})
             }
             Lemma::Spanning => {
                 let kmax = (n - 3).min(2);
                 let mut rows = Vec::new();
-                let coplanar: Vec<String> = combinations(n, 3)
-                    .filter(|s| !spans(a, s))
-                    .map(|s| crate::analyses::reliability::names(a, &s))
-                    .collect();
+                let mut coplanar: Vec<String> = Vec::new();
+                for s in combinations(n, 3) {
+                    if !spans(d, &c.id, i, &s)? {
+                        coplanar.push(crate::analyses::reliability::names(a, &s));
+                    }
+                }
                 for k in 1..=kmax {
                     let r = fdi_ability(a, k, &mut d.meter())?;
-                    let det_cond = all_span(a, n - k);
-                    let iso_cond = all_span(a, n.saturating_sub(2 * k));
+                    let det_cond = all_span(d, &c.id, i, n - k)?;
+                    let iso_cond = all_span(d, &c.id, i, n.saturating_sub(2 * k))?;
                     if det_cond && r.detected != Ability::Yes {
                         return Err(broken(
                             c,

@@ -79,7 +79,7 @@ pub fn coefficients(a: &ArraySpec, rels: &Relations) -> std::result::Result<Valu
 
 /// The input error of a charge refused by `meter` for claim `claim` on array `array`,
 /// naming the meter's place (the file) first.
-fn refused(meter: &WorkMeter, claim: &str, array: &str, what: &str, why: &str) -> Error {
+pub(super) fn refused(meter: &WorkMeter, claim: &str, array: &str, what: &str, why: &str) -> Error {
     let place = meter.place().map(|p| format!("{p}: ")).unwrap_or_default();
     Error::Input(format!(
         "{place}claim '{claim}': array '{array}', {what}: {why}"

@@ -327,10 +327,13 @@ impl Cx<'_> {
     }
 }
 
-/// Reads a claims file; arrays given by `file` are found relative to its folder.
+/// Reads a claims file; arrays given by `file` are found relative to its folder. Both
+/// are read as an array file is ([`crate::array::file::read_user_file`]: a regular file
+/// of at most [`crate::algebra::budget::MAX_FILE_BYTES`], so a FIFO never blocks, a
+/// device is never read and no file is read past the cap).
 pub fn read(path: &Path) -> Result<ClaimsFile> {
-    let src = std::fs::read_to_string(path)
-        .map_err(|e| Error::Input(format!("{}: cannot read: {e}", path.display())))?;
+    let src = crate::array::file::read_user_file(path, "a claims file")
+        .map_err(|m| Error::Input(format!("{}: {m}", path.display())))?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     parse_str(&src, &path.display().to_string(), &base)
 }
@@ -397,12 +400,8 @@ fn resolve_array(cx: &Cx, a: ArrayDoc, base: &Path) -> Result<ArraySpec> {
         (arr, format!("system {} of TM-296", s.get_ref()))
     } else if let Some(f) = &a.file {
         let p: PathBuf = base.join(f.get_ref());
-        let text = std::fs::read_to_string(&p).map_err(|e| {
-            cx.at(
-                f.span(),
-                format!("array '{id}': cannot read {}: {e}", p.display()),
-            )
-        })?;
+        let text = crate::array::file::read_user_file(&p, "an array file")
+            .map_err(|m| cx.at(f.span(), format!("array '{id}': {}: {m}", p.display())))?;
         let ua = crate::array::file::parse_str(&text, &p.display().to_string())?;
         (
             exact_part(cx, f.span(), &id, ua)?,

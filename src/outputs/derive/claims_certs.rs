@@ -23,8 +23,10 @@ use super::er_certs;
 use super::Doc;
 use crate::algebra::alpha_zeros::Vanishing;
 use crate::algebra::budget::WorkMeter;
-use crate::analyses::accuracy_report::accuracy;
+use crate::analyses::accuracy_report::{accuracy, AccuracyReport};
 use crate::analyses::reliability::report_for_array;
+use crate::array::failure_sets::binomial_u64;
+use crate::array::SensorArray;
 use crate::claims::user::relations::evaluate;
 use crate::claims::user::spec::{
     ClaimSpec, ClaimsFile, Kind, Lemma, Objective, Op, Place, Quantity, Relations, Validity,
@@ -32,15 +34,38 @@ use crate::claims::user::spec::{
 use crate::claims::verdict::ClaimResult;
 use crate::error::Result;
 use serde_json::json;
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
+use std::rc::Rc;
+
+/// Charges `count` Gram determinants and adjugates of `rows` kept sensors of `arr` to
+/// `meter` before they are formed, as `check` charges each set's
+/// ([`WorkMeter::check_rows_gram`], at the size of the array's entries); a refusal is an
+/// input error naming the file, the array and `what`.
+pub fn charge_grams(
+    meter: &mut WorkMeter,
+    arr: &SensorArray,
+    what: &str,
+    rows: usize,
+    count: u64,
+) -> Result<()> {
+    for _ in 0..count {
+        meter
+            .check_rows_gram(rows, &arr.h)
+            .map_err(|why| crate::analyses::work::refused(meter, &arr.name, what, &why))?;
+    }
+    Ok(())
+}
 
 /// Writes the certificates of the claims of a file, each after its claim's verdict.
 pub struct ClaimCerts<'a> {
     file: &'a ClaimsFile,
     scope: String,
     written: HashSet<String>,
-    /// The work meter of the residuals written (the file's, as `check` charges).
+    /// The work meter of the certificates written (the file's, as `check` charges): the
+    /// residuals, each failure set of an `er2`, the `gram` of each array.
     meter: WorkMeter,
+    /// The accuracy report of each array, computed once.
+    reports: HashMap<usize, Rc<AccuracyReport>>,
 }
 
 impl<'a> ClaimCerts<'a> {
@@ -51,7 +76,23 @@ impl<'a> ClaimCerts<'a> {
             scope: scope.to_string(),
             written: HashSet::new(),
             meter: WorkMeter::default().at(file.path.clone()),
+            reports: HashMap::new(),
         }
+    }
+
+    /// The work meter of the certificates (for the arrays' `gram` certificates, written
+    /// before the claims').
+    pub fn meter(&mut self) -> &mut WorkMeter {
+        &mut self.meter
+    }
+
+    fn report(&mut self, a: usize) -> Result<Rc<AccuracyReport>> {
+        if let Some(r) = self.reports.get(&a) {
+            return Ok(r.clone());
+        }
+        let r = Rc::new(accuracy(&self.file.arrays[a].array)?);
+        self.reports.insert(a, r.clone());
+        Ok(r)
     }
 
     fn name(&self, array: usize) -> String {
@@ -118,11 +159,15 @@ impl<'a> ClaimCerts<'a> {
         if self.written.contains(&id) {
             return Ok(Some(id));
         }
-        let arr = &self.file.arrays[a].array;
-        let rep = accuracy(arr)?;
+        let rep = self.report(a)?;
         let Some(f) = rep.by_failures.get(m).and_then(|b| b.er2.clone()) else {
             return Ok(None);
         };
+        let arr = &self.file.arrays[a].array;
+        // Every set's det G and adj G, each charged before it is formed.
+        let sets = binomial_u64(arr.n(), m);
+        let what = format!("the er2 certificate of E_R({},{m})²", arr.n());
+        charge_grams(&mut self.meter, arr, &what, arr.n() - m, sets)?;
         let Some(sets) = er_certs::er_sets(arr, m) else {
             return Ok(None);
         };
@@ -144,7 +189,7 @@ impl<'a> ClaimCerts<'a> {
         if self.er2(d, a, m)?.is_none() {
             return Ok(None);
         }
-        let rep = accuracy(&self.file.arrays[a].array)?;
+        let rep = self.report(a)?;
         let b = &rep.by_failures[m];
         let (Some(f), Some(min)) = (&b.er2, &b.minimum) else {
             return Ok(None);
