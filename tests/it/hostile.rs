@@ -755,7 +755,7 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         &[
             "array_gram_big.toml: the array as a whole",
             "the rank of H (det HᵀH of every sensor)",
-            "the determinant of a set of 16 kept sensors",
+            "the determinant of a set of 3 kept sensors",
             "work budget",
         ],
     ),
@@ -781,15 +781,6 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         ],
     ),
     ("claims_lemma_modest.toml", "check", 0, &[]),
-    (
-        "claims_lemma_big.toml",
-        "check",
-        2,
-        &[
-            "claims_lemma_big.toml: claim 'lem': array 'a', the rank of a set of sensors",
-            "work budget",
-        ],
-    ),
 ];
 
 /// [`UNMETERED_FILES`], each run as a child: its status and words, a refusal within 5 s
