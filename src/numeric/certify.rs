@@ -113,7 +113,8 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
         let (x, e_x) = p.quotient(p.adj[k], p.g4 * p.abs[k]);
         (x, (e_x + delta * p.col2[i] / (1.0 - p.df)) * round)
     });
-    let ok = trace.1.is_finite() && t > 0.0 && diag.iter().all(|&(x, e)| e.is_finite() && x > 0.0);
+    let pos = |(x, e): Bounded| e.is_finite() && x > 0.0;
+    let ok = trace.1.is_finite() && t > 0.0 && pos(diag[0]) && pos(diag[1]) && pos(diag[2]);
     ok.then_some(InvBound { trace, diag })
 }
 
@@ -264,6 +265,9 @@ pub struct ExactRows {
     /// 1/σⱼ² as wnum/wden.
     wnum: Vec<BigInt>,
     wden: Vec<BigInt>,
+    /// The weighted rows, formed once: num·wnum and den·wden of each row.
+    wrow_num: Vec<[BigInt; 6]>,
+    wrow_den: Vec<BigInt>,
 }
 
 impl ExactRows {
@@ -288,12 +292,22 @@ impl ExactRows {
         if sigma2.iter().any(|s| !s.is_positive()) {
             return None;
         }
+        let wnum: Vec<BigInt> = sigma2.iter().map(|s| s.denom().clone()).collect();
+        let wden: Vec<BigInt> = sigma2.iter().map(|s| s.numer().clone()).collect();
+        let wrow_num = num
+            .iter()
+            .zip(&wnum)
+            .map(|(r, w)| r.clone().map(|x| x * w))
+            .collect();
+        let wrow_den = den.iter().zip(&wden).map(|(l, w)| l * w).collect();
         Some(ExactRows {
             a: rows,
             num,
             den,
-            wnum: sigma2.iter().map(|s| s.denom().clone()).collect(),
-            wden: sigma2.iter().map(|s| s.numer().clone()).collect(),
+            wnum,
+            wden,
+            wrow_num,
+            wrow_den,
         })
     }
 
@@ -301,22 +315,20 @@ impl ExactRows {
     fn gram(&self, kept: &[usize], weighted: bool) -> ([BigInt; 6], BigInt) {
         let mut n: [BigInt; 6] = std::array::from_fn(|_| BigInt::zero());
         let mut d = BigInt::one();
+        let (nums, dens) = if weighted {
+            (&self.wrow_num, &self.wrow_den)
+        } else {
+            (&self.num, &self.den)
+        };
         for &j in kept {
-            let (rn, rd) = if weighted {
-                (
-                    self.num[j].clone().map(|x| x * &self.wnum[j]),
-                    &self.den[j] * &self.wden[j],
-                )
-            } else {
-                (self.num[j].clone(), self.den[j].clone())
-            };
-            if rd == d {
+            let (rn, rd) = (&nums[j], &dens[j]);
+            if *rd == d {
                 for (x, y) in n.iter_mut().zip(rn) {
                     *x += y;
                 }
             } else {
                 for (x, y) in n.iter_mut().zip(rn) {
-                    *x = &*x * &rd + y * &d;
+                    *x = &*x * rd + y * &d;
                 }
                 d *= rd;
             }

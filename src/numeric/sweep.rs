@@ -79,6 +79,9 @@ pub const SAMPLE_MIN: u64 = 10_000;
 pub const SAMPLE_SE_TARGET: f64 = 1e-4;
 /// How often (in sets) the stopping rule is looked at.
 const SAMPLE_CHECK: u64 = 1_000;
+/// From this many failed sensors drawn, the sampler lists them by a pass over all
+/// sensors rather than by sorting the draws.
+const SCAN_FROM: usize = 24;
 
 /// Options of [`sweep`].
 #[derive(Clone, Copy, Debug)]
@@ -320,22 +323,78 @@ struct Acc<'a> {
     kept: Vec<usize>,
     /// Whether each set's Gram matrices are formed from its kept rows ([`sweep_sets`]).
     from_kept: bool,
+    /// Whether every weight is 1 (unit σ, none clamped): then the weighted rows are
+    /// the unweighted ones bit for bit, so one Gram matrix serves both.
+    unit_w: bool,
+}
+
+/// One failure set as a sweep holds it: its failed sensors (sorted), or, for a set
+/// drawn by its kept side, the kept sensors (in the order drawn). The other side is
+/// formed only where a route needs it ([`Acc::kept_of`], [`fill_failed`]).
+#[derive(Clone, Copy, Debug)]
+enum Members<'s> {
+    /// The failed sensors, sorted.
+    Failed(&'s [usize]),
+    /// The failed sensors in the order a caller gave them ([`sweep_sets`]).
+    Given(&'s [usize]),
+    /// The kept sensors, in any order.
+    Kept(&'s [usize]),
+}
+
+/// The failed sensors of `s` (of `n`), sorted, into `out`; `mark` is all false on
+/// entry and on return.
+fn fill_failed(s: Members, n: usize, mark: &mut [bool], out: &mut Vec<usize>) {
+    out.clear();
+    match s {
+        Members::Failed(f) | Members::Given(f) => out.extend_from_slice(f),
+        Members::Kept(k) => {
+            for &j in k {
+                mark[j] = true;
+            }
+            out.extend((0..n).filter(|&j| !mark[j]));
+            for &j in k {
+                mark[j] = false;
+            }
+        }
+    }
 }
 
 impl Acc<'_> {
-    fn kept_of(&mut self, set: &[usize]) {
-        let n = self.unit.len();
-        self.mark.iter_mut().for_each(|x| *x = false);
-        for &j in set {
-            self.mark[j] = true;
-        }
+    /// The kept sensors of `s`, sorted, into `self.kept`.
+    fn kept_of(&mut self, s: Members) {
         self.kept.clear();
-        self.kept.extend((0..n).filter(|&j| !self.mark[j]));
+        match s {
+            Members::Failed(set) => {
+                // the complement of a sorted list, by one walk
+                let mut next = 0;
+                for j in 0..self.unit.len() {
+                    if set.get(next) == Some(&j) {
+                        next += 1;
+                    } else {
+                        self.kept.push(j);
+                    }
+                }
+            }
+            Members::Given(set) => {
+                for &j in set {
+                    self.mark[j] = true;
+                }
+                self.kept
+                    .extend((0..self.unit.len()).filter(|&j| !self.mark[j]));
+                for &j in set {
+                    self.mark[j] = false;
+                }
+            }
+            Members::Kept(k) => {
+                self.kept.extend_from_slice(k);
+                self.kept.sort_unstable();
+            }
+        }
     }
 
     /// The rank rule on the unweighted Gram `gu` (formed with `adds` row operations):
     /// the f64 verdict when it is outside the rule's error band, else exact.
-    fn rank(&mut self, gu: &G6, adds: usize, set: &[usize]) -> bool {
+    fn rank(&mut self, gu: &G6, adds: usize, set: Members) -> bool {
         if let Some(v) = spans_outside_band(gu, adds, self.unit.len()) {
             return v;
         }
@@ -351,7 +410,7 @@ impl Acc<'_> {
     /// The certified figures of one set (E_T², E_xi², 9/tr G): the downdate, else the
     /// kept rows, else exact. A route is taken when E_T² and every E_xi² are within
     /// [`REL_TARGET`] of their values.
-    fn value(&mut self, gw: &G6, adds: usize, w_in: f64, set: &[usize]) -> SetFigures {
+    fn value(&mut self, gw: &G6, adds: usize, w_in: f64, set: Members) -> SetFigures {
         let pejsa = |g: &G6, delta: f64| {
             let t = trace(g);
             let b = 9.0 / t;
@@ -369,7 +428,13 @@ impl Acc<'_> {
         };
         let tight = |(x, e): Bounded| e <= REL_TARGET * x;
         let good =
-            |r: Option<InvBound>| r.filter(|b| tight(b.trace) && b.diag.iter().all(|&d| tight(d)));
+            // (the three written out: `iter().all` was an out-of-line call per entry)
+            |r: Option<InvBound>| {
+                r.filter(|b| {
+                    let [d0, d1, d2] = b.diag;
+                    tight(b.trace) && tight(d0) && tight(d1) && tight(d2)
+                })
+            };
         let mut best: Option<InvBound> = None;
         let mut direct_pejsa = (f64::NAN, f64::INFINITY);
         if !keeps_clamped {
@@ -438,12 +503,14 @@ impl Acc<'_> {
 
     /// One set: `gw`, `gu` formed by `adds` row operations from rows whose weights sum
     /// to `w_in`.
-    fn add(&mut self, gw: &G6, gu: &G6, adds: usize, w_in: f64, set: &[usize]) {
+    fn add(&mut self, gw: &G6, gu: &G6, adds: usize, w_in: f64, set: Members) {
         self.out.sets += 1;
         if !self.rank(gu, adds, set) {
             self.out.singular_count += 1;
             if self.out.singular.len() < SINGULAR_LISTED {
-                self.out.singular.push(set.to_vec());
+                let mut f = Vec::new();
+                fill_failed(set, self.unit.len(), &mut self.mark, &mut f);
+                self.out.singular.push(f);
             }
             return;
         }
@@ -476,13 +543,17 @@ impl Acc<'_> {
             Some((_, w)) => t > *w,
         };
         if better {
+            let n = self.unit.len();
             match &mut self.out.worst {
                 Some((s, w)) => {
-                    s.clear();
-                    s.extend_from_slice(set);
+                    fill_failed(set, n, &mut self.mark, s);
                     *w = t;
                 }
-                None => self.out.worst = Some((set.to_vec(), t)),
+                None => {
+                    let mut s = Vec::new();
+                    fill_failed(set, n, &mut self.mark, &mut s);
+                    self.out.worst = Some((s, t));
+                }
             }
             self.out.worst_err = e;
             self.out.worst_bound2 = b;
@@ -573,7 +644,7 @@ pub fn sweep_sets<'s>(
             w_in += acc.w[j];
             adds += 1;
         }
-        acc.add(&gw, &gu, adds, w_in, set);
+        acc.add(&gw, &gu, adds, w_in, Members::Given(set));
     }
     acc.out
 }
@@ -599,6 +670,9 @@ impl<'a> Acc<'a> {
         let gw = sum(&rows_w);
         let gu = sum(&rows_u);
         let sref2_q = num_rational::BigRational::from_float(sref).map(|q| &q * &q);
+        // outer(a, 1) = outer(a) bit for bit (1·x is exact), so the sums agree too
+        let unit_w = w.iter().all(|&x| x == 1.0);
+        debug_assert!(!unit_w || (rows_w == rows_u && gw == gu));
         let acc = Acc {
             out: Sweep {
                 m,
@@ -637,6 +711,7 @@ impl<'a> Acc<'a> {
             mark: vec![false; n],
             kept: Vec::with_capacity(n),
             from_kept: false,
+            unit_w,
         };
         (acc, rows_u, gw, gu)
     }
@@ -647,19 +722,22 @@ fn exhaustive(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, acc: &mut Acc) {
     let adds = n + m;
     let w_all = acc.w_sum;
     if m == 0 {
-        acc.add(gw, gu, n, w_all, &[]);
+        acc.add(gw, gu, n, w_all, Members::Failed(&[]));
         return;
     }
     let mut idx: Vec<usize> = (0..m).collect();
     let mut part: Vec<(G6, G6)> = vec![(*gw, *gu); m + 1];
-    let step =
-        |p: &(G6, G6), j: usize, acc: &Acc| (sub(&p.0, &acc.rows_w[j]), sub(&p.1, &rows_u[j]));
+    let step = |p: &(G6, G6), j: usize, acc: &Acc| {
+        let a = sub(&p.0, &acc.rows_w[j]);
+        // unit weights: the unweighted downdate is the weighted one, bit for bit
+        (a, if acc.unit_w { a } else { sub(&p.1, &rows_u[j]) })
+    };
     for k in 0..m {
         part[k + 1] = step(&part[k], idx[k], acc);
     }
     loop {
         let (a, b) = part[m];
-        acc.add(&a, &b, adds, w_all, &idx);
+        acc.add(&a, &b, adds, w_all, Members::Failed(&idx));
         let mut i = m;
         loop {
             if i == 0 {
@@ -680,11 +758,34 @@ fn exhaustive(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, acc: &mut Acc) {
     }
 }
 
+/// A uniform integer in 0..=`high`, the draw `rng.random_range(0..=high)` of rand 0.10
+/// makes for a usize range below 2³²: Canon's method on u32 (x·r for r = high + 1 and
+/// x one 32-bit output; when the low half of the product exceeds 2³² − r, a second
+/// output's high half carries into it), written out here so that Floyd's loop inlines
+/// it; `tests::uniform_to_is_rands_draw` checks the two agree draw for draw.
+#[inline(always)]
+fn uniform_to(rng: &mut Pcg64Mcg, high: usize) -> usize {
+    use rand::Rng;
+    if high >= u32::MAX as usize {
+        return rng.random_range(0..=high);
+    }
+    let range = high as u32 + 1;
+    let wide = |x: u32| {
+        let t = u64::from(x) * u64::from(range);
+        ((t >> 32) as u32, t as u32)
+    };
+    let (mut result, lo) = wide(rng.next_u32());
+    if lo > range.wrapping_neg() {
+        let (carry, _) = wide(rng.next_u32());
+        result += u32::from(lo.checked_add(carry).is_none());
+    }
+    result as usize
+}
+
 fn sampled(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, opts: &SweepOptions, acc: &mut Acc) {
     let n = rows_u.len();
     let mut rng =
         Pcg64Mcg::seed_from_u64(opts.seed ^ (m as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    let mut set: Vec<usize> = Vec::with_capacity(n);
     let mut picks: Vec<usize> = Vec::with_capacity(n);
     let mut mark = vec![false; n];
     // Draw the smaller side: the m failed sensors, or the n − m kept ones.
@@ -698,50 +799,82 @@ fn sampled(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, opts: &SweepOptions, acc: 
         // Floyd's algorithm: a uniform k-subset of 0..n.
         picks.clear();
         for j in n - k..n {
-            let t = rng.random_range(0..=j);
+            let t = uniform_to(&mut rng, j);
             let pick = if mark[t] { j } else { t };
             mark[pick] = true;
             picks.push(pick);
         }
-        let (gs, us, adds, w_in) = if draw_failed {
-            picks.sort_unstable();
-            set.clear();
-            set.extend_from_slice(&picks);
-            let a = set.iter().fold(*gw, |g, &j| sub(&g, &acc.rows_w[j]));
-            let b = set.iter().fold(*gu, |g, &j| sub(&g, &rows_u[j]));
-            (a, b, n + m, acc.w_sum)
-        } else {
-            // the failed sensors, in order, without a branch per sensor
-            set.clear();
-            set.resize(n, 0);
+        if draw_failed && k >= SCAN_FROM {
+            // the sorted set by one branch-free pass over the marks (cheaper than
+            // sorting this many picks)
+            picks.resize(n, 0);
             let mut len = 0;
-            for (j, &kept) in mark.iter().enumerate() {
-                set[len] = j;
-                len += usize::from(!kept);
+            for j in 0..n {
+                picks[len] = j;
+                len += usize::from(mark[j]);
             }
-            set.truncate(len);
+            picks.truncate(len);
+        } else if draw_failed {
+            picks.sort_unstable();
+        }
+        for &j in &picks {
+            mark[j] = false;
+        }
+        // With unit weights the unweighted Gram matrix is the weighted one, bit for bit.
+        let unit_w = acc.unit_w;
+        if draw_failed {
+            let a = picks.iter().fold(*gw, |g, &j| sub(&g, &acc.rows_w[j]));
+            let b = if unit_w {
+                a
+            } else {
+                picks.iter().fold(*gu, |g, &j| sub(&g, &rows_u[j]))
+            };
+            acc.add(&a, &b, n + m, acc.w_sum, Members::Failed(&picks));
+        } else {
+            // the kept rows summed in the order drawn; the failed sensors are listed
+            // only where a route needs them
             let mut s = [0.0; 6];
             let mut t = [0.0; 6];
             let mut w = 0.0;
             for &j in &picks {
                 for k in 0..6 {
                     s[k] += acc.rows_w[j][k];
-                    t[k] += rows_u[j][k];
+                }
+                if !unit_w {
+                    for k in 0..6 {
+                        t[k] += rows_u[j][k];
+                    }
                 }
                 w += acc.w[j];
             }
-            (s, t, n - m, w)
-        };
-        for &j in &picks {
-            mark[j] = false;
+            if unit_w {
+                t = s;
+            }
+            acc.add(&s, &t, n - m, w, Members::Kept(&picks));
         }
-        acc.add(&gs, &us, adds, w_in, &set);
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The inlined draw is rand's, draw for draw, over ranges of every size the sweep
+    /// uses and beyond (and the generator is left in the same state).
+    #[test]
+    fn uniform_to_is_rands_draw() {
+        let mut a = Pcg64Mcg::seed_from_u64(7);
+        let mut b = a.clone();
+        let highs = (0..200usize).chain([1000, 65_535, 1 << 20, (1 << 31) + 12_345]);
+        for (i, high) in highs.cycle().take(200_000).enumerate() {
+            assert_eq!(
+                uniform_to(&mut a, high),
+                b.random_range(0..=high),
+                "draw {i}"
+            );
+        }
+        assert_eq!(a, b);
+    }
 
     #[test]
     fn sampled_matches_exhaustive_mean_roughly() {
