@@ -108,11 +108,13 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
     let (t, e_eval) = p.quotient(tr_adj, e_tr);
     let e_pert = delta * p.big_f * p.big_f / (1.0 - p.df);
     let trace = (t, (e_eval + e_pert) * round);
-    let diag = std::array::from_fn(|i| {
+    let entry = |i: usize| {
         let k = DIAG[i];
         let (x, e_x) = p.quotient(p.adj[k], p.g4 * p.abs[k]);
         (x, (e_x + delta * p.col2[i] / (1.0 - p.df)) * round)
-    });
+    };
+    // written out, as below: `array::map` and `from_fn` were out-of-line calls per entry
+    let diag = [entry(0), entry(1), entry(2)];
     let pos = |(x, e): Bounded| e.is_finite() && x > 0.0;
     let ok = trace.1.is_finite() && t > 0.0 && pos(diag[0]) && pos(diag[1]) && pos(diag[2]);
     ok.then_some(InvBound { trace, diag })
@@ -175,7 +177,8 @@ fn inv_parts(g: &Sym3, delta: f64) -> Option<InvParts> {
         x * x
     };
     let scale = ((1.0 + 16.0 * U) / (det - e_det)).powi(2);
-    let col2 = COLUMNS.map(|col| col.iter().map(|&k| sq(k)).sum::<f64>() * scale);
+    let col = |[i, j, k]: [usize; 3]| (sq(i) + sq(j) + sq(k)) * scale;
+    let col2 = [col(COLUMNS[0]), col(COLUMNS[1]), col(COLUMNS[2])];
     let big_f = (col2[0] + col2[1] + col2[2]).sqrt();
     let df = delta * big_f;
     // NaN counts as not below: no bound.
