@@ -809,9 +809,9 @@ fn sampled(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, opts: &SweepOptions, acc: 
             // sorting this many picks)
             picks.resize(n, 0);
             let mut len = 0;
-            for j in 0..n {
+            for (j, &drawn) in mark.iter().enumerate() {
                 picks[len] = j;
-                len += usize::from(mark[j]);
+                len += usize::from(drawn);
             }
             picks.truncate(len);
         } else if draw_failed {
@@ -837,12 +837,12 @@ fn sampled(rows_u: &[G6], gw: &G6, gu: &G6, m: usize, opts: &SweepOptions, acc: 
             let mut t = [0.0; 6];
             let mut w = 0.0;
             for &j in &picks {
-                for k in 0..6 {
-                    s[k] += acc.rows_w[j][k];
+                for (x, r) in s.iter_mut().zip(&acc.rows_w[j]) {
+                    *x += r;
                 }
                 if !unit_w {
-                    for k in 0..6 {
-                        t[k] += rows_u[j][k];
+                    for (x, r) in t.iter_mut().zip(&rows_u[j]) {
+                        *x += r;
                     }
                 }
                 w += acc.w[j];
