@@ -108,12 +108,15 @@ pub fn inv_bound(g: &Sym3, delta: f64) -> Option<InvBound> {
     let (t, e_eval) = p.quotient(tr_adj, e_tr);
     let e_pert = delta * p.big_f * p.big_f / (1.0 - p.df);
     let trace = (t, (e_eval + e_pert) * round);
-    let diag = std::array::from_fn(|i| {
+    let entry = |i: usize| {
         let k = DIAG[i];
         let (x, e_x) = p.quotient(p.adj[k], p.g4 * p.abs[k]);
         (x, (e_x + delta * p.col2[i] / (1.0 - p.df)) * round)
-    });
-    let ok = trace.1.is_finite() && t > 0.0 && diag.iter().all(|&(x, e)| e.is_finite() && x > 0.0);
+    };
+    // written out, as below: `array::map` and `from_fn` were out-of-line calls per entry
+    let diag = [entry(0), entry(1), entry(2)];
+    let pos = |(x, e): Bounded| e.is_finite() && x > 0.0;
+    let ok = trace.1.is_finite() && t > 0.0 && pos(diag[0]) && pos(diag[1]) && pos(diag[2]);
     ok.then_some(InvBound { trace, diag })
 }
 
@@ -174,7 +177,8 @@ fn inv_parts(g: &Sym3, delta: f64) -> Option<InvParts> {
         x * x
     };
     let scale = ((1.0 + 16.0 * U) / (det - e_det)).powi(2);
-    let col2 = COLUMNS.map(|col| col.iter().map(|&k| sq(k)).sum::<f64>() * scale);
+    let col = |[i, j, k]: [usize; 3]| (sq(i) + sq(j) + sq(k)) * scale;
+    let col2 = [col(COLUMNS[0]), col(COLUMNS[1]), col(COLUMNS[2])];
     let big_f = (col2[0] + col2[1] + col2[2]).sqrt();
     let df = delta * big_f;
     // NaN counts as not below: no bound.
@@ -264,6 +268,9 @@ pub struct ExactRows {
     /// 1/σⱼ² as wnum/wden.
     wnum: Vec<BigInt>,
     wden: Vec<BigInt>,
+    /// The weighted rows, formed once: num·wnum and den·wden of each row.
+    wrow_num: Vec<[BigInt; 6]>,
+    wrow_den: Vec<BigInt>,
 }
 
 impl ExactRows {
@@ -288,12 +295,22 @@ impl ExactRows {
         if sigma2.iter().any(|s| !s.is_positive()) {
             return None;
         }
+        let wnum: Vec<BigInt> = sigma2.iter().map(|s| s.denom().clone()).collect();
+        let wden: Vec<BigInt> = sigma2.iter().map(|s| s.numer().clone()).collect();
+        let wrow_num = num
+            .iter()
+            .zip(&wnum)
+            .map(|(r, w)| r.clone().map(|x| x * w))
+            .collect();
+        let wrow_den = den.iter().zip(&wden).map(|(l, w)| l * w).collect();
         Some(ExactRows {
             a: rows,
             num,
             den,
-            wnum: sigma2.iter().map(|s| s.denom().clone()).collect(),
-            wden: sigma2.iter().map(|s| s.numer().clone()).collect(),
+            wnum,
+            wden,
+            wrow_num,
+            wrow_den,
         })
     }
 
@@ -301,22 +318,20 @@ impl ExactRows {
     fn gram(&self, kept: &[usize], weighted: bool) -> ([BigInt; 6], BigInt) {
         let mut n: [BigInt; 6] = std::array::from_fn(|_| BigInt::zero());
         let mut d = BigInt::one();
+        let (nums, dens) = if weighted {
+            (&self.wrow_num, &self.wrow_den)
+        } else {
+            (&self.num, &self.den)
+        };
         for &j in kept {
-            let (rn, rd) = if weighted {
-                (
-                    self.num[j].clone().map(|x| x * &self.wnum[j]),
-                    &self.den[j] * &self.wden[j],
-                )
-            } else {
-                (self.num[j].clone(), self.den[j].clone())
-            };
-            if rd == d {
+            let (rn, rd) = (&nums[j], &dens[j]);
+            if *rd == d {
                 for (x, y) in n.iter_mut().zip(rn) {
                     *x += y;
                 }
             } else {
                 for (x, y) in n.iter_mut().zip(rn) {
-                    *x = &*x * &rd + y * &d;
+                    *x = &*x * rd + y * &d;
                 }
                 d *= rd;
             }
