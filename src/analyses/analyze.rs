@@ -56,6 +56,8 @@ pub struct Row {
     pub m: usize,
     /// C(n, m) (saturating).
     pub total: u64,
+    /// C(n, m) exactly (printed; [`Self::total`] saturates past `u64`).
+    pub total_exact: num_bigint::BigUint,
     /// The float sweep.
     pub sweep: Sweep,
     /// E_R(n,m)² exactly, as a function of u (exact arrays without singular sets).
@@ -394,6 +396,7 @@ pub fn analyze_with(
         let mut row = Row {
             m,
             total: binomial_sat(n, m),
+            total_exact: crate::array::failure_sets::binomial_big(n, m),
             sweep: sw,
             er2: None,
             worst_et2: None,

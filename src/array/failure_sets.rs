@@ -64,6 +64,42 @@ pub fn binomial(n: usize, m: usize) -> u128 {
     acc
 }
 
+/// C(n, m) exactly, however large (the number of failure sets of a big array, e.g.
+/// C(100, 50) ≈ 1.01·10²⁹, past `u64`): the same product acc·(n − i)/(i + 1).
+pub fn binomial_big(n: usize, m: usize) -> num_bigint::BigUint {
+    if m > n {
+        return num_bigint::BigUint::ZERO;
+    }
+    let m = m.min(n - m);
+    let mut acc = num_bigint::BigUint::from(1u32);
+    for i in 0..m {
+        acc = acc * (n - i) / (i + 1);
+    }
+    acc
+}
+
+/// A count as text with every digit right: all its digits up to 30 of them, else its
+/// first six digits cut (not rounded) and its power of ten.
+///
+/// ```
+/// use redimu::array::failure_sets::{binomial_big, count_text};
+/// assert_eq!(count_text(&binomial_big(100, 50)), "100891344545564193334812497256");
+/// assert_eq!(count_text(&binomial_big(200, 100)), "9.05485…·10^58");
+/// assert_eq!(count_text(&binomial_big(3, 5)), "0");
+/// ```
+pub fn count_text(k: &num_bigint::BigUint) -> String {
+    let digits = k.to_string();
+    if digits.len() <= 30 {
+        return digits;
+    }
+    format!(
+        "{}.{}…·10^{}",
+        &digits[..1],
+        &digits[1..6],
+        digits.len() - 1
+    )
+}
+
 /// [`binomial`] saturating at `u64::MAX`.
 pub fn binomial_u64(n: usize, m: usize) -> u64 {
     u64::try_from(binomial(n, m)).unwrap_or(u64::MAX)

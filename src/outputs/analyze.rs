@@ -30,7 +30,8 @@ pub fn json(r: &AnalyzeReport) -> Value {
         .map(|b| {
             json!({
                 "m": b.m,
-                "sets": b.total,
+                // A JSON number while it fits u64, else its exact digits as a string.
+                "sets": u64::try_from(&b.total_exact).map_or_else(|_| json!(b.total_exact.to_string()), |k| json!(k)),
                 "examined": b.sweep.sets,
                 "exhaustive": b.sweep.exhaustive,
                 "er_f64": b.er_f64(),
@@ -410,7 +411,7 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
         .map(|b| {
             let mut row = vec![
                 b.m.to_string(),
-                b.total.to_string(),
+                b.total_exact.to_string(),
                 b.sweep.sets.to_string(),
                 b.sweep.exhaustive.to_string(),
                 num(b.er_f64()),
@@ -588,7 +589,13 @@ pub fn human(r: &AnalyzeReport) -> String {
             s,
             "\nm = {}: {}{}",
             b.m,
-            count(b.total, "set", "sets"),
+            match u64::try_from(&b.total_exact) {
+                Ok(k) => count(k, "set", "sets"),
+                Err(_) => format!(
+                    "{} sets",
+                    crate::array::failure_sets::count_text(&b.total_exact)
+                ),
+            },
             if b.sweep.exhaustive {
                 String::new()
             } else {

@@ -459,3 +459,43 @@ fn the_angle_of_the_float_figures_is_certified_or_typed() {
         "{text}"
     );
 }
+
+/// C(70, 35) = 112186277816662845432 is past u64: the count of failure sets is printed
+/// with all its digits (it once saturated to 18446744073709551615), in the text, the
+/// JSON (a string of digits where a number would not hold it) and the CSV.
+#[test]
+fn failure_set_counts_past_u64_are_exact() {
+    let dir = std::env::temp_dir().join(format!("redimu-count-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("cone70.toml");
+    std::fs::write(&file, "[[cone]]\nn = 70\nhalf_angle_deg = 54.7356\n").unwrap();
+    let f = file.to_str().unwrap();
+    let args = ["analyze", f, "--max-failures", "35", "--limit", "10"];
+    let out = run(&args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("m = 35: 112186277816662845432 sets"),
+        "{text}"
+    );
+    assert!(!text.contains("18446744073709551615"), "{text}");
+    let v = json_of(&[&args[..], &["--json"]].concat());
+    assert_eq!(row(&v, 35)["sets"], "112186277816662845432");
+    assert_eq!(row(&v, 2)["sets"], 2415);
+    let csv = dir.join("csv");
+    let out = run(&[&args[..], &["--csv", csv.to_str().unwrap()]].concat());
+    assert_eq!(out.status.code(), Some(0));
+    let table = std::fs::read_to_string(csv.join("by_failures.csv")).unwrap();
+    assert!(
+        table
+            .lines()
+            .any(|l| l.starts_with("35,112186277816662845432,")),
+        "{table}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

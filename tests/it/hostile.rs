@@ -1024,7 +1024,7 @@ fn budget_table_in_input_md_is_the_code() {
             "| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"
         ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
-        format!("| bytes of an array file | 1 MiB ({MAX_FILE_BYTES}) |"),
+        format!("| bytes of an array file, a claims file or an array file it names (a regular file: a FIFO, a device or a folder is refused) | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
         format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
