@@ -1046,8 +1046,18 @@ impl WorkMeter {
         z: Size,
         depth: usize,
     ) -> std::result::Result<(), String> {
+        self.gram_det_times(rows, z, depth, 1.0)
+    }
+
+    fn gram_det_times(
+        &mut self,
+        rows: usize,
+        z: Size,
+        depth: usize,
+        factor: f64,
+    ) -> std::result::Result<(), String> {
         self.add_sets(
-            gram_det_ops(rows, z, depth) / GRAM_DET_OPS_PER_UNIT,
+            factor * gram_det_ops(rows, z, depth) / GRAM_DET_OPS_PER_UNIT,
             format!(
                 "the determinant of a set of {rows} kept sensors (entries of degree {} with \
                  {}-bit coefficients, {depth} level(s) of square roots)",
@@ -1098,8 +1108,18 @@ impl WorkMeter {
         bits: u64,
         depth: usize,
     ) -> std::result::Result<(), String> {
+        self.fixed_gram_det_times(rows, bits, depth, 1.0)
+    }
+
+    fn fixed_gram_det_times(
+        &mut self,
+        rows: usize,
+        bits: u64,
+        depth: usize,
+        factor: f64,
+    ) -> std::result::Result<(), String> {
         self.add_sets(
-            fixed_gram_det_ops(rows, bits, depth) / FIXED_GRAM_DET_OPS_PER_UNIT,
+            factor * fixed_gram_det_ops(rows, bits, depth) / FIXED_GRAM_DET_OPS_PER_UNIT,
             format!(
                 "the determinant of a set of {rows} kept sensors (numbers with {bits}-bit \
                  coordinates, {depth} level(s) of square roots)"
@@ -1109,17 +1129,109 @@ impl WorkMeter {
 
     /// Charges det G and adj G of `rows` kept rows of `h` (any array) before they are
     /// formed: a fixed array's by [`Self::check_fixed_gram_det`], a family's by
-    /// [`Self::check_gram_det`], each at the size of the largest entry of `h`.
+    /// [`Self::check_gram_det`], each at [`rows_gram_size`] of `h`.
     pub fn check_rows_gram(
         &mut self,
         rows: usize,
         h: &super::Matrix<AlphaPoly<Surd>>,
     ) -> std::result::Result<(), String> {
+        self.check_rows_gram_at(rows, rows_gram_size(h))
+    }
+
+    /// Charges det G and adj G of the rows `set` of `h` before they are formed, as
+    /// [`Self::check_rows_gram`] does, each entry priced at the bits of those rows
+    /// written over one denominator ([`rows_common_bits`]), if more than the bits of
+    /// the largest coordinate of `h`: the sums and products of det G carry (and reduce,
+    /// gcd by gcd) numbers of that size, so rows with k distinct 64-bit denominators
+    /// (`tests/data/budget/claims_lemma_big.toml`) make Gram entries of about k·128
+    /// bits, not the 2·64 + log₂ k of rows over one denominator.
+    pub fn check_set_gram(
+        &mut self,
+        set: &[usize],
+        h: &super::Matrix<AlphaPoly<Surd>>,
+    ) -> std::result::Result<(), String> {
         let (z, depth) = alpha_poly_matrix_size(h);
-        if is_fixed(h) {
-            self.check_fixed_gram_det(rows, z.bits, depth)
+        let common = rows_common_bits(h, set);
+        self.check_rows_gram_at(set.len(), (z, depth, is_fixed(h), common))
+    }
+
+    /// [`Self::check_rows_gram`] at a size `(z, depth, fixed, common)` of
+    /// [`rows_gram_size`], measured once for many sets: at the `common` bits of the rows
+    /// over one denominator, times [`COMMON_DENOMINATOR_FACTOR`], when they exceed those
+    /// of the largest coordinate.
+    pub fn check_rows_gram_at(
+        &mut self,
+        rows: usize,
+        (mut z, depth, fixed, common): (Size, usize, bool, u64),
+    ) -> std::result::Result<(), String> {
+        let factor = if common > z.bits {
+            z.bits = common;
+            COMMON_DENOMINATOR_FACTOR
         } else {
-            self.check_gram_det(rows, z, depth)
+            1.0
+        };
+        if fixed {
+            self.fixed_gram_det_times(rows, z.bits, depth, factor)
+        } else {
+            self.gram_det_times(rows, z, depth, factor)
         }
     }
+}
+
+/// The size every set of rows of `h` is priced at by [`WorkMeter::check_rows_gram`]:
+/// [`alpha_poly_matrix_size`], whether `h` is fixed ([`is_fixed`]) and the bits of all
+/// its rows over one denominator ([`rows_common_bits`], a bound for every subset).
+pub fn rows_gram_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize, bool, u64) {
+    let (z, depth) = alpha_poly_matrix_size(h);
+    let all: Vec<usize> = (0..h.rows()).collect();
+    (z, depth, is_fixed(h), rows_common_bits(h, &all))
+}
+
+/// The factor of a Gram determinant priced at its rows over one denominator
+/// ([`WorkMeter::check_rows_gram_at`]): every product of rationals with distinct
+/// denominators is reduced by gcds the product model does not count. On
+/// `tests/data/budget/claims_lemma_big.toml` (sets of 3 to 16 of its rows, 187 to 980
+/// bits over one denominator) the charge without it was 1.13 to 4.2 times the CPU time
+/// measured (`docs/robustness.md`), so 2 charges at least 2.2 times it.
+pub const COMMON_DENOMINATOR_FACTOR: f64 = 2.0;
+
+/// Bits of the rows `set` of `h` written over one denominator: L is the least common
+/// denominator of every rational coordinate p/q (at every level of the tower) of their
+/// coefficients, and the result the larger of the bits of L and of the largest
+/// numerator p·(L/q) over L, at most bits(p) + bits(L) − bits(q) + 1. Rows over one
+/// denominator keep the bits of their largest coordinate; rows with k distinct
+/// b-bit denominators reach about k·b.
+pub fn rows_common_bits(h: &super::Matrix<AlphaPoly<Surd>>, set: &[usize]) -> u64 {
+    use num_integer::Integer;
+    fn each(x: &Surd, f: &mut impl FnMut(&num_rational::BigRational)) {
+        match x.top_parts() {
+            None => {
+                if let Some(q) = x.as_rational() {
+                    f(q);
+                }
+            }
+            Some((a, b, d)) => {
+                each(&a, f);
+                each(&b, f);
+                each(&d, f);
+            }
+        }
+    }
+    let coords = |f: &mut dyn FnMut(&num_rational::BigRational)| {
+        for &i in set.iter().filter(|&&i| i < h.rows()) {
+            for j in 0..h.cols() {
+                for p in h.get(i, j).parts() {
+                    for c in p.coeffs() {
+                        each(c, &mut |q| f(q));
+                    }
+                }
+            }
+        }
+    };
+    let mut l = num_bigint::BigInt::from(1);
+    coords(&mut |q| l = l.lcm(q.denom()));
+    let lb = l.bits();
+    let mut bits = lb;
+    coords(&mut |q| bits = bits.max(q.numer().bits() + lb.saturating_sub(q.denom().bits()) + 1));
+    bits
 }

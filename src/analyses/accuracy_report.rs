@@ -543,15 +543,13 @@ fn by_failures_of(
     let k = binomial(n, m);
     let sum: Alpha<Surd> = match fixed {
         // A fixed array: numbers of the tower, G_S downdated exactly.
-        Some(sw) => {
-            match fixed_sum(sw, m, &mut never, meter)? {
-                Err(why) => {
-                    return Ok(ByFailures::skipped(m, k, Er2Skipped { why, after: None }));
-                }
-                Ok(total) if never.is_empty() => Alpha::scalar(RatFunc::constant(total)),
-                Ok(_) => Alpha::zero(),
+        Some(sw) => match fixed_sum(sw, m, &mut never, meter)? {
+            Err(why) => {
+                return Ok(ByFailures::skipped(m, k, Er2Skipped { why, after: None }));
             }
-        }
+            Ok(total) if never.is_empty() => Alpha::scalar(RatFunc::constant(total)),
+            Ok(_) => Alpha::zero(),
+        },
         None => {
             // Equal determinants (a symmetric array has many) share their singular
             // angles and one fraction: their numerators are added first.

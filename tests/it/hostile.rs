@@ -881,6 +881,16 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         ],
     ),
     ("claims_lemma_modest.toml", "check", 0, &[]),
+    (
+        "claims_lemma_big.toml",
+        "check",
+        2,
+        &[
+            "claims_lemma_big.toml: claim 'lem': array 'a', the rank of a set of sensors",
+            "the determinant of a set of 3 kept sensors",
+            "work budget",
+        ],
+    ),
 ];
 
 /// [`UNMETERED_FILES`], each run as a child: its status and words, a refusal within 5 s

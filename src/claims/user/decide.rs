@@ -121,7 +121,7 @@ impl<'a> Decider<'a> {
     /// Charges `count` Gram determinants (and adjugates) of `rows` kept sensors of
     /// array `i` to the run's meter before they are formed ([`WorkMeter::check_rows_gram`]:
     /// a family's as the reliability and the report charge each set's, at the size of the
-    /// array's entries); a refusal names the file, claim `id`, the array and `what`.
+    /// array's entries, its rows over one denominator: `rows_gram_size`); a refusal names the file, claim `id`, the array and `what`.
     pub fn charge_sets(
         &self,
         id: &str,
@@ -132,11 +132,23 @@ impl<'a> Decider<'a> {
     ) -> Result<()> {
         let spec = &self.file.arrays[i];
         let mut m = self.meter();
+        let size = crate::algebra::budget::rows_gram_size(&spec.array.h);
         for _ in 0..count {
-            m.check_rows_gram(rows, &spec.array.h)
+            m.check_rows_gram_at(rows, size)
                 .map_err(|why| super::relations::refused(&m, id, &spec.id, what, &why))?;
         }
         Ok(())
+    }
+
+    /// Charges det G and adj G of the rows `set` of array `i` to the run's meter before
+    /// they are formed, priced at the rows' common denominator
+    /// ([`WorkMeter::check_set_gram`]); a refusal names the file, claim `id`, the array
+    /// and `what`.
+    pub fn charge_set(&self, id: &str, i: usize, what: &str, set: &[usize]) -> Result<()> {
+        let spec = &self.file.arrays[i];
+        let mut m = self.meter();
+        m.check_set_gram(set, &spec.array.h)
+            .map_err(|why| super::relations::refused(&m, id, &spec.id, what, &why))
     }
 
     /// E_R(n,m)² of the fixed array `i`, computed as its accuracy report computes it and

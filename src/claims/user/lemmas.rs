@@ -62,9 +62,10 @@ fn broken(c: &ClaimSpec, l: Lemma, array: &str, what: String) -> Error {
 }
 
 /// Whether the rows `set` of array `i` span R³ (generic α for a family), its det G
-/// charged to the run's meter first ([`Decider::charge_sets`]).
+/// charged to the run's meter first, priced at the set's rows over one denominator
+/// ([`Decider::charge_set`]).
 fn spans(d: &Decider, id: &str, i: usize, set: &[usize]) -> Result<bool> {
-    d.charge_sets(id, i, "the rank of a set of sensors", set.len(), 1)?;
+    d.charge_set(id, i, "the rank of a set of sensors", set)?;
     Ok(!d.file.arrays[i]
         .array
         .h
