@@ -479,7 +479,7 @@ fn fixed_sum(
 }
 
 /// E_R(n,m)² of a fixed array computed as its accuracy report computes it
-/// ([`fixed_sum`] over C(n,m)), for a claim about one m: the sweep charged to `meter`
+/// (`fixed_sum` over C(n,m)), for a claim about one m: the sweep charged to `meter`
 /// first ([`WorkMeter::check_sweep`], its C(n,m) sets, as the reliability charges its
 /// own), then each distinct det G_S as the report charges it ([`WorkMeter::charge`]).
 /// `Ok(Ok(None))` when the array depends on α or its tower is past the sweep (2^16
