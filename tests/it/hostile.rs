@@ -820,7 +820,20 @@ const METERED_FILES: &[(&str, &str, i32, &[&str])] = &[
 /// passes the budget of about 10 s, at m = 1), a decided file within 60 s.
 #[test]
 fn relation_kinds_and_family_dets_are_metered() {
-    for (file, cmd, status, words) in METERED_FILES {
+    run_budget_files(METERED_FILES, |file, status| {
+        match (status, file.contains("family_det")) {
+            (2, false) => 5.0,
+            (2, true) => 20.0,
+            _ => 60.0,
+        }
+    });
+}
+
+/// Runs each file of `tests/data/budget/` of `table` (file, command, status, words of the
+/// message) as a child: no panic, its status, its words on stderr, and at most
+/// `bound(file, status)` seconds of the child's CPU time (`wait4`).
+fn run_budget_files(table: &[(&str, &str, i32, &[&str])], bound: impl Fn(&str, i32) -> f64) {
+    for (file, cmd, status, words) in table {
         let path = format!("{}/tests/data/budget/{file}", env!("CARGO_MANIFEST_DIR"));
         let (ended, err) = run_measured(&[cmd, &path], Duration::from_secs(300));
         assert!(!err.contains("panicked"), "{file} panicked: {err}");
@@ -828,11 +841,7 @@ fn relation_kinds_and_family_dets_are_metered() {
         for w in *words {
             assert!(err.contains(w), "{file}: '{w}' not in: {err}");
         }
-        let bound = match (*status, file.contains("family_det")) {
-            (2, false) => 5.0,
-            (2, true) => 20.0,
-            _ => 60.0,
-        };
+        let bound = bound(file, *status);
         assert!(
             ended.cpu_secs < bound,
             "{file}: {:.1} s of CPU (bound {bound} s)",
@@ -898,21 +907,10 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
 /// on the modest `er2` file (its certificates charged before they are formed), exit 0.
 #[test]
 fn whole_gram_fixed_er2_set_errors_and_lemmas_are_metered() {
-    for (file, cmd, status, words) in UNMETERED_FILES {
-        let path = format!("{}/tests/data/budget/{file}", env!("CARGO_MANIFEST_DIR"));
-        let (ended, err) = run_measured(&[cmd, &path], Duration::from_secs(300));
-        assert!(!err.contains("panicked"), "{file} panicked: {err}");
-        assert_eq!(ended.status, Some(*status), "{file}: {err}");
-        for w in *words {
-            assert!(err.contains(w), "{file}: '{w}' not in: {err}");
-        }
-        let bound = if *status == 2 { 5.0 } else { 30.0 };
-        assert!(
-            ended.cpu_secs < bound,
-            "{file}: {:.1} s of CPU (bound {bound} s)",
-            ended.cpu_secs
-        );
-    }
+    run_budget_files(
+        UNMETERED_FILES,
+        |_, status| if status == 2 { 5.0 } else { 30.0 },
+    );
     let dir = scratch("unmetered-derive");
     let path = format!(
         "{}/tests/data/budget/claims_er2_fixed_modest.toml",
