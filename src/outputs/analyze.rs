@@ -581,7 +581,7 @@ pub fn human(r: &AnalyzeReport) -> String {
             .filter_map(|b| Some((b.m, b.er2_skipped.as_ref()?))),
     );
     let floats = match r.alpha_deg {
-        Some(d) => format!("the figures at α = {d:.6}°"),
+        Some(d) => format!("the figures at α = {d}°"),
         None => "the figures".to_string(),
     };
     for b in &r.rows {
