@@ -1088,11 +1088,14 @@ pub fn fixed_gram_det_ops(rows: usize, bits: u64, depth: usize) -> f64 {
 /// 4) was 180, so 100 a unit charge at least 1.8 times the time measured.
 pub const FIXED_GRAM_DET_OPS_PER_UNIT: f64 = 100.0;
 
-/// Whether every entry of `h` is a number (no u, no s, no c): the rows of a fixed array
-/// ([`crate::array::sensor_array::is_constant`] of each entry).
+/// Whether every entry of `h` is a number (no u, no s, no c): the rows of a fixed array.
 pub fn is_fixed(h: &super::Matrix<AlphaPoly<Surd>>) -> bool {
-    use crate::array::sensor_array::is_constant;
-    (0..h.rows()).all(|i| (0..h.cols()).all(|j| is_constant(h.get(i, j))))
+    (0..h.rows()).all(|i| {
+        (0..h.cols()).all(|j| {
+            let p = h.get(i, j).parts();
+            p[0].degree().unwrap_or(0) == 0 && p[1..].iter().all(|q| q.is_zero())
+        })
+    })
 }
 
 impl WorkMeter {
