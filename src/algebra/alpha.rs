@@ -321,6 +321,16 @@ impl<C: UVar> fmt::Display for AlphaOver<C> {
 }
 
 impl<F: Ring> AlphaPoly<F> {
+    /// Whether the element is a constant of K: free of s and c, and of degree 0 in u.
+    ///
+    /// ```
+    /// use redimu::algebra::{AlphaPoly, Q, Ring};
+    /// assert!(AlphaPoly::<Q>::from_int(3).is_constant());
+    /// assert!(!AlphaPoly::<Q>::u().is_constant());
+    /// ```
+    pub fn is_constant(&self) -> bool {
+        self.is_even() && self.a[0].is_constant()
+    }
     /// Like `Display`, with the coefficients' variable printed as `u`
     /// (`Display` of a [`Poly`] says `x`): the expression syntax in s, c, u.
     ///

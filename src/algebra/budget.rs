@@ -1090,12 +1090,7 @@ pub const FIXED_GRAM_DET_OPS_PER_UNIT: f64 = 100.0;
 
 /// Whether every entry of `h` is a number (no u, no s, no c): the rows of a fixed array.
 pub fn is_fixed(h: &super::Matrix<AlphaPoly<Surd>>) -> bool {
-    (0..h.rows()).all(|i| {
-        (0..h.cols()).all(|j| {
-            let p = h.get(i, j).parts();
-            p[0].degree().unwrap_or(0) == 0 && p[1..].iter().all(|q| q.is_zero())
-        })
-    })
+    (0..h.rows()).all(|i| (0..h.cols()).all(|j| h.get(i, j).is_constant()))
 }
 
 impl WorkMeter {

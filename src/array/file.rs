@@ -49,7 +49,7 @@
 //! depend on the row scaling. A float axis is divided by its length.
 
 use super::generators::{self, Value};
-use super::sensor_array::{is_constant, parse_entry, SensorArray};
+use super::sensor_array::{parse_entry, SensorArray};
 use crate::algebra::budget;
 use crate::algebra::{
     parse_surd, AlphaPoly, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q,
@@ -437,7 +437,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
     let to_f64 = |t: &str| -> std::result::Result<f64, String> {
         let mut tw = Tower::new();
         let x = parse_entry(t, &mut tw).map_err(|e| format!("{}: {e}", quote(t)))?;
-        if !is_constant(&x) {
+        if !x.is_constant() {
             match alpha_deg {
                 Some(d) => return Ok(x.eval_alpha_f64(d.to_radians())),
                 None => {
@@ -720,7 +720,7 @@ fn build(
                     format!("sensor '{}': the axis is zero", r.name),
                 ));
             }
-            if !is_constant(l2) {
+            if !l2.is_constant() {
                 return Err(cx.at(
                     r.spans[0].clone(),
                     format!(
@@ -798,7 +798,7 @@ fn build(
                     let mut tw = tower.clone();
                     let x = parse_entry(t, &mut tw)
                         .map_err(|e| entry_error(cx, r, k, t, &e.to_string()))?;
-                    if !is_constant(&x) {
+                    if !x.is_constant() {
                         parametric = true;
                         let Some(d) = alpha_deg else {
                             return Err(cx.at(

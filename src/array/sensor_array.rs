@@ -27,7 +27,7 @@ impl SensorArray {
     }
     /// Whether some entry depends on α.
     pub fn is_parametric(&self) -> bool {
-        (0..self.n()).any(|i| (0..3).any(|j| !is_constant(self.h.get(i, j))))
+        (0..self.n()).any(|i| (0..3).any(|j| !self.h.get(i, j).is_constant()))
     }
     /// The index of a sensor by name.
     pub fn index(&self, name: &str) -> Option<usize> {
@@ -88,11 +88,6 @@ impl SensorArray {
             .zip(b)
             .fold(AlphaPoly::zero(), |acc, (x, y)| acc + &(x.clone() * y))
     }
-}
-
-/// Whether an α-ring element is a constant of the tower.
-pub fn is_constant(x: &AlphaPoly<Surd>) -> bool {
-    x.is_even() && x.parts()[0].is_constant()
 }
 
 /// An α-field value whose parts are polynomials in u, as an [`AlphaPoly`].
