@@ -9,7 +9,9 @@
 //! and `-- --claims FILE…` for each relation of the `relation`, `parity_span` and
 //! `moves` claims of claims files (vᵀH and its common zeros, one relation at a time,
 //! then the rank of the relations of a `parity_span`), for each `er2` claim on a fixed
-//! array (its sum, as `check` computes it) and each `et2` or `ex2` claim (one set).
+//! array (its sum, as `check` computes it), each `et2` or `ex2` claim (one set), and
+//! the rank of H of each `parity_dimension` claim and the null space of Hᵀ of each `fdi`
+//! claim and spanning or six-double lemma ([`WorkMeter::check_h_rank`]).
 //! The first row of each array file is the Gram determinant of the whole array, as the
 //! reader forms it ([`WorkMeter::check_rows_gram`]); with `GRID_GRAM_ONLY` set, the
 //! only one.
@@ -343,6 +345,43 @@ fn quantities(p: &str, file: &redimu::claims::user::spec::ClaimsFile) {
     }
 }
 
+/// The row reductions of H that `check` charges ([`WorkMeter::check_h_rank`]):
+/// rank H of each `parity_dimension` claim and the null space of Hᵀ of each `fdi` claim
+/// and spanning or six-double lemma, over the α-field for a family, over the tower for a
+/// fixed array (as `check` computes them), each beside its charge.
+fn ranks(p: &str, file: &redimu::claims::user::spec::ClaimsFile) {
+    use redimu::claims::user::spec::Lemma;
+    for c in &file.claims {
+        let null_space = match &c.kind {
+            Kind::ParityDimension(_) => false,
+            Kind::Fdi { .. } | Kind::Lemma(Lemma::Spanning | Lemma::SixDouble) => true,
+            _ => continue,
+        };
+        for &i in &c.arrays {
+            let arr = &file.arrays[i].array;
+            let h = redimu::analyses::parity::h_alpha(arr);
+            let h = if null_space { h.transpose() } else { h };
+            let mut m = WorkMeter::unlimited();
+            let _ = m.check_h_rank("H", &h);
+            let fixed = arr.h.map(|x| x.parts()[0].coeff(0));
+            let fixed = if null_space { fixed.transpose() } else { fixed };
+            let t = cpu();
+            let got = match (null_space, arr.is_parametric()) {
+                (false, true) => linear::rank(&h),
+                (false, false) => linear::rank(&fixed),
+                (true, true) => linear::nullspace(&h).len(),
+                (true, false) => linear::nullspace(&fixed).len(),
+            };
+            let what = if null_space {
+                format!("null space of Hᵀ ({got} rows; 3 × {})", arr.n())
+            } else {
+                format!("rank H = {got} ({} × 3)", arr.n())
+            };
+            row(&format!("{p} {}", c.id), &what, cpu() - t, &m);
+        }
+    }
+}
+
 fn claims(paths: &[String]) {
     use redimu::algebra::relation_work::residual_size;
     use redimu::analyses::parity::residual;
@@ -351,6 +390,7 @@ fn claims(paths: &[String]) {
         let file =
             redimu::claims::user::spec::read(std::path::Path::new(p)).expect("a claims file");
         quantities(p, &file);
+        ranks(p, &file);
         let mut found = Vec::new();
         file.claims
             .iter()

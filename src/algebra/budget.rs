@@ -981,6 +981,30 @@ impl WorkMeter {
     }
 }
 
+impl WorkMeter {
+    /// Charges a row reduction of an array's H (`m` = H or Hᵀ over the α-field: its
+    /// rank, or its null space) before it runs: [`super::relation_work::row_reduction_ops`]
+    /// over [`super::relation_work::H_RANK_OPS_PER_UNIT`].
+    pub fn check_h_rank(
+        &mut self,
+        what: &str,
+        m: &super::Matrix<super::Alpha<Surd>>,
+    ) -> std::result::Result<(), String> {
+        let (z, depth) = super::relation_work::matrix_size(m);
+        self.add_sets(
+            super::relation_work::row_reduction_ops(m.rows(), m.cols(), z, depth)
+                / super::relation_work::H_RANK_OPS_PER_UNIT,
+            format!(
+                "the row reduction of {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
+                m.rows(),
+                m.cols(),
+                z.degree,
+                z.bits
+            ),
+        )
+    }
+}
+
 /// The size of the entries of a family's H (α-ring elements) and the depth of their
 /// tower: what [`WorkMeter::check_gram_det`] prices a set's determinant from.
 pub fn alpha_poly_matrix_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize) {

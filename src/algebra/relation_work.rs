@@ -108,6 +108,14 @@ pub const RESIDUAL_OPS_PER_UNIT: f64 = 5e5;
 /// `docs/robustness.md`).
 pub const RANK_OPS_PER_UNIT: f64 = 700.0;
 
+/// Coordinate operations of a row reduction of H itself per work unit (rank H of a
+/// `parity_dimension` claim, the null space of Hᵀ of the detection and isolation:
+/// [`rank_model`]'s operations over this instead of [`RANK_OPS_PER_UNIT`]): H's entries
+/// are polynomials, so its pivots grow far less than the model's ρ-fold sizes (fitted in
+/// `docs/robustness.md`, "The row reductions of H": at or above the time on every row
+/// measured, 1.8 units per ms or more on every row of 10 ms or more).
+pub const H_RANK_OPS_PER_UNIT: f64 = 2.0e4;
+
 /// The divisor of [`zeros_model`] (fitted in `docs/robustness.md`).
 pub const ZEROS_DIVISOR: f64 = 4e7;
 
@@ -117,13 +125,18 @@ pub const ZEROS_DIVISOR: f64 = 4e7;
 /// ratios of k × k minors, so of up to ρ times the degree and bits of one entry:
 /// rows · cols · ρ · [`alpha_size_op_cost`] at (ρ·d, ρ·b) / [`RANK_OPS_PER_UNIT`].
 pub fn rank_model(rows: usize, cols: usize, z: Size, depth: usize) -> f64 {
+    row_reduction_ops(rows, cols, z, depth) / RANK_OPS_PER_UNIT
+}
+
+/// The coordinate operations of [`rank_model`]: rows · cols · ρ ·
+/// [`alpha_size_op_cost`] at (ρ·d, ρ·b).
+pub fn row_reduction_ops(rows: usize, cols: usize, z: Size, depth: usize) -> f64 {
     let rho = rows.min(cols);
     let grown = Size {
         bits: z.bits.saturating_mul(rho as u64),
         degree: z.degree.saturating_mul(rho),
     };
     (rows as f64) * (cols as f64) * (rho as f64) * alpha_size_op_cost(grown, depth)
-        / RANK_OPS_PER_UNIT
 }
 
 /// The size and tower depth of the entries of a matrix over the α-field.

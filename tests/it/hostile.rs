@@ -203,7 +203,7 @@ const SET_CASES: &[Case] = &[
         args: &["check", "c.toml"],
         status: 2,
         words: &[
-            "c.toml: array 'a', the exact detection and isolation",
+            "c.toml: claim 'a.claim': array 'a', the exact detection and isolation",
             "6 failure(s) of 16 sensors",
             "work budget",
         ],
@@ -933,6 +933,74 @@ fn whole_gram_fixed_er2_set_errors_and_lemmas_are_metered() {
         ended.cpu_secs
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The claim steps once bounded only by the value budget (issue 13, the last of them;
+/// file of `tests/data/budget/`, command, status, words of the message): the rank of H
+/// of `parity_dimension` and the null space of Hᵀ of `fdi`, each charged as a row
+/// reduction of H (twelve claims on one family, refused before the last), and the exact
+/// E_R² of the rational array a search found in `optimal` and `lower_bound`, charged as
+/// an `er2` claim's (refused at its bits of sums). Each modest file is decided: exit 0,
+/// or 3 for the `lower_bound` supported by search only.
+const SEARCH_AND_H_RANK_FILES: &[(&str, &str, i32, &[&str])] = &[
+    ("claims_parity_dimension_modest.toml", "check", 0, &[]),
+    (
+        "claims_parity_dimension_big.toml",
+        "check",
+        2,
+        &[
+            "claims_parity_dimension_big.toml: claim 'pd.",
+            "array 'a', the parity space: the row reduction of H (6 × 3",
+            "work budget",
+        ],
+    ),
+    ("claims_fdi_null_modest.toml", "check", 0, &[]),
+    (
+        "claims_fdi_null_big.toml",
+        "check",
+        2,
+        &[
+            "claims_fdi_null_big.toml: claim 'fdi.",
+            "array 'a', the parity space: the row reduction of Hᵀ (its null space",
+            "work budget",
+        ],
+    ),
+    ("claims_optimal_modest.toml", "check", 0, &[]),
+    (
+        "claims_optimal_big.toml",
+        "check",
+        2,
+        &[
+            "claims_optimal_big.toml: claim 'opt.er2': array 'the search's rational array of 16 axes', E_R(16,2)²",
+            "the exact E_R² sums would hold over",
+            "work budget",
+        ],
+    ),
+    ("claims_lower_bound_modest.toml", "check", 3, &[]),
+    (
+        "claims_lower_bound_big.toml",
+        "check",
+        2,
+        &[
+            "claims_lower_bound_big.toml: claim 'lb.16': array 'the search's rational array of 16 axes', E_R(16,2)²",
+            "the exact E_R² sums would hold over",
+            "work budget",
+        ],
+    ),
+];
+
+/// [`SEARCH_AND_H_RANK_FILES`], each run as a child: its status and words, a refusal
+/// within 8 s of the child's CPU time (`wait4`; the H files read a family of degree 16
+/// in u and reduce H five times first, about 3 s), a decided file within 30 s.
+#[test]
+fn searches_and_row_reductions_of_h_are_metered() {
+    run_budget_files(SEARCH_AND_H_RANK_FILES, |_, status| {
+        if status == 2 {
+            8.0
+        } else {
+            30.0
+        }
+    });
 }
 
 /// The wall-time bound of one fuzz input (a child is killed past it).

@@ -324,7 +324,9 @@ impl<'a> Decider<'a> {
             Kind::Reliability { polynomial, mttf } => {
                 self.reliability(c, a, polynomial.as_deref(), mttf.as_deref())
             }
-            Kind::ParityDimension(d) => parity_dimension(a, *d),
+            Kind::ParityDimension(d) => {
+                parity_dimension(&c.id, a, *d, &mut self.meter.borrow_mut())
+            }
             Kind::Relation { relations, valid } => {
                 super::relations::relation(&c.id, a, relations, valid, &mut self.meter.borrow_mut())
             }
@@ -349,6 +351,7 @@ impl<'a> Decider<'a> {
                 detected,
                 isolated,
             } => fdi_claim(
+                &c.id,
                 a,
                 removed,
                 *k,
@@ -359,7 +362,7 @@ impl<'a> Decider<'a> {
                 objective,
                 starts,
                 seed,
-            } => super::search::optimal(self, c, a, *objective, *starts, *seed),
+            } => super::search::optimal(self, c, i, *objective, *starts, *seed),
             Kind::LowerBound { .. } | Kind::Lemma(_) | Kind::All(_) => {
                 unreachable!("decided above")
             }
@@ -833,11 +836,20 @@ pub fn tolerates(
     ))
 }
 
-/// n − rank H, at generic α for a family.
-pub fn parity_dimension(a: &ArraySpec, claimed: usize) -> Result<Outcome> {
+/// n − rank H, at generic α for a family; the rank charged to `meter` before it is
+/// computed, as a row reduction of H ([`super::relations::charge_h_rank`]: a fixed
+/// array's H priced as constant α-field entries).
+pub fn parity_dimension(
+    claim: &str,
+    a: &ArraySpec,
+    claimed: usize,
+    meter: &mut WorkMeter,
+) -> Result<Outcome> {
     let n = a.array.n();
+    let h = h_alpha(&a.array);
+    super::relations::charge_h_rank(claim, &a.id, "H", &h, meter)?;
     let rank = if a.array.is_parametric() {
-        linear::rank(&h_alpha(&a.array))
+        linear::rank(&h)
     } else {
         linear::rank(&fixed_h(&a.array))
     };
@@ -851,9 +863,14 @@ pub fn parity_dimension(a: &ArraySpec, claimed: usize) -> Result<Outcome> {
 }
 
 /// The rows of an exact parity matrix V (V H = 0), over α-functions for a family, and
-/// the detection and isolation of k = 1 … `k` from them, charged to `meter` first
-/// ([`WorkMeter::check_fdi`]).
+/// the detection and isolation of k = 1 … `k` from them: the null space of Hᵀ charged
+/// to `meter` before it is formed, as a row reduction of H
+/// ([`super::relations::charge_h_rank`]; a
+/// fixed array's H priced as constant α-field entries), then the detection and
+/// isolation from V's entries ([`WorkMeter::check_fdi`]); a refusal names the file,
+/// claim `claim` and the array.
 fn fdi_rows(
+    claim: &str,
     a: &SensorArray,
     k: usize,
     meter: &mut WorkMeter,
@@ -863,10 +880,17 @@ fn fdi_rows(
         .map(|j| (j, crate::array::failure_sets::binomial_u64(a.n(), j)))
         .collect();
     let refuse =
-        |m: &WorkMeter, why: String| crate::analyses::work::refused(m, &a.name, WHAT, &why);
+        |m: &WorkMeter, why: String| super::relations::refused(m, claim, &a.name, WHAT, &why);
+    let ht: Matrix<Alpha<Surd>> = h_alpha(a).transpose();
+    super::relations::charge_h_rank(
+        claim,
+        &a.name,
+        "Hᵀ (its null space, the parity matrix)",
+        &ht,
+        meter,
+    )?;
     if a.is_parametric() {
-        let h: Matrix<Alpha<Surd>> = h_alpha(a);
-        let v = linear::nullspace(&h.transpose());
+        let v = linear::nullspace(&ht);
         let cost = v.iter().flatten().map(alpha_op_cost).fold(1.0, f64::max);
         meter
             .check_fdi(a.n(), &sizes, cost)
@@ -884,13 +908,14 @@ fn fdi_rows(
 }
 
 /// Detection and isolation of k failures decided exactly (`analyses::fdi`), at generic α
-/// for a family, charged to `meter`.
+/// for a family, charged to `meter` ([`fdi_rows`]) for claim `claim`.
 pub fn fdi_ability(
+    claim: &str,
     a: &SensorArray,
     k: usize,
     meter: &mut WorkMeter,
 ) -> Result<crate::analyses::fdi::FdiRow> {
-    Ok(fdi_rows(a, k, meter)?.pop().expect("k ≥ 1 rows"))
+    Ok(fdi_rows(claim, a, k, meter)?.pop().expect("k ≥ 1 rows"))
 }
 
 /// The array left when the sensors `removed` have failed and been taken out.
@@ -905,6 +930,7 @@ fn without(a: &SensorArray, removed: &[usize]) -> SensorArray {
 }
 
 fn fdi_claim(
+    claim: &str,
     spec: &ArraySpec,
     removed: &[usize],
     k: usize,
@@ -921,7 +947,7 @@ fn fdi_claim(
         };
         &owned
     };
-    let row = fdi_ability(&a.array, k, meter)?;
+    let row = fdi_ability(claim, &a.array, k, meter)?;
     let judge = |claimed: Option<Ability>, got: Ability| -> Option<Verdict> {
         claimed.map(|c| {
             if c == got {

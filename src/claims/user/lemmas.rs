@@ -176,7 +176,7 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
                     }
                 }
                 for k in 1..=kmax {
-                    let r = fdi_ability(a, k, &mut d.meter())?;
+                    let r = fdi_ability(&c.id, a, k, &mut d.meter())?;
                     let det_cond = all_span(d, &c.id, i, n - k)?;
                     let iso_cond = all_span(d, &c.id, i, n.saturating_sub(2 * k))?;
                     if det_cond && r.detected != Ability::Yes {
@@ -210,7 +210,7 @@ pub fn decide(d: &Decider, c: &ClaimSpec, l: Lemma) -> Result<Outcome> {
                 json!({"array": spec.id, "n": n, "coplanar_triples": coplanar, "fdi": rows})
             }
             Lemma::SixDouble => {
-                let r = fdi_ability(a, 2, &mut d.meter())?;
+                let r = fdi_ability(&c.id, a, 2, &mut d.meter())?;
                 if r.isolated == Ability::Yes {
                     return Err(broken(c, l, &spec.id, "double faults isolated".into()));
                 }

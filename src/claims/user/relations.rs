@@ -293,6 +293,21 @@ pub fn relation(
     ))
 }
 
+/// Charges a row reduction of the array's own H or Hᵀ, `m` over the α-field (its rank,
+/// or its null space), to `meter` before it runs ([`WorkMeter::check_h_rank`]); a refusal
+/// names the file, claim `claim`, the array and the parity space.
+pub(super) fn charge_h_rank(
+    claim: &str,
+    array: &str,
+    what: &str,
+    m: &Matrix<Alpha<Surd>>,
+    meter: &mut WorkMeter,
+) -> Result<()> {
+    meter
+        .check_h_rank(what, m)
+        .map_err(|why| refused(meter, claim, array, "the parity space", &why))
+}
+
 /// The rank of `m` over the α-field, charged to `meter` first
 /// ([`WorkMeter::check_rank`]).
 fn rank_metered(

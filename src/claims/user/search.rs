@@ -4,8 +4,10 @@
 //! The search works in f64. What it finds is moved to an exact array: each unit axis
 //! a is mapped by stereographic projection to the plane, rounded there to a rational
 //! point p, and mapped back, a = (2p₁, 2p₂, ±(1 − |p|²))/(1 + |p|²), a rational point of
-//! the unit sphere. The objective of that exact array is computed exactly
-//! (`analyses::accuracy::er2` over Q; the parity index by `analyses::fdi`). A value
+//! the unit sphere. The objective of that exact array is computed exactly (E_R² as the
+//! accuracy report computes a fixed array's, `accuracy_report::fixed_er2`, its sweep and
+//! each distinct det G_S charged to the run's work meter before they are formed; the
+//! parity index by `analyses::fdi`). A value
 //! strictly below the claimed optimum is then a proof that the claim fails. A search
 //! that finds nothing better proves nothing: the verdict is `conditional`, method
 //! `sampled`, and the evidence says "supported by search, not proved" — unless a
@@ -13,11 +15,14 @@
 //! the plane bound for the parity index), in which case the search is a cross-check.
 
 use super::decide::{fixed_h, Decider, Outcome};
-use super::spec::{ArraySpec, ClaimSpec, Kind, Objective};
-use crate::algebra::{Env, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q};
-use crate::analyses::accuracy::er2;
+use super::spec::{ClaimSpec, Kind, Objective};
+use crate::algebra::{
+    AlphaPoly, Env, Field, Matrix, OrderedField, Poly, Ring, Surd, ToF64, Tower, Q,
+};
+use crate::analyses::accuracy_report::{fixed_er2, FixedEr2};
 use crate::analyses::design::{search, FailureTable, Objective as SearchObjective, SearchOptions};
 use crate::analyses::fdi::{column_cos2, parity_projector};
+use crate::array::SensorArray;
 use crate::claims::verdict::{Method, Verdict};
 use crate::error::{Error, Result};
 use num_bigint::BigInt;
@@ -71,17 +76,6 @@ pub fn parity_index2<F: OrderedField>(h: &Matrix<F>) -> Option<F> {
         .reduce(|a, b| if (b.clone() - &a).signum() > 0 { b } else { a })
 }
 
-/// The exact objective of a fixed array.
-fn exact_value<F: OrderedField + crate::analyses::accuracy::GramRing<Frac = F>>(
-    h: &Matrix<F>,
-    o: Objective,
-) -> Option<F> {
-    match o {
-        Objective::Er(m) => er2(h, m).ok(),
-        Objective::Parity => parity_index2(h),
-    }
-}
-
 fn objective_text(o: Objective) -> String {
     match o {
         Objective::Er(m) => format!("er({m})"),
@@ -105,7 +99,52 @@ struct Found {
     starts: usize,
 }
 
+/// The exact objective of the search's rational array `axes` for claim `claim`: E_R² as
+/// the accuracy report computes a fixed array's ([`fixed_er2`]), its sweep and every
+/// distinct det G_S charged to the run's meter before they are formed; a refusal names
+/// the file, the claim and the array searched. `None`: undefined.
+fn exact_candidate(d: &Decider, claim: &str, axes: &[[Q; 3]], o: Objective) -> Result<Option<Q>> {
+    let n = axes.len();
+    let rows: Vec<Vec<AlphaPoly<Surd>>> = axes
+        .iter()
+        .map(|a| {
+            a.iter()
+                .map(|x| AlphaPoly::scalar(Poly::constant(Surd::Rat(x.0.clone()))))
+                .collect()
+        })
+        .collect();
+    let arr = SensorArray {
+        name: format!("the search's rational array of {n} axes"),
+        sensors: (0..n).map(|j| format!("s{j}")).collect(),
+        h: Matrix::from_rows(rows),
+        tower: Tower::new(),
+    };
+    let Objective::Er(m) = o else {
+        let h = Matrix::from_rows(axes.iter().map(|a| a.to_vec()).collect());
+        return Ok(parity_index2(&h));
+    };
+    let what = format!("E_R({n},{m})²");
+    let got = fixed_er2(&arr, m, &mut d.meter())?;
+    match got {
+        Ok(Some(FixedEr2::Value(Surd::Rat(v)))) => Ok(Some(Q(v))),
+        Ok(Some(FixedEr2::NeverSpans(_))) => Ok(None),
+        Ok(Some(FixedEr2::Value(_)) | None) => Err(Error::Inconsistency(format!(
+            "claim '{claim}': {what} of {} is not a rational number of its exact sweep",
+            arr.name
+        ))),
+        Err(why) => Err(super::relations::refused(
+            &d.meter(),
+            claim,
+            &arr.name,
+            &what,
+            &why,
+        )),
+    }
+}
+
 fn run_search(
+    d: &Decider,
+    claim: &str,
     o: Objective,
     n: usize,
     given: &[Vec<[f64; 3]>],
@@ -121,8 +160,7 @@ fn run_search(
     };
     let r = search(&obj, &table, given, &opts, &mut |_, _| {}).map_err(Error::Inconsistency)?;
     let axes: Vec<[Q; 3]> = r.axes.iter().map(rational_unit).collect();
-    let h = Matrix::from_rows(axes.iter().map(|a| a.to_vec()).collect());
-    let exact = exact_value(&h, o);
+    let exact = exact_candidate(d, claim, &axes, o)?;
     Ok(Found {
         axes,
         exact,
@@ -175,17 +213,22 @@ fn proved_optimal(
 
 /// `optimal`: the array is optimal among all arrays of its n for the objective.
 pub fn optimal(
-    _d: &Decider,
+    d: &Decider,
     c: &ClaimSpec,
-    a: &ArraySpec,
+    i: usize,
     o: Objective,
     starts: usize,
     seed: u64,
 ) -> Result<Outcome> {
+    let a = &d.file.arrays[i];
     let n = a.array.n();
-    let h = fixed_h(&a.array);
     let what = quantity(o, n);
-    let Some(mine) = exact_value(&h, o) else {
+    // The array's own value: E_R² as `er2` claims compute it, charged first.
+    let mine = match o {
+        Objective::Er(m) => d.fixed_er2(&c.id, i, m)?.ok(),
+        Objective::Parity => parity_index2(&fixed_h(&a.array)),
+    };
+    let Some(mine) = mine else {
         return Ok(Outcome::new(
             Verdict::Fails,
             Method::Exact,
@@ -197,7 +240,7 @@ pub fn optimal(
         ));
     };
     let given = vec![crate::algebra::sym3::unit_rows(&a.array.h_f64(0.0))];
-    let f = run_search(o, n, &given, starts, seed)?;
+    let f = run_search(d, &c.id, o, n, &given, starts, seed)?;
     let proof = proved_optimal(o, n, &mine, &a.array.tower);
     let better = f
         .exact
@@ -270,7 +313,7 @@ pub fn lower_bound(d: &Decider, c: &ClaimSpec) -> Result<Outcome> {
         let bound = env
             .eval_str(value)
             .map_err(|e| d.bad(&c.id, format!("value '{value}' at n = {k}: {e}")))?;
-        let f = run_search(Objective::Er(*m), k, &[], *starts, *seed)?;
+        let f = run_search(d, &c.id, Objective::Er(*m), k, &[], *starts, *seed)?;
         let below = f
             .exact
             .as_ref()
