@@ -217,6 +217,13 @@ impl WorkMeter {
     pub fn charged(&self) -> (u64, u64) {
         (self.sum_bits, self.algebraic)
     }
+    /// Sets the bits of sums charged so far to `bits` and returns what they were: a sum
+    /// of its own (the exact E_R² of an array a search made, which has the budget of one
+    /// report's sums) is charged from 0 and the run's are put back after it, while its
+    /// set work stays on the run's counter.
+    pub fn swap_sum_bits(&mut self, bits: u64) -> u64 {
+        std::mem::replace(&mut self.sum_bits, bits)
+    }
     /// Charges one distinct determinant `det` of a fixed array.
     pub fn charge(&mut self, det: &Surd) -> std::result::Result<(), String> {
         let d = 1u64 << det.depth().min(32);

@@ -100,9 +100,10 @@ struct Found {
 }
 
 /// The exact objective of the search's rational array `axes` for claim `claim`: E_R² as
-/// the accuracy report computes a fixed array's ([`fixed_er2`]), its sweep and every
-/// distinct det G_S charged to the run's meter before they are formed; a refusal names
-/// the file, the claim and the array searched. `None`: undefined.
+/// the accuracy report computes a fixed array's ([`fixed_er2`]), its sweep charged to the
+/// run's set work and every distinct det G_S to bits of sums of its own (the budget of
+/// one report, [`crate::algebra::budget::MAX_SUM_BITS`]) before they are formed; a
+/// refusal names the file, the claim and the array searched. `None`: undefined.
 fn exact_candidate(d: &Decider, claim: &str, axes: &[[Q; 3]], o: Objective) -> Result<Option<Q>> {
     let n = axes.len();
     let rows: Vec<Vec<AlphaPoly<Surd>>> = axes
@@ -124,7 +125,15 @@ fn exact_candidate(d: &Decider, claim: &str, axes: &[[Q; 3]], o: Objective) -> R
         return Ok(parity_index2(&h));
     };
     let what = format!("E_R({n},{m})²");
-    let got = fixed_er2(&arr, m, &mut d.meter())?;
+    // The bits of sums of this array alone (one report's budget), its sweep on the run's
+    // set work.
+    let got = {
+        let mut meter = d.meter();
+        let run = meter.swap_sum_bits(0);
+        let got = fixed_er2(&arr, m, &mut meter);
+        meter.swap_sum_bits(run);
+        got?
+    };
     match got {
         Ok(Some(FixedEr2::Value(Surd::Rat(v)))) => Ok(Some(Q(v))),
         Ok(Some(FixedEr2::NeverSpans(_))) => Ok(None),
