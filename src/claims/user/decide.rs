@@ -837,7 +837,7 @@ pub fn tolerates(
 }
 
 /// n − rank H, at generic α for a family; the rank charged to `meter` before it is
-/// computed, as a row reduction of H ([`super::relations::charge_h_rank`]: a fixed
+/// computed, as a row reduction of H ([`WorkMeter::check_h_rank`]: a fixed
 /// array's H priced as constant α-field entries).
 pub fn parity_dimension(
     claim: &str,
@@ -908,7 +908,8 @@ fn fdi_rows(
 }
 
 /// Detection and isolation of k failures decided exactly (`analyses::fdi`), at generic α
-/// for a family, charged to `meter` ([`fdi_rows`]) for claim `claim`.
+/// for a family, charged to `meter` (the null space of Hᵀ by
+/// [`WorkMeter::check_h_rank`], then [`WorkMeter::check_fdi`]) for claim `claim`.
 pub fn fdi_ability(
     claim: &str,
     a: &SensorArray,
