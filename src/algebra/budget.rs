@@ -217,6 +217,13 @@ impl WorkMeter {
     pub fn charged(&self) -> (u64, u64) {
         (self.sum_bits, self.algebraic)
     }
+    /// Sets the bits of sums charged so far to `bits` and returns what they were: a sum
+    /// of its own (the exact E_R² of an array a search made, which has the budget of one
+    /// report's sums) is charged from 0 and the run's are put back after it, while its
+    /// set work stays on the run's counter.
+    pub fn swap_sum_bits(&mut self, bits: u64) -> u64 {
+        std::mem::replace(&mut self.sum_bits, bits)
+    }
     /// Charges one distinct determinant `det` of a fixed array.
     pub fn charge(&mut self, det: &Surd) -> std::result::Result<(), String> {
         let d = 1u64 << det.depth().min(32);
@@ -972,6 +979,30 @@ impl WorkMeter {
             super::relation_work::rank_model(m.rows(), m.cols(), z, depth),
             format!(
                 "the rank of {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
+                m.rows(),
+                m.cols(),
+                z.degree,
+                z.bits
+            ),
+        )
+    }
+}
+
+impl WorkMeter {
+    /// Charges a row reduction of an array's H (`m` = H or Hᵀ over the α-field: its
+    /// rank, or its null space) before it runs: [`super::relation_work::row_reduction_ops`]
+    /// over [`super::relation_work::H_RANK_OPS_PER_UNIT`].
+    pub fn check_h_rank(
+        &mut self,
+        what: &str,
+        m: &super::Matrix<super::Alpha<Surd>>,
+    ) -> std::result::Result<(), String> {
+        let (z, depth) = super::relation_work::matrix_size(m);
+        self.add_sets(
+            super::relation_work::row_reduction_ops(m.rows(), m.cols(), z, depth)
+                / super::relation_work::H_RANK_OPS_PER_UNIT,
+            format!(
+                "the row reduction of {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
                 m.rows(),
                 m.cols(),
                 z.degree,
