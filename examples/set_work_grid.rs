@@ -469,6 +469,80 @@ fn angles_grid(secs: f64, paths: &[String]) {
     }
 }
 
+/// `-- --entries FILE…`: for each array file of `[[sensor]]` axes, its entries evaluated
+/// (each operation charged, [`WorkMeter::check_entry_ops`]), then the squared lengths
+/// of its axes and, for a fixed array, its rows scaled by their largest entry, each
+/// charged as the reader charges it (`array::file`), on a meter that never refuses.
+fn entries_grid(paths: &[String]) {
+    use redimu::algebra::entry_work::{scaled_row_ops, squared_length_ops, Shape};
+    for p in paths {
+        let doc: toml::Table =
+            toml::from_str(&std::fs::read_to_string(p).expect("read")).expect("toml");
+        let mut tower = redimu::algebra::Tower::new();
+        let mut m = WorkMeter::unlimited();
+        let t = cpu();
+        let mut h = Vec::new();
+        for s in doc["sensor"].as_array().expect("[[sensor]]") {
+            let row: Vec<_> = s["axis"]
+                .as_array()
+                .expect("axis")
+                .iter()
+                .map(|x| {
+                    redimu::array::sensor_array::parse_entry_metered(
+                        x.as_str().expect("an exact entry"),
+                        &mut tower,
+                        &mut m,
+                    )
+                    .expect("entry")
+                })
+                .collect();
+            h.push(row);
+        }
+        row(p, "entries", cpu() - t, &m);
+        let array = redimu::array::sensor_array::SensorArray {
+            name: String::new(),
+            sensors: (0..h.len()).map(|i| i.to_string()).collect(),
+            h: Matrix::from_rows(h.clone()),
+            tower,
+        };
+        let fixed = !array.is_parametric();
+        let mut m = WorkMeter::unlimited();
+        for r in &h {
+            let shapes: Vec<Shape> = r.iter().map(Shape::of_alpha_poly).collect();
+            let _ = m.check_entry_ops(squared_length_ops(&shapes), String::new);
+        }
+        let t = cpu();
+        let l2 = array.squared_lengths();
+        row(p, "squared lengths", cpu() - t, &m);
+        if fixed {
+            use redimu::algebra::Field;
+            let mut m = WorkMeter::unlimited();
+            let c: Vec<Surd> = l2.iter().map(|x| x.parts()[0].coeff(0)).collect();
+            for x in &c {
+                let _ = m.check_entry_ops(
+                    redimu::algebra::entry_work::inverse_ops(Shape::of_surd(x)),
+                    String::new,
+                );
+            }
+            let t = cpu();
+            for x in &c {
+                std::hint::black_box(x.inv().expect("nonzero"));
+            }
+            row(p, "weights (inverses)", cpu() - t, &m);
+        }
+        if fixed {
+            let mut m = WorkMeter::unlimited();
+            for r in &h {
+                let shapes: Vec<Shape> = r.iter().map(Shape::of_alpha_poly).collect();
+                let _ = m.check_entry_ops(scaled_row_ops(&shapes), String::new);
+            }
+            let t = cpu();
+            std::hint::black_box(array.scaled_rows_f64());
+            row(p, "scaled rows", cpu() - t, &m);
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     println!("| input | analysis | CPU time (s) | charged (work units) | charged / ms |");
@@ -478,6 +552,7 @@ fn main() {
         Some("--claims") => claims(&args[1..]),
         Some("--fdi") if args.len() > 2 => fdi_grid(args[1].parse().expect("K"), &args[2..]),
         Some("--report") => report_grid(&args[1..]),
+        Some("--entries") => entries_grid(&args[1..]),
         Some("--angles") if args.len() > 2 => {
             angles_grid(args[1].parse().expect("SECS"), &args[2..])
         }

@@ -1067,6 +1067,30 @@ impl WorkMeter {
     }
 }
 
+/// Coordinate-word operations of evaluating a file's entries and the lengths of its
+/// axes per work unit ([`WorkMeter::check_entry_ops`], the models of
+/// [`super::entry_work`]; measured in `docs/robustness.md`, "The entries of a file").
+pub const ENTRY_OPS_PER_UNIT: f64 = 500.0;
+
+impl WorkMeter {
+    /// Charges one step of evaluating a file's entries or the lengths of its axes,
+    /// `ops` coordinate-word operations ([`super::entry_work`]), before it runs:
+    /// `ops` / [`ENTRY_OPS_PER_UNIT`] units of the set work; `what` names the step in a
+    /// refusal.
+    pub fn check_entry_ops(
+        &mut self,
+        ops: f64,
+        what: impl FnOnce() -> String,
+    ) -> std::result::Result<(), String> {
+        let work = ops / ENTRY_OPS_PER_UNIT;
+        if (self.sets + work).ceil() <= self.max_sets as f64 {
+            self.sets += work;
+            return Ok(());
+        }
+        self.add_sets(work, what())
+    }
+}
+
 /// The model of [`WorkMeter::check_fixed_gram_det`], in coordinate-word operations: the
 /// products of [`gram_det_ops`] (9k for G = H_Sᵀ H_S, k = `rows`, 18 for adj G, 3 for
 /// det G) between numbers of a tower of degree D = 2^`depth`, for entries of b bits,

@@ -15,7 +15,8 @@
 
 use super::algebraic::RealAlg;
 use super::alpha::Alpha;
-use super::budget::{self, Size};
+use super::budget::{self, Size, WorkMeter};
+use super::entry_work::{self, Shape};
 use super::error::{AlgebraError, Result};
 use super::field::{Field, Ring};
 use super::poly::Poly;
@@ -374,6 +375,8 @@ pub trait SurdAlgebra: Field {
     fn as_constant(&self) -> Option<Surd>;
     /// Its size, for the budget ([`budget::Size`]).
     fn size(&self) -> Size;
+    /// Its shape, for the work of an operation on it ([`entry_work`]).
+    fn shape(&self) -> Shape;
 }
 
 impl SurdAlgebra for Surd {
@@ -386,6 +389,9 @@ impl SurdAlgebra for Surd {
     fn size(&self) -> Size {
         budget::surd_size(self)
     }
+    fn shape(&self) -> Shape {
+        Shape::of_surd(self)
+    }
 }
 
 impl SurdAlgebra for RatFunc<Surd> {
@@ -397,6 +403,9 @@ impl SurdAlgebra for RatFunc<Surd> {
     }
     fn size(&self) -> Size {
         budget::ratfunc_size(self)
+    }
+    fn shape(&self) -> Shape {
+        Shape::of_ratfunc(self)
     }
 }
 
@@ -412,6 +421,9 @@ impl SurdAlgebra for Alpha<Surd> {
             .iter()
             .fold(Size::default(), |s, p| s.max(budget::ratfunc_size(p)))
     }
+    fn shape(&self) -> Shape {
+        Shape::of_alpha(self)
+    }
 }
 
 /// Where an expression is evaluated: the tower that `sqrt` extends and the
@@ -421,6 +433,9 @@ pub struct Env<V> {
     /// The tower of constants.
     pub tower: Tower,
     vars: Vec<(String, V)>,
+    /// The meter each operation is charged to before it runs
+    /// ([`WorkMeter::check_entry_ops`]), when there is one.
+    pub meter: Option<WorkMeter>,
 }
 
 impl<V: SurdAlgebra> Env<V> {
@@ -429,7 +444,35 @@ impl<V: SurdAlgebra> Env<V> {
         Env {
             tower,
             vars: Vec::new(),
+            meter: None,
         }
+    }
+    /// Charges `ops` ([`entry_work`]) to the meter, if there is one, refusing at the
+    /// column of the operation past its budget.
+    fn charge(&mut self, e: &Expr, ops: impl FnOnce() -> f64) -> Result<()> {
+        let Some(m) = self.meter.as_mut() else {
+            return Ok(());
+        };
+        m.check_entry_ops(ops(), || "evaluating the expression".to_string())
+            .map_err(|message| AlgebraError::Parse {
+                column: column_of(e),
+                message,
+            })
+    }
+    /// Evaluates both operands, then charges `ops` of their shapes.
+    fn operands(
+        &mut self,
+        e: &Expr,
+        x: &Expr,
+        y: &Expr,
+        ops: fn(Shape, Shape) -> f64,
+    ) -> Result<(V, V)> {
+        let (a, b) = (self.eval(x)?, self.eval(y)?);
+        if self.meter.is_some() {
+            let (sa, sb) = (a.shape(), b.shape());
+            self.charge(e, || ops(sa, sb))?;
+        }
+        Ok((a, b))
     }
     /// Binds a name (a later binding of the same name wins).
     pub fn bind(&mut self, name: &str, value: V) {
@@ -459,12 +502,21 @@ impl<V: SurdAlgebra> Env<V> {
                     message: format!("unknown name '{name}'"),
                 }),
             Expr::Neg(x) => Ok(-self.eval(x)?),
-            Expr::Add(x, y) => Ok(self.eval(x)? + &self.eval(y)?),
-            Expr::Sub(x, y) => Ok(self.eval(x)? - &self.eval(y)?),
-            Expr::Mul(x, y) => Ok(self.eval(x)? * &self.eval(y)?),
+            Expr::Add(x, y) => {
+                let (a, b) = self.operands(e, x, y, entry_work::sum_ops)?;
+                Ok(a + &b)
+            }
+            Expr::Sub(x, y) => {
+                let (a, b) = self.operands(e, x, y, entry_work::sum_ops)?;
+                Ok(a - &b)
+            }
+            Expr::Mul(x, y) => {
+                let (a, b) = self.operands(e, x, y, entry_work::product_ops)?;
+                Ok(a * &b)
+            }
             Expr::Div(x, y, col) => {
-                let d = self.eval(y)?;
-                self.eval(x)?.div(&d).map_err(|_| AlgebraError::Parse {
+                let (n, d) = self.operands(e, x, y, entry_work::quotient_ops)?;
+                n.div(&d).map_err(|_| AlgebraError::Parse {
                     column: *col,
                     message: "division by zero".into(),
                 })
@@ -472,6 +524,21 @@ impl<V: SurdAlgebra> Env<V> {
             Expr::Pow(x, k) => {
                 let b = self.eval(x)?;
                 b.size().pow(k.unsigned_abs()).check(column_of(e))?;
+                if self.meter.is_some() {
+                    let (sb, neg, k) = (b.shape(), *k < 0, k.unsigned_abs());
+                    self.charge(e, || {
+                        let inverse = if neg {
+                            let big = Shape {
+                                size: sb.size.pow(k),
+                                ..sb
+                            };
+                            entry_work::quotient_ops(Shape::default(), big)
+                        } else {
+                            0.0
+                        };
+                        entry_work::power_ops(sb, k) + inverse
+                    })?;
+                }
                 if *k >= 0 {
                     Ok(b.pow(*k as u32))
                 } else {
@@ -752,11 +819,27 @@ pub fn parse_surd(text: &str, tower: &mut Tower) -> Result<Surd> {
 
 /// Parses an expression in s = sin α, c = cos α and u = sin²α into the α-field over `tower`.
 pub fn parse_alpha(text: &str, tower: &mut Tower) -> Result<Alpha<Surd>> {
+    parse_alpha_with(text, tower, None)
+}
+
+/// [`parse_alpha`], each operation charged before it runs to `meter` when there is one
+/// ([`WorkMeter::check_entry_ops`]; a refusal is an error at the operation's column, and
+/// `meter` holds what was charged up to it).
+pub fn parse_alpha_with(
+    text: &str,
+    tower: &mut Tower,
+    meter: Option<&mut WorkMeter>,
+) -> Result<Alpha<Surd>> {
     let mut env: Env<Alpha<Surd>> = Env::new(tower.clone());
     env.bind("s", Alpha::s());
     env.bind("c", Alpha::c());
     env.bind("u", Alpha::u());
-    let v = env.eval_str(text)?;
+    env.meter = meter.as_deref().cloned();
+    let v = env.eval_str(text);
+    if let (Some(m), Some(charged)) = (meter, env.meter.take()) {
+        *m = charged;
+    }
+    let v = v?;
     *tower = env.tower;
     Ok(v)
 }

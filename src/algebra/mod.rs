@@ -30,6 +30,7 @@ pub mod alpha_zeros;
 pub mod budget;
 pub mod descartes;
 pub mod elementary;
+pub mod entry_work;
 pub mod error;
 pub mod expr;
 pub mod f64_interval;

@@ -49,8 +49,9 @@
 //! depend on the row scaling. A float axis is divided by its length.
 
 use super::generators::{self, Value};
-use super::sensor_array::{is_constant, parse_entry, SensorArray};
+use super::sensor_array::{is_constant, parse_entry, parse_entry_metered, SensorArray};
 use crate::algebra::budget;
+use crate::algebra::entry_work::{self, Shape};
 use crate::algebra::{
     parse_surd, AlphaPoly, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q,
 };
@@ -676,6 +677,9 @@ fn build(
     }
     let exact = raws.iter().all(|r| r.axis.iter().all(Value::is_exact));
     let mut tower = Tower::new();
+    // The file's meter: each operation of its entries, the lengths of its axes and
+    // det HᵀH, charged before it runs (WorkMeter::check_entry_ops, check_rows_gram).
+    let mut meter = budget::WorkMeter::default();
     // σ and λ, exactly.
     let mut sigma = Vec::with_capacity(n);
     let mut rates = Vec::with_capacity(n);
@@ -698,11 +702,35 @@ fn build(
             let mut row = Vec::with_capacity(3);
             for (k, v) in r.axis.iter().enumerate() {
                 let Value::Exact(t) = v else { unreachable!() };
-                let x = parse_entry(t, &mut tower)
+                let x = parse_entry_metered(t, &mut tower, &mut meter)
                     .map_err(|e| entry_error(cx, r, k, t, &e.to_string()))?;
                 row.push(x);
             }
             h.push(row);
+        }
+        let fixed = budget::is_fixed(&Matrix::from_rows(h.clone()));
+        for (r, row) in raws.iter().zip(&h) {
+            let shapes: Vec<Shape> = row.iter().map(Shape::of_alpha_poly).collect();
+            let mut ops = entry_work::squared_length_ops(&shapes);
+            if fixed {
+                ops += entry_work::scaled_row_ops(&shapes);
+            }
+            meter
+                .check_entry_ops(ops, || {
+                    format!(
+                        "the squared length of its axis{} (entries of degree {} with {}-bit \
+                         coefficients, {} level(s) of square roots)",
+                        if fixed {
+                            " and the axis scaled by its largest entry"
+                        } else {
+                            ""
+                        },
+                        shapes.iter().map(|x| x.size.degree).max().unwrap_or(0),
+                        shapes.iter().map(|x| x.size.bits).max().unwrap_or(0),
+                        shapes.iter().map(|x| x.depth).max().unwrap_or(0)
+                    )
+                })
+                .map_err(|why| cx.at(r.spans[0].clone(), format!("sensor '{}': {why}", r.name)))?;
         }
         let work_place = work_place(cx, &raws, &h, &sigma);
         let array = SensorArray {
@@ -731,6 +759,28 @@ fn build(
                 ));
             }
             let c = l2.parts()[0].coeff(0);
+            let (sc, ss) = (Shape::of_surd(&c), Shape::of_surd(&sigma[j]));
+            let s2c = Shape {
+                size: budget::Size {
+                    bits: 2 * ss.size.bits + sc.size.bits,
+                    degree: 0,
+                },
+                depth: ss.depth.max(sc.depth),
+                parts: 1,
+            };
+            meter
+                .check_entry_ops(
+                    entry_work::product_ops(ss, ss)
+                        + entry_work::product_ops(ss, sc)
+                        + entry_work::inverse_ops(s2c),
+                    || {
+                        format!(
+                            "the weight 1/(σ²·|h|²) of a number with {}-bit coordinates",
+                            s2c.size.bits
+                        )
+                    },
+                )
+                .map_err(|why| cx.at(r.spans[0].clone(), format!("sensor '{}': {why}", r.name)))?;
             let w = (sigma[j].clone() * &sigma[j] * &c)
                 .inv()
                 .map_err(|e| cx.at(r.spans[0].clone(), e))?;
@@ -745,13 +795,11 @@ fn build(
         }
         // det HᵀH of the whole array, charged first (WorkMeter::check_rows_gram: a
         // family's as the reliability charges each set's), on a meter of its own.
-        budget::WorkMeter::default()
-            .check_rows_gram(n, &array.h)
-            .map_err(|why| {
-                Error::Input(format!(
-                    "{work_place}: the rank of H (det HᵀH of every sensor): {why}"
-                ))
-            })?;
+        meter.check_rows_gram(n, &array.h).map_err(|why| {
+            Error::Input(format!(
+                "{work_place}: the rank of H (det HᵀH of every sensor): {why}"
+            ))
+        })?;
         if array.h.gram().det().is_zero() {
             return Err(cx.file("the axes span fewer than three dimensions (rank H < 3)"));
         }
@@ -796,7 +844,7 @@ fn build(
                 Value::Num(x) => *x,
                 Value::Exact(t) => {
                     let mut tw = tower.clone();
-                    let x = parse_entry(t, &mut tw)
+                    let x = parse_entry_metered(t, &mut tw, &mut meter)
                         .map_err(|e| entry_error(cx, r, k, t, &e.to_string()))?;
                     if !is_constant(&x) {
                         parametric = true;

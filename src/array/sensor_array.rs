@@ -2,6 +2,8 @@
 //! input axes (eq 28), over the α-ring so that one type serves the fixed
 //! arrays and the one-parameter families alike.
 
+use crate::algebra::budget::WorkMeter;
+use crate::algebra::expr::parse_alpha_with;
 use crate::algebra::{
     parse_alpha, AlgebraError, Alpha, AlphaPoly, Matrix, Poly, RatFunc, Result, Ring, Surd, Tower,
 };
@@ -117,7 +119,22 @@ pub fn to_alpha_poly(x: &Alpha<Surd>) -> Option<AlphaPoly<Surd>> {
 /// Parses an axis entry in s, c, u into the α-ring over `tower`.
 pub fn parse_entry(text: &str, tower: &mut Tower) -> Result<AlphaPoly<Surd>> {
     let x = parse_alpha(text, tower)?;
-    to_alpha_poly(&x).ok_or_else(|| AlgebraError::Domain {
+    as_entry(text, &x)
+}
+
+/// [`parse_entry`], each operation charged to `meter` before it runs
+/// ([`WorkMeter::check_entry_ops`]): a refusal is an error at its column.
+pub fn parse_entry_metered(
+    text: &str,
+    tower: &mut Tower,
+    meter: &mut WorkMeter,
+) -> Result<AlphaPoly<Surd>> {
+    let x = parse_alpha_with(text, tower, Some(meter))?;
+    as_entry(text, &x)
+}
+
+fn as_entry(text: &str, x: &Alpha<Surd>) -> Result<AlphaPoly<Surd>> {
+    to_alpha_poly(x).ok_or_else(|| AlgebraError::Domain {
         message: format!("'{text}' is not a polynomial in sin α and cos α"),
     })
 }

@@ -935,6 +935,43 @@ fn whole_gram_fixed_er2_set_errors_and_lemmas_are_metered() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Hostile entries of issue 13 (file of `tests/data/budget/`, command, status, words of
+/// the message): the squared lengths of the axes (and a fixed array's rows scaled by
+/// their largest entry) are charged before they are formed, after each operation of the
+/// entries themselves, on the file's meter (`array::file`, [`WorkMeter::check_entry_ops`]).
+///
+/// [`WorkMeter::check_entry_ops`]: redimu::algebra::budget::WorkMeter::check_entry_ops
+const ENTRY_FILES: &[(&str, &str, i32, &[&str])] = &[
+    (
+        "entries_turn16.toml",
+        "analyze",
+        2,
+        &[
+            "entries_turn16.toml:8:9: sensor 's1': the squared length of its axis",
+            "entries of degree 32",
+            "work budget",
+        ],
+    ),
+    (
+        "entries_dense16.toml",
+        "analyze",
+        2,
+        &[
+            "entries_dense16.toml:5:9: sensor 's0': the squared length of its axis and the axis scaled",
+            "4 level(s) of square roots",
+            "work budget",
+        ],
+    ),
+];
+
+/// [`ENTRY_FILES`], each run as a child: its status and words, the refusal within 5 s of
+/// the child's CPU time (`wait4`); unmetered, the first ran about 35 s and the second
+/// over 60 s before any charge (`docs/robustness.md`, "The entries of a file").
+#[test]
+fn entries_and_axis_lengths_are_metered() {
+    run_budget_files(ENTRY_FILES, |_, _| 5.0);
+}
+
 /// The wall-time bound of one fuzz input (a child is killed past it).
 const CASE_BOUND: Duration = Duration::from_secs(10);
 
