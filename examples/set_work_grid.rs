@@ -27,6 +27,9 @@
 //! of its det (degree, bits, tower depth), the CPU time of the search and
 //! [`WorkMeter::check_angles`]'s charge (the smallest sets first); a file stops after SECS of CPU time (a set that
 //! runs longer is stopped from outside: its charge is printed before it starts).
+//! `-- --entries FILE…` evaluates the entries of each file of `[[sensor]]` axes, then the
+//! squared lengths of its axes (and, for a fixed array, the weights' inverses and its rows
+//! scaled by their largest entry), each beside [`WorkMeter::check_entry_ops`]'s charge.
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
