@@ -989,6 +989,35 @@ const SEARCH_AND_H_RANK_FILES: &[(&str, &str, i32, &[&str])] = &[
     ),
 ];
 
+/// Hostile entries of issue 13 (file of `tests/data/budget/`, command, status, words of
+/// the message): the squared lengths of the axes (and a fixed array's rows scaled by
+/// their largest entry) are charged before they are formed, after each operation of the
+/// entries themselves, on the file's meter (`array::file`, [`WorkMeter::check_entry_ops`]).
+///
+/// [`WorkMeter::check_entry_ops`]: redimu::algebra::budget::WorkMeter::check_entry_ops
+const ENTRY_FILES: &[(&str, &str, i32, &[&str])] = &[
+    (
+        "entries_turn16.toml",
+        "analyze",
+        2,
+        &[
+            "entries_turn16.toml:8:9: sensor 's1': the squared length of its axis",
+            "entries of degree 32",
+            "work budget",
+        ],
+    ),
+    (
+        "entries_dense16.toml",
+        "analyze",
+        2,
+        &[
+            "entries_dense16.toml:5:9: sensor 's0': the squared length of its axis and the axis scaled",
+            "4 level(s) of square roots",
+            "work budget",
+        ],
+    ),
+];
+
 /// [`SEARCH_AND_H_RANK_FILES`], each run as a child: its status and words, a refusal
 /// within 8 s of the child's CPU time (`wait4`; the H files read a family of degree 16
 /// in u and reduce H five times first, about 3 s), a decided file within 30 s.
@@ -1001,6 +1030,14 @@ fn searches_and_row_reductions_of_h_are_metered() {
             30.0
         }
     });
+}
+
+/// [`ENTRY_FILES`], each run as a child: its status and words, the refusal within 5 s of
+/// the child's CPU time (`wait4`); unmetered, the first ran about 35 s and the second
+/// over 60 s before any charge (`docs/robustness.md`, "The entries of a file").
+#[test]
+fn entries_and_axis_lengths_are_metered() {
+    run_budget_files(ENTRY_FILES, |_, _| 5.0);
 }
 
 /// The wall-time bound of one fuzz input (a child is killed past it).
