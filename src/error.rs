@@ -57,15 +57,81 @@ impl From<std::io::Error> for Error {
 /// The longest user text a message quotes in full.
 pub const QUOTE_CHARS: usize = 60;
 
-/// The user's text for a message, in quotes, cut to [`QUOTE_CHARS`] characters.
+/// The user's text for a message, in quotes, cut to [`QUOTE_CHARS`] characters; a
+/// control character (ESC, a newline, NUL, …) is written as its escape (`\u{1b}`,
+/// `\n`), so a message never moves the cursor nor recolours the terminal.
 pub fn quote(t: &str) -> String {
     let n = t.chars().count();
+    let head: String = t.chars().take(QUOTE_CHARS).map(visible).collect();
     if n <= QUOTE_CHARS {
-        format!("'{t}'")
+        format!("'{head}'")
     } else {
-        let head: String = t.chars().take(QUOTE_CHARS).collect();
         format!("'{head}…' ({n} characters)")
     }
+}
+
+/// One character of the user's text as a message shows it: a control character by
+/// its escape, any other as it is.
+fn visible(c: char) -> String {
+    if c.is_control() {
+        c.escape_default().to_string()
+    } else {
+        c.to_string()
+    }
+}
+
+/// The longest name a file gives (a sensor, a generator's prefix, a group, an array
+/// id or a claim id): a message quotes it in full.
+pub const MAX_NAME_CHARS: usize = QUOTE_CHARS;
+
+/// The longest title a file gives (an array file's `name`).
+pub const MAX_TITLE_CHARS: usize = 200;
+
+/// Why a name or title the user gives (`what`: "sensor name", "group", …) is refused,
+/// if it is: more than `max` characters, or a control character in it. Messages then
+/// quote every name in full and print it as written.
+pub fn check_name(t: &str, what: &str, max: usize) -> std::result::Result<(), String> {
+    let n = t.chars().count();
+    if n > max {
+        return Err(format!(
+            "{what} {}: a name may have at most {max} characters",
+            quote(t)
+        ));
+    }
+    match t.chars().find(|c| c.is_control()) {
+        Some(c) => Err(format!(
+            "{what} {}: a name may not hold a control character (U+{:04X})",
+            quote(t),
+            c as u32
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A message of the TOML reader with every text in backticks (a key the user wrote)
+/// shown as [`quote`] shows a text: cut to [`QUOTE_CHARS`] characters (`` `…` (N
+/// characters) ``), control characters escaped.
+pub fn cut_backticked(m: &str) -> String {
+    let parts: Vec<&str> = m.split('`').collect();
+    let mut out = String::new();
+    for (i, p) in parts.iter().enumerate() {
+        // The odd pieces lie between a pair of backticks (the last one only when closed).
+        if i % 2 == 1 && i + 1 < parts.len() {
+            let n = p.chars().count();
+            let head: String = p.chars().take(QUOTE_CHARS).map(visible).collect();
+            if n <= QUOTE_CHARS {
+                out.push_str(&format!("`{head}`"));
+            } else {
+                out.push_str(&format!("`{head}…` ({n} characters)"));
+            }
+        } else if i % 2 == 1 {
+            out.push('`');
+            out.push_str(p);
+        } else {
+            out.push_str(p);
+        }
+    }
+    out
 }
 
 /// Results of commands.

@@ -9,7 +9,7 @@
 
 use crate::algebra::alpha_zeros::AngleValue;
 use crate::algebra::{parse_surd, Field, OrderedField, RatFunc, Ring, Surd, ToF64, Tower, Q};
-use crate::error::{Error, Result};
+use crate::error::{quote, Error, Result};
 use num_rational::BigRational;
 
 /// The angle as given on the command line.
@@ -58,7 +58,7 @@ impl At {
     pub fn given(&self, arg: &AngleArg) -> String {
         match arg {
             AngleArg::Degrees(d) => format!("--alpha {d}"),
-            AngleArg::U(e) => format!("--u {e}"),
+            AngleArg::U(e) => format!("--u {}", quote(e)),
         }
     }
 }
@@ -90,14 +90,16 @@ pub fn resolve(arg: &AngleArg, tower: &mut Tower) -> Result<At> {
             })
         }
         AngleArg::U(e) => {
-            let u = parse_surd(e, tower).map_err(|x| Error::Input(format!("--u {e}: {x}")))?;
+            let q = quote(e);
+            let u = parse_surd(e, tower).map_err(|x| Error::Input(format!("--u {q}: {x}")))?;
             if u.signum() <= 0 || (Surd::one() - &u).signum() <= 0 {
                 return Err(Error::Input(format!(
-                    "--u {e}: u = sin²α = {u} is not in (0, 1)"
+                    "--u {q}: u = sin²α = {} is not in (0, 1)",
+                    quote(&u.to_string())
                 )));
             }
             let a =
-                AngleValue::from_u(&u, tower).map_err(|x| Error::Input(format!("--u {e}: {x}")))?;
+                AngleValue::from_u(&u, tower).map_err(|x| Error::Input(format!("--u {q}: {x}")))?;
             Ok(At {
                 alpha_deg: a.degrees,
                 alpha_enclosure: Some(a.degrees_enclosure),

@@ -54,7 +54,8 @@ use crate::algebra::budget;
 use crate::algebra::{
     parse_surd, AlphaPoly, Field, Matrix, OrderedField, Ring, Surd, ToF64, Tower, Q,
 };
-use crate::error::{quote, Error, Result};
+use crate::error::{check_name, cut_backticked, quote, Error, Result};
+use crate::error::{MAX_NAME_CHARS, MAX_TITLE_CHARS};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use serde::de::{self, Deserializer, Visitor};
@@ -99,7 +100,7 @@ impl<'de> Deserialize<'de> for Value {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct FileDoc {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     alpha_deg: Option<Spanned<f64>>,
     #[serde(default)]
     sensor: Vec<SensorDoc>,
@@ -124,7 +125,7 @@ struct SensorDoc {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ConeDoc {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     n: Spanned<i64>,
     half_angle_deg: Option<Spanned<f64>>,
     cos: Option<Spanned<Value>>,
@@ -138,7 +139,7 @@ struct ConeDoc {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TriadDoc {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     rotation: Option<Spanned<Vec<Vec<Value>>>>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
@@ -148,7 +149,7 @@ struct TriadDoc {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SolidDoc {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     kind: Spanned<String>,
     axes: Option<String>,
     rotation: Option<Spanned<Vec<Vec<Value>>>>,
@@ -410,8 +411,8 @@ pub fn parse_str(src: &str, path: &str) -> Result<UserArray> {
         src,
     };
     let doc: FileDoc = toml::from_str(src).map_err(|e| match e.span() {
-        Some(sp) => cx.at(sp, e.message().trim_end()),
-        None => cx.file(e.message().trim_end()),
+        Some(sp) => cx.at(sp, cut_backticked(e.message().trim_end())),
+        None => cx.file(cut_backticked(e.message().trim_end())),
     })?;
     parse_doc(doc, src, path)
 }
@@ -433,6 +434,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
         }
         None => None,
     };
+    check_names(&cx, &doc)?;
     // A constant exact entry in f64 (generators mixing exact and plain numbers).
     let to_f64 = |t: &str| -> std::result::Result<f64, String> {
         let mut tw = Tower::new();
@@ -442,7 +444,8 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
                 Some(d) => return Ok(x.eval_alpha_f64(d.to_radians())),
                 None => {
                     return Err(format!(
-                        "'{t}' depends on α and is mixed with plain numbers: give alpha_deg"
+                        "{} depends on α and is mixed with plain numbers: give alpha_deg",
+                        quote(t)
                     ))
                 }
             }
@@ -523,7 +526,11 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
         }
         let axes = generators::cone(n as usize, &ct, &st, az, &to_f64)
             .map_err(|e| cx.at(span.clone(), e))?;
-        let prefix = c.name.clone().unwrap_or(format!("cone{}-", i + 1));
+        let prefix = c
+            .name
+            .as_ref()
+            .map(|t| t.get_ref().clone())
+            .unwrap_or(format!("cone{}-", i + 1));
         for (k, a) in axes.into_iter().enumerate() {
             raws.push(Raw {
                 name: format!("{prefix}{}", k + 1),
@@ -576,7 +583,11 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
         Ok(Some(rm))
     };
     for (i, t) in doc.triad.iter().enumerate() {
-        let prefix = t.name.clone().unwrap_or(format!("triad{}-", i + 1));
+        let prefix = t
+            .name
+            .as_ref()
+            .map(|t| t.get_ref().clone())
+            .unwrap_or(format!("triad{}-", i + 1));
         let span = t.rotation.as_ref().map_or(0..0, |r| r.span());
         let axes: [[Value; 3]; 3] = match rotation(&t.rotation)? {
             Some(r) => r,
@@ -603,7 +614,11 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
         let axes = generators::solid(kind, s.axes.as_deref().unwrap_or("faces"))
             .map_err(|e| cx.at(span.clone(), format!("solid: {e}")))?;
         let r = rotation(&s.rotation)?;
-        let prefix = s.name.clone().unwrap_or(format!("{kind}{}-", i + 1));
+        let prefix = s
+            .name
+            .as_ref()
+            .map(|t| t.get_ref().clone())
+            .unwrap_or(format!("{kind}{}-", i + 1));
         for (k, a) in axes.into_iter().enumerate() {
             let a = match &r {
                 Some(r) => {
@@ -623,7 +638,7 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
             });
         }
     }
-    build(&cx, doc.name, alpha_deg, raws)
+    build(&cx, doc.name.map(Spanned::into_inner), alpha_deg, raws)
 }
 
 fn build(
@@ -804,8 +819,9 @@ fn build(
                             return Err(cx.at(
                                 r.spans[k].clone(),
                                 format!(
-                                    "sensor '{}': '{t}' depends on α in a float array: give alpha_deg",
-                                    r.name
+                                    "sensor '{}': {} depends on α in a float array: give alpha_deg",
+                                    r.name,
+                                    quote(t)
                                 ),
                             ));
                         };
@@ -878,6 +894,37 @@ fn build(
     };
     check_some_part_tolerable(cx, &arr)?;
     Ok(arr)
+}
+
+/// Every name and the title of `doc` checked before anything else is read, so that
+/// every message can quote a name in full ([`check_name`]: at most [`MAX_NAME_CHARS`]
+/// characters, [`MAX_TITLE_CHARS`] for the title, no control character), at its line.
+fn check_names(cx: &Ctx, doc: &FileDoc) -> Result<()> {
+    let mut names: Vec<(&Spanned<String>, &str, usize)> = Vec::new();
+    if let Some(t) = &doc.name {
+        names.push((t, "array name", MAX_TITLE_CHARS));
+    }
+    let name = "sensor name";
+    let prefix = "name prefix";
+    for s in &doc.sensor {
+        names.push((&s.name, name, MAX_NAME_CHARS));
+        names.extend(s.group.iter().map(|g| (g, "group", MAX_NAME_CHARS)));
+    }
+    let generators = (doc.cone.iter().map(|c| (&c.name, &c.group)))
+        .chain(doc.triad.iter().map(|t| (&t.name, &t.group)))
+        .chain(doc.solid.iter().map(|s| (&s.name, &s.group)));
+    for (n, g) in generators {
+        names.extend(n.iter().map(|n| (n, prefix, MAX_NAME_CHARS)));
+        names.extend(g.iter().map(|g| (g, "group", MAX_NAME_CHARS)));
+    }
+    for (t, what, max) in names {
+        check_name(t.get_ref(), what, max).map_err(|m| cx.at(t.span(), m))?;
+    }
+    for s in &doc.solid {
+        check_name(s.kind.get_ref(), "solid: kind", MAX_NAME_CHARS)
+            .map_err(|m| cx.at(s.kind.span(), m))?;
+    }
+    Ok(())
 }
 
 /// The `group` of each sensor: a group name is not empty and is not the name of

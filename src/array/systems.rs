@@ -66,7 +66,8 @@ pub struct GivenAxes {
 pub fn given_axes(name: &str) -> Result<GivenAxes> {
     let info = paper::system(name).ok_or_else(|| AlgebraError::Domain {
         message: format!(
-            "unknown system '{name}'; the systems are {}",
+            "unknown system {}; the systems are {}",
+            crate::error::quote(name),
             SYSTEM_NAMES.join(", ")
         ),
     })?;

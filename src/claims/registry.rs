@@ -52,8 +52,8 @@ pub fn verify_in(ctx: &Ctx, only: Option<&str>) -> Result<Vec<ClaimResult>> {
         .collect();
     if wanted.is_empty() {
         return Err(Error::Usage(format!(
-            "no claim id starts with '{}'",
-            only.unwrap_or("")
+            "no claim id starts with {}",
+            crate::error::quote(only.unwrap_or(""))
         )));
     }
     for id in wanted {

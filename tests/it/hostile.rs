@@ -339,6 +339,120 @@ fn long_hostile_texts_are_refused_quickly() {
     );
 }
 
+/// Names, keys and command-line texts of 100 KB (the red-team pass of issue 13): each
+/// refused at its own line, quoted cut to 60 characters, so the message stays under
+/// 400 bytes (`check_case`), where it echoed the whole text before (100 to 200 KB).
+#[test]
+fn long_names_and_texts_are_quoted_cut() {
+    let long = "N".repeat(100_000);
+    let three = |extra: &str| {
+        format!(
+            "{extra}[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n[[sensor]]\nname = \"d\"\naxis = [1, 1, 1]\n"
+        )
+    };
+    let files: Vec<(String, Vec<String>)> = vec![
+        // A sensor name, before the bad entry of its sensor is read.
+        (
+            three(&format!("[[sensor]]\nname = \"{long}\"\naxis = [\"1x\", 0, 0]\n")),
+            vec!["a.toml:2:".into(), "sensor name".into(), "at most 60 characters".into()],
+        ),
+        // The same name twice.
+        (
+            three(&format!("[[sensor]]\nname = \"{long}\"\naxis = [1, 0, 0]\n[[sensor]]\nname = \"{long}\"\naxis = [0, 1, 0]\n")),
+            vec!["a.toml:2:".into(), "sensor name".into()],
+        ),
+        // A group, and a group named as a sensor.
+        (
+            three(&format!("[[sensor]]\nname = \"a\"\ngroup = \"{long}\"\naxis = [1, 0, 0]\n")),
+            vec!["a.toml:3:".into(), "group".into(), "(100000 characters)".into()],
+        ),
+        // A generator's prefix, a solid's kind, an array title.
+        (
+            format!("[[triad]]\nname = \"{long}\"\nrotation = [[1, 0, 0], [0, 1, 0], [0, 0, \"1x\"]]\n"),
+            vec!["a.toml:2:".into(), "name prefix".into()],
+        ),
+        (
+            format!("[[solid]]\nkind = \"{long}\"\n"),
+            vec!["a.toml:2:".into(), "solid: kind".into()],
+        ),
+        (
+            three(&format!("name = \"{long}\"\n")),
+            vec!["a.toml:1:".into(), "array name".into(), "200 characters".into()],
+        ),
+        // An unknown key, as the TOML reader names it.
+        (
+            three(&format!("{long} = 1\n")),
+            vec!["a.toml:1:".into(), "unknown field".into(), "(100000 characters)".into()],
+        ),
+    ];
+    for (i, (text, words)) in files.iter().enumerate() {
+        let words: Vec<&str> = words.iter().map(String::as_str).collect();
+        check_case(
+            &format!("name{i}"),
+            &[("a.toml", text)],
+            &["analyze", "a.toml"],
+            2,
+            &words,
+        );
+    }
+    let claims = format!(
+        "[[array]]\nid = \"a\"\nsystem = \"6S\"\n[[claim]]\nid = \"{long}\"\nstatement = \"x\"\nsource = \"y\"\nkind = \"er2\"\narray = \"a\"\nm = 0\nvalue = \"3/2\"\n"
+    );
+    check_case(
+        "claim-id",
+        &[("c.toml", &claims)],
+        &["check", "c.toml"],
+        2,
+        &["c.toml:5:", "claim id", "characters)"],
+    );
+    let args: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["accuracy", "6S", "--u", &long], "--u"),
+        (vec!["verify", "--only", &long], "no claim id"),
+        (
+            vec!["optimize", "--n", "4", "--quiet", "--objective", &long],
+            "unknown term",
+        ),
+        (vec!["parity", &long], "unknown system"),
+    ];
+    for (i, (args, word)) in args.iter().enumerate() {
+        check_case(&format!("arg{i}"), &[], args, 2, &[word, "characters)"]);
+    }
+}
+
+/// Control characters of the user's text (ESC, BEL, NUL, a newline) are named or
+/// escaped in a message, never printed raw (they would move the cursor or recolour
+/// the terminal): a name holding one is refused at its line.
+#[test]
+fn control_characters_are_never_echoed_raw() {
+    let cases: &[(&str, &[&str])] = &[
+        (
+            "[[sensor]]\nname = \"a\\u001b[2J\"\naxis = [1, 0, 0]\n",
+            &["a.toml:2:", "control character (U+001B)", "\\u{1b}"],
+        ),
+        (
+            "[[sensor]]\nname = \"a\"\naxis = [\"1+\\u001b[31m\\u0007\", 0, 0]\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n",
+            &["a.toml:3:", "U+001B", "\\u{1b}"],
+        ),
+        (
+            "[[sensor]]\nname = \"a\\nb\"\naxis = [1, 0, 0]\n",
+            &["a.toml:2:", "(U+000A)", "\\n"],
+        ),
+    ];
+    for (i, (text, words)) in cases.iter().enumerate() {
+        let dir = scratch(&format!("ctrl{i}"));
+        std::fs::write(dir.join("a.toml"), text).unwrap();
+        let (out, _) = run_in(&dir, &["analyze", "a.toml"], Duration::from_secs(60));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        for w in *words {
+            assert!(err.contains(w), "'{w}' not in: {err:?}");
+        }
+        let raw = err.trim_end().chars().find(|c| c.is_control());
+        assert_eq!(raw, None, "a raw control character in: {err:?}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
 /// A closed standard output (`redimu verify >&-`) is refused before any work,
 /// status 2 with a message; a standard output on /dev/null is not closed.
 #[test]
@@ -1032,6 +1146,8 @@ fn budget_table_in_input_md_is_the_code() {
             "| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"
         ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
+        format!("| characters of a name (a sensor, a generator's `name` prefix, a `group`, a solid's `kind`; in a claims file an array or claim `id`), with no control character | {} |", redimu::error::MAX_NAME_CHARS),
+        format!("| characters of an array file's `name` (its title), with no control character | {} |", redimu::error::MAX_TITLE_CHARS),
         format!("| bytes of an array file, a claims file or an array file it names (a regular file: a FIFO, a device or a folder is refused) | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),

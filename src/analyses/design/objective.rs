@@ -166,11 +166,18 @@ impl Objective {
                 let inner = rest
                     .strip_prefix('(')
                     .and_then(|r| r.strip_suffix(')'))
-                    .ok_or_else(|| at(&format!("expected {name}(M), got '{atom}'")))?;
-                inner
-                    .parse::<usize>()
-                    .map(Some)
-                    .map_err(|_| at(&format!("'{inner}' is not a number of failures")))
+                    .ok_or_else(|| {
+                        at(&format!(
+                            "expected {name}(M), got {}",
+                            crate::error::quote(&atom)
+                        ))
+                    })?;
+                inner.parse::<usize>().map(Some).map_err(|_| {
+                    at(&format!(
+                        "{} is not a number of failures",
+                        crate::error::quote(inner)
+                    ))
+                })
             };
             let term = if atom.starts_with("er") {
                 Term::Er(arg("er")?.ok_or_else(|| at("er needs a number of failures: er(M)"))?)
@@ -185,7 +192,8 @@ impl Objective {
                 Term::Parity
             } else {
                 return Err(at(&format!(
-                    "unknown term '{atom}' (expected er(M), parts(M), worst, worst(K) or parity)"
+                    "unknown term {} (expected er(M), parts(M), worst, worst(K) or parity)",
+                    crate::error::quote(&atom)
                 )));
             };
             match terms.iter_mut().find(|(_, t)| *t == term) {

@@ -345,13 +345,18 @@ pub fn parse_str(src: &str, path: &str, base: &Path) -> Result<ClaimsFile> {
         path: path.to_string(),
         src,
     };
-    let doc: Doc = toml::from_str(src).map_err(|e| match e.span() {
-        Some(sp) => cx.at(sp, e.message().trim_end()),
-        None => Error::Input(format!("{path}: {}", e.message().trim_end())),
+    let doc: Doc = toml::from_str(src).map_err(|e| {
+        let m = crate::error::cut_backticked(e.message().trim_end());
+        match e.span() {
+            Some(sp) => cx.at(sp, m),
+            None => Error::Input(format!("{path}: {m}")),
+        }
     })?;
     let mut arrays: Vec<ArraySpec> = Vec::new();
     for a in doc.array {
         let id = a.id.get_ref().clone();
+        crate::error::check_name(&id, "array id", crate::error::MAX_NAME_CHARS)
+            .map_err(|m| cx.at(a.id.span(), m))?;
         if arrays.iter().any(|b| b.id == id) {
             return Err(cx.at(a.id.span(), format!("duplicate array id '{id}'")));
         }
@@ -527,6 +532,10 @@ fn claim(
         (None, Some((p, k))) => format!("{p}/{k}"),
         (None, None) => return Err(cx.at(span, "a claim needs an id")),
     };
+    if let Some(i) = &d.id {
+        crate::error::check_name(&id, "claim id", crate::error::MAX_NAME_CHARS)
+            .map_err(|m| cx.at(i.span(), m))?;
+    }
     if id.is_empty() || id.chars().any(char::is_whitespace) {
         return Err(cx.at(span, format!("claim id '{id}': empty or with spaces")));
     }
@@ -551,8 +560,8 @@ fn claim(
                 at(
                     s.span(),
                     format!(
-                        "no array '{}' in this file (declare it in [[array]])",
-                        s.get_ref()
+                        "no array {} in this file (declare it in [[array]])",
+                        crate::error::quote(s.get_ref())
                     ),
                 )
             })
