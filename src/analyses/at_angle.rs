@@ -46,7 +46,7 @@ impl At {
     pub fn alpha_text(&self) -> String {
         match &self.alpha_enclosure {
             Some(e) => format!("{}°", crate::numeric::certify::fmt_degrees(e, 6)),
-            None => format!("{}° as typed", self.alpha_deg),
+            None => format!("{}° as typed", short_decimal(self.alpha_deg)),
         }
     }
     /// The absolute bound of `alpha_deg` (JSON `alpha_deg_bound`): the radius of the
@@ -57,9 +57,21 @@ impl At {
     /// The flag and its value, for messages: `--alpha 30` or `--u 1/4`.
     pub fn given(&self, arg: &AngleArg) -> String {
         match arg {
-            AngleArg::Degrees(d) => format!("--alpha {d}"),
+            AngleArg::Degrees(d) => format!("--alpha {}", short_decimal(*d)),
             AngleArg::U(e) => format!("--u {}", quote(e)),
         }
+    }
+}
+
+/// The shortest round-trip decimal of `d` as a user would type it: plain (`0.25`),
+/// or scientific (`1e-300`) where the plain one would pass 24 characters (a 300-digit
+/// `0.000…1` is not what was typed).
+pub fn short_decimal(d: f64) -> String {
+    let plain = format!("{d}");
+    if plain.len() > 24 {
+        format!("{d:e}")
+    } else {
+        plain
     }
 }
 
@@ -69,7 +81,8 @@ pub fn check_degrees(d: f64) -> Result<f64> {
         Ok(d)
     } else {
         Err(Error::Usage(format!(
-            "--alpha {d}: the angle must be in (0, 90) degrees"
+            "--alpha {}: the angle must be in (0, 90) degrees",
+            short_decimal(d)
         )))
     }
 }
@@ -80,8 +93,22 @@ pub fn resolve(arg: &AngleArg, tower: &mut Tower) -> Result<At> {
         AngleArg::Degrees(d) => {
             check_degrees(*d)?;
             let s = d.to_radians().sin();
+            let typed = short_decimal(*d);
             let q = BigRational::from_float(s * s)
-                .ok_or_else(|| Error::Usage(format!("--alpha {d}: sin²α is not finite")))?;
+                .ok_or_else(|| Error::Usage(format!("--alpha {typed}: sin²α is not finite")))?;
+            // Rounded to f64, sin²α may leave (0, 1) though α is inside (0°, 90°).
+            if q <= BigRational::from_integer(0.into()) || q >= BigRational::from_integer(1.into())
+            {
+                return Err(Error::Usage(format!(
+                    "--alpha {typed}: u = sin²α rounds to {} in f64, which is not in (0, 1); \
+                     give u exactly instead (--u EXPR)",
+                    if q <= BigRational::from_integer(0.into()) {
+                        0
+                    } else {
+                        1
+                    }
+                )));
+            }
             Ok(At {
                 alpha_deg: *d,
                 alpha_enclosure: None,

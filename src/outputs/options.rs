@@ -22,12 +22,31 @@ pub struct AngleArgs {
         long,
         value_name = "DEG",
         conflicts_with = "u",
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = parse_alpha
     )]
     pub alpha: Option<f64>,
     /// Evaluate the family at u = sin²α, exactly (the expression syntax, e.g. `1/3`).
     #[arg(long, value_name = "EXPR")]
     pub u: Option<String>,
+}
+
+/// `--alpha DEG` as typed: a decimal in (0°, 90°) once rounded to f64, else a usage
+/// error (exit status 2) that clap prints with the text typed, not its rounding.
+fn parse_alpha(text: &str) -> std::result::Result<f64, String> {
+    let d: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| "not a number of degrees".to_string())?;
+    at_angle::check_degrees(d).map_err(|_| {
+        let shown = at_angle::short_decimal(d);
+        let rounded = if d.is_finite() && shown != text.trim() {
+            format!(" (it rounds to {shown} in f64)")
+        } else {
+            String::new()
+        };
+        format!("the angle must be in (0, 90) degrees{rounded}")
+    })
 }
 
 impl AngleArgs {

@@ -453,6 +453,47 @@ fn control_characters_are_never_echoed_raw() {
     }
 }
 
+/// `--alpha` whose sin²α rounds to 0 or 1 in f64 (accuracy, analyze) is refused as
+/// `--u 0` is, where it was evaluated at u = 0 (exit 0) before; an α that rounds to
+/// 90 is refused quoting the decimal typed, not its rounding.
+#[test]
+fn alpha_at_the_ends_is_refused_in_the_users_words() {
+    let six = include_str!("../data/6S.toml");
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["accuracy", "6S", "--alpha", "1e-300"],
+            &["--alpha 1e-300", "rounds to 0"],
+        ),
+        (
+            &["analyze", "6S.toml", "--alpha", "1e-300"],
+            &["--alpha 1e-300", "rounds to 0"],
+        ),
+        (
+            &["accuracy", "6S", "--alpha", "89.99999999999"],
+            &["--alpha 89.99999999999", "rounds to 1"],
+        ),
+        (
+            &["accuracy", "6S", "--alpha", "89.99999999999999999999"],
+            &["'89.99999999999999999999'", "rounds to 90"],
+        ),
+        (
+            &["parity", "6S", "--alpha", "89.99999999999999999999"],
+            &["'89.99999999999999999999'", "rounds to 90"],
+        ),
+    ];
+    for (i, (args, words)) in cases.iter().enumerate() {
+        check_case(&format!("alpha{i}"), &[("6S.toml", six)], args, 2, words);
+    }
+    // Parity reads α at the precision typed: a tiny α is an angle of the family there.
+    check_case(
+        "alpha-parity",
+        &[],
+        &["parity", "6S", "--alpha", "1e-300"],
+        0,
+        &[],
+    );
+}
+
 /// A closed standard output (`redimu verify >&-`) is refused before any work,
 /// status 2 with a message; a standard output on /dev/null is not closed.
 #[test]
