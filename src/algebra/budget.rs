@@ -44,6 +44,10 @@ pub const MAX_NESTING: usize = 1000;
 /// Bytes of one expression text.
 pub const MAX_EXPR_BYTES: usize = 4096;
 
+/// Magnitude of the integer exponent of `^` (`2^1000`, `u^-3`); sizes past it are
+/// refused by the bits and degree caps besides.
+pub const MAX_EXPONENT: i64 = 1000;
+
 /// Bytes of a file a user gives: an array file, a claims file and the array files it names
 /// (`array::file::read_user_file`).
 pub const MAX_FILE_BYTES: u64 = 1 << 20;

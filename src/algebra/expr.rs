@@ -43,8 +43,8 @@ pub enum Expr {
     Mul(Box<Expr>, Box<Expr>),
     /// x/y.
     Div(Box<Expr>, Box<Expr>, usize),
-    /// x^k for an integer k.
-    Pow(Box<Expr>, i64),
+    /// x^k for an integer k; the column of its `^`.
+    Pow(Box<Expr>, i64, usize),
     /// √x.
     Sqrt(Box<Expr>, usize),
     /// The only root of a polynomial in x between two rationals, with the
@@ -187,6 +187,7 @@ impl<'a> Parser<'a> {
     }
     fn power(&mut self) -> Result<Expr> {
         let base = self.atom()?;
+        let caret = self.col();
         if self.eat(b'^') {
             self.depth += 1;
             let neg = self.eat(b'-');
@@ -197,12 +198,20 @@ impl<'a> Parser<'a> {
                 self.i += 1;
             }
             let digits = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("");
-            let k: i64 = match digits.parse() {
-                Ok(k) if k <= 1_000 => k,
-                Ok(_) => return err(col, "exponent larger than 1000"),
-                Err(_) => return err(col, "expected an integer exponent after '^'"),
+            if digits.is_empty() {
+                return err(col, "expected an integer exponent after '^'");
+            }
+            // Digits past i64 are past the cap too.
+            let k: i64 = match digits.parse::<i64>() {
+                Ok(k) if k <= budget::MAX_EXPONENT => k,
+                _ => {
+                    return err(
+                        col,
+                        format!("exponent larger than {}", budget::MAX_EXPONENT),
+                    )
+                }
             };
-            return Ok(Expr::Pow(Box::new(base), if neg { -k } else { k }));
+            return Ok(Expr::Pow(Box::new(base), if neg { -k } else { k }, caret));
         }
         Ok(base)
     }
@@ -469,13 +478,16 @@ impl<V: SurdAlgebra> Env<V> {
                     message: "division by zero".into(),
                 })
             }
-            Expr::Pow(x, k) => {
+            Expr::Pow(x, k, caret) => {
                 let b = self.eval(x)?;
                 b.size().pow(k.unsigned_abs()).check(column_of(e))?;
                 if *k >= 0 {
                     Ok(b.pow(*k as u32))
                 } else {
-                    b.pow((-*k) as u32).inv()
+                    b.pow((-*k) as u32).inv().map_err(|_| AlgebraError::Parse {
+                        column: *caret,
+                        message: "division by zero (a negative power of zero)".into(),
+                    })
                 }
             }
             Expr::Sqrt(x, col) => {
@@ -595,7 +607,7 @@ fn column_of(e: &Expr) -> usize {
     match e {
         Expr::Num(_) => 1,
         Expr::Var { col, .. } | Expr::Sqrt(_, col) | Expr::Root(_, _, _, col, _) => *col,
-        Expr::Neg(x) | Expr::Pow(x, _) => column_of(x),
+        Expr::Neg(x) | Expr::Pow(x, _, _) => column_of(x),
         Expr::Add(x, y) | Expr::Sub(x, y) | Expr::Mul(x, y) => {
             let (a, b) = (column_of(x), column_of(y));
             if a > 1 {

@@ -81,6 +81,9 @@ const CASES: &[Case] = &[
     // Messages: the user's text, their line, Unicode named or accepted.
     Case { files: &[("a.toml", arr!("\"\u{2212}1\""))], args: &["analyze", "a.toml"], status: 0, words: &[] },
     Case { files: &[("a.toml", arr!("\"1\u{e9}\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "U+00E9"] },
+    // A negative power of zero at its column (it had no column, in the words of the α-ring).
+    Case { files: &[("a.toml", arr!("\"1+0^-1\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "'1+0^-1': column 4: division by zero"] },
+    Case { files: &[], args: &["accuracy", "6S", "--u", "2^99999999999999999999"], status: 2, words: &["column 3: exponent larger than 1000"] },
     Case { files: &[], args: &["parity", "6S", "--u", "root(x^2-1/2, 0.25, 0.5)"], status: 2, words: &["root(x^2-1/2, 0.25, 0.5)", "between 0.25 and 0.5"] },
     Case { files: &[("a.toml", "[[cone]]\nn = 5\ncos = \"c\"\nsin = \"sin(30)\"\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:4:", "'sin(30)'"] },
     Case { files: &[("a.toml", "[[triad]]\nrotation = [[\"cos(1)\", 0, 0], [0, 1, 0], [0, 0, 1]]\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:2:", "'cos(1)'", "row 1 entry 1"] },
@@ -1187,6 +1190,7 @@ fn budget_table_in_input_md_is_the_code() {
             "| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"
         ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
+        format!("| magnitude of the integer exponent of `^` | {MAX_EXPONENT} |"),
         format!("| characters of a name (a sensor, a generator's `name` prefix, a `group`, a solid's `kind`; in a claims file an array or claim `id`), with no control character | {} |", redimu::error::MAX_NAME_CHARS),
         format!("| characters of an array file's `name` (its title), with no control character | {} |", redimu::error::MAX_TITLE_CHARS),
         format!("| bytes of an array file, a claims file or an array file it names (a regular file: a FIFO, a device or a folder is refused) | 1 MiB ({MAX_FILE_BYTES}) |"),
