@@ -11,6 +11,14 @@ use crate::error::{Error, Result};
 pub const MAX_TRIALS: u64 = 100_000_000;
 /// Most fault sizes of a simulation and most mission times.
 pub const MAX_VALUES: usize = 1000;
+/// The noise σ of a simulation lies in [1/`SIGMA_RANGE`, `SIGMA_RANGE`] and a fault size
+/// b in [0, [`MAX_BIAS`]], so that every measurement (b + noise)·σ and its square stay
+/// normal f64 numbers: past them the squares overflow or underflow and the rates printed
+/// were wrong (σ = 1e160: no false alarm and every fault missed; b = 1e160: no fault
+/// isolated), though the χ² test does not depend on σ.
+pub const SIGMA_RANGE: f64 = 1e100;
+/// The largest fault size b of a simulation (units of σ); see [`SIGMA_RANGE`].
+pub const MAX_BIAS: f64 = 1e50;
 
 /// `--alpha DEG | --u EXPR`: a one-parameter family at one angle.
 #[derive(clap::Args, Debug, Clone, Default)]
@@ -161,10 +169,25 @@ impl SimArgs {
                 "--bias {b}: a fault size must be finite and ≥ 0"
             )));
         }
+        if let Some(b) = self.bias.iter().find(|b| **b > MAX_BIAS) {
+            return Err(Error::Usage(format!(
+                "--bias {}: a fault size may be at most {MAX_BIAS:e} (units of σ), so that \
+                 its square stays in the f64 range",
+                at_angle::short_decimal(*b)
+            )));
+        }
         if !(self.sigma.is_finite() && self.sigma > 0.0) {
             return Err(Error::Usage(format!(
                 "--sigma {}: must be finite and > 0",
                 self.sigma
+            )));
+        }
+        if !(1.0 / SIGMA_RANGE..=SIGMA_RANGE).contains(&self.sigma) {
+            return Err(Error::Usage(format!(
+                "--sigma {}: must be in [{:e}, {SIGMA_RANGE:e}], so that the squares of the \
+                 measurements stay in the f64 range (the rates do not depend on σ)",
+                at_angle::short_decimal(self.sigma),
+                1.0 / SIGMA_RANGE
             )));
         }
         Ok(SimOptions {

@@ -497,6 +497,67 @@ fn alpha_at_the_ends_is_refused_in_the_users_words() {
     );
 }
 
+/// The simulation's σ and fault sizes at the ends of their ranges: the rates do not
+/// depend on σ (the χ² test and the likelihood test are scale free), so the table at
+/// σ = 1e-100 and 1e100 is the table at σ = 1; past the ranges (σ = 1e160, b = 1e160)
+/// the squares left the f64 range and the rates printed were wrong (exit 0): refused.
+#[test]
+fn simulation_sigma_and_bias_stay_in_range() {
+    let rows = |sigma: &str| {
+        let dir = scratch(&format!("sim{sigma}"));
+        let args = [
+            "parity",
+            "6S",
+            "--simulate",
+            "--trials",
+            "2000",
+            "--bias",
+            "0,5,1e50",
+            "--sigma",
+            sigma,
+        ];
+        let (out, _) = run_in(&dir, &args, Duration::from_secs(120));
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+        let table: Vec<String> = text
+            .lines()
+            .skip_while(|l| !l.trim_start().starts_with("b  detect"))
+            .skip(1)
+            .map(String::from)
+            .collect();
+        assert_eq!(table.len(), 3, "{text}");
+        table
+    };
+    let unit = rows("1");
+    // b = 1e50: every fault detected and isolated.
+    assert!(unit[2].contains(" 1.000000 "), "{}", unit[2]);
+    assert_eq!(rows("1e-100"), unit);
+    assert_eq!(rows("1e100"), unit);
+    let refused: &[(&[&str], &[&str])] = &[
+        (
+            &["parity", "6S", "--simulate", "--sigma", "1e160"],
+            &["--sigma 1e160", "f64 range"],
+        ),
+        (
+            &["parity", "6S", "--simulate", "--sigma", "1e-200"],
+            &["--sigma 1e-200", "f64 range"],
+        ),
+        (
+            &["parity", "6S", "--simulate", "--bias", "0,1e160"],
+            &["--bias 1e160", "at most 1e50"],
+        ),
+    ];
+    for (i, (args, words)) in refused.iter().enumerate() {
+        check_case(&format!("simrange{i}"), &[], args, 2, words);
+    }
+}
+
 /// A closed standard output (`redimu verify >&-`) is refused before any work,
 /// status 2 with a message; a standard output on /dev/null is not closed.
 #[test]
@@ -1191,6 +1252,15 @@ fn budget_table_in_input_md_is_the_code() {
         ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
         format!("| magnitude of the integer exponent of `^` | {MAX_EXPONENT} |"),
+        format!(
+            "| noise σ of a simulation (`--simulate --sigma`; the rates do not depend on it) | {:e} … {:e} |",
+            1.0 / redimu::outputs::options::SIGMA_RANGE,
+            redimu::outputs::options::SIGMA_RANGE
+        ),
+        format!(
+            "| fault size of a simulation (`--bias`, units of σ) | 0 … {:e} |",
+            redimu::outputs::options::MAX_BIAS
+        ),
         format!("| characters of a name (a sensor, a generator's `name` prefix, a `group`, a solid's `kind`; in a claims file an array or claim `id`), with no control character | {} |", redimu::error::MAX_NAME_CHARS),
         format!("| characters of an array file's `name` (its title), with no control character | {} |", redimu::error::MAX_TITLE_CHARS),
         format!("| bytes of an array file, a claims file or an array file it names (a regular file: a FIFO, a device or a folder is refused) | 1 MiB ({MAX_FILE_BYTES}) |"),
