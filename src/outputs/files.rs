@@ -258,9 +258,23 @@ pub fn write_file(path: &Path, text: &str) -> Result<()> {
 }
 
 /// `path` made absolute, with the longest existing prefix resolved through
-/// its links, so two spellings of one place compare equal.
+/// its links, so two spellings of one place compare equal. A `..` is taken as the
+/// system takes it: the parent of the place reached so far, through its links when it
+/// exists (`std::path::absolute` keeps `out/../e.md`, which then seemed inside `out`).
 pub fn resolved(path: &Path) -> PathBuf {
-    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    use std::path::Component;
+    let given = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut abs = PathBuf::new();
+    for c in given.components() {
+        match c {
+            Component::ParentDir => {
+                abs = std::fs::canonicalize(&abs).unwrap_or(abs);
+                abs.pop();
+            }
+            Component::CurDir => {}
+            c => abs.push(c),
+        }
+    }
     let mut head = abs.clone();
     let mut tail = Vec::new();
     loop {

@@ -558,6 +558,32 @@ fn simulation_sigma_and_bias_stay_in_range() {
     }
 }
 
+/// `derive --out p --errata p/../e.md` puts the errata beside `p`, not inside it: the
+/// `..` of a target is resolved as the system resolves it (it was refused as "inside
+/// the folder of the derivations" before, whether or not `p` existed).
+#[test]
+fn a_target_through_dotdot_is_where_the_system_puts_it() {
+    use redimu::outputs::files::resolved;
+    let dir = scratch("dotdot");
+    std::fs::create_dir_all(dir.join("p")).unwrap();
+    for out in ["p", "q"] {
+        let errata = dir.join(out).join("..").join("e.md");
+        assert_eq!(resolved(&errata), resolved(&dir.join("e.md")), "{out}");
+        assert!(
+            !resolved(&errata).starts_with(resolved(&dir.join(out))),
+            "{out}"
+        );
+    }
+    let (out, _) = run_in(
+        &dir,
+        &["derive", "--out", "p", "--errata", "p/../p/e.md"],
+        Duration::from_secs(60),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("inside the folder"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// A closed standard output (`redimu verify >&-`) is refused before any work,
 /// status 2 with a message; a standard output on /dev/null is not closed.
 #[test]
