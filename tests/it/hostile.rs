@@ -81,6 +81,9 @@ const CASES: &[Case] = &[
     // Messages: the user's text, their line, Unicode named or accepted.
     Case { files: &[("a.toml", arr!("\"\u{2212}1\""))], args: &["analyze", "a.toml"], status: 0, words: &[] },
     Case { files: &[("a.toml", arr!("\"1\u{e9}\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "U+00E9"] },
+    // A negative power of zero at its column (it had no column, in the words of the α-ring).
+    Case { files: &[("a.toml", arr!("\"1+0^-1\""))], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:3:", "'1+0^-1': column 4: division by zero"] },
+    Case { files: &[], args: &["accuracy", "6S", "--u", "2^99999999999999999999"], status: 2, words: &["column 3: exponent larger than 1000"] },
     Case { files: &[], args: &["parity", "6S", "--u", "root(x^2-1/2, 0.25, 0.5)"], status: 2, words: &["root(x^2-1/2, 0.25, 0.5)", "between 0.25 and 0.5"] },
     Case { files: &[("a.toml", "[[cone]]\nn = 5\ncos = \"c\"\nsin = \"sin(30)\"\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:4:", "'sin(30)'"] },
     Case { files: &[("a.toml", "[[triad]]\nrotation = [[\"cos(1)\", 0, 0], [0, 1, 0], [0, 0, 1]]\n")], args: &["analyze", "a.toml"], status: 2, words: &["a.toml:2:", "'cos(1)'", "row 1 entry 1"] },
@@ -337,6 +340,248 @@ fn long_hostile_texts_are_refused_quickly() {
         2,
         &["r: is", "not a folder"],
     );
+}
+
+/// Names, keys and command-line texts of 100 KB (the red-team pass of issue 13): each
+/// refused at its own line, quoted cut to 60 characters, so the message stays under
+/// 400 bytes (`check_case`), where it echoed the whole text before (100 to 200 KB).
+#[test]
+fn long_names_and_texts_are_quoted_cut() {
+    let long = "N".repeat(100_000);
+    let three = |extra: &str| {
+        format!(
+            "{extra}[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n[[sensor]]\nname = \"d\"\naxis = [1, 1, 1]\n"
+        )
+    };
+    let files: Vec<(String, Vec<String>)> = vec![
+        // A sensor name, before the bad entry of its sensor is read.
+        (
+            three(&format!("[[sensor]]\nname = \"{long}\"\naxis = [\"1x\", 0, 0]\n")),
+            vec!["a.toml:2:".into(), "sensor name".into(), "at most 60 characters".into()],
+        ),
+        // The same name twice.
+        (
+            three(&format!("[[sensor]]\nname = \"{long}\"\naxis = [1, 0, 0]\n[[sensor]]\nname = \"{long}\"\naxis = [0, 1, 0]\n")),
+            vec!["a.toml:2:".into(), "sensor name".into()],
+        ),
+        // A group, and a group named as a sensor.
+        (
+            three(&format!("[[sensor]]\nname = \"a\"\ngroup = \"{long}\"\naxis = [1, 0, 0]\n")),
+            vec!["a.toml:3:".into(), "group".into(), "(100000 characters)".into()],
+        ),
+        // A generator's prefix, a solid's kind, an array title.
+        (
+            format!("[[triad]]\nname = \"{long}\"\nrotation = [[1, 0, 0], [0, 1, 0], [0, 0, \"1x\"]]\n"),
+            vec!["a.toml:2:".into(), "name prefix".into()],
+        ),
+        (
+            format!("[[solid]]\nkind = \"{long}\"\n"),
+            vec!["a.toml:2:".into(), "solid: kind".into()],
+        ),
+        (
+            three(&format!("name = \"{long}\"\n")),
+            vec!["a.toml:1:".into(), "array name".into(), "200 characters".into()],
+        ),
+        // An unknown key, as the TOML reader names it.
+        (
+            three(&format!("{long} = 1\n")),
+            vec!["a.toml:1:".into(), "unknown field".into(), "(100000 characters)".into()],
+        ),
+    ];
+    for (i, (text, words)) in files.iter().enumerate() {
+        let words: Vec<&str> = words.iter().map(String::as_str).collect();
+        check_case(
+            &format!("name{i}"),
+            &[("a.toml", text)],
+            &["analyze", "a.toml"],
+            2,
+            &words,
+        );
+    }
+    let claims = format!(
+        "[[array]]\nid = \"a\"\nsystem = \"6S\"\n[[claim]]\nid = \"{long}\"\nstatement = \"x\"\nsource = \"y\"\nkind = \"er2\"\narray = \"a\"\nm = 0\nvalue = \"3/2\"\n"
+    );
+    check_case(
+        "claim-id",
+        &[("c.toml", &claims)],
+        &["check", "c.toml"],
+        2,
+        &["c.toml:5:", "claim id", "characters)"],
+    );
+    let args: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["accuracy", "6S", "--u", &long], "--u"),
+        (vec!["verify", "--only", &long], "no claim id"),
+        (
+            vec!["optimize", "--n", "4", "--quiet", "--objective", &long],
+            "unknown term",
+        ),
+        (vec!["parity", &long], "unknown system"),
+    ];
+    for (i, (args, word)) in args.iter().enumerate() {
+        check_case(&format!("arg{i}"), &[], args, 2, &[word, "characters)"]);
+    }
+}
+
+/// Control characters of the user's text (ESC, BEL, NUL, a newline) are named or
+/// escaped in a message, never printed raw (they would move the cursor or recolour
+/// the terminal): a name holding one is refused at its line.
+#[test]
+fn control_characters_are_never_echoed_raw() {
+    let cases: &[(&str, &[&str])] = &[
+        (
+            "[[sensor]]\nname = \"a\\u001b[2J\"\naxis = [1, 0, 0]\n",
+            &["a.toml:2:", "control character (U+001B)", "\\u{1b}"],
+        ),
+        (
+            "[[sensor]]\nname = \"a\"\naxis = [\"1+\\u001b[31m\\u0007\", 0, 0]\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n",
+            &["a.toml:3:", "U+001B", "\\u{1b}"],
+        ),
+        (
+            "[[sensor]]\nname = \"a\\nb\"\naxis = [1, 0, 0]\n",
+            &["a.toml:2:", "(U+000A)", "\\n"],
+        ),
+    ];
+    for (i, (text, words)) in cases.iter().enumerate() {
+        let dir = scratch(&format!("ctrl{i}"));
+        std::fs::write(dir.join("a.toml"), text).unwrap();
+        let (out, _) = run_in(&dir, &["analyze", "a.toml"], Duration::from_secs(60));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        for w in *words {
+            assert!(err.contains(w), "'{w}' not in: {err:?}");
+        }
+        let raw = err.trim_end().chars().find(|c| c.is_control());
+        assert_eq!(raw, None, "a raw control character in: {err:?}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// `--alpha` whose sin²α rounds to 0 or 1 in f64 (accuracy, analyze) is refused as
+/// `--u 0` is, where it was evaluated at u = 0 (exit 0) before; an α that rounds to
+/// 90 is refused quoting the decimal typed, not its rounding.
+#[test]
+fn alpha_at_the_ends_is_refused_in_the_users_words() {
+    let six = include_str!("../data/6S.toml");
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["accuracy", "6S", "--alpha", "1e-300"],
+            &["--alpha 1e-300", "rounds to 0"],
+        ),
+        (
+            &["analyze", "6S.toml", "--alpha", "1e-300"],
+            &["--alpha 1e-300", "rounds to 0"],
+        ),
+        (
+            &["accuracy", "6S", "--alpha", "89.99999999999"],
+            &["--alpha 89.99999999999", "rounds to 1"],
+        ),
+        (
+            &["accuracy", "6S", "--alpha", "89.99999999999999999999"],
+            &["'89.99999999999999999999'", "rounds to 90"],
+        ),
+        (
+            &["parity", "6S", "--alpha", "89.99999999999999999999"],
+            &["'89.99999999999999999999'", "rounds to 90"],
+        ),
+    ];
+    for (i, (args, words)) in cases.iter().enumerate() {
+        check_case(&format!("alpha{i}"), &[("6S.toml", six)], args, 2, words);
+    }
+    // Parity reads α at the precision typed: a tiny α is an angle of the family there.
+    check_case(
+        "alpha-parity",
+        &[],
+        &["parity", "6S", "--alpha", "1e-300"],
+        0,
+        &[],
+    );
+}
+
+/// The simulation's σ and fault sizes at the ends of their ranges: the rates do not
+/// depend on σ (the χ² test and the likelihood test are scale free), so the table at
+/// σ = 1e-100 and 1e100 is the table at σ = 1; past the ranges (σ = 1e160, b = 1e160)
+/// the squares left the f64 range and the rates printed were wrong (exit 0): refused.
+#[test]
+fn simulation_sigma_and_bias_stay_in_range() {
+    let rows = |sigma: &str| {
+        let dir = scratch(&format!("sim{sigma}"));
+        let args = [
+            "parity",
+            "6S",
+            "--simulate",
+            "--trials",
+            "2000",
+            "--bias",
+            "0,5,1e50",
+            "--sigma",
+            sigma,
+        ];
+        let (out, _) = run_in(&dir, &args, Duration::from_secs(120));
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+        let table: Vec<String> = text
+            .lines()
+            .skip_while(|l| !l.trim_start().starts_with("b  detect"))
+            .skip(1)
+            .map(String::from)
+            .collect();
+        assert_eq!(table.len(), 3, "{text}");
+        table
+    };
+    let unit = rows("1");
+    // b = 1e50: every fault detected and isolated.
+    assert!(unit[2].contains(" 1.000000 "), "{}", unit[2]);
+    assert_eq!(rows("1e-100"), unit);
+    assert_eq!(rows("1e100"), unit);
+    let refused: &[(&[&str], &[&str])] = &[
+        (
+            &["parity", "6S", "--simulate", "--sigma", "1e160"],
+            &["--sigma 1e160", "f64 range"],
+        ),
+        (
+            &["parity", "6S", "--simulate", "--sigma", "1e-200"],
+            &["--sigma 1e-200", "f64 range"],
+        ),
+        (
+            &["parity", "6S", "--simulate", "--bias", "0,1e160"],
+            &["--bias 1e160", "at most 1e50"],
+        ),
+    ];
+    for (i, (args, words)) in refused.iter().enumerate() {
+        check_case(&format!("simrange{i}"), &[], args, 2, words);
+    }
+}
+
+/// `derive --out p --errata p/../e.md` puts the errata beside `p`, not inside it: the
+/// `..` of a target is resolved as the system resolves it (it was refused as "inside
+/// the folder of the derivations" before, whether or not `p` existed).
+#[test]
+fn a_target_through_dotdot_is_where_the_system_puts_it() {
+    use redimu::outputs::files::resolved;
+    let dir = scratch("dotdot");
+    std::fs::create_dir_all(dir.join("p")).unwrap();
+    for out in ["p", "q"] {
+        let errata = dir.join(out).join("..").join("e.md");
+        assert_eq!(resolved(&errata), resolved(&dir.join("e.md")), "{out}");
+        assert!(
+            !resolved(&errata).starts_with(resolved(&dir.join(out))),
+            "{out}"
+        );
+    }
+    let (out, _) = run_in(
+        &dir,
+        &["derive", "--out", "p", "--errata", "p/../p/e.md"],
+        Duration::from_secs(60),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("inside the folder"));
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A closed standard output (`redimu verify >&-`) is refused before any work,
@@ -1137,6 +1382,18 @@ fn budget_table_in_input_md_is_the_code() {
             "| nesting of an expression (parentheses, signs, calls, operators) | {MAX_NESTING} |"
         ),
         format!("| bytes of one expression | {MAX_EXPR_BYTES} |"),
+        format!("| magnitude of the integer exponent of `^` | {MAX_EXPONENT} |"),
+        format!(
+            "| noise σ of a simulation (`--simulate --sigma`; the rates do not depend on it) | {:e} … {:e} |",
+            1.0 / redimu::outputs::options::SIGMA_RANGE,
+            redimu::outputs::options::SIGMA_RANGE
+        ),
+        format!(
+            "| fault size of a simulation (`--bias`, units of σ) | 0 … {:e} |",
+            redimu::outputs::options::MAX_BIAS
+        ),
+        format!("| characters of a name (a sensor, a generator's `name` prefix, a `group`, a solid's `kind`; in a claims file an array or claim `id`), with no control character | {} |", redimu::error::MAX_NAME_CHARS),
+        format!("| characters of an array file's `name` (its title), with no control character | {} |", redimu::error::MAX_TITLE_CHARS),
         format!("| bytes of an array file, a claims file or an array file it names (a regular file: a FIFO, a device or a folder is refused) | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
