@@ -1004,13 +1004,22 @@ pub fn largest_entry<T: super::Ring>(
 }
 
 /// Coordinate operations of one product of α-ring elements of sizes `x` and `y` over a
-/// tower of degree D = 2^`depth`: 16·(d_x + 1)(d_y + 1)·D²·(1 + b_x/64)(1 + b_y/64) (four
-/// parts by four, every pair of coefficients, every pair of coordinates, words by words).
+/// tower of degree D = 2^`depth`: 16·(d_x + 1)(d_y + 1)·√D·[`product_words`] (four parts
+/// by four, every pair of coefficients). Linear in the words: on the grid of
+/// `docs/robustness.md` (families over Q of 3 to 16 rows, degree 1 to 32, 18 to 980 bits)
+/// the time per product grew as the words, not their square. √D, not D²: the families
+/// over a tower measured there (rows of sparse tower numbers: Q(√2, √3), and depth 4 for
+/// `tests/data/budget/input_md_15.toml`) took 3 to 75 times less than the charge at √D.
 pub fn alpha_poly_product_cost(x: Size, y: Size, depth: usize) -> f64 {
-    let d = f64::from(1u32 << depth.min(16));
-    let w = |z: Size| 1.0 + z.bits as f64 / 64.0;
+    let d = f64::from(1u32 << depth.min(16)).sqrt();
     let g = |z: Size| z.degree as f64 + 1.0;
-    16.0 * g(x) * g(y) * d * d * w(x) * w(y)
+    16.0 * g(x) * g(y) * d * product_words(x.bits, y.bits)
+}
+
+/// The words of one product of rationals of `x` and `y` bits, as the Gram models count
+/// them: 1 + (x + y)/128 (linear in the words of the factors).
+pub fn product_words(x: u64, y: u64) -> f64 {
+    1.0 + (x as f64 + y as f64) / 128.0
 }
 
 /// The model of [`WorkMeter::check_gram_det`], in coordinate operations: G = H_Sᵀ H_S
@@ -1033,8 +1042,13 @@ pub fn gram_det_ops(rows: usize, z: Size, depth: usize) -> f64 {
 }
 
 /// Coordinate operations of a family's Gram determinant per work unit
-/// ([`WorkMeter::check_gram_det`]; measured in `docs/robustness.md`).
-pub const GRAM_DET_OPS_PER_UNIT: f64 = 2.5e4;
+/// ([`WorkMeter::check_gram_det`]): on the grid of `docs/robustness.md` (rational unit
+/// axes, each over its own 16- or 64-bit denominator, turning with 2α … 64α), the fewest
+/// per ms of CPU was 1920 at the bits of the rows over one denominator (two measurements,
+/// at load 3.5 and 7), so 1600 with [`COMMON_DENOMINATOR_FACTOR`] charge at least 1.2 times
+/// the time measured (2.5·10⁴ with squared words and D² before, under the time by up to
+/// 2.2 times at 16 bits).
+pub const GRAM_DET_OPS_PER_UNIT: f64 = 1600.0;
 
 impl WorkMeter {
     /// Charges the Gram determinant (and adjugate) of `rows` kept rows of a family's H,
@@ -1076,7 +1090,7 @@ impl WorkMeter {
 /// bits at depth 1 to 4, the time per D² grew as the words, not their square).
 pub fn fixed_gram_det_ops(rows: usize, bits: u64, depth: usize) -> f64 {
     let d = f64::from(1u32 << depth.min(16));
-    let w = |x: u64, y: u64| 1.0 + (x as f64 + y as f64) / 128.0;
+    let w = product_words;
     let log = (rows.max(1) as f64).log2().ceil() as u64;
     let g = bits.saturating_mul(2).saturating_add(log + 1);
     d * d * (9.0 * rows as f64 * w(bits, bits) + 18.0 * w(g, g) + 3.0 * w(g, 2 * g))
@@ -1197,8 +1211,8 @@ pub const COMMON_DENOMINATOR_FACTOR: f64 = 2.0;
 
 /// Bits of the rows `set` of `h` written over one denominator: L is the least common
 /// denominator of every rational coordinate p/q (at every level of the tower) of their
-/// coefficients, and the result the larger of the bits of L and of the largest
-/// numerator p·(L/q) over L, at most bits(p) + bits(L) − bits(q) + 1. Rows over one
+/// coefficients (of every part and power of u of a family's entries), and the result the
+/// larger of the bits of L and of the largest numerator p·(L/q) over L. Rows over one
 /// denominator keep the bits of their largest coordinate; rows with k distinct
 /// b-bit denominators reach about k·b.
 pub fn rows_common_bits(h: &super::Matrix<AlphaPoly<Surd>>, set: &[usize]) -> u64 {
@@ -1232,6 +1246,31 @@ pub fn rows_common_bits(h: &super::Matrix<AlphaPoly<Surd>>, set: &[usize]) -> u6
     coords(&mut |q| l = l.lcm(q.denom()));
     let lb = l.bits();
     let mut bits = lb;
-    coords(&mut |q| bits = bits.max(q.numer().bits() + lb.saturating_sub(q.denom().bits()) + 1));
+    coords(&mut |q| bits = bits.max((q.numer() * (&l / q.denom())).bits()));
     bits
+}
+
+/// The size a family's sets of rows are priced at, measured once for many sets: the size
+/// and tower depth of `h`'s entries ([`alpha_poly_matrix_size`]) and whether `h` is fixed
+/// ([`is_fixed`]); with [`family_set_gram_size`] for each set.
+pub fn family_rows_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize, bool) {
+    let (z, depth) = alpha_poly_matrix_size(h);
+    (z, depth, is_fixed(h))
+}
+
+/// The size [`WorkMeter::check_rows_gram_at`] prices det G and adj G of the rows `set`
+/// of `h` at in the exact reliability and the accuracy report of a family: `whole`
+/// ([`family_rows_size`]) with the bits of those rows over one denominator
+/// ([`rows_common_bits`]: a family's rows with k distinct b-bit denominators make Gram
+/// entries of about k·2b bits), always by the family model ([`WorkMeter::check_gram_det`]).
+/// A fixed array on these paths (one the exact sweep does not take) keeps the price of
+/// its largest coordinate: `tests/data/budget/input_md_15.toml`, 4-bit coordinates over
+/// 8 bits, took 0.37 ms a set, far under the charge of one (`docs/robustness.md`).
+pub fn family_set_gram_size(
+    h: &super::Matrix<AlphaPoly<Surd>>,
+    set: &[usize],
+    (z, depth, fixed): (Size, usize, bool),
+) -> (Size, usize, bool, u64) {
+    let common = if fixed { 0 } else { rows_common_bits(h, set) };
+    (z, depth, false, common)
 }

@@ -5,7 +5,7 @@
 use super::accuracy::gram_parts;
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_metered, Minimum};
-use crate::algebra::budget::{alpha_poly_matrix_size, surd_size, WorkMeter};
+use crate::algebra::budget::{family_rows_size, family_set_gram_size, surd_size, WorkMeter};
 use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::interval::Interval;
 use crate::algebra::rational::{ratfunc_at_rational, rational_to_f64};
@@ -557,23 +557,33 @@ fn by_failures_of(
             let mut by_image: std::collections::HashMap<u64, Vec<usize>> = Default::default();
             let fixed_rows = rows_without_alpha(arr);
             // The sizes each set's det and adjugate are charged from before they are
-            // formed; a weighted Gram entry Σ hᵢ wᵢ hⱼ has the bits of w added, so half
-            // of them are added to each entry.
-            let (mut entries, mut depth) = alpha_poly_matrix_size(&arr.h);
+            // formed (its rows over one denominator: `family_set_gram_size`); a weighted
+            // Gram entry Σ hᵢ wᵢ hⱼ has the bits of w added, so half of them are added to
+            // each entry.
+            let (mut entries, mut depth, fixed_h) = family_rows_size(&arr.h);
             let wbits = w
                 .iter()
                 .flat_map(|w| w.gram)
                 .map(|x| surd_size(x).bits)
                 .max();
-            entries.bits = entries.bits.saturating_add(wbits.unwrap_or(0).div_ceil(2));
+            let half = wbits.unwrap_or(0).div_ceil(2);
+            entries.bits = entries.bits.saturating_add(half);
             for x in w.iter().flat_map(|w| w.gram) {
                 depth = depth.max(x.depth());
             }
             for failed in combinations(n, m) {
+                let kept = survivors(n, &failed);
+                let (z, d, _, common) =
+                    family_set_gram_size(&arr.h, &kept, (entries, depth, fixed_h));
+                let common = if common > 0 {
+                    common.saturating_add(half)
+                } else {
+                    0
+                };
                 meter
-                    .check_gram_det(n - m, entries, depth)
+                    .check_rows_gram_at(n - m, (z, d, false, common))
                     .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
-                let (det, adj) = weighted_gram_parts(arr, &survivors(n, &failed), w);
+                let (det, adj) = weighted_gram_parts(arr, &kept, w);
                 if det.is_zero() {
                     never.push(failed);
                     continue;

@@ -24,7 +24,7 @@ use super::exact_sweep::ExactSweep;
 use super::reliability_poly::{factor, from_working_sizes, mttf, Factored};
 use super::work::refused;
 use crate::algebra::alpha_zeros::quadrant_zeros;
-use crate::algebra::budget::{alpha_poly_matrix_size, WorkMeter};
+use crate::algebra::budget::{family_rows_size, family_set_gram_size, WorkMeter};
 use crate::algebra::{expr, AlgebraError, AlphaPoly, Poly, RealAlg, Result, Ring, Surd, Q};
 use crate::array::failure_sets::{binomial_u64, combinations, survivors};
 use crate::array::{system, SensorArray};
@@ -168,8 +168,9 @@ pub fn geometric_metered(
         })?;
     }
     // The sizes a family's (or an unswept array's) det G_S is charged from, before it
-    // is formed (`WorkMeter::check_gram_det`).
-    let entries = alpha_poly_matrix_size(&arr.h);
+    // is formed (`WorkMeter::check_gram_det`, at the rows over one denominator:
+    // `family_set_gram_size`).
+    let entries = family_rows_size(&arr.h);
     // The rows free of α: a kept set holding three independent ones spans at every angle.
     let fixed_rows = rows_without_alpha(arr);
     for m in 0..=n.saturating_sub(3) {
@@ -189,10 +190,10 @@ pub fn geometric_metered(
             }
             None => {
                 for failed in combinations(n, m) {
-                    charge(meter, &arr.name, |w| {
-                        w.check_gram_det(n - m, entries.0, entries.1)
-                    })?;
-                    let det = arr.h.select_rows(&survivors(n, &failed)).gram().det();
+                    let kept = survivors(n, &failed);
+                    let size = family_set_gram_size(&arr.h, &kept, entries);
+                    charge(meter, &arr.name, |w| w.check_rows_gram_at(n - m, size))?;
+                    let det = arr.h.select_rows(&kept).gram().det();
                     dets.push((failed, det));
                 }
             }
