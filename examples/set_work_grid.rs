@@ -27,11 +27,17 @@
 //! of its det (degree, bits, tower depth), the CPU time of the search and
 //! [`WorkMeter::check_angles`]'s charge (the smallest sets first); a file stops after SECS of CPU time (a set that
 //! runs longer is stopped from outside: its charge is printed before it starts).
+//! `-- --dets PER FILE…` forms det G and adj G of the first PER sets of each size of each
+//! array file (as the accuracy report does) and prints one row per set: its rows, the
+//! size of H's entries, the bits of its rows over one denominator, the CPU time and the
+//! charge of the family paths ([`family_set_gram_size`]).
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
 use redimu::algebra::alpha_zeros::quadrant_zeros;
-use redimu::algebra::budget::{alpha_poly_size, angles_size, surd_op_cost, WorkMeter};
+use redimu::algebra::budget::{
+    alpha_poly_size, angles_size, family_rows_size, family_set_gram_size, surd_op_cost, WorkMeter,
+};
 use redimu::algebra::{linear, Matrix, Ring, Surd};
 use redimu::analyses::exact_sweep::ExactSweep;
 use redimu::analyses::fdi_ranks::{fdi_by_ranks, rank_sets};
@@ -96,13 +102,15 @@ fn files(paths: &[String]) {
         if arr.parametric {
             // The Gram determinants alone, as the reliability forms them.
             let n = arr.n();
-            let (z, depth) = redimu::algebra::budget::alpha_poly_matrix_size(&e.array.h);
+            let whole = family_rows_size(&e.array.h);
+            let z = whole.0;
             let mut m = WorkMeter::unlimited();
             let t = cpu();
             for k in 0..=n.saturating_sub(3) {
                 for failed in redimu::array::failure_sets::combinations(n, k) {
-                    let _ = m.check_gram_det(n - k, z, depth);
                     let keep = redimu::array::failure_sets::survivors(n, &failed);
+                    let _ =
+                        m.check_rows_gram_at(n - k, family_set_gram_size(&e.array.h, &keep, whole));
                     std::hint::black_box(e.array.h.select_rows(&keep).gram().det());
                 }
             }
@@ -469,6 +477,50 @@ fn angles_grid(secs: f64, paths: &[String]) {
     }
 }
 
+/// The Gram determinant and adjugate of the first `per` sets of each size of each family
+/// of `paths` (as the accuracy report forms them, `gram_parts`), one row per set: its
+/// rows, the size of H's entries, the bits of its rows over one denominator
+/// ([`rows_common_bits`]), the CPU time and the charge of the exact reliability
+/// ([`family_set_gram_size`]).
+fn dets_grid(per: usize, paths: &[String]) {
+    use redimu::algebra::budget::rows_common_bits;
+    use redimu::array::failure_sets::{combinations, survivors};
+    use std::io::Write;
+    for p in paths {
+        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
+        let Some(e) = arr.exact.as_ref() else {
+            println!("| {p} | not exact | | | |");
+            continue;
+        };
+        let (h, n) = (&e.array.h, arr.n());
+        let whole = family_rows_size(h);
+        let (z, depth) = (whole.0, whole.1);
+        for k in 0..=n.saturating_sub(3) {
+            for failed in combinations(n, k).take(per) {
+                let keep = survivors(n, &failed);
+                let common = rows_common_bits(h, &keep);
+                let mut m = WorkMeter::unlimited();
+                let _ = m.check_rows_gram_at(keep.len(), family_set_gram_size(h, &keep, whole));
+                let t = cpu();
+                std::hint::black_box(redimu::analyses::accuracy::gram_parts(h, &keep));
+                row(
+                    p,
+                    &format!(
+                        "det, adj of {} rows (degree {}, {} bits, {common} bits over one \
+                         denominator, depth {depth})",
+                        keep.len(),
+                        z.degree,
+                        z.bits
+                    ),
+                    cpu() - t,
+                    &m,
+                );
+                let _ = std::io::stdout().flush();
+            }
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     println!("| input | analysis | CPU time (s) | charged (work units) | charged / ms |");
@@ -478,6 +530,7 @@ fn main() {
         Some("--claims") => claims(&args[1..]),
         Some("--fdi") if args.len() > 2 => fdi_grid(args[1].parse().expect("K"), &args[2..]),
         Some("--report") => report_grid(&args[1..]),
+        Some("--dets") if args.len() > 2 => dets_grid(args[1].parse().expect("PER"), &args[2..]),
         Some("--angles") if args.len() > 2 => {
             angles_grid(args[1].parse().expect("SECS"), &args[2..])
         }
