@@ -808,16 +808,31 @@ const METERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         "check",
         2,
         &[
-            "claims_family_det_big.toml: array 'fam', the exact reliability",
-            "the determinant of a set",
+            "claims_family_det_big.toml: the array as a whole",
+            "the rank of H (det HᵀH of every sensor)",
+            "the determinant of a set of 8 kept sensors",
             "work budget",
+        ],
+    ),
+    ("family_denoms_modest.toml", "check", 0, &[]),
+    (
+        "family_denoms_big.toml",
+        "check",
+        2,
+        &[
+            "family_denoms_big.toml: array 'fam', the exact reliability",
+            "the determinant of a set of 15 kept sensors",
+            "work budget",
+            "10000 units",
         ],
     ),
 ];
 
 /// [`METERED_FILES`], each run as a child: its status and words, a refusal within 5 s
 /// of the child's CPU time (`wait4`; 20 s for the family's dets, refused when their sum
-/// passes the budget of about 10 s, at m = 1), a decided file within 60 s.
+/// passes the budget of about 10 s, at m = 1; the family over distinct denominators
+/// within 5 s, where it ran 23 s when its sets were priced at one coordinate's bits), a
+/// decided file within 60 s.
 #[test]
 fn relation_kinds_and_family_dets_are_metered() {
     run_budget_files(METERED_FILES, |file, status| {
@@ -880,15 +895,9 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         ],
     ),
     ("claims_et2_modest.toml", "check", 0, &[]),
-    (
-        "claims_et2_big.toml",
-        "check",
-        2,
-        &[
-            "claims_et2_big.toml: claim 'et2.pos': array 'a', E_T² without",
-            "work budget",
-        ],
-    ),
+    // Decided since the family model is linear in √D, not D² (a tower of depth 8, its
+    // rows sparse: 0.01 s of CPU, charged 107723 units before; docs/robustness.md).
+    ("claims_et2_big.toml", "check", 0, &[]),
     ("claims_lemma_modest.toml", "check", 0, &[]),
     (
         "claims_lemma_big.toml",
