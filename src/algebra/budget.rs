@@ -1043,11 +1043,11 @@ pub fn gram_det_ops(rows: usize, z: Size, depth: usize) -> f64 {
 
 /// Coordinate operations of a family's Gram determinant per work unit
 /// ([`WorkMeter::check_gram_det`]): on the grid of `docs/robustness.md` (rational unit
-/// axes, each over its own 16- or 64-bit denominator, turning with 2α … 64α), the fewest
-/// per ms of CPU was 1920 at the bits of the rows over one denominator (two measurements,
-/// at load 3.5 and 7), so 1600 with [`COMMON_DENOMINATOR_FACTOR`] charge at least 1.2 times
-/// the time measured (2.5·10⁴ with squared words and D² before, under the time by up to
-/// 2.2 times at 16 bits).
+/// axes, each over its own 16- or 64-bit denominator, turning with 2α … 2^5·α), the fewest
+/// per ms of CPU at the bits of the rows over one denominator was 960 at load 7 (1238 at
+/// load 3.5), so 1600 with [`COMMON_DENOMINATOR_FACTOR`] (800 a unit) charge at least 1.2
+/// times the time measured: 1.38 to 5.3 times on the grid at load 5.5 (2.5·10⁴ with
+/// squared words and D² before, under the time by up to 2.2 times at 16 bits).
 pub const GRAM_DET_OPS_PER_UNIT: f64 = 1600.0;
 
 impl WorkMeter {
