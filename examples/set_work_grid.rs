@@ -507,10 +507,11 @@ fn dets_grid(per: usize, paths: &[String]) {
                     p,
                     &format!(
                         "det, adj of {} rows (degree {}, {} bits, {common} bits over one \
-                         denominator, depth {depth})",
+                         denominator, depth {depth}, {:.2} coordinates)",
                         keep.len(),
                         z.degree,
-                        z.bits
+                        z.bits,
+                        whole.3
                     ),
                     cpu() - t,
                     &m,

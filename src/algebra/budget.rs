@@ -1004,16 +1004,57 @@ pub fn largest_entry<T: super::Ring>(
 }
 
 /// Coordinate operations of one product of α-ring elements of sizes `x` and `y` over a
-/// tower of degree D = 2^`depth`: 16·(d_x + 1)(d_y + 1)·√D·[`product_words`] (four parts
-/// by four, every pair of coefficients). Linear in the words: on the grid of
+/// tower of degree D = 2^`depth` whose coefficients have at most `dense` non-zero rational
+/// coordinates on average ([`rows_density`]): 16·(d_x + 1)(d_y + 1)·[`tower_factor`]·[`product_words`]
+/// (four parts by four, every pair of coefficients). Linear in the words: on the grid of
 /// `docs/robustness.md` (families over Q of 3 to 16 rows, degree 1 to 32, 18 to 980 bits)
-/// the time per product grew as the words, not their square. √D, not D²: the families
-/// over a tower measured there (rows of sparse tower numbers: Q(√2, √3), and depth 4 for
-/// `tests/data/budget/input_md_15.toml`) took 3 to 75 times less than the charge at √D.
-pub fn alpha_poly_product_cost(x: Size, y: Size, depth: usize) -> f64 {
-    let d = f64::from(1u32 << depth.min(16)).sqrt();
+/// the time per product grew as the words, not their square.
+pub fn alpha_poly_product_cost(x: Size, y: Size, depth: usize, dense: f64) -> f64 {
     let g = |z: Size| z.degree as f64 + 1.0;
-    16.0 * g(x) * g(y) * d * product_words(x.bits, y.bits)
+    16.0 * g(x) * g(y) * tower_factor(depth, dense) * product_words(x.bits, y.bits)
+}
+
+/// The tower's factor of one product in [`alpha_poly_product_cost`]: the larger of √D and
+/// D²/2·ρ⁶ for D = 2^`depth` and ρ = n̄/D, n̄ = `dense` the mean non-zero rational
+/// coordinates of a coefficient ([`rows_density`]). √D where the rows are sparse tower
+/// numbers (`angles_deep.toml` over Q(√2, √3), ρ ≤ 0.8, and depth 4 for
+/// `tests/data/budget/input_md_15.toml` took 3 to 75 times less than the charge at √D);
+/// D²/2 where every coordinate is non-zero (a product of dense numbers is D² products of
+/// rationals): families of dense tower numbers (`docs/robustness.md`, "A family's sets
+/// over distinct denominators") were charged 0.62, 0.21 and 0.07 units a ms at √D for
+/// depth 2, 3, 4, their time growing as D^1.3 to D^1.8.
+pub fn tower_factor(depth: usize, dense: f64) -> f64 {
+    let d = f64::from(1u32 << depth.min(16));
+    let rho = (dense / d).clamp(0.0, 1.0);
+    d.sqrt().max(d * d / 2.0 * rho.powi(6))
+}
+
+/// The mean number of non-zero rational coordinates of a non-zero coefficient (of every
+/// part and power of u) of the entries of the rows `set` of `h`: 1 for rationals, D =
+/// 2^depth for dense tower numbers ([`tower_factor`]).
+pub fn rows_density(h: &super::Matrix<AlphaPoly<Surd>>, set: &[usize]) -> f64 {
+    fn count(x: &Surd) -> usize {
+        match x.top_parts() {
+            None => usize::from(!super::Ring::is_zero(x)),
+            Some((a, b, _)) => count(&a) + count(&b),
+        }
+    }
+    let (mut sum, mut coefficients) = (0usize, 0usize);
+    for &i in set.iter().filter(|&&i| i < h.rows()) {
+        for j in 0..h.cols() {
+            for p in h.get(i, j).parts() {
+                for c in p.coeffs().iter().filter(|c| !super::Ring::is_zero(*c)) {
+                    sum += count(c);
+                    coefficients += 1;
+                }
+            }
+        }
+    }
+    if coefficients == 0 {
+        1.0
+    } else {
+        sum as f64 / coefficients as f64
+    }
 }
 
 /// The words of one product of rationals of `x` and `y` bits, as the Gram models count
@@ -1026,7 +1067,7 @@ pub fn product_words(x: u64, y: u64) -> f64 {
 /// (9k products of entries of size z, k = `rows`), its adjugate (18 products of Gram
 /// entries, of size g = (2d + 2, 2b + log₂ k + 1)) and its determinant (3 products of a
 /// Gram entry by a minor, of size 2g).
-pub fn gram_det_ops(rows: usize, z: Size, depth: usize) -> f64 {
+pub fn gram_det_ops(rows: usize, z: Size, depth: usize, dense: f64) -> f64 {
     let log = (rows.max(1) as f64).log2().ceil() as u64;
     let g = Size {
         bits: z.bits.saturating_mul(2).saturating_add(log + 1),
@@ -1036,9 +1077,9 @@ pub fn gram_det_ops(rows: usize, z: Size, depth: usize) -> f64 {
         bits: g.bits.saturating_mul(2),
         degree: g.degree.saturating_mul(2),
     };
-    9.0 * rows as f64 * alpha_poly_product_cost(z, z, depth)
-        + 18.0 * alpha_poly_product_cost(g, g, depth)
-        + 3.0 * alpha_poly_product_cost(g, g2, depth)
+    9.0 * rows as f64 * alpha_poly_product_cost(z, z, depth, dense)
+        + 18.0 * alpha_poly_product_cost(g, g, depth, dense)
+        + 3.0 * alpha_poly_product_cost(g, g2, depth, dense)
 }
 
 /// Coordinate operations of a family's Gram determinant per work unit
@@ -1052,26 +1093,27 @@ pub const GRAM_DET_OPS_PER_UNIT: f64 = 1600.0;
 
 impl WorkMeter {
     /// Charges the Gram determinant (and adjugate) of `rows` kept rows of a family's H,
-    /// entries of size `z` over a tower of depth `depth` ([`alpha_poly_matrix_size`]),
-    /// before it is formed: [`gram_det_ops`] / [`GRAM_DET_OPS_PER_UNIT`] units.
+    /// entries of size `z` over a tower of depth `depth` ([`alpha_poly_matrix_size`]) with
+    /// at most `dense` non-zero coordinates a coefficient ([`rows_density`]), before it is
+    /// formed: [`gram_det_ops`] / [`GRAM_DET_OPS_PER_UNIT`] units.
     pub fn check_gram_det(
         &mut self,
         rows: usize,
         z: Size,
-        depth: usize,
+        (depth, dense): (usize, f64),
     ) -> std::result::Result<(), String> {
-        self.gram_det_times(rows, z, depth, 1.0)
+        self.gram_det_times(rows, z, (depth, dense), 1.0)
     }
 
     fn gram_det_times(
         &mut self,
         rows: usize,
         z: Size,
-        depth: usize,
+        (depth, dense): (usize, f64),
         factor: f64,
     ) -> std::result::Result<(), String> {
         self.add_sets(
-            factor * gram_det_ops(rows, z, depth) / GRAM_DET_OPS_PER_UNIT,
+            factor * gram_det_ops(rows, z, depth, dense) / GRAM_DET_OPS_PER_UNIT,
             format!(
                 "the determinant of a set of {rows} kept sensors (entries of degree {} with \
                  {}-bit coefficients, {depth} level(s) of square roots)",
@@ -1166,17 +1208,18 @@ impl WorkMeter {
     ) -> std::result::Result<(), String> {
         let (z, depth) = alpha_poly_matrix_size(h);
         let common = rows_common_bits(h, set);
-        self.check_rows_gram_at(set.len(), (z, depth, is_fixed(h), common))
+        let dense = rows_density(h, set);
+        self.check_rows_gram_at(set.len(), (z, depth, is_fixed(h), common, dense))
     }
 
-    /// [`Self::check_rows_gram`] at a size `(z, depth, fixed, common)` of
+    /// [`Self::check_rows_gram`] at a size `(z, depth, fixed, common, dense)` of
     /// [`rows_gram_size`], measured once for many sets: at the `common` bits of the rows
     /// over one denominator, times [`COMMON_DENOMINATOR_FACTOR`], when they exceed those
-    /// of the largest coordinate.
+    /// of the largest coordinate; a family's at `dense` coordinates ([`rows_density`]).
     pub fn check_rows_gram_at(
         &mut self,
         rows: usize,
-        (mut z, depth, fixed, common): (Size, usize, bool, u64),
+        (mut z, depth, fixed, common, dense): RowsSize,
     ) -> std::result::Result<(), String> {
         let factor = if common > z.bits {
             z.bits = common;
@@ -1187,18 +1230,25 @@ impl WorkMeter {
         if fixed {
             self.fixed_gram_det_times(rows, z.bits, depth, factor)
         } else {
-            self.gram_det_times(rows, z, depth, factor)
+            self.gram_det_times(rows, z, (depth, dense), factor)
         }
     }
 }
 
+/// The size a set of rows is priced at by [`WorkMeter::check_rows_gram_at`]: its entries'
+/// [`Size`] and tower depth, whether the array is fixed ([`is_fixed`]), the bits of the
+/// rows over one denominator ([`rows_common_bits`]) and their density ([`rows_density`]).
+pub type RowsSize = (Size, usize, bool, u64, f64);
+
 /// The size every set of rows of `h` is priced at by [`WorkMeter::check_rows_gram`]:
-/// [`alpha_poly_matrix_size`], whether `h` is fixed ([`is_fixed`]) and the bits of all
-/// its rows over one denominator ([`rows_common_bits`], a bound for every subset).
-pub fn rows_gram_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize, bool, u64) {
+/// [`alpha_poly_matrix_size`], whether `h` is fixed ([`is_fixed`]), the bits of all
+/// its rows over one denominator ([`rows_common_bits`], a bound for every subset) and
+/// their density ([`rows_density`], likewise).
+pub fn rows_gram_size(h: &super::Matrix<AlphaPoly<Surd>>) -> RowsSize {
     let (z, depth) = alpha_poly_matrix_size(h);
     let all: Vec<usize> = (0..h.rows()).collect();
-    (z, depth, is_fixed(h), rows_common_bits(h, &all))
+    let dense = rows_density(h, &all);
+    (z, depth, is_fixed(h), rows_common_bits(h, &all), dense)
 }
 
 /// The factor of a Gram determinant priced at its rows over one denominator
@@ -1252,10 +1302,12 @@ pub fn rows_common_bits(h: &super::Matrix<AlphaPoly<Surd>>, set: &[usize]) -> u6
 
 /// The size a family's sets of rows are priced at, measured once for many sets: the size
 /// and tower depth of `h`'s entries ([`alpha_poly_matrix_size`]) and whether `h` is fixed
-/// ([`is_fixed`]); with [`family_set_gram_size`] for each set.
-pub fn family_rows_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize, bool) {
+/// ([`is_fixed`]), and the density of all its rows ([`rows_density`], a bound for every
+/// subset); with [`family_set_gram_size`] for each set.
+pub fn family_rows_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize, bool, f64) {
     let (z, depth) = alpha_poly_matrix_size(h);
-    (z, depth, is_fixed(h))
+    let all: Vec<usize> = (0..h.rows()).collect();
+    (z, depth, is_fixed(h), rows_density(h, &all))
 }
 
 /// The size [`WorkMeter::check_rows_gram_at`] prices det G and adj G of the rows `set`
@@ -1269,8 +1321,8 @@ pub fn family_rows_size(h: &super::Matrix<AlphaPoly<Surd>>) -> (Size, usize, boo
 pub fn family_set_gram_size(
     h: &super::Matrix<AlphaPoly<Surd>>,
     set: &[usize],
-    (z, depth, fixed): (Size, usize, bool),
-) -> (Size, usize, bool, u64) {
+    (z, depth, fixed, dense): (Size, usize, bool, f64),
+) -> RowsSize {
     let common = if fixed { 0 } else { rows_common_bits(h, set) };
-    (z, depth, false, common)
+    (z, depth, false, common, dense)
 }

@@ -560,7 +560,7 @@ fn by_failures_of(
             // formed (its rows over one denominator: `family_set_gram_size`); a weighted
             // Gram entry Σ hᵢ wᵢ hⱼ has the bits of w added, so half of them are added to
             // each entry.
-            let (mut entries, mut depth, fixed_h) = family_rows_size(&arr.h);
+            let (mut entries, mut depth, fixed_h, dense) = family_rows_size(&arr.h);
             let wbits = w
                 .iter()
                 .flat_map(|w| w.gram)
@@ -573,15 +573,15 @@ fn by_failures_of(
             }
             for failed in combinations(n, m) {
                 let kept = survivors(n, &failed);
-                let (z, d, _, common) =
-                    family_set_gram_size(&arr.h, &kept, (entries, depth, fixed_h));
+                let (z, d, _, common, dense) =
+                    family_set_gram_size(&arr.h, &kept, (entries, depth, fixed_h, dense));
                 let common = if common > 0 {
                     common.saturating_add(half)
                 } else {
                     0
                 };
                 meter
-                    .check_rows_gram_at(n - m, (z, d, false, common))
+                    .check_rows_gram_at(n - m, (z, d, false, common, dense))
                     .map_err(|why| over_budget(arr, m, &why, meter.place()))?;
                 let (det, adj) = weighted_gram_parts(arr, &kept, w);
                 if det.is_zero() {

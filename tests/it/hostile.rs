@@ -730,7 +730,8 @@ fn the_15_sensor_example_is_analysed_in_bounded_time() {
 /// the budget skipped with that reason and the reliability said to hold at generic α
 /// only, its rank exceptions not known; a `tolerates` claim on a family of unit axes over
 /// the same tower (`claims_angles_deep.toml`, which needs the angles) is refused with
-/// status 2 naming the claim and the angles. Each within 10 s of the child's CPU time.
+/// status 2, by its exact reliability's dense dets before the angles. Each within 10 s
+/// of the child's CPU time.
 #[test]
 fn deep_tower_angles_are_refused_before_the_work() {
     let file = concat!(
@@ -755,10 +756,13 @@ fn deep_tower_angles_are_refused_before_the_work() {
     let (ended, err) = run_measured(&["check", claims], Duration::from_secs(300));
     assert_eq!(ended.status, Some(2), "{err}");
     assert!(ended.cpu_secs < 10.0, "check: {} s CPU", ended.cpu_secs);
+    // Its normalised rows are dense over Q(√2, √3) (every coordinate non-zero), so the
+    // exact reliability's dets are charged at D²/2 (`budget::tower_factor`) and refused
+    // before the claim's angles are reached.
     for part in [
-        "claim 'deep.tolerates'",
-        "lose rank were not sought",
-        "the angles where a set of kept sensors loses rank",
+        "claims_angles_deep.toml: array 'deep', the exact reliability",
+        "the determinant of a set of 3 kept sensors",
+        "2 level(s) of square roots",
         "work budget",
     ] {
         assert!(err.contains(part), "{part:?} not in {err}");
@@ -815,6 +819,19 @@ const METERED_FILES: &[(&str, &str, i32, &[&str])] = &[
         ],
     ),
     ("family_denoms_modest.toml", "check", 0, &[]),
+    // Six axes of dense tower numbers over Q(√2, √3, √5, √7), 16-bit coefficients, turning
+    // with 4α: refused when read (a set took 14.8 s, charged 1085 units at √D).
+    (
+        "family_dense_big.toml",
+        "analyze",
+        2,
+        &[
+            "family_dense_big.toml: the array as a whole",
+            "the determinant of a set of 6 kept sensors",
+            "4 level(s) of square roots",
+            "work budget",
+        ],
+    ),
     (
         "family_denoms_big.toml",
         "check",
