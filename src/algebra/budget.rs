@@ -978,21 +978,14 @@ impl WorkMeter {
         what: &str,
         m: &super::Matrix<super::Alpha<Surd>>,
     ) -> std::result::Result<(), String> {
-        let (z, depth) = super::relation_work::matrix_size(m);
-        self.add_sets(
-            super::relation_work::rank_model(m.rows(), m.cols(), z, depth),
-            format!(
-                "the rank of {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
-                m.rows(),
-                m.cols(),
-                z.degree,
-                z.bits
-            ),
+        self.charge_row_reduction(
+            "the rank of",
+            what,
+            m,
+            super::relation_work::RANK_OPS_PER_UNIT,
         )
     }
-}
 
-impl WorkMeter {
     /// Charges a row reduction of an array's H (`m` = H or Hᵀ over the α-field: its
     /// rank, or its null space) before it runs: [`super::relation_work::row_reduction_ops`]
     /// over [`super::relation_work::H_RANK_OPS_PER_UNIT`].
@@ -1001,12 +994,28 @@ impl WorkMeter {
         what: &str,
         m: &super::Matrix<super::Alpha<Surd>>,
     ) -> std::result::Result<(), String> {
+        self.charge_row_reduction(
+            "the row reduction of",
+            what,
+            m,
+            super::relation_work::H_RANK_OPS_PER_UNIT,
+        )
+    }
+
+    /// [`super::relation_work::row_reduction_ops`] of `m` over `ops_per_unit`, named
+    /// "`step` `what` (rows × cols, entries of …)".
+    fn charge_row_reduction(
+        &mut self,
+        step: &str,
+        what: &str,
+        m: &super::Matrix<super::Alpha<Surd>>,
+        ops_per_unit: f64,
+    ) -> std::result::Result<(), String> {
         let (z, depth) = super::relation_work::matrix_size(m);
         self.add_sets(
-            super::relation_work::row_reduction_ops(m.rows(), m.cols(), z, depth)
-                / super::relation_work::H_RANK_OPS_PER_UNIT,
+            super::relation_work::row_reduction_ops(m.rows(), m.cols(), z, depth) / ops_per_unit,
             format!(
-                "the row reduction of {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
+                "{step} {what} ({} × {}, entries of degree {} with {}-bit coefficients)",
                 m.rows(),
                 m.cols(),
                 z.degree,
