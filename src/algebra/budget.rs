@@ -639,6 +639,14 @@ pub fn ratfunc_q_size(f: &RatFunc<super::Q>) -> Size {
 /// beside the two of the accuracy report, on the one meter of the run.
 pub const MAX_SET_WORK: u64 = 10_000;
 
+/// Work budget of one float computation of a command run, a search over the sphere
+/// (`optimize`) or a Monte Carlo study (`--simulate`), in work units of about 1 ms each
+/// on the machine of `docs/robustness.md`: estimated from the options and the array
+/// before the work starts, by the cost models of
+/// [`crate::analyses::design::search_work`] and
+/// [`crate::analyses::parity_float::simulation_work`], fitted to measured inputs there.
+pub const MAX_FLOAT_WORK: u64 = 30_000;
+
 /// Sets of the exact sweep per work unit at tower degree 1 and coordinates of one
 /// 64-bit word ([`WorkMeter::check_sweep`]; measured in `docs/robustness.md`).
 pub const SWEEP_SET_WORDS_PER_UNIT: f64 = 300.0;

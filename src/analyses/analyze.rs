@@ -317,6 +317,10 @@ pub fn analyze_with(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<AnalyzeReport> {
     let n = arr.n();
+    if let Some(o) = &opts.simulate {
+        super::parity_float::simulation_work(n, 0, o)
+            .map_err(|e| Error::Usage(format!("analyze '{}': {e}", arr.name)))?;
+    }
     let mmax = opts.max_failures.unwrap_or(n - 3).min(n - 3);
     let mut accuracy = None;
     let mut reliability_report = None;

@@ -348,6 +348,51 @@ pub struct SimStudy {
     pub report: SimReport,
 }
 
+/// Nanoseconds of one trial of a simulation of n sensors with r pattern relations, by
+/// the cost model [`simulation_work`] (`docs/robustness.md`): a constant for the draws
+/// and the counts, and 2 ns for each of the n·(n + r) products of p = V y (V has
+/// d ≤ n rows), the likelihood test over the n columns of V and the r relations.
+pub fn trial_nanoseconds(n: usize, relations: usize) -> f64 {
+    100.0 + 2.0 * n as f64 * (n + relations) as f64
+}
+
+/// The work, in units of about 1 ms ([`crate::algebra::budget::MAX_FLOAT_WORK`]), of
+/// a simulation of n sensors with r relations: trials · fault sizes ·
+/// [`trial_nanoseconds`]`(n, r)` / 10⁶; an error naming the options over the budget.
+/// Checked before the study starts (`parity`, `analyze`, `plot --simulate`).
+///
+/// ```
+/// use redimu::analyses::parity_float::{simulation_work, SimOptions};
+/// let mut o = SimOptions::default();
+/// assert!(simulation_work(6, 4, &o).is_ok());
+/// o.trials = 100_000_000;
+/// assert!(simulation_work(6, 4, &o).unwrap_err().contains("--trials"));
+/// ```
+pub fn simulation_work(
+    n: usize,
+    relations: usize,
+    opts: &SimOptions,
+) -> std::result::Result<f64, String> {
+    use crate::algebra::budget::MAX_FLOAT_WORK;
+    let per_trial = trial_nanoseconds(n, relations);
+    let units = opts.trials as f64 * opts.biases.len() as f64 * per_trial / 1e6;
+    if units > MAX_FLOAT_WORK as f64 {
+        let most = (MAX_FLOAT_WORK as f64 * 1e6 / (per_trial * opts.biases.len() as f64))
+            .floor()
+            .max(0.0);
+        return Err(format!(
+            "--simulate --trials {} with {} fault sizes (--bias) on {n} sensors: about {:.0} \
+             work units, over the work budget of a float computation ({MAX_FLOAT_WORK} \
+             units of about 1 ms; docs/input.md); give fewer --trials (at most {most:.0} \
+             with these fault sizes) or fewer --bias values",
+            opts.trials,
+            opts.biases.len(),
+            units.ceil()
+        ));
+    }
+    Ok(units)
+}
+
 /// Runs [`numeric::simulate()`] for `arr` at sin α = s (degrees `deg`).
 pub fn simulate_at(
     arr: &SensorArray,

@@ -435,6 +435,8 @@ fn parity(
     }
     let sim = match &simulate {
         Some(opts) => {
+            crate::analyses::parity_float::simulation_work(arr.n(), r.relations.len(), opts)
+                .map_err(|e| Error::Usage(format!("parity {s}: {e}")))?;
             let deg = alpha.or(r.alpha_deg).unwrap_or_else(|| optimum_deg(s));
             Some(simulate_at(&arr, &r.relations, deg, opts)?)
         }

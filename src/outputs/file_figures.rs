@@ -114,6 +114,13 @@ fn fdi_chart(r: &AnalyzeReport) -> Result<LineChart> {
     let mut cfg = crate::numeric::SimConfig::new(&unit, FDI_SEED);
     cfg.biases = (0..=40).map(|i| f64::from(i) / 4.0).collect();
     cfg.trials = FDI_TRIALS;
+    let study = crate::analyses::parity_float::SimOptions {
+        biases: cfg.biases.clone(),
+        trials: cfg.trials,
+        ..Default::default()
+    };
+    crate::analyses::parity_float::simulation_work(unit.len(), 0, &study)
+        .map_err(|e| Error::Input(format!("{}: plot --simulate: {e}", arr.name)))?;
     let report = crate::numeric::simulate(&cfg)
         .map_err(|e| Error::Input(format!("{}: --simulate: {e}", arr.name)))?;
     let s = SimStudy {

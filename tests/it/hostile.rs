@@ -1398,11 +1398,77 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
         format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
+        format!("| work units (about 1 ms each) of one float computation of a command run (a search over the sphere of `optimize`, a Monte Carlo study of `--simulate`), estimated from the options before it starts, by the cost models of `docs/robustness.md` | {MAX_FLOAT_WORK} |"),
         format!("sets · D² · (1 + b/64) / {SWEEP_SET_WORDS_PER_UNIT}"),
         format!("operations over {FDI_OPS_PER_UNIT}"),
         format!("({MAX_SUM_BITS} bits;"),
         format!("times {TOWER_MINIMIZER_FACTOR} for the"),
     ] {
         assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
+    }
+}
+
+/// The float work budget (`MAX_FLOAT_WORK`, docs/input.md): a search whose options
+/// multiply past it (`optimize --n 30 --objective "worst(4)"`, 25 s measured;
+/// `optimize --n 4 --starts 1000000`, past 60 s) and a simulation of 10⁸ trials are
+/// refused with exit 2 before the work, within 2 s of the child's CPU time (`wait4`),
+/// naming the options to reduce; a modest search and simulation still run (exit 0).
+#[test]
+fn float_work_past_the_budget_is_refused_before_it_starts() {
+    for (args, words) in [
+        (
+            &[
+                "optimize",
+                "--n",
+                "30",
+                "--objective",
+                "worst(4)",
+                "--quiet",
+            ][..],
+            &[
+                "--starts",
+                "--iters",
+                "work budget",
+                "docs/input.md",
+                "worst(4)",
+            ][..],
+        ),
+        (
+            &["optimize", "--n", "4", "--starts", "1000000", "--quiet"][..],
+            &["1000000 starts", "--starts", "work budget"][..],
+        ),
+        (
+            &["parity", "6S", "--simulate", "--trials", "100000000"][..],
+            &[
+                "--trials 100000000",
+                "--bias",
+                "work budget",
+                "docs/input.md",
+            ][..],
+        ),
+    ] {
+        let (ended, err) = run_measured(args, Duration::from_secs(60));
+        assert_eq!(ended.status, Some(2), "{args:?}: {err}");
+        assert!(ended.cpu_secs < 2.0, "{args:?}: {} s CPU", ended.cpu_secs);
+        for w in words {
+            assert!(err.contains(w), "{args:?}: {w:?} not in {err}");
+        }
+    }
+    for args in [
+        &[
+            "optimize",
+            "--n",
+            "6",
+            "--objective",
+            "worst(2)",
+            "--starts",
+            "4",
+            "--quiet",
+        ][..],
+        &["parity", "6S", "--simulate", "--trials", "2000"][..],
+    ] {
+        let (ended, err) = run_measured(args, Duration::from_secs(60));
+        assert_eq!(ended.status, Some(0), "{args:?}: {err}");
+        assert!(ended.cpu_secs < 10.0, "{args:?}: {} s CPU", ended.cpu_secs);
     }
 }

@@ -103,4 +103,20 @@ impl FailureTable {
     pub fn sets(&self, m: usize) -> &[u16] {
         &self.by_m[m]
     }
+
+    /// (sets, entries) held: every set of failed sensors (one for m = 0) and of failed
+    /// parts, and the sensor indices they list, the work of one pass over the table.
+    pub fn size(&self) -> (u64, u64) {
+        let sensors = self.by_m.iter().enumerate().map(|(m, s)| {
+            let sets = if m == 0 { 1 } else { s.len() / m };
+            (sets as u64, s.len() as u64)
+        });
+        let parts = self
+            .parts_by_m
+            .iter()
+            .map(|(flat, starts)| ((starts.len() - 1) as u64, flat.len() as u64));
+        sensors
+            .chain(parts)
+            .fold((0, 0), |(a, b), (s, e)| (a + s, b + e))
+    }
 }

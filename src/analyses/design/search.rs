@@ -259,7 +259,7 @@ fn descend(
     max_iters: u64,
 ) -> Descent {
     let stages: &[f64] = if objective.is_minimax() {
-        &[1e1, 1e2, 1e3, 1e4, 1e5]
+        &super::search_work::SMOOTHING_STAGES
     } else {
         &[f64::INFINITY]
     };
@@ -349,6 +349,7 @@ pub fn search_in(
     if total == 0 {
         return Err("no start: give at least one start".into());
     }
+    super::search_work::check(objective, table, total, opts.max_iters)?;
     // (value, point, axes, start index) of the best start so far.
     let mut best: Option<Best> = None;
     let mut starts = Vec::new();
