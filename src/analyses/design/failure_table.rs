@@ -108,7 +108,7 @@ impl FailureTable {
     /// parts, and the sensor indices they list, the work of one pass over the table.
     pub fn size(&self) -> (u64, u64) {
         let sensors = self.by_m.iter().enumerate().map(|(m, s)| {
-            let sets = if m == 0 { 1 } else { s.len() / m };
+            let sets = s.len().checked_div(m).unwrap_or(1);
             (sets as u64, s.len() as u64)
         });
         let parts = self
