@@ -19,7 +19,7 @@ use super::objective::{Objective, Term};
 use crate::algebra::budget::MAX_FLOAT_WORK;
 
 /// The log-sum-exp smoothing parameters p of the stages of an objective with a
-/// maximum ([`super::search`]).
+/// maximum ([`search`](mod@super::search)).
 pub const SMOOTHING_STAGES: [f64; 5] = [1e1, 1e2, 1e3, 1e4, 1e5];
 
 /// Objective evaluations charged per L-BFGS iteration (the Moré–Thuente line search
