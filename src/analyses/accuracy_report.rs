@@ -20,6 +20,7 @@ use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::array::SensorArray;
 use crate::error::{Error, Result};
 use crate::numeric;
+use super::parity_float;
 use num_rational::BigRational;
 use num_traits::Signed;
 use std::cmp::Ordering;
@@ -920,7 +921,7 @@ fn float_at_minimiser(
     ) else {
         return Ok(None);
     };
-    let tol = FLOAT_TOLERANCE.max(svd + (fl.sets.len() as f64 + 4.0) * f64::EPSILON);
+    let tol = float_tolerance(svd, fl.sets.len());
     let (lo, hi) = (rational_to_f64(&er.lo), rational_to_f64(&er.hi));
     if !fl.singular.is_empty() || x < lo * (1.0 - tol) || x > hi * (1.0 + tol) {
         return Err(Error::Inconsistency(format!(
@@ -1011,6 +1012,7 @@ fn float_check(
     let mut tolerance = FLOAT_TOLERANCE;
     let mut skipped = None;
     let fixed = arr.scaled_rows_f64();
+    let alpha_h = fixed.is_none().then(|| super::parity::h_alpha(arr));
     let count = if fixed.is_none() { FLOAT_POINTS } else { 1 };
     for k in 0..count {
         // 2° to 88°: α = 0° and 90° are singular too (s or c vanishes).
@@ -1033,10 +1035,22 @@ fn float_check(
         let d = Q::one() + &t2;
         let s = (t.clone() * &Q::from_int(2)).div(&d)?;
         let c = (Q::one() - &t2).div(&d)?;
-        let alpha = 2.0 * t.to_f64().atan();
-        let h = match &fixed {
-            Some(h) => h.clone(),
-            None => arr.h_f64(alpha),
+        // A fixed array's rows are its entries rounded once (in svd_rel_error's model);
+        // a family's are enclosed at the exact (s, c) and the float route takes the
+        // midpoints, whose distance ε from the exact rows adds its own term below.
+        let (h, eps) = match (&fixed, &alpha_h) {
+            (Some(h), _) => (h.clone(), 0.0),
+            (None, Some(ha)) => match rows_at(ha, &s, &c) {
+                Some(x) => x,
+                None => {
+                    skipped = Some(format!(
+                        "E_R({},{m}) at α = {deg}°: an entry of H has no f64 enclosure",
+                        arr.n()
+                    ));
+                    continue;
+                }
+            },
+            (None, None) => unreachable!("alpha_h is formed for every family"),
         };
         let fl = numeric::failures(&h, m, &opts)
             .map_err(|e| Error::Inconsistency(format!("float path failed at α = {deg}°: {e}")))?;
@@ -1067,15 +1081,18 @@ fn float_check(
         // the mean of the sets and the rounding of the exact value; never below
         // FLOAT_TOLERANCE.
         let k = arr.n() - m;
-        let Some(svd) = numeric::failures::svd_rel_error(fl.max_cond, k) else {
+        let (Some(svd), Some(rows)) = (
+            numeric::failures::svd_rel_error(fl.max_cond, k),
+            numeric::failures::row_error_rel_bound(fl.max_cond, k, eps),
+        ) else {
             skipped = Some(format!(
-                "E_R({},{m}): a set has condition number {:.1e}, past what the SVD route can bound",
+                "E_R({},{m}): a set has condition number {:.1e} (rows within {eps:.1e}), past what the SVD route can bound",
                 arr.n(),
                 fl.max_cond
             ));
             continue;
         };
-        let tol = FLOAT_TOLERANCE.max(svd + (fl.sets.len() as f64 + 4.0) * f64::EPSILON);
+        let tol = float_tolerance(svd + rows, fl.sets.len());
         tolerance = tolerance.max(tol);
         let scale = e2.abs().max(f64::MIN_POSITIVE);
         let (x, rel) = match decided {
@@ -1120,6 +1137,42 @@ fn float_check(
         tolerance,
         skipped,
     })
+}
+
+/// The float check's relative tolerance: the float route's bound `route` (SVD and
+/// rows), plus the mean of `sets` values and the rounding of the exact value
+/// ((sets + 4)·2u), never below [`FLOAT_TOLERANCE`].
+fn float_tolerance(route: f64, sets: usize) -> f64 {
+    FLOAT_TOLERANCE.max(route + (sets as f64 + 4.0) * f64::EPSILON)
+}
+
+/// H of a family at the exact s = sin α, c = cos α: each entry enclosed in f64
+/// ([`parity_float::alpha_enclosure`]), the rows the midpoints, and ε the largest
+/// ‖radius‖₂/‖midpoint‖₂ of a row (so ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂), rounded up. `None` where
+/// an entry has no enclosure or a row's midpoint is 0.
+fn rows_at(h: &crate::algebra::Matrix<Alpha<Surd>>, s: &Q, c: &Q) -> Option<(Vec<[f64; 3]>, f64)> {
+    let (si, ci) = (F64Interval::enclose(s)?, F64Interval::enclose(c)?);
+    let mut eps = 0.0f64;
+    let mut rows = Vec::with_capacity(h.rows());
+    for i in 0..h.rows() {
+        let mut row = [0.0; 3];
+        let (mut r2, mut m2) = (0.0f64, 0.0f64);
+        for (k, x) in row.iter_mut().enumerate() {
+            let iv = parity_float::alpha_enclosure(h.get(i, k), &si, &ci)?;
+            *x = iv.mid();
+            // The radius from the midpoint to the farther end, rounded up.
+            let r = (iv.hi - *x).max(*x - iv.lo).next_up();
+            r2 += r * r;
+            m2 += *x * *x;
+        }
+        if m2 <= 0.0 || !m2.is_finite() {
+            return None;
+        }
+        // Each square and sum within a relative 2u·3 of itself: 2⁻⁴⁰ covers it.
+        eps = eps.max((r2 / m2).sqrt() * (1.0 + 2f64.powi(-40)));
+        rows.push(row);
+    }
+    Some((rows, eps))
 }
 
 /// The exact value used by tests: E_R² of a fixed array as a rational.

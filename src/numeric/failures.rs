@@ -183,3 +183,35 @@ pub fn svd_rel_error(kappa: f64, k: usize) -> Option<f64> {
     let r = SVD_BACKWARD * k as f64 * u * kappa;
     (r < 1.0).then(|| r * (2.0 + r) / ((1.0 - r) * (1.0 - r)) + (k as f64 + 8.0) * u)
 }
+
+/// A bound on the relative change of E_T² = tr G⁻¹ when the rows the float route
+/// normalises are x̂ⱼ with ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂ (xⱼ the exact rows): the error of
+/// *evaluating* H, beyond the few u per row that [`svd_rel_error`] models.
+///
+/// With aⱼ = xⱼ/‖xⱼ‖, ‖âⱼ − aⱼ‖ ≤ 2ε, so ‖âⱼâⱼᵀ − aⱼaⱼᵀ‖₂ ≤ 4ε and, for
+/// G = Σ wⱼaⱼaⱼᵀ, δ = ‖Ĝ − G‖₂ ≤ 4εW with W = Σwⱼ = tr Ĝ. Then λ_max(Ĝ) ≥ W/3 and
+/// λ_min(Ĝ) ≥ W/(3κ²) (κ of the weighted unit rows, the computed κ̂ widened to
+/// (κ̂ + r)/(1 − r), r as in [`svd_rel_error`]), and
+/// |tr G⁻¹ − tr Ĝ⁻¹| = |tr(G⁻¹(Ĝ − G)Ĝ⁻¹)| ≤ ‖G⁻¹‖_F δ ‖Ĝ⁻¹‖_F
+/// ≤ √3 δ/(λ_min(Ĝ) − δ) · tr Ĝ⁻¹, so the relative change is at most
+/// 12√3 εκ²/(1 − 12εκ²), times 1 + 2⁻²⁰ for the rounding of the bound.
+/// `None` when 12εκ² ≥ 1 (no bound) or r ≥ 1.
+///
+/// # Examples
+/// ```
+/// use redimu::numeric::failures::row_error_rel_bound;
+/// assert_eq!(row_error_rel_bound(10.0, 6, 0.0), Some(0.0));
+/// let e = row_error_rel_bound(10.0, 6, 1e-15).unwrap();
+/// assert!(e > 12.0 * 3f64.sqrt() * 1e-13 && e < 2.1e-12);
+/// assert!(row_error_rel_bound(1e8, 6, 1e-15).is_none());
+/// ```
+pub fn row_error_rel_bound(kappa: f64, k: usize, eps: f64) -> Option<f64> {
+    let u = f64::EPSILON / 2.0;
+    let r = SVD_BACKWARD * k as f64 * u * kappa;
+    if r >= 1.0 || eps.is_nan() {
+        return None;
+    }
+    let kappa = (kappa + r) / (1.0 - r);
+    let q = 12.0 * eps * kappa * kappa;
+    (q < 1.0).then(|| 3f64.sqrt() * q / (1.0 - q) * (1.0 + 2f64.powi(-20)))
+}
