@@ -5,6 +5,7 @@
 use super::accuracy::gram_parts;
 use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_metered, Minimum};
+use super::parity_float;
 use crate::algebra::budget::{family_rows_size, family_set_gram_size, surd_size, WorkMeter};
 use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::interval::Interval;
@@ -20,7 +21,6 @@ use crate::array::failure_sets::{binomial, combinations, survivors};
 use crate::array::SensorArray;
 use crate::error::{Error, Result};
 use crate::numeric;
-use super::parity_float;
 use num_rational::BigRational;
 use num_traits::Signed;
 use std::cmp::Ordering;
@@ -1180,4 +1180,45 @@ pub fn constant_value(f: &RatFunc<Q>) -> Option<Q> {
     (f.numer().is_constant() && f.denom().is_constant())
         .then(|| f.numer().coeff(0).div(&f.denom().coeff(0)).ok())
         .flatten()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 6S has G = 2I at every α, so E_R(6,0)² = 3/2: the check passes on it, with the
+    /// rows' own term in its tolerance, and a value off by a relative 10⁻⁹ is caught.
+    #[test]
+    fn float_check_passes_the_right_value_and_catches_a_wrong_one() {
+        let arr = crate::array::systems::system("6S").unwrap();
+        let right = |_: &Q, _: &Q| Ok(1.5);
+        let ok = float_check(&arr, 0, &right, None, &[], None).unwrap();
+        assert!(ok.points > 0 && ok.max_rel_diff <= ok.tolerance, "{ok:?}");
+        assert!(ok.tolerance < 1e-11, "{}", ok.tolerance);
+        let wrong = |_: &Q, _: &Q| Ok(1.5 * (1.0 + 1e-9));
+        let e = float_check(&arr, 0, &wrong, None, &[], None).unwrap_err();
+        assert!(
+            matches!(e, Error::Inconsistency(ref m) if m.contains("differ by")),
+            "{e}"
+        );
+    }
+
+    /// The rows of 6S at a rational point of the circle: midpoints within ε of the
+    /// exact rows, ε a few tens of u (entries of degree 1 in s and c).
+    #[test]
+    fn rows_at_encloses_the_exact_rows() {
+        let arr = crate::array::systems::system("6S").unwrap();
+        let h = super::super::parity::h_alpha(&arr);
+        let (s, c) = (
+            Q::from_int(3).div(&Q::from_int(5)).unwrap(),
+            Q::from_int(4).div(&Q::from_int(5)).unwrap(),
+        );
+        let (rows, eps) = rows_at(&h, &s, &c).unwrap();
+        assert_eq!(rows.len(), 6);
+        assert!(eps > 0.0 && eps < 1e-14, "{eps}");
+        for r in &rows {
+            let n2: f64 = r.iter().map(|x| x * x).sum();
+            assert!((n2 - 1.0).abs() < 1e-15, "{r:?}");
+        }
+    }
 }
