@@ -10,6 +10,9 @@ pub enum Error {
     Usage(String),
     /// Bad input: a file or an expression, with where (exit status 2).
     Input(String),
+    /// A path of the command line the file system refuses as a target (a folder, a
+    /// link, an unwritable folder, …), named with why (exit status 2): not bad usage.
+    File(String),
     /// An exact computation failed where it should not (exit status 1).
     Algebra(AlgebraError),
     /// Exact and float disagree, or a certificate does not verify (exit status 1).
@@ -22,7 +25,7 @@ impl Error {
     /// The exit status of the contract: 2 for usage and input, 1 otherwise.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::Usage(_) | Error::Input(_) => 2,
+            Error::Usage(_) | Error::Input(_) | Error::File(_) => 2,
             _ => 1,
         }
     }
@@ -33,6 +36,7 @@ impl fmt::Display for Error {
         match self {
             Error::Usage(m) => write!(f, "usage: {m}"),
             Error::Input(m) => write!(f, "{m}"),
+            Error::File(m) => write!(f, "file system: {m}"),
             Error::Algebra(e) => write!(f, "internal error in exact arithmetic: {e}"),
             Error::Inconsistency(m) => write!(f, "internal inconsistency: {m}"),
             Error::Io(e) => write!(f, "i/o error: {e}"),
@@ -112,26 +116,85 @@ pub fn check_name(t: &str, what: &str, max: usize) -> std::result::Result<(), St
 /// shown as [`quote`] shows a text: cut to [`QUOTE_CHARS`] characters (`` `…` (N
 /// characters) ``), control characters escaped.
 pub fn cut_backticked(m: &str) -> String {
-    let parts: Vec<&str> = m.split('`').collect();
+    cut_between(m, '`')
+}
+
+/// A message of the argument parser (clap) with every text in single quotes (a value
+/// or an argument the user typed) shown as [`quote`] shows it: cut to [`QUOTE_CHARS`]
+/// characters (`'…' (N characters)`), control characters escaped.
+pub fn cut_quoted(m: &str) -> String {
+    cut_between(m, '\'')
+}
+
+/// The longest text outside the quotes of a message [`cut_between`] keeps whole: a
+/// longer one can only be the user's text holding the delimiter itself (`x'y…`).
+const OUTSIDE_CHARS: usize = 400;
+
+/// `m` with every text between a pair of `delim`s cut to [`QUOTE_CHARS`] characters
+/// and its control characters escaped. The text outside the pairs is the message's own
+/// words and is kept, but for its control characters other than a line break or a tab
+/// (escaped), and but for a piece past [`OUTSIDE_CHARS`] characters (the user's text
+/// with a `delim` in it put the pairs out of step), kept by its first and last
+/// [`QUOTE_CHARS`] characters.
+fn cut_between(m: &str, delim: char) -> String {
+    let parts: Vec<&str> = m.split(delim).collect();
     let mut out = String::new();
     for (i, p) in parts.iter().enumerate() {
-        // The odd pieces lie between a pair of backticks (the last one only when closed).
+        // The odd pieces lie between a pair of delimiters (the last one only when closed).
         if i % 2 == 1 && i + 1 < parts.len() {
             let n = p.chars().count();
             let head: String = p.chars().take(QUOTE_CHARS).map(visible).collect();
             if n <= QUOTE_CHARS {
-                out.push_str(&format!("`{head}`"));
+                out.push_str(&format!("{delim}{head}{delim}"));
             } else {
-                out.push_str(&format!("`{head}…` ({n} characters)"));
+                out.push_str(&format!("{delim}{head}…{delim} ({n} characters)"));
             }
-        } else if i % 2 == 1 {
-            out.push('`');
-            out.push_str(p);
         } else {
-            out.push_str(p);
+            if i % 2 == 1 {
+                out.push(delim);
+            }
+            out.push_str(&outside(p));
         }
     }
     out
+}
+
+/// A piece of a message outside its quotes, as [`cut_between`] keeps it.
+fn outside(p: &str) -> String {
+    let shown = |c: char| {
+        if c == '\n' || c == '\t' {
+            c.to_string()
+        } else {
+            visible(c)
+        }
+    };
+    let n = p.chars().count();
+    if n <= OUTSIDE_CHARS {
+        return p.chars().map(shown).collect();
+    }
+    let head: String = p.chars().take(QUOTE_CHARS).map(shown).collect();
+    let tail: String = p.chars().skip(n - QUOTE_CHARS).map(shown).collect();
+    format!("{head}… ({n} characters) …{tail}")
+}
+
+/// The longest path a message shows in full (a path is longer than a name: a folder
+/// of the machine's, an absolute path).
+pub const PATH_CHARS: usize = 160;
+
+/// A path the user gave, as a message shows it (unquoted, so `PATH: why` reads as
+/// before): up to [`PATH_CHARS`] characters in full; a longer one by its first and
+/// last [`PATH_CHARS`]` / 2` characters around `…`, with its length, so both its
+/// folder and its file name stay recognisable. Control characters are escaped.
+pub fn show_path(p: &std::path::Path) -> String {
+    let t = p.to_string_lossy();
+    let n = t.chars().count();
+    if n <= PATH_CHARS {
+        return t.chars().map(visible).collect();
+    }
+    let half = PATH_CHARS / 2;
+    let head: String = t.chars().take(half).map(visible).collect();
+    let tail: String = t.chars().skip(n - half).map(visible).collect();
+    format!("{head}…{tail} ({n} characters)")
 }
 
 /// Results of commands.

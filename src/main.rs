@@ -16,7 +16,15 @@ fn main() {
         );
         std::process::exit(2);
     }
-    let cli = redimu::outputs::cli::Cli::parse();
+    let cli = match redimu::outputs::cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version: on stdout, status 0
+        Err(e) => {
+            // clap quotes what the user typed ('…'): cut it as every message does.
+            eprint!("{}", redimu::error::cut_quoted(&e.render().to_string()));
+            std::process::exit(e.exit_code());
+        }
+    };
     match redimu::outputs::cli::run_status(cli) {
         Ok((text, status)) => {
             let mut out = std::io::stdout().lock();

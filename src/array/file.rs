@@ -363,8 +363,8 @@ struct Raw {
 /// [`read_user_file`] (a regular file of at most [`budget::MAX_FILE_BYTES`]).
 pub fn read(path: &Path) -> Result<UserArray> {
     let text = read_user_file(path, "an array file")
-        .map_err(|m| Error::Input(format!("{}: {m}", path.display())))?;
-    parse_str(&text, &path.display().to_string())
+        .map_err(|m| Error::Input(format!("{}: {m}", crate::error::show_path(path))))?;
+    parse_str(&text, &crate::error::show_path(path))
 }
 
 /// The UTF-8 text of a file a user gives (`kind`: "an array file", "a claims file"),

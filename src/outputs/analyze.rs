@@ -354,6 +354,9 @@ failure groups: {} part{} ({}{})",
     }
 }
 
+/// The names of the files [`csv_tables`] can write, in its order.
+pub const CSV_NAMES: [&str; 4] = ["array.csv", "m_matrix.csv", "by_failures.csv", "p_at.csv"];
+
 /// The CSV tables of `analyze --csv DIR`: `array.csv` (each sensor: unit axis, σ, λ and
 /// its column of M), `m_matrix.csv` (M, one row per body axis), `by_failures.csv` (per
 /// m: E_R, worst E_T, the bound, RMS and worst E_x1…E_x3, E_R² exactly) and, with
@@ -374,7 +377,7 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
         })
         .collect();
     let mut out = vec![(
-        "array.csv",
+        CSV_NAMES[0],
         table(
             &[
                 "name",
@@ -403,7 +406,7 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
             row
         })
         .collect();
-    out.push(("m_matrix.csv", table(&header, &m_rows)));
+    out.push((CSV_NAMES[1], table(&header, &m_rows)));
     let ex = |x: Option<[f64; 3]>, i: usize| num(x.map(|v| v[i]));
     let rows: Vec<Vec<String>> = r
         .rows
@@ -429,7 +432,7 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
         })
         .collect();
     out.push((
-        "by_failures.csv",
+        CSV_NAMES[2],
         table(
             &[
                 "m",
@@ -460,7 +463,7 @@ pub fn csv_tables(r: &AnalyzeReport) -> Vec<(&'static str, String)> {
             .iter()
             .map(|&(t, p, e)| vec![num(Some(t)), num(Some(p)), num(Some(e))])
             .collect();
-        out.push(("p_at.csv", table(&["t", "p", "p_error_bound"], &rows)));
+        out.push((CSV_NAMES[3], table(&["t", "p", "p_error_bound"], &rows)));
     }
     out
 }

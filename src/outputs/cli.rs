@@ -295,6 +295,13 @@ pub fn run(cli: Cli) -> Result<String> {
                     "--limit {limit}: must be between 1 and {max}"
                 )));
             }
+            if let Some(dir) = &csv {
+                super::files::check_not_dash("--csv", dir)?;
+                let names = super::analyze::CSV_NAMES;
+                let targets: Vec<PathBuf> = names.iter().map(|n| dir.join(n)).collect();
+                let refs: Vec<&std::path::Path> = targets.iter().map(PathBuf::as_path).collect();
+                super::files::check_not_input(&refs, &[file.as_path()])?;
+            }
             let times = times.checked()?;
             let simulate = if simulate {
                 Some(sim.options(seed)?)
@@ -351,7 +358,7 @@ pub fn run(cli: Cli) -> Result<String> {
                     return Err(Error::Usage(format!(
                         "derive --out {} needs --errata FILE: the errata are written only where \
                          you say",
-                        o.display()
+                        crate::error::show_path(&o)
                     )))
                 }
                 (o, e) => (
@@ -469,7 +476,7 @@ pub fn optimum_deg(s: &str) -> f64 {
 /// An input error of the analysis of an array file (over the work budget,
 /// say) names the file, as the reader's errors do.
 fn in_file(path: &std::path::Path, e: Error) -> Error {
-    let p = path.display().to_string();
+    let p = crate::error::show_path(path);
     match e {
         Error::Input(m) if !m.starts_with(&p) => Error::Input(format!("{p}: {m}")),
         e => e,

@@ -199,7 +199,7 @@ pub fn figures(
     if out.figures.is_empty() {
         return Err(Error::Input(format!(
             "{}: no figure applies: {}",
-            path.display(),
+            crate::error::show_path(path),
             out.skipped.join("; ")
         )));
     }

@@ -14,7 +14,7 @@
 //!   other files in the folder (hand-written ones in `proofs/`) are never
 //!   removed.
 //!
-//! Every error is bad usage (exit status 2) naming the path.
+//! Every error is an [`Error::File`] (exit status 2) naming the path.
 
 use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
@@ -42,7 +42,7 @@ fn kind(m: &std::fs::Metadata) -> &'static str {
 }
 
 fn refuse(path: &Path, why: impl std::fmt::Display) -> Error {
-    Error::Usage(format!("{}: {why}", path.display()))
+    Error::File(format!("{}: {why}", crate::error::show_path(path)))
 }
 
 /// The folder a target goes in (`.` for a bare file name).
@@ -152,6 +152,40 @@ pub fn check_set(dir: &Path, names: &[String]) -> Result<()> {
     let paths: Vec<PathBuf> = names.iter().map(|n| dir.join(n)).collect();
     let refs: Vec<&Path> = paths.iter().map(PathBuf::as_path).collect();
     check_targets(&refs)
+}
+
+/// Refuses a target that is one of the command's `inputs` (the same file under any
+/// spelling: same device and inode, links followed), before any work: writing it
+/// would replace the file being read.
+pub fn check_not_input(targets: &[&Path], inputs: &[&Path]) -> Result<()> {
+    use std::os::unix::fs::MetadataExt;
+    let id = |p: &Path| std::fs::metadata(p).ok().map(|m| (m.dev(), m.ino()));
+    for t in targets {
+        let Some(tid) = id(t) else { continue };
+        if let Some(i) = inputs.iter().find(|i| id(i) == Some(tid)) {
+            return Err(refuse(
+                t,
+                format!(
+                    "is the input file {}; write elsewhere",
+                    crate::error::show_path(i)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses `-` as a folder of output files (`analyze --csv -`): `-` means standard
+/// output elsewhere, and several files cannot go there; a folder of that name is
+/// written `./-`.
+pub fn check_not_dash(option: &str, dir: &Path) -> Result<()> {
+    if dir.as_os_str() == "-" {
+        return Err(Error::Usage(format!(
+            "{option} -: a folder is needed (several files are written; standard output \
+             cannot take them); for a folder named '-' write ./-"
+        )));
+    }
+    Ok(())
 }
 
 /// A move done by [`write_files`], to undo on failure.

@@ -456,6 +456,9 @@ fn run_rigid(a: &Args, objective: &Objective) -> crate::error::Result<String> {
     };
     if let Some(path) = &a.write {
         super::files::check_file_in_folder(path)?;
+        if let Some(t) = &a.target {
+            super::files::check_not_input(&[path], &[std::path::Path::new(t)])?;
+        }
     }
     let bar = progress_bar(a);
     let report = crate::analyses::design::rigid::run(&arr, objective, &a.options(), &mut |d, n| {
@@ -632,6 +635,9 @@ pub fn run(a: &Args) -> crate::error::Result<String> {
     };
     if let Some(path) = &a.write {
         super::files::check_file_in_folder(path)?;
+        if let Some(t) = &a.target {
+            super::files::check_not_input(&[path], &[std::path::Path::new(t)])?;
+        }
     }
     let req = Request {
         objective: objective.clone(),

@@ -1406,3 +1406,165 @@ fn budget_table_in_input_md_is_the_code() {
         assert!(doc.contains(&row), "docs/input.md lacks the row {row}");
     }
 }
+
+/// Values the argument parser (clap) refuses, of 100 KB, are quoted cut as every
+/// message quotes (`'…' (N characters)`), where clap echoed them whole (100 KB).
+#[test]
+fn clap_refusals_quote_cut() {
+    let nines = "9".repeat(100_000);
+    let long = "z".repeat(100_000);
+    let with_nl = "9\n\u{7}9";
+    let cases: Vec<(Vec<&str>, &[&str])> = vec![
+        (
+            vec!["analyze", "6S", "--seed", &nines],
+            &["--seed", "(100000 characters)"],
+        ),
+        (vec![&long], &["(100000 characters)"]),
+        (vec!["accuracy", "6S", &long], &["(100000 characters)"]),
+        (
+            vec!["analyze", "6S", "--seed", with_nl],
+            &["--seed", "'9\\n9'"],
+        ),
+    ];
+    for (i, (args, words)) in cases.iter().enumerate() {
+        check_case(&format!("clap{i}"), &[], args, 2, words);
+    }
+    // No control character of the value reaches the terminal raw (clap drops BEL,
+    // the line break is escaped).
+    let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(["analyze", "6S", "--seed", with_nl])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    let raw = err.lines().flat_map(str::chars).find(|c| c.is_control());
+    assert_eq!(raw, None, "a raw control character in: {err:?}");
+    // Help is still clap's, on standard output, status 0.
+    let out = Command::new(env!("CARGO_BIN_EXE_redimu"))
+        .args(["analyze", "--help"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("--csv"));
+}
+
+/// A path of 100 KB on the command line (`analyze FILE`, `plot --out DIR`) is shown by
+/// its start and its end with its length, never whole.
+#[test]
+fn long_paths_are_shown_cut_by_start_and_end() {
+    let long = format!("start-{}-end.toml", "p".repeat(100_000));
+    let words: &[&str] = &["start-ppp", "ppp-end.toml", "characters)"];
+    check_case("path0", &[], &["analyze", &long], 2, words);
+    let dir = format!("start-{}-end.toml", "q".repeat(100_000));
+    check_case(
+        "path1",
+        &[],
+        &["plot", "--out", &dir],
+        2,
+        &["start-qqq", "qqq-end.toml", "characters)"],
+    );
+}
+
+/// A claims file's kind name and values of 100 KB are quoted cut, an apostrophe in
+/// them included (it cannot put the quotes out of step into a whole echo).
+#[test]
+fn claims_file_texts_are_quoted_cut() {
+    let long = "K".repeat(100_000);
+    let claim = |kind: &str, value: &str| {
+        format!(
+            "[[array]]\nid = \"a\"\nsystem = \"6S\"\n[[claim]]\nid = \"c\"\nstatement = \"x\"\nsource = \"y\"\nkind = \"{kind}\"\narray = \"a\"\nm = 0\nvalue = \"{value}\"\n"
+        )
+    };
+    let cases = [
+        (claim(&long, "3/2"), "unknown kind"),
+        (claim("er2", &format!("x{long}")), "value"),
+        (claim("er2", &format!("x'{long}")), "value"),
+        (claim("er2", &format!("x\\u001b[2J{long}")), "\\u{1b}"),
+    ];
+    for (i, (text, word)) in cases.iter().enumerate() {
+        check_case(
+            &format!("claims-cut{i}"),
+            &[("c.toml", text)],
+            &["check", "c.toml"],
+            2,
+            &["c.toml", word, "characters"],
+        );
+    }
+}
+
+/// `optimize FILE --write FILE` (any spelling of the same file) and `analyze --csv`
+/// onto the array file itself are refused before any work, exit 2 naming the file,
+/// the input left as it was.
+#[test]
+fn a_target_that_is_an_input_is_refused() {
+    let array = std::fs::read_to_string(data("5S.toml")).unwrap();
+    for (i, (file, args)) in [
+        (
+            "a.toml",
+            &["optimize", "a.toml", "--sphere", "--write", "./a.toml"][..],
+        ),
+        (
+            "a.toml",
+            &["optimize", "a.toml", "--rigid", "--write", "a.toml"][..],
+        ),
+        ("array.csv", &["analyze", "array.csv", "--csv", "."][..]),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let dir = scratch(&format!("self{i}"));
+        std::fs::write(dir.join(file), &array).unwrap();
+        let (out, _) = run_in(&dir, args, Duration::from_secs(60));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("is the input file"), "{args:?}: {err}");
+        assert!(err.contains(file), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}: output on a refusal");
+        assert_eq!(std::fs::read_to_string(dir.join(file)).unwrap(), array);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// `--csv -` is refused (several files cannot go to standard output), exit 2, where
+/// it created a folder named `-`; `./-` still names such a folder.
+#[test]
+fn csv_dash_is_refused() {
+    let dir = scratch("csv-dash");
+    let array = std::fs::read_to_string(data("plain.toml")).unwrap();
+    std::fs::write(dir.join("a.toml"), &array).unwrap();
+    let (out, _) = run_in(
+        &dir,
+        &["analyze", "a.toml", "--csv", "-"],
+        Duration::from_secs(60),
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--csv -") && err.contains("./-"), "{err}");
+    assert!(!dir.join("-").exists(), "a folder '-' was created");
+    let (out, _) = run_in(
+        &dir,
+        &["analyze", "a.toml", "--csv", "./-"],
+        Duration::from_secs(60),
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(dir.join("-").join("array.csv").is_file());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A target the file system refuses is named in words of its own ("file system:"),
+/// not as bad usage, and is still exit 2.
+#[test]
+fn file_system_refusals_are_not_usage_errors() {
+    let dir = scratch("fs-words");
+    std::fs::write(dir.join("r"), "").unwrap();
+    let (out, _) = run_in(&dir, &["plot", "--out", "r"], Duration::from_secs(60));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("redimu: file system: r: is"), "{err}");
+    assert!(!err.contains("usage:"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

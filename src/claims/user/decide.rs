@@ -198,6 +198,8 @@ impl<'a> Decider<'a> {
 
     /// The input error of claim `id`.
     pub fn bad(&self, id: &str, msg: impl std::fmt::Display) -> Error {
+        // Every text of the user's a message quotes ('…') is cut and escaped here.
+        let msg = crate::error::cut_quoted(&msg.to_string());
         Error::Input(format!("{}: claim '{id}': {msg}", self.file.path))
     }
 

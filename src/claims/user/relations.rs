@@ -81,9 +81,9 @@ pub fn coefficients(a: &ArraySpec, rels: &Relations) -> std::result::Result<Valu
 /// naming the meter's place (the file) first.
 pub(super) fn refused(meter: &WorkMeter, claim: &str, array: &str, what: &str, why: &str) -> Error {
     let place = meter.place().map(|p| format!("{p}: ")).unwrap_or_default();
-    Error::Input(format!(
+    Error::Input(crate::error::cut_quoted(&format!(
         "{place}claim '{claim}': array '{array}', {what}: {why}"
-    ))
+    )))
 }
 
 /// Evaluates the relations on an array: v ([`coefficients`]), vᵀH and where it
@@ -98,8 +98,8 @@ pub fn evaluate(
     rels: &Relations,
     meter: &mut WorkMeter,
 ) -> Result<Vec<Evaluated>> {
-    let (vs, mut tower) =
-        coefficients(a, rels).map_err(|e| Error::Input(format!("claim '{claim}': {e}")))?;
+    let (vs, mut tower) = coefficients(a, rels)
+        .map_err(|e| Error::Input(crate::error::cut_quoted(&format!("claim '{claim}': {e}"))))?;
     let h = h_alpha(&a.array);
     let mut out = Vec::new();
     for (name, v) in rels.names.iter().zip(vs) {
@@ -375,10 +375,12 @@ pub fn moves(
     meter: &mut WorkMeter,
 ) -> Result<Outcome> {
     let evs = evaluate(claim, a, rels, meter)?;
-    let j = a
-        .array
-        .index(failed)
-        .ok_or_else(|| Error::Input(format!("claim '{claim}': no sensor '{failed}'")))?;
+    let j = a.array.index(failed).ok_or_else(|| {
+        Error::Input(format!(
+            "claim '{claim}': no sensor {}",
+            crate::error::quote(failed)
+        ))
+    })?;
     let moved: Vec<String> = evs
         .iter()
         .filter(|e| !e.v[j].is_zero())

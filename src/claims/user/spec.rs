@@ -323,6 +323,8 @@ impl Cx<'_> {
         let upto = &self.src[..span.start.min(self.src.len())];
         let line = upto.matches('\n').count() + 1;
         let col = upto.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        // Every text of the user's a message quotes ('…') is cut and escaped here.
+        let msg = crate::error::cut_quoted(&msg.to_string());
         Error::Input(format!("{}:{line}:{col}: {msg}", self.path))
     }
 }
@@ -333,9 +335,9 @@ impl Cx<'_> {
 /// device is never read and no file is read past the cap).
 pub fn read(path: &Path) -> Result<ClaimsFile> {
     let src = crate::array::file::read_user_file(path, "a claims file")
-        .map_err(|m| Error::Input(format!("{}: {m}", path.display())))?;
+        .map_err(|m| Error::Input(format!("{}: {m}", crate::error::show_path(path))))?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    parse_str(&src, &path.display().to_string(), &base)
+    parse_str(&src, &crate::error::show_path(path), &base)
 }
 
 /// [`read`] on a string; `path` names it in messages, `base` is the folder of
@@ -405,9 +407,17 @@ fn resolve_array(cx: &Cx, a: ArrayDoc, base: &Path) -> Result<ArraySpec> {
         (arr, format!("system {} of TM-296", s.get_ref()))
     } else if let Some(f) = &a.file {
         let p: PathBuf = base.join(f.get_ref());
-        let text = crate::array::file::read_user_file(&p, "an array file")
-            .map_err(|m| cx.at(f.span(), format!("array '{id}': {}: {m}", p.display())))?;
-        let ua = crate::array::file::parse_str(&text, &p.display().to_string())?;
+        let text = crate::array::file::read_user_file(&p, "an array file").map_err(|m| {
+            cx.at(
+                f.span(),
+                format!(
+                    "array {}: {}: {m}",
+                    crate::error::quote(&id),
+                    crate::error::show_path(&p)
+                ),
+            )
+        })?;
+        let ua = crate::array::file::parse_str(&text, &crate::error::show_path(&p))?;
         (
             exact_part(cx, f.span(), &id, ua)?,
             format!("file {}", f.get_ref()),

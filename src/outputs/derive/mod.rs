@@ -331,8 +331,8 @@ pub fn check_targets(out: &Path, errata_path: &Path) -> Result<()> {
     if files::resolved(errata_path).starts_with(files::resolved(out)) {
         return Err(Error::Usage(format!(
             "--errata {}: inside the folder of the derivations {}; put the errata elsewhere",
-            errata_path.display(),
-            out.display()
+            crate::error::show_path(errata_path),
+            crate::error::show_path(out)
         )));
     }
     files::check_set(out, &file_names())?;
