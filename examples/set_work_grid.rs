@@ -32,6 +32,8 @@
 //! `-- --entries FILE…` evaluates the entries of each file of `[[sensor]]` axes, then the
 //! squared lengths of its axes (and, for a fixed array, the weights' inverses and its rows
 //! scaled by their largest entry), each beside [`WorkMeter::check_entry_ops`]'s charge.
+//! `-- --sweep FILE…` forms the outer products wⱼhⱼhⱼᵀ of the exact sweep of each fixed
+//! array file (with the file's weights) beside `exact_sweep::outer_product_ops`' charge.
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
@@ -586,6 +588,33 @@ fn entries_grid(paths: &[String]) {
     }
 }
 
+/// `-- --sweep FILE…`: for each fixed exact array file, the outer products of its exact
+/// sweep with the file's weights ([`ExactSweep::new`], as the accuracy report forms
+/// them) beside [`outer_product_ops`]' charge.
+///
+/// [`ExactSweep::new`]: redimu::analyses::exact_sweep::ExactSweep::new
+/// [`outer_product_ops`]: redimu::analyses::exact_sweep::outer_product_ops
+fn sweep_grid(paths: &[String]) {
+    use redimu::analyses::exact_sweep::{outer_product_ops, ExactSweep};
+    for p in paths {
+        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
+        let Some(e) = &arr.exact else {
+            println!("| {p} | not exact | | | |");
+            continue;
+        };
+        let mut m = WorkMeter::unlimited();
+        let (ops, bits) = outer_product_ops(&e.array, Some(&e.weights));
+        let _ = m.check_entry_ops(ops, String::new);
+        let t = cpu();
+        let sw = ExactSweep::new(&e.array, Some(&e.weights));
+        let what = format!(
+            "outer products ({bits} bits modelled, {} formed)",
+            sw.as_ref().map_or(0, |s| s.coordinate_bits())
+        );
+        row(p, &what, cpu() - t, &m);
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     println!("| input | analysis | CPU time (s) | charged (work units) | charged / ms |");
@@ -596,6 +625,7 @@ fn main() {
         Some("--fdi") if args.len() > 2 => fdi_grid(args[1].parse().expect("K"), &args[2..]),
         Some("--report") => report_grid(&args[1..]),
         Some("--entries") => entries_grid(&args[1..]),
+        Some("--sweep") => sweep_grid(&args[1..]),
         Some("--angles") if args.len() > 2 => {
             angles_grid(args[1].parse().expect("SECS"), &args[2..])
         }

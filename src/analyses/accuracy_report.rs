@@ -330,7 +330,15 @@ pub fn accuracy_metered(
     let n = arr.n();
     let parametric = arr.is_parametric();
     let mut by_failures = Vec::new();
-    let fixed = ExactSweep::new(arr, w.map(|w| w.gram));
+    // The outer products of the sweep, charged before they are formed.
+    let fixed = ExactSweep::new_metered(arr, w.map(|w| w.gram), meter).map_err(|why| {
+        let place = meter.place().map(|p| format!("{p}: ")).unwrap_or_default();
+        Error::Input(format!(
+            "{place}array '{}', its exact sweep: {why}; give one axis entry as a plain TOML \
+             float (0.5, not \"1/2\") to analyse the array in f64, with certified bounds",
+            arr.name
+        ))
+    })?;
     // The first m whose closed form was past the budget, and its number of sets.
     let mut refused: Option<(usize, u128)> = None;
     for m in 0..=n.saturating_sub(3) {

@@ -36,6 +36,8 @@
 //! 2×2 minors) and e₁ = tr G_S of its eigenvalues, all ≥ 0: rank 3 iff det ≠ 0,
 //! else 2 iff tr adj ≠ 0, else 1 iff tr ≠ 0, else 0 ([`ExactSweep::rank`]).
 
+use crate::algebra::budget::{Size, WorkMeter};
+use crate::algebra::entry_work::{product_ops, Shape};
 use crate::algebra::tower_int::{IntBasis, IntElem};
 use crate::algebra::{Ring, Surd};
 use crate::array::failure_sets::survivors;
@@ -89,6 +91,28 @@ impl ExactSweep {
             outer,
             full,
         })
+    }
+
+    /// [`ExactSweep::new`] charged to `meter` first ([`outer_product_ops`], on
+    /// [`WorkMeter::check_entry_ops`]): `Ok(None)` as `new`, `Err(why)` past the budget.
+    pub fn new_metered(
+        arr: &SensorArray,
+        w: Option<&[Surd]>,
+        meter: &mut WorkMeter,
+    ) -> std::result::Result<Option<ExactSweep>, String> {
+        if arr.is_parametric() {
+            return Ok(None);
+        }
+        let (ops, bits) = outer_product_ops(arr, w);
+        meter.check_entry_ops(ops, || {
+            format!(
+                "the {} outer products wⱼhⱼhⱼᵀ of the exact sweep over one denominator \
+                 (coordinates of up to {bits} bits over {} level(s) of square roots)",
+                arr.n(),
+                arr.tower.depth()
+            )
+        })?;
+        Ok(ExactSweep::new(arr, w))
     }
 
     /// The number of sensors.
@@ -333,5 +357,56 @@ mod tests {
                 assert_eq!(sw.rank(&sw.gram_without(&failed)), expect, "{failed:?}");
             }
         }
+    }
+}
+
+/// The model of [`ExactSweep::new`] in coordinate-word operations (the models of
+/// [`crate::algebra::entry_work`]), with the largest bits b_P of a coordinate of a Pⱼ:
+/// for each sensor, the products wⱼhₖ (three) and (wⱼhᵣ)h꜀ (six, [`product_ops`]:
+/// b_P = b_w + 2b_h bits), then over the 6n·D coordinates the lcm D of their
+/// denominators and the scaling by it, each coordinate a gcd with a number of at most
+/// n·b_P bits: 2·6n·D·(1 + n·b_P/64)·(1 + b_P/64).
+pub fn outer_product_ops(arr: &SensorArray, w: Option<&[Surd]>) -> (f64, u64) {
+    let n = arr.n();
+    let mut ops = 0.0;
+    let mut widest = 0u64;
+    let mut depth = 0usize;
+    for j in 0..n {
+        let h: Vec<Shape> = (0..3)
+            .map(|k| Shape::of_surd(&arr.h.get(j, k).parts()[0].coeff(0)))
+            .collect();
+        let sw = w.map(|w| Shape::of_surd(&w[j]));
+        let wh: Vec<Shape> = h
+            .iter()
+            .map(|&x| match sw {
+                Some(s) => {
+                    ops += product_ops(x, s);
+                    widen(x, s)
+                }
+                None => x,
+            })
+            .collect();
+        for (r, c) in [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)] {
+            ops += product_ops(wh[r], h[c]);
+            let p = widen(wh[r], h[c]);
+            widest = widest.max(p.size.bits);
+            depth = depth.max(p.depth);
+        }
+    }
+    let coords = 6.0 * n as f64 * f64::from(1u32 << depth.min(16));
+    let lcm_words = 1.0 + n as f64 * widest as f64 / 64.0;
+    ops += 2.0 * coords * lcm_words * (1.0 + widest as f64 / 64.0);
+    (ops, widest)
+}
+
+/// The shape of x·y: bits add, the deeper tower.
+fn widen(x: Shape, y: Shape) -> Shape {
+    Shape {
+        size: Size {
+            degree: 0,
+            bits: x.size.bits + y.size.bits,
+        },
+        depth: x.depth.max(y.depth),
+        parts: 1,
     }
 }

@@ -1237,7 +1237,9 @@ const SEARCH_AND_H_RANK_FILES: &[(&str, &str, i32, &[&str])] = &[
 /// Hostile entries of issue 13 (file of `tests/data/budget/`, command, status, words of
 /// the message): the squared lengths of the axes (and a fixed array's rows scaled by
 /// their largest entry) are charged before they are formed, after each operation of the
-/// entries themselves, on the file's meter (`array::file`, [`WorkMeter::check_entry_ops`]).
+/// entries themselves, on the file's meter (`array::file`, [`WorkMeter::check_entry_ops`]),
+/// and the outer products of a fixed array's exact sweep before the accuracy report forms
+/// them (`exact_sweep::outer_product_ops`).
 ///
 /// [`WorkMeter::check_entry_ops`]: redimu::algebra::budget::WorkMeter::check_entry_ops
 const ENTRY_FILES: &[(&str, &str, i32, &[&str])] = &[
@@ -1261,6 +1263,17 @@ const ENTRY_FILES: &[(&str, &str, i32, &[&str])] = &[
             "work budget",
         ],
     ),
+    (
+        "sweep_dense16.toml",
+        "analyze",
+        2,
+        &[
+            "sweep_dense16.toml: the array as a whole",
+            "its exact sweep: the 16 outer products",
+            "4 level(s) of square roots",
+            "work budget",
+        ],
+    ),
 ];
 
 /// [`SEARCH_AND_H_RANK_FILES`], each run as a child: its status and words, a refusal
@@ -1279,7 +1292,7 @@ fn searches_and_row_reductions_of_h_are_metered() {
 
 /// [`ENTRY_FILES`], each run as a child: its status and words, the refusal within 5 s of
 /// the child's CPU time (`wait4`); unmetered, the first ran about 35 s and the second
-/// over 60 s before any charge (`docs/robustness.md`, "The entries of a file").
+/// over 60 s before any charge, the third 48 s user (stopped at 120 s wall) in the sweep (`docs/robustness.md`, "The entries of a file").
 #[test]
 fn entries_and_axis_lengths_are_metered() {
     run_budget_files(ENTRY_FILES, |_, _| 5.0);
