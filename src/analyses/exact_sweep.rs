@@ -303,6 +303,57 @@ fn sub(b: &IntBasis, x: &Sym3Int, y: &Sym3Int) -> Sym3Int {
     std::array::from_fn(|k| b.sub(&x[k], &y[k]))
 }
 
+/// The model of [`ExactSweep::new`] in coordinate-word operations (the models of
+/// [`crate::algebra::entry_work`]), with the largest bits b_P of a coordinate of a Pⱼ:
+/// for each sensor, the products wⱼhₖ (three) and (wⱼhᵣ)h꜀ (six, [`product_ops`]:
+/// b_P = b_w + 2b_h bits), then over the 6n·D coordinates the lcm D of their
+/// denominators and the scaling by it, each coordinate a gcd with a number of at most
+/// n·b_P bits: 2·6n·D·(1 + n·b_P/64)·(1 + b_P/64).
+pub fn outer_product_ops(arr: &SensorArray, w: Option<&[Surd]>) -> (f64, u64) {
+    let n = arr.n();
+    let mut ops = 0.0;
+    let mut widest = 0u64;
+    let mut depth = 0usize;
+    for j in 0..n {
+        let h: Vec<Shape> = (0..3)
+            .map(|k| Shape::of_surd(&arr.h.get(j, k).parts()[0].coeff(0)))
+            .collect();
+        let sw = w.map(|w| Shape::of_surd(&w[j]));
+        let wh: Vec<Shape> = h
+            .iter()
+            .map(|&x| match sw {
+                Some(s) => {
+                    ops += product_ops(x, s);
+                    widen(x, s)
+                }
+                None => x,
+            })
+            .collect();
+        for (r, c) in [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)] {
+            ops += product_ops(wh[r], h[c]);
+            let p = widen(wh[r], h[c]);
+            widest = widest.max(p.size.bits);
+            depth = depth.max(p.depth);
+        }
+    }
+    let coords = 6.0 * n as f64 * f64::from(1u32 << depth.min(16));
+    let lcm_words = 1.0 + n as f64 * widest as f64 / 64.0;
+    ops += 2.0 * coords * lcm_words * (1.0 + widest as f64 / 64.0);
+    (ops, widest)
+}
+
+/// The shape of x·y: bits add, the deeper tower.
+fn widen(x: Shape, y: Shape) -> Shape {
+    Shape {
+        size: Size {
+            degree: 0,
+            bits: x.size.bits + y.size.bits,
+        },
+        depth: x.depth.max(y.depth),
+        parts: 1,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -357,56 +408,5 @@ mod tests {
                 assert_eq!(sw.rank(&sw.gram_without(&failed)), expect, "{failed:?}");
             }
         }
-    }
-}
-
-/// The model of [`ExactSweep::new`] in coordinate-word operations (the models of
-/// [`crate::algebra::entry_work`]), with the largest bits b_P of a coordinate of a Pⱼ:
-/// for each sensor, the products wⱼhₖ (three) and (wⱼhᵣ)h꜀ (six, [`product_ops`]:
-/// b_P = b_w + 2b_h bits), then over the 6n·D coordinates the lcm D of their
-/// denominators and the scaling by it, each coordinate a gcd with a number of at most
-/// n·b_P bits: 2·6n·D·(1 + n·b_P/64)·(1 + b_P/64).
-pub fn outer_product_ops(arr: &SensorArray, w: Option<&[Surd]>) -> (f64, u64) {
-    let n = arr.n();
-    let mut ops = 0.0;
-    let mut widest = 0u64;
-    let mut depth = 0usize;
-    for j in 0..n {
-        let h: Vec<Shape> = (0..3)
-            .map(|k| Shape::of_surd(&arr.h.get(j, k).parts()[0].coeff(0)))
-            .collect();
-        let sw = w.map(|w| Shape::of_surd(&w[j]));
-        let wh: Vec<Shape> = h
-            .iter()
-            .map(|&x| match sw {
-                Some(s) => {
-                    ops += product_ops(x, s);
-                    widen(x, s)
-                }
-                None => x,
-            })
-            .collect();
-        for (r, c) in [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)] {
-            ops += product_ops(wh[r], h[c]);
-            let p = widen(wh[r], h[c]);
-            widest = widest.max(p.size.bits);
-            depth = depth.max(p.depth);
-        }
-    }
-    let coords = 6.0 * n as f64 * f64::from(1u32 << depth.min(16));
-    let lcm_words = 1.0 + n as f64 * widest as f64 / 64.0;
-    ops += 2.0 * coords * lcm_words * (1.0 + widest as f64 / 64.0);
-    (ops, widest)
-}
-
-/// The shape of x·y: bits add, the deeper tower.
-fn widen(x: Shape, y: Shape) -> Shape {
-    Shape {
-        size: Size {
-            degree: 0,
-            bits: x.size.bits + y.size.bits,
-        },
-        depth: x.depth.max(y.depth),
-        parts: 1,
     }
 }
