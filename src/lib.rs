@@ -30,6 +30,13 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+/// The stack of the thread the command line runs its work on (64 MiB). Parsing and
+/// evaluating an expression recurse once a level of nesting, up to
+/// [`algebra::budget::MAX_NESTING`]; a caller of the library that parses user text at
+/// that depth needs a stack of this order too (a test thread's 2 MiB is not enough for
+/// the α-field at the limit).
+pub const STACK_BYTES: usize = 64 << 20;
+
 pub mod algebra;
 pub mod analyses;
 pub mod array;

@@ -25,7 +25,22 @@ fn main() {
             std::process::exit(e.exit_code());
         }
     };
-    match redimu::outputs::cli::run_status(cli) {
+    // The work runs on a thread of a stated stack, not the OS's default for the main
+    // thread: the nesting of an expression (docs/input.md) is bounded, and its
+    // evaluation must not depend on `ulimit -s` (`redimu::STACK_BYTES`).
+    let work = std::thread::Builder::new()
+        .stack_size(redimu::STACK_BYTES)
+        .spawn(move || redimu::outputs::cli::run_status(cli));
+    let result = match work.map(|h| h.join()) {
+        Ok(Ok(r)) => r,
+        // A panic of the work (a defect) ends the process as a panic of main would.
+        Ok(Err(panic)) => std::panic::resume_unwind(panic),
+        Err(e) => {
+            eprintln!("redimu: cannot start the work thread: {e}");
+            std::process::exit(1);
+        }
+    };
+    match result {
         Ok((text, status)) => {
             let mut out = std::io::stdout().lock();
             if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {

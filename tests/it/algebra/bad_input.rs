@@ -36,7 +36,11 @@ fn division_by_zero_is_an_error_everywhere() {
         }
     );
     let e = parse_surd("(sqrt(2)-sqrt(2))^-1", &mut Tower::new()).unwrap_err();
-    assert!(matches!(e, AlgebraError::DivisionByZero { .. }), "{e:?}");
+    // Named at its `^` (column 18), as every error of a text is.
+    assert!(
+        matches!(&e, AlgebraError::Parse { column: 18, message } if message.contains("division by zero")),
+        "{e:?}"
+    );
     // s² + c² − 1 is zero in the α-field.
     let e = parse_alpha("1/(s^2 + c^2 - 1)", &mut Tower::new()).unwrap_err();
     assert!(matches!(e, AlgebraError::Parse { column: 2, .. }), "{e:?}");
@@ -209,7 +213,17 @@ fn deep_and_long_expressions() {
     let long = format!("{}2{}", "sqrt(".repeat(5_000), ")".repeat(5_000));
     let e = parse(&long).unwrap_err().to_string();
     assert!(e.contains("over the budget") && e.contains("bytes"), "{e}");
-    // Up to the limit, parsing and evaluating (here into the α-field) work.
+    // Up to the limit, parsing and evaluating (here into the α-field) work, on a stack
+    // of the command line's size.
+    std::thread::Builder::new()
+        .stack_size(redimu::STACK_BYTES)
+        .spawn(deep_expressions_evaluate_up_to_the_limit)
+        .unwrap()
+        .join()
+        .unwrap();
+}
+
+fn deep_expressions_evaluate_up_to_the_limit() {
     let n = MAX_DEPTH - 2;
     let sum = vec!["s"; n].join(" + ");
     let v = parse_alpha(&sum, &mut Tower::new()).unwrap();
