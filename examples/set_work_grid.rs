@@ -75,13 +75,22 @@ fn row(file: &str, what: &str, secs: f64, meter: &WorkMeter) {
     );
 }
 
-fn files(paths: &[String]) {
-    for p in paths {
+/// The array files of `paths` read, each exact one with its path; a row saying so for
+/// each that is not.
+fn exact_files(paths: &[String]) -> impl Iterator<Item = (&str, redimu::array::file::UserArray)> {
+    paths.iter().filter_map(|p| {
         let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
-        let Some(e) = &arr.exact else {
+        if arr.exact.is_none() {
             println!("| {p} | not exact | | | |");
-            continue;
-        };
+            return None;
+        }
+        Some((p.as_str(), arr))
+    })
+}
+
+fn files(paths: &[String]) {
+    for (p, arr) in exact_files(paths) {
+        let e = arr.exact.as_ref().expect("an exact file");
         // The Gram determinant of the whole array, as the reader forms it.
         let mut m = WorkMeter::unlimited();
         let _ = m.check_rows_gram(arr.n(), &e.array.h);
@@ -605,12 +614,8 @@ fn dets_grid(per: usize, paths: &[String]) {
     use redimu::algebra::budget::rows_common_bits;
     use redimu::array::failure_sets::{combinations, survivors};
     use std::io::Write;
-    for p in paths {
-        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
-        let Some(e) = arr.exact.as_ref() else {
-            println!("| {p} | not exact | | | |");
-            continue;
-        };
+    for (p, arr) in exact_files(paths) {
+        let e = arr.exact.as_ref().expect("an exact file");
         let (h, n) = (&e.array.h, arr.n());
         let whole = family_rows_size(h);
         let (z, depth) = (whole.0, whole.1);
@@ -649,12 +654,8 @@ fn dets_grid(per: usize, paths: &[String]) {
 /// [`outer_product_ops`]: redimu::analyses::exact_sweep::outer_product_ops
 fn sweep_grid(paths: &[String]) {
     use redimu::analyses::exact_sweep::{outer_product_ops, ExactSweep};
-    for p in paths {
-        let arr = redimu::array::file::read(std::path::Path::new(p)).expect("an array file");
-        let Some(e) = &arr.exact else {
-            println!("| {p} | not exact | | | |");
-            continue;
-        };
+    for (p, arr) in exact_files(paths) {
+        let e = arr.exact.as_ref().expect("an exact file");
         let mut m = WorkMeter::unlimited();
         let (ops, bits) = outer_product_ops(&e.array, Some(&e.weights));
         let _ = m.check_entry_ops(ops, String::new);
