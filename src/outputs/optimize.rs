@@ -3,6 +3,7 @@
 
 use crate::analyses::design::baseline::Baseline;
 use crate::analyses::design::report::{DesignReport, GivenRoute};
+use crate::analyses::design::search::{evaluation_cap, SearchResult};
 use crate::analyses::design::{Objective, SearchOptions};
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -159,7 +160,7 @@ pub fn human(r: &DesignReport) -> String {
     let _ = writeln!(
         s,
         "search: {}{} random starts (seed {}), L-BFGS with Moré–Thuente line search, \
-         at most {} iterations a stage; {} evaluations",
+         at most {} iterations a stage; {} evaluations{}",
         if given > 0 {
             format!("{given} given + ")
         } else {
@@ -168,7 +169,8 @@ pub fn human(r: &DesignReport) -> String {
         r.options.starts,
         r.options.seed,
         r.options.max_iters,
-        res.evaluations
+        res.evaluations,
+        capped_text(res, r.options.max_iters)
     );
     let _ = writeln!(
         s,
@@ -309,6 +311,19 @@ fn parity_bound_error(w: f64) -> f64 {
     crate::numeric::certify::gamma(8.0) * w
 }
 
+/// What the search line adds when stages stopped at their evaluation cap (nothing
+/// when none did).
+pub(super) fn capped_text(res: &SearchResult, max_iters: u64) -> String {
+    if res.capped_stages == 0 {
+        return String::new();
+    }
+    format!(
+        " ({} stopped at the cap of {} evaluations a stage, keeping their best point)",
+        crate::words::count(res.capped_stages, "stage", "stages"),
+        evaluation_cap(max_iters)
+    )
+}
+
 /// The bound of a certified figure, or JSON null.
 pub(super) fn bound_of(c: Option<(f64, f64)>) -> Value {
     f(c.map(|x| x.1))
@@ -329,6 +344,7 @@ pub fn json(r: &DesignReport) -> Value {
         "random_starts": r.options.starts,
         "max_iters": r.options.max_iters,
         "evaluations": res.evaluations,
+        "capped_stages": res.capped_stages,
         "value": r.certified.value.map_or(res.value, |x| x.0),
         "value_bound": bound_of(r.certified.value),
         "value_search_f64": res.value,

@@ -1,7 +1,7 @@
 //! `redimu optimize FILE --rigid`: the rigid-triad search as text and JSON, and the
 //! best orientations as an array file of `[[triad]]`s.
 
-use super::optimize::{bound_of, certified_or, f};
+use super::optimize::{bound_of, capped_text, certified_or, f};
 use crate::analyses::design::rigid::RigidReport;
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -42,8 +42,12 @@ pub fn human(r: &RigidReport) -> String {
         "search: one unit quaternion per triad (the first triad fixed: the objectives do not \
          change when the whole array turns), gradient by the chain rule;\n 1 given (the file's \
          orientations) + {} random starts (seed {}), L-BFGS with Moré–Thuente line search, at \
-         most {} iterations a stage; {} evaluations",
-        r.options.starts, r.options.seed, r.options.max_iters, res.evaluations
+         most {} iterations a stage; {} evaluations{}",
+        r.options.starts,
+        r.options.seed,
+        r.options.max_iters,
+        res.evaluations,
+        capped_text(res, r.options.max_iters)
     );
     let _ = writeln!(
         s,
@@ -148,6 +152,7 @@ pub fn json(r: &RigidReport) -> Value {
         "random_starts": r.options.starts,
         "max_iters": r.options.max_iters,
         "evaluations": res.evaluations,
+        "capped_stages": res.capped_stages,
         "value": r.certified.value.map_or(res.value, |x| x.0),
         "value_bound": bound_of(r.certified.value),
         "value_search_f64": res.value,

@@ -16,6 +16,7 @@
 
 use super::failure_table::FailureTable;
 use super::objective::Objective;
+pub use super::search_work::evaluation_cap;
 use argmin::core::{CostFunction, Executor, Gradient};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
@@ -80,6 +81,9 @@ pub struct SearchResult {
     pub starts: Vec<StartResult>,
     /// Objective evaluations (with gradient) in all.
     pub evaluations: u64,
+    /// Smoothing stages (over all starts) stopped at their evaluation cap
+    /// ([`evaluation_cap`]) before their iteration limit.
+    pub capped_stages: u64,
 }
 
 impl SearchResult {
@@ -176,7 +180,9 @@ const SINGULAR_WALL: f64 = 1e3;
 type Evaluation = (Vec<f64>, f64, Vec<f64>);
 
 /// The objective at one smoothing as an argmin problem, remembering the best point it
-/// evaluated (line-search trials included) and its last evaluation.
+/// evaluated (line-search trials included) and its last evaluation; past `cap`
+/// evaluations it refuses to evaluate, which ends the stage (its best point kept, as at
+/// an iteration limit).
 struct Problem<'a> {
     space: &'a dyn Space,
     objective: &'a Objective,
@@ -185,6 +191,8 @@ struct Problem<'a> {
     last: RefCell<Option<Evaluation>>,
     best: RefCell<Option<(f64, Vec<f64>)>>,
     evaluations: Cell<u64>,
+    cap: u64,
+    capped: Cell<bool>,
 }
 
 impl Problem<'_> {
@@ -193,6 +201,10 @@ impl Problem<'_> {
             if lx.as_slice() == x {
                 return Ok((*f, g.clone()));
             }
+        }
+        if self.evaluations.get() >= self.cap {
+            self.capped.set(true);
+            return Err(argmin::core::Error::msg("evaluation cap"));
         }
         self.evaluations.set(self.evaluations.get() + 1);
         let unit = self
@@ -243,14 +255,65 @@ impl Gradient for &Problem<'_> {
     }
 }
 
+/// What one smoothing stage minimises: f at smoothing p over `space`.
+struct StageContext<'a> {
+    space: &'a dyn Space,
+    objective: &'a Objective,
+    table: &'a FailureTable,
+    p: f64,
+}
+
+/// How one smoothing stage ended.
+#[derive(Debug)]
+struct StageEnd {
+    /// Evaluations made (at most the cap).
+    evaluations: u64,
+    /// Whether it stopped at its evaluation cap.
+    capped: bool,
+    /// The lowest ln f it evaluated and where.
+    best: Option<(f64, Vec<f64>)>,
+}
+
+/// One smoothing stage from x: L-BFGS of at most `max_iters` iterations and `cap`
+/// evaluations; `None` if the solver cannot be built.
+fn stage(c: &StageContext, x: &[f64], max_iters: u64, cap: u64) -> Option<StageEnd> {
+    let problem = Problem {
+        space: c.space,
+        objective: c.objective,
+        table: c.table,
+        p: c.p,
+        last: RefCell::new(None),
+        best: RefCell::new(None),
+        evaluations: Cell::new(0),
+        cap,
+        capped: Cell::new(false),
+    };
+    // The best point is tracked by the problem itself, so a run that stops on a
+    // singular or non-finite trial point, or at the cap, still yields its best point.
+    let solver = LBFGS::new(MoreThuenteLineSearch::new(), 8)
+        .with_tolerance_grad(1e-12)
+        .and_then(|s| s.with_tolerance_cost(1e-15))
+        .ok()?;
+    let _ = Executor::new(&problem, solver)
+        .configure(|s| s.param(x.to_vec()).max_iters(max_iters))
+        .run();
+    Some(StageEnd {
+        evaluations: problem.evaluations.get(),
+        capped: problem.capped.get(),
+        best: problem.best.into_inner(),
+    })
+}
+
 /// The best start so far: value, point, axes, start index.
 type Best = (f64, Vec<f64>, Vec<[f64; 3]>, usize);
 
-/// One start's end: the point, its axes, its exact value, the evaluations.
-type Descent = (Vec<f64>, Vec<[f64; 3]>, Option<f64>, u64);
+/// One start's end: the point, its axes, its exact value, the evaluations, the stages
+/// stopped at their evaluation cap.
+type Descent = (Vec<f64>, Vec<[f64; 3]>, Option<f64>, u64, u64);
 
 /// Minimises from one start; returns the point with the lowest exact value among the
-/// start and the end of every smoothing stage (so never worse than the start).
+/// start and the end of every smoothing stage (so never worse than the start). Each
+/// stage makes at most [`evaluation_cap`]`(max_iters)` evaluations.
 fn descend(
     space: &dyn Space,
     objective: &Objective,
@@ -270,28 +333,20 @@ fn descend(
     let mut kept = (start.to_vec(), start_axes, start_value);
     let mut x: Vec<f64> = start.to_vec();
     let mut evaluations = 0;
+    let mut capped = 0;
     for &p in stages {
-        let problem = Problem {
+        let c = StageContext {
             space,
             objective,
             table,
             p,
-            last: RefCell::new(None),
-            best: RefCell::new(None),
-            evaluations: Cell::new(0),
         };
-        // The best point is tracked by the problem itself, so a run that stops on a
-        // singular or non-finite trial point still yields its best point.
-        let solver = LBFGS::new(MoreThuenteLineSearch::new(), 8);
-        let solver = solver
-            .with_tolerance_grad(1e-12)
-            .and_then(|s| s.with_tolerance_cost(1e-15));
-        let Ok(solver) = solver else { break };
-        let _ = Executor::new(&problem, solver)
-            .configure(|s| s.param(x.clone()).max_iters(max_iters))
-            .run();
-        evaluations += problem.evaluations.get();
-        if let Some((_, bx)) = problem.best.into_inner() {
+        let Some(end) = stage(&c, &x, max_iters, evaluation_cap(max_iters)) else {
+            break;
+        };
+        evaluations += end.evaluations;
+        capped += u64::from(end.capped);
+        if let Some((_, bx)) = end.best {
             x = bx;
         }
         let Some(u) = space.axes(&x) else { break };
@@ -302,7 +357,7 @@ fn descend(
         }
         x = nx;
     }
-    (kept.0, kept.1, kept.2, evaluations)
+    (kept.0, kept.1, kept.2, evaluations, capped)
 }
 
 /// The multi-start search for n = `table.n()` axes (the objective checked against n and
@@ -354,6 +409,7 @@ pub fn search_in(
     let mut best: Option<Best> = None;
     let mut starts = Vec::new();
     let mut evaluations = 0;
+    let mut capped_stages = 0;
     for k in 0..total {
         let (kind, start) = if k < given.len() {
             (StartKind::Given, given[k].clone())
@@ -363,8 +419,9 @@ pub fn search_in(
                 Pcg64Mcg::seed_from_u64(opts.seed ^ r.wrapping_mul(0x9E37_79B9_7F4A_7C15));
             (StartKind::Random, space.random(&mut rng))
         };
-        let (point, axes, value, e) = descend(space, objective, table, &start, opts.max_iters);
+        let (point, axes, value, e, c) = descend(space, objective, table, &start, opts.max_iters);
         evaluations += e;
+        capped_stages += c;
         if let Some(v) = value {
             if best.as_ref().is_none_or(|(b, _, _, _)| v < *b) {
                 best = Some((v, point, axes, k));
@@ -382,5 +439,47 @@ pub fn search_in(
         start,
         starts,
         evaluations,
+        capped_stages,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stage stops at its evaluation cap, whatever its iteration limit, keeping the
+    /// best point it evaluated; with the cap of its iterations it never passes it.
+    #[test]
+    fn a_stage_stops_at_its_evaluation_cap() {
+        let objective = Objective::parse("worst(2)").unwrap();
+        let table = objective.table(8, &[]).unwrap();
+        let space = Sphere { n: 8 };
+        let mut rng = Pcg64Mcg::seed_from_u64(7);
+        let x = space.random(&mut rng);
+        let c = StageContext {
+            space: &space,
+            objective: &objective,
+            table: &table,
+            p: 1e3,
+        };
+        let free = stage(&c, &x, 300, u64::MAX).unwrap();
+        assert!(!free.capped);
+        assert!(free.evaluations > 10, "{free:?}");
+        let start = objective
+            .value_grad(&table, &unit_of(&x).unwrap(), c.p, None)
+            .unwrap()
+            .ln();
+        for cap in [1, 2, 5, 10] {
+            let end = stage(&c, &x, 300, cap).unwrap();
+            assert!(end.capped, "cap {cap}: {end:?}");
+            assert_eq!(end.evaluations, cap);
+            let (best, _) = end.best.unwrap();
+            assert!(best <= start, "cap {cap}: {best} > {start}");
+        }
+        for iters in [0, 1, 2, 5, 20] {
+            let end = stage(&c, &x, iters, evaluation_cap(iters)).unwrap();
+            assert!(end.evaluations <= evaluation_cap(iters), "{iters}: {end:?}");
+        }
+        assert_eq!(evaluation_cap(300), 451);
+    }
 }
