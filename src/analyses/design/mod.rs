@@ -7,7 +7,7 @@
 //! | [`exact_value`] | the objective of an exact array (a paper system at a rational point of the circle, an exact file), exactly |
 //! | [`failure_table`] | the failure sets an objective visits, enumerated once |
 //! | [`search`](mod@search) | the seeded multi-start L-BFGS search |
-//! | [`search_work`] | the work of a search, estimated from its options and refused over the budget before it starts |
+//! | [`search_work`] | the work of a search, bounded from its options (each stage stops at its evaluation cap) and refused over the budget before it starts |
 //! | [`baseline`] | the paper's arrays of the same n at their best angle for the objective |
 //! | [`frame`] | the canonical frame an array is shown in |
 //! | [`report`] | one search and what is said of its result, cross-checked by SVD |
