@@ -1450,7 +1450,7 @@ fn budget_table_in_input_md_is_the_code() {
 /// The float work budget (`MAX_FLOAT_WORK`, docs/input.md): searches whose options
 /// multiply past it in time as well as in charge (`optimize --n 30 --objective
 /// "worst(4)" --starts 100`, about 63 s by the 20 s of user CPU measured for 32 starts,
-/// charged about 228000 units; `optimize --n 4 --starts 1000000`, about 46 s by the
+/// charged about 285000 units; `optimize --n 4 --starts 1000000`, about 46 s by the
 /// 0.46 s of 10⁴ starts, charged about 1.2·10⁶; docs/robustness.md) and a simulation of 10⁸ trials are
 /// refused with exit 2 before the work, within 2 s of the child's CPU time (`wait4`),
 /// naming the options to reduce; a modest search and simulation still run (exit 0).
