@@ -700,3 +700,26 @@ fn per_m_rows_are_certified_at_the_written_decimals() {
         }
     }
 }
+
+/// On n = 4 every array's parity index is 1; a search of many starts finds one whose f64
+/// value rounds about 10⁻¹¹ below it. That is no defect: the value certified at the
+/// written axes decides it (exit 0, the certified value 1 within its bound), where the
+/// f64 value alone made it exit 1.
+#[test]
+fn a_rounded_value_below_the_bound_is_decided_by_the_certified_one() {
+    let v = json(&[
+        "optimize",
+        "--n",
+        "4",
+        "--objective",
+        "parity",
+        "--starts",
+        "6000",
+        "--iters",
+        "30",
+        "--json",
+    ]);
+    let num = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v}"));
+    assert!((num("value") - 1.0).abs() <= num("value_bound"), "{v}");
+    assert_eq!(num("lower_bound"), 1.0, "{v}");
+}

@@ -196,12 +196,8 @@ pub fn run_with_parts(
     let rows = rows(&written)?;
     let cross_checked = cross_check(obj, &table, &result.axes, &rows)?;
     let bound = lower_bound(obj, &table);
-    if result.value < bound * (1.0 - 1e-12) {
-        return Err(Error::Inconsistency(format!(
-            "the best value {} of {obj} is below its lower bound {bound}",
-            result.value
-        )));
-    }
+    let certified = super::certified::certify(obj, &table, &written, bound);
+    check_not_below_bound("the best value", obj, result.value, &certified)?;
     let parity = (n >= 4)
         .then(|| parity_index(&result.axes, f64::INFINITY, None))
         .flatten();
@@ -217,7 +213,6 @@ pub fn run_with_parts(
             )));
         }
     }
-    let certified = super::certified::certify(obj, &table, &written, bound);
     Ok(DesignReport {
         certified,
         objective: obj.clone(),
@@ -247,6 +242,36 @@ pub fn run_with_parts(
         rows,
         result,
     })
+}
+
+/// Tolerance of the search's f64 value against the lower bound where the value is not
+/// certified: the float routes' tolerance elsewhere in the report ([`cross_check`]).
+const UNCERTIFIED_REL_TOL: f64 = 1e-9;
+
+/// Decides that a found value is not below the objective's lower bound, as no array's
+/// can be: by the certified value (v, e) at the written decimals where there is one
+/// (v + e < lb − e_lb is a defect, whatever the search's f64 value), else by the
+/// search's f64 value within [`UNCERTIFIED_REL_TOL`]. On n = 4 the parity index is 1
+/// for every array, and the search's f64 value of a near-degenerate start can round
+/// 10⁻¹¹ below it: the certified route decides that case exactly.
+pub(super) fn check_not_below_bound(
+    what: &str,
+    obj: &Objective,
+    search_value: f64,
+    c: &super::certified::Certified,
+) -> Result<()> {
+    let (lb, e_lb) = c.lower_bound;
+    let below = match c.value {
+        Some((v, e)) => v + e < lb - e_lb,
+        None => search_value < lb * (1.0 - UNCERTIFIED_REL_TOL),
+    };
+    if below {
+        let shown = c.value.map_or(search_value, |x| x.0);
+        return Err(Error::Inconsistency(format!(
+            "{what} {shown} of {obj} is below its lower bound {lb}"
+        )));
+    }
+    Ok(())
 }
 
 /// E_R and the worst E_T for every m with at most [`ROW_SET_LIMIT`] sets, certified at

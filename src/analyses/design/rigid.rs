@@ -299,12 +299,6 @@ pub fn run(
         result.point = x;
     }
     let bound = lower_bound(objective, &table);
-    if result.value < bound * (1.0 - 1e-12) {
-        return Err(Error::Inconsistency(format!(
-            "the rigid optimum {} of {objective} is below its lower bound {bound}",
-            result.value
-        )));
-    }
     let found = &result.axes;
     let mut orthonormality: f64 = 0.0;
     for t in found.chunks_exact(3) {
@@ -379,6 +373,7 @@ pub fn run(
     let written = super::certified::fixed_decimals(found, 15)
         .ok_or_else(|| Error::Inconsistency("a found axis is not finite".into()))?;
     let certified = super::certified::certify(objective, &table, &written, bound);
+    super::report::check_not_below_bound("the rigid optimum", objective, result.value, &certified)?;
     Ok(RigidReport {
         certified,
         name: arr.name.clone(),
