@@ -44,8 +44,8 @@ pub struct FloatCheck {
     /// The largest relative difference seen (where the closed form was enclosed in f64
     /// intervals rather than evaluated exactly, an upper bound of it: |mid − e| + radius).
     pub max_rel_diff: f64,
-    /// The largest tolerance it had to meet (the κ-scaled bound of the SVD route, at
-    /// least [`FLOAT_TOLERANCE`]).
+    /// The largest tolerance it had to meet (the κ-scaled bound of the SVD route and of
+    /// the rows, at least [`FLOAT_TOLERANCE`]).
     pub tolerance: f64,
     /// Why some comparison was not made (values outside the f64 range).
     pub skipped: Option<String>,
@@ -283,8 +283,10 @@ impl AccuracyReport {
     }
 }
 
-/// Least relative tolerance of the float cross-check; where the SVD route's own bound
-/// (κ-scaled, [`numeric::failures::svd_rel_error`]) is wider, that bound is the tolerance.
+/// Least relative tolerance of the float cross-check; where the float route's own bound
+/// (κ-scaled: [`numeric::failures::svd_rel_error`] and, for a family's rows evaluated at
+/// an angle, [`numeric::failures::row_error_rel_bound`]) is wider, that bound is the
+/// tolerance.
 pub const FLOAT_TOLERANCE: f64 = 1e-12;
 /// Number of angles of the float cross-check.
 pub const FLOAT_POINTS: usize = 60;
@@ -906,9 +908,13 @@ fn sqrt_enclosure(e: &Interval) -> Interval {
     crate::algebra::algebraic_eval::enclose_sqrt(e)
 }
 
-/// The float route's E_R at the minimiser u* (α* rounded to f64): it must lie in the
+/// The float route's E_R at the exact minimiser u* = sin²α*: it must lie in the
 /// enclosure `er` of min E_R within the float tolerance, or the exact and float routes
-/// disagree (exit 1). `None` when the float route cannot bound its error there.
+/// disagree (exit 1). The rows are those of [`float_check`]: H enclosed at s = √u*,
+/// c = √(1 − u*) ([`sin_cos_at`], [`rows_in`]), the float route on the midpoints, and
+/// the tolerance the SVD route's bound plus the rows' own ([`route_tolerance`]). An
+/// E_R² bound b gives |x − E_R| ≤ b·E_R, since |x² − E_R²| = |x − E_R|(x + E_R).
+/// `None` when the float route cannot bound its error there.
 fn float_at_minimiser(
     arr: &SensorArray,
     m: usize,
@@ -921,15 +927,15 @@ fn float_at_minimiser(
         ..Default::default()
     };
     let alpha = alpha_deg(u);
-    let fl = numeric::failures(&arr.h_f64(alpha.to_radians()), m, &opts)
-        .map_err(|e| Error::Inconsistency(format!("float path failed at α = {alpha}°: {e}")))?;
-    let (Some(x), Some(svd)) = (
-        fl.e_r,
-        numeric::failures::svd_rel_error(fl.max_cond, arr.n() - m),
-    ) else {
+    let h = super::parity::h_alpha(arr);
+    let Some((rows, eps)) = sin_cos_at(u).and_then(|(s, c)| rows_in(&h, &s, &c)) else {
         return Ok(None);
     };
-    let tol = float_tolerance(svd, fl.sets.len());
+    let fl = numeric::failures(&rows, m, &opts)
+        .map_err(|e| Error::Inconsistency(format!("float path failed at α = {alpha}°: {e}")))?;
+    let (Some(x), Some(tol)) = (fl.e_r, route_tolerance(&fl, arr.n() - m, eps)) else {
+        return Ok(None);
+    };
     let (lo, hi) = (rational_to_f64(&er.lo), rational_to_f64(&er.hi));
     if !fl.singular.is_empty() || x < lo * (1.0 - tol) || x > hi * (1.0 + tol) {
         return Err(Error::Inconsistency(format!(
@@ -939,6 +945,24 @@ fn float_at_minimiser(
         )));
     }
     Ok(Some(x))
+}
+
+/// sin α and cos α at u = sin²α ∈ (0, 1) (α in (0°, 90°)), enclosed in f64: u narrowed
+/// to a relative 2⁻⁶⁴ ([`value_enclosure`]), √u and √(1 − u) enclosed in rationals
+/// ([`sqrt_enclosure`]), each end enclosed in f64 ([`F64Interval::enclose`]).
+fn sin_cos_at(u: &RealAlg) -> Option<(F64Interval, F64Interval)> {
+    let iv = value_enclosure(u);
+    let one = BigRational::from_integer(1.into());
+    let c2 = Interval::new(&one - &iv.hi, &one - &iv.lo);
+    let hull = |e: &Interval| -> Option<F64Interval> {
+        let a = F64Interval::enclose(&Q(e.lo.clone()))?;
+        let b = F64Interval::enclose(&Q(e.hi.clone()))?;
+        Some(F64Interval {
+            lo: a.lo.min(b.lo),
+            hi: a.hi.max(b.hi),
+        })
+    };
+    Some((hull(&sqrt_enclosure(&iv))?, hull(&sqrt_enclosure(&c2))?))
 }
 
 /// Records that the set `failed` loses rank at the angles `zeros` (the
@@ -1085,14 +1109,10 @@ fn float_check(
             ));
             continue;
         }
-        // The float route's own error: κ-scaled (numeric::failures::svd_rel_error), plus
-        // the mean of the sets and the rounding of the exact value; never below
-        // FLOAT_TOLERANCE.
-        let k = arr.n() - m;
-        let (Some(svd), Some(rows)) = (
-            numeric::failures::svd_rel_error(fl.max_cond, k),
-            numeric::failures::row_error_rel_bound(fl.max_cond, k, eps),
-        ) else {
+        // The float route's own error: κ-scaled (numeric::failures::svd_rel_error), the
+        // rows' (row_error_rel_bound), the mean of the sets and the rounding of the exact
+        // value; never below FLOAT_TOLERANCE.
+        let Some(tol) = route_tolerance(&fl, arr.n() - m, eps) else {
             skipped = Some(format!(
                 "E_R({},{m}): a set has condition number {:.1e} (rows within {eps:.1e}), past what the SVD route can bound",
                 arr.n(),
@@ -1100,7 +1120,6 @@ fn float_check(
             ));
             continue;
         };
-        let tol = float_tolerance(svd + rows, fl.sets.len());
         tolerance = tolerance.max(tol);
         let scale = e2.abs().max(f64::MIN_POSITIVE);
         let (x, rel) = match decided {
@@ -1149,24 +1168,64 @@ fn float_check(
 
 /// The float check's relative tolerance: the float route's bound `route` (SVD and
 /// rows), plus the mean of `sets` values and the rounding of the exact value
-/// ((sets + 4)·2u), never below [`FLOAT_TOLERANCE`].
+/// ((sets + 4)·2u), b in all, a bound relative to the exact value x; the check divides by
+/// the float value e instead, and |x − e| ≤ b·x gives |x − e| ≤ b/(1 − b)·e. Never below
+/// [`FLOAT_TOLERANCE`]; infinite when b ≥ 1 (no bound).
 fn float_tolerance(route: f64, sets: usize) -> f64 {
-    FLOAT_TOLERANCE.max(route + (sets as f64 + 4.0) * f64::EPSILON)
+    let b = route + (sets as f64 + 4.0) * f64::EPSILON;
+    if b < 1.0 {
+        FLOAT_TOLERANCE.max(b / (1.0 - b) * (1.0 + f64::EPSILON))
+    } else {
+        f64::INFINITY
+    }
 }
 
-/// H of a family at the exact s = sin α, c = cos α: each entry enclosed in f64
-/// ([`parity_float::alpha_enclosure`]), the rows the midpoints, and ε the largest
-/// ‖radius‖₂/‖midpoint‖₂ of a row (so ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂), rounded up. `None` where
-/// an entry has no enclosure or a row's midpoint is 0.
+/// The float check's tolerance on E_R² from the float route's result `fl` on k kept
+/// rows, each within a relative ε of the exact row: the SVD route's bound
+/// ([`numeric::failures::svd_rel_error`]) and the increment the rows' error adds to it
+/// ([`numeric::failures::row_error_rel_bound`]), added, then [`float_tolerance`]. `None`
+/// past what they can bound (κ too large for ε).
+fn route_tolerance(fl: &numeric::Failures, k: usize, eps: f64) -> Option<f64> {
+    let svd = numeric::failures::svd_rel_error(fl.max_cond, k)?;
+    let rows = numeric::failures::row_error_rel_bound(fl.max_cond, k, eps)?;
+    Some(float_tolerance(svd + rows, fl.sets.len()))
+}
+
+/// H of a family at the exact s = sin α, c = cos α (a rational point of the circle):
+/// each entry evaluated exactly there and enclosed in f64
+/// ([`parity_float::alpha_enclosure_at_rational`]), the rows the midpoints, and ε the
+/// largest ‖radius‖₂/‖midpoint‖₂ of a row (so ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂), rounded up
+/// ([`rows_from`]). `None` where an entry has no enclosure or a row's midpoint is 0.
 fn rows_at(h: &crate::algebra::Matrix<Alpha<Surd>>, s: &Q, c: &Q) -> Option<(Vec<[f64; 3]>, f64)> {
-    let (si, ci) = (F64Interval::enclose(s)?, F64Interval::enclose(c)?);
+    rows_from(h, |x| parity_float::alpha_enclosure_at_rational(x, s, c))
+}
+
+/// H of a family over s ∈ `si`, c ∈ `ci` (enclosures of an exact s and c that are not
+/// rational: a minimiser's), each entry enclosed by Horner's rule in intervals
+/// ([`parity_float::alpha_enclosure`]; wider than [`rows_at`]'s at high degree), as
+/// [`rows_at`] otherwise.
+fn rows_in(
+    h: &crate::algebra::Matrix<Alpha<Surd>>,
+    si: &F64Interval,
+    ci: &F64Interval,
+) -> Option<(Vec<[f64; 3]>, f64)> {
+    rows_from(h, |x| parity_float::alpha_enclosure(x, si, ci))
+}
+
+/// The rows of H as the midpoints of the entries' enclosures `enclose`, and ε the largest
+/// ‖radius‖₂/‖midpoint‖₂ of a row, rounded up: ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂ for the exact
+/// rows xⱼ. `None` where an entry has no enclosure or a row's midpoint is 0.
+fn rows_from(
+    h: &crate::algebra::Matrix<Alpha<Surd>>,
+    enclose: impl Fn(&Alpha<Surd>) -> Option<F64Interval>,
+) -> Option<(Vec<[f64; 3]>, f64)> {
     let mut eps = 0.0f64;
     let mut rows = Vec::with_capacity(h.rows());
     for i in 0..h.rows() {
         let mut row = [0.0; 3];
         let (mut r2, mut m2) = (0.0f64, 0.0f64);
         for (k, x) in row.iter_mut().enumerate() {
-            let iv = parity_float::alpha_enclosure(h.get(i, k), &si, &ci)?;
+            let iv = enclose(h.get(i, k))?;
             *x = iv.mid();
             // The radius from the midpoint to the farther end, rounded up.
             let r = (iv.hi - *x).max(*x - iv.lo).next_up();
@@ -1209,6 +1268,88 @@ mod tests {
             matches!(e, Error::Inconsistency(ref m) if m.contains("differ by")),
             "{e}"
         );
+    }
+
+    /// 6S's E_R(6,0) = √(3/2) at every α: the float route at a minimiser u* (any u* here)
+    /// lies in the exact enclosure within its tolerance, and an enclosure off by a
+    /// relative 10⁻⁹ is caught.
+    #[test]
+    fn float_at_minimiser_passes_the_right_value_and_catches_a_wrong_one() {
+        let arr = crate::array::systems::system("6S").unwrap();
+        let third = BigRational::new(1.into(), 3.into());
+        let u = RealAlg::from_rational(&third);
+        let three_halves = BigRational::new(3.into(), 2.into());
+        let er = sqrt_enclosure(&Interval::new(three_halves.clone(), three_halves));
+        let x = float_at_minimiser(&arr, 0, &u, &er, None).unwrap().unwrap();
+        assert!((x - 1.5f64.sqrt()).abs() < 1e-15, "{x}");
+        let off = BigRational::new(1_000_000_001.into(), 1_000_000_000.into());
+        let wrong = Interval::new(&er.lo * &off, &er.hi * &off);
+        let e = float_at_minimiser(&arr, 0, &u, &wrong, None).unwrap_err();
+        assert!(
+            matches!(e, Error::Inconsistency(ref m) if m.contains("outside the exact enclosure")),
+            "{e}"
+        );
+    }
+
+    /// The session-9 repro (tests/data/families/turned12_j5.toml: 12 rational unit axes
+    /// turned by 2⁵α, whose rows h_f64 evaluated 1.4·10⁻¹² off E_R² and exited 1): E_R² is
+    /// the same at every α (a turn about z), the exact value that of the axes at α = 0
+    /// (`fixed_er2`); the float check at its 60 angles passes it (the worst point
+    /// included), its rows evaluated exactly at each angle and its tolerance linear in κ
+    /// (under 10⁻⁹ on every m here), and a value off by 10⁻⁹ is caught.
+    #[test]
+    fn float_check_holds_on_the_turned_12_axes() {
+        // Read entry by entry (`parse_entry`): the file's whole det HᵀH is past the work
+        // budget of `analyze`, which refuses it when read.
+        let read = |text: &str, name: &str| {
+            let doc: toml::Value = toml::from_str(text).unwrap();
+            let mut tower = crate::algebra::Tower::new();
+            let mut rows = Vec::new();
+            for sensor in doc["sensor"].as_array().unwrap() {
+                let axis = sensor["axis"].as_array().unwrap();
+                let row = axis.iter().map(|x| {
+                    crate::array::sensor_array::parse_entry(x.as_str().unwrap(), &mut tower)
+                });
+                rows.push(row.collect::<crate::algebra::Result<Vec<_>>>().unwrap());
+            }
+            SensorArray {
+                name: name.to_string(),
+                sensors: (0..rows.len()).map(|i| format!("s{i}")).collect(),
+                h: crate::algebra::Matrix::from_rows(rows),
+                tower,
+            }
+        };
+        let arr = read(
+            include_str!("../../tests/data/families/turned12_j5.toml"),
+            "turned12_j5.toml",
+        );
+        let base = read(
+            include_str!("../../tests/data/families/turned12_j5_base.toml"),
+            "turned12_j5_base.toml",
+        );
+        // m = 9 (three kept axes) is skipped at every angle: some triple of the cone
+        // is singular to the float rank rule. m = 8 has the largest κ.
+        for m in [0, 1, 2, 3, 8] {
+            // A test's reference value, past the budget of `analyze` from m = 4 on.
+            let mut meter = WorkMeter::unlimited();
+            let Ok(Some(FixedEr2::Value(v))) = fixed_er2(&base, m, &mut meter).unwrap() else {
+                panic!("E_R(12,{m})² of the base axes");
+            };
+            let x = v.to_f64();
+            let ok = float_check(&arr, m, &|_: &Q, _: &Q| Ok(x), None, &[], None).unwrap();
+            println!(
+                "m = {m}: {} angles, largest relative difference {:.2e}, tolerance {:.2e}",
+                ok.points, ok.max_rel_diff, ok.tolerance
+            );
+            assert!(ok.points == FLOAT_POINTS && ok.skipped.is_none(), "{ok:?}");
+            assert!(ok.max_rel_diff <= ok.tolerance, "{ok:?}");
+            let wrong = x * (1.0 + 1e-9);
+            let e = float_check(&arr, m, &|_: &Q, _: &Q| Ok(wrong), None, &[], None);
+            assert!(
+                matches!(e, Err(Error::Inconsistency(ref m)) if m.contains("differ by")),
+                "m = {m}: {ok:?}"
+            );
+        }
     }
 
     /// The rows of 6S at a rational point of the circle: midpoints within ε of the

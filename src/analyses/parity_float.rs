@@ -9,7 +9,7 @@
 use super::parity::{h_alpha, internal, RelationCheck};
 use crate::algebra::alpha_zeros::Vanishing;
 use crate::algebra::f64_interval::F64Interval;
-use crate::algebra::{AlgebraError, Alpha, Poly, RatFunc, Result, Ring, Surd, ToF64};
+use crate::algebra::{AlgebraError, Alpha, Poly, RatFunc, Result, Ring, Surd, ToF64, Q};
 use crate::array::SensorArray;
 use crate::numeric::{self, SimConfig, SimReport, DEFAULT_RANK_RTOL};
 
@@ -84,6 +84,38 @@ pub fn alpha_enclosure(x: &Alpha<Surd>, s: &F64Interval, c: &F64Interval) -> Opt
         }
         if k == 2 || k == 3 {
             p = p.mul(c);
+        }
+        v = v.add(&p);
+    }
+    v.is_finite().then_some(v)
+}
+
+/// An α-field element at a rational point (s, c) of the circle, enclosed: each part's
+/// numerator and denominator evaluated exactly at u = s² and enclosed once
+/// ([`poly_enclosure_at_rational`]: integers, the tower's roots enclosed), then divided,
+/// multiplied by the enclosures of s and c and added, outward-rounded. Unlike
+/// [`alpha_enclosure`] on boxes of s and c, no Horner step runs in intervals, so the
+/// width stays a few u of the parts at any degree (Horner in intervals on the
+/// alternating coefficients of cos 32α, about 2³¹, widens it to 10⁻⁵). `None` where a
+/// value lies outside the normal f64 range or a denominator's enclosure holds 0.
+///
+/// [`poly_enclosure_at_rational`]: crate::algebra::tower_eval::poly_enclosure_at_rational
+pub fn alpha_enclosure_at_rational(x: &Alpha<Surd>, s: &Q, c: &Q) -> Option<F64Interval> {
+    use crate::algebra::tower_eval::poly_enclosure_at_rational;
+    let u = s.0.clone() * &s.0;
+    let (si, ci) = (F64Interval::enclose(s)?, F64Interval::enclose(c)?);
+    let mut v = F64Interval::point(0.0);
+    for (k, f) in x.parts().iter().enumerate() {
+        if f.is_zero() {
+            continue;
+        }
+        let mut p = poly_enclosure_at_rational(f.numer(), &u)?
+            .div(&poly_enclosure_at_rational(f.denom(), &u)?)?;
+        if k == 1 || k == 3 {
+            p = p.mul(&si);
+        }
+        if k == 2 || k == 3 {
+            p = p.mul(&ci);
         }
         v = v.add(&p);
     }

@@ -186,32 +186,60 @@ pub fn svd_rel_error(kappa: f64, k: usize) -> Option<f64> {
 
 /// A bound on the relative change of E_T² = tr G⁻¹ when the rows the float route
 /// normalises are x̂ⱼ with ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂ (xⱼ the exact rows): the error of
-/// *evaluating* H, beyond the few u per row that [`svd_rel_error`] models.
+/// *evaluating* H, beyond the few u per row that [`svd_rel_error`] models. It is the
+/// increment that this error adds to [`svd_rel_error`]'s bound, so the two add.
 ///
-/// With aⱼ = xⱼ/‖xⱼ‖, ‖âⱼ − aⱼ‖ ≤ 2ε, so ‖âⱼâⱼᵀ − aⱼaⱼᵀ‖₂ ≤ 4ε and, for
-/// G = Σ wⱼaⱼaⱼᵀ, δ = ‖Ĝ − G‖₂ ≤ 4εW with W = Σwⱼ = tr Ĝ. Then λ_max(Ĝ) ≥ W/3 and
-/// λ_min(Ĝ) ≥ W/(3κ²) (κ of the weighted unit rows, the computed κ̂ widened to
-/// (κ̂ + r)/(1 − r), r as in [`svd_rel_error`]), and
-/// |tr G⁻¹ − tr Ĝ⁻¹| = |tr(G⁻¹(Ĝ − G)Ĝ⁻¹)| ≤ ‖G⁻¹‖_F δ ‖Ĝ⁻¹‖_F
-/// ≤ √3 δ/(λ_min(Ĝ) − δ) · tr Ĝ⁻¹, so the relative change is at most
-/// 12√3 εκ²/(1 − 12εκ²), times 1 + 2⁻²⁰ for the rounding of the bound.
-/// `None` when 12εκ² ≥ 1 (no bound) or r ≥ 1.
+/// Derivation. Let H be the exact weighted unit rows √wⱼaⱼ (aⱼ = xⱼ/‖xⱼ‖, G = HᵀH) and
+/// Ĥ the rows √wⱼâⱼ the route forms (âⱼ = x̂ⱼ/‖x̂ⱼ‖). Then ‖âⱼ − aⱼ‖ ≤
+/// ‖x̂ⱼ − xⱼ‖/‖x̂ⱼ‖ + |‖x̂ⱼ‖ − ‖xⱼ‖|/‖x̂ⱼ‖ ≤ 2ε, so E_r = Ĥ − H has
+/// ‖E_r‖₂ ≤ ‖E_r‖_F ≤ 2ε√W with W = Σwⱼ = ‖H‖_F² ≤ 3σ₁², i.e. ‖E_r‖₂ ≤ 2√3·ε·σ₁(H).
+/// The SVD returns the singular values σ̃ of Ĥ + E_s, ‖E_s‖₂ ≤ c·k·u·σ₁(Ĥ) (the model of
+/// [`svd_rel_error`], c = [`SVD_BACKWARD`]), σ₁(Ĥ) ≤ (1 + 2√3ε)σ₁(H). So the whole
+/// perturbation of H is at most ρ·σ₁(H), ρ = 2√3ε + c·k·u·(1 + 2√3ε), and Weyl's
+/// |σ̃ᵢ − σᵢ| ≤ ρσ₁ gives, as in [`svd_rel_error`], a relative error of
+/// Σ 1/σ̃ᵢ² of at most f(r) = r(2 + r)/(1 − r)² with r = ρκ, κ = σ₁/σ₃ of H. The
+/// computed κ̂ is that of Ĥ + E_s: σ₁ ≤ σ̃₁/(1 − ρ), σ₃ ≥ σ̃₃ − ρσ₁, so
+/// κ ≤ κ̂/(1 − ρ(1 + κ̂)). [`svd_rel_error`] gives f(r_s), r_s = c·k·u·κ̂ ≤ r; the rows
+/// add f(r) − f(r_s) ≤ (r − r_s)·f′(r), f′(x) = (2 + 4x)/(1 − x)³ (increasing), times
+/// 1 + 2⁻²⁰ for the rounding of the bound. To first order that is 4√3·εκ, and to second
+/// order 4√3·εκ + 20√3·εκ·r + 2ρ²κ² (the last from κ̂ → κ).
+///
+/// Linear in κ, not in κ²: going through G instead, ‖Ĝ − G‖₂ ≤ (2δ + δ²)‖G‖ for rows
+/// within a relative δ, and |tr G⁻¹ − tr Ĝ⁻¹| ≤ ‖Ĝ − G‖₂·‖G⁻¹‖₂·tr G⁻¹ to first order,
+/// a relative 2δ·κ(G) = 2δκ² (κ(G) = κ²): true, but it does not use that Ĝ is a Gram
+/// matrix of perturbed rows, which Weyl's bound on the singular values of H does (the
+/// bound before this one was that, 12√3·εκ²).
+/// `None` when ρ(1 + κ̂) ≥ 1 or r ≥ 1 (no bound), or ε is not a number.
 ///
 /// # Examples
 /// ```
 /// use redimu::numeric::failures::row_error_rel_bound;
-/// assert_eq!(row_error_rel_bound(10.0, 6, 0.0), Some(0.0));
+/// // Exact rows: only the passage from the computed κ̂ to κ, of the order of (c·k·u·κ)².
+/// assert!(row_error_rel_bound(10.0, 6, 0.0).unwrap() < 1e-24);
 /// let e = row_error_rel_bound(10.0, 6, 1e-15).unwrap();
-/// assert!(e > 12.0 * 3f64.sqrt() * 1e-13 && e < 2.1e-12);
-/// assert!(row_error_rel_bound(1e8, 6, 1e-15).is_none());
+/// assert!(e > 4.0 * 3f64.sqrt() * 1e-14 && e < 7e-14);
+/// // κ = 10⁸: linear in κ (the κ² bound had none here).
+/// assert!(row_error_rel_bound(1e8, 6, 1e-15).unwrap() < 1e-6);
+/// assert!(row_error_rel_bound(1e8, 6, 1e-8).is_none());
 /// ```
 pub fn row_error_rel_bound(kappa: f64, k: usize, eps: f64) -> Option<f64> {
     let u = f64::EPSILON / 2.0;
-    let r = SVD_BACKWARD * k as f64 * u * kappa;
-    if r >= 1.0 || eps.is_nan() {
+    if eps.is_nan() || !kappa.is_finite() {
         return None;
     }
-    let kappa = (kappa + r) / (1.0 - r);
-    let q = 12.0 * eps * kappa * kappa;
-    (q < 1.0).then(|| 3f64.sqrt() * q / (1.0 - q) * (1.0 + 2f64.powi(-20)))
+    let c = SVD_BACKWARD * k as f64 * u;
+    let rows = 2.0 * 3f64.sqrt() * eps;
+    let rho = rows + c * (1.0 + rows);
+    let shrink = 1.0 - rho * (1.0 + kappa);
+    if shrink <= 0.0 {
+        return None;
+    }
+    let r = rho * kappa / shrink;
+    if r >= 1.0 {
+        return None;
+    }
+    // r − r_s = κ(ρ − c·shrink)/shrink, written without the cancellation.
+    let dr = kappa * (rows * (1.0 + c) + c * rho * (1.0 + kappa)) / shrink;
+    let d = 1.0 - r;
+    Some(dr * (2.0 + 4.0 * r) / (d * d * d) * (1.0 + 2f64.powi(-20)))
 }
