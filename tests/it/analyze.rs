@@ -499,3 +499,49 @@ fn failure_set_counts_past_u64_are_exact() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Four rational unit axes turned about z by 2α, one triple nearly coplanar
+/// (`tests/data/families/turned4_j1.toml`): at m = 1 the float E_R² lies about 1.4·10⁻¹²
+/// from the exact one, past the fixed 1.1·10⁻¹² the float check once had; `analyze` exits
+/// 0 (never 1), and every float value printed with its bound lies within that bound of the
+/// exact value printed beside it: the float check's largest relative difference within its
+/// tolerance at its 60 angles, and E_R at α = 45° (`er_f64` ± `er_bound`) about √`er2`.
+#[test]
+fn turned_family_float_values_lie_within_their_bounds() {
+    use num_traits::ToPrimitive;
+    let v = analyze_json("families/turned4_j1.toml");
+    let exact = |x: &Value| -> f64 {
+        let q: num_rational::BigRational = x.as_str().unwrap().parse().unwrap();
+        q.to_f64().unwrap()
+    };
+    let rows = v["accuracy"]["by_failures"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for r in rows {
+        let fc = &r["float_check"];
+        let (diff, tol) = (
+            fc["max_rel_diff"].as_f64().unwrap(),
+            fc["tolerance"].as_f64().unwrap(),
+        );
+        println!(
+            "m = {}: float check at {} angles, largest relative difference {diff:.3e}, tolerance {tol:.3e}",
+            r["m"], fc["points"]
+        );
+        assert_eq!(fc["points"], 60, "{r}");
+        assert!(fc.get("skipped").is_none(), "{r}");
+        assert!(diff <= tol, "{r}");
+    }
+    for r in v["by_failures"].as_array().unwrap() {
+        // √ of the exact E_R² rounded twice: within 2u of it, beside a bound of 10⁻¹⁰ or more.
+        let e = exact(&r["er2"]).sqrt();
+        let (x, b) = (
+            r["er_f64"].as_f64().unwrap(),
+            r["er_bound"].as_f64().unwrap(),
+        );
+        println!(
+            "m = {}: E_R at 45° {x} ± {b:.2e}, exact {e}: |difference| {:.2e}",
+            r["m"],
+            (x - e).abs()
+        );
+        assert!((x - e).abs() <= b + 2.0 * f64::EPSILON * e, "{r}");
+    }
+}
