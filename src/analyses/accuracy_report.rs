@@ -1191,19 +1191,30 @@ fn route_tolerance(fl: &numeric::Failures, k: usize, eps: f64) -> Option<f64> {
     Some(float_tolerance(svd + rows, fl.sets.len()))
 }
 
-/// H of a family at the exact s = sin α, c = cos α (a rational point of the circle):
-/// each entry evaluated exactly there and enclosed in f64
-/// ([`parity_float::alpha_enclosure_at_rational`]), the rows the midpoints, and ε the
-/// largest ‖radius‖₂/‖midpoint‖₂ of a row (so ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂), rounded up
-/// ([`rows_from`]). `None` where an entry has no enclosure or a row's midpoint is 0.
+/// H of a family at the exact s = sin α, c = cos α (a rational point of the circle),
+/// the rows the midpoints of the entries' enclosures and ε the largest
+/// ‖radius‖₂/‖midpoint‖₂ of a row (so ‖x̂ⱼ − xⱼ‖₂ ≤ ε‖x̂ⱼ‖₂), rounded up
+/// ([`rows_from`]). First by Horner's rule in intervals on the enclosures of s and c
+/// ([`rows_in`]: cheap, and a few u wide at low degree); where that leaves ε above
+/// [`ROWS_EXACT_ABOVE`] (high degree: the alternating coefficients of cos 32α, about
+/// 2³¹, widen it to 10⁻⁵), each entry evaluated exactly at the rational point and
+/// enclosed once ([`parity_float::alpha_enclosure_at_rational`]). `None` where an entry
+/// has no enclosure or a row's midpoint is 0.
 fn rows_at(h: &crate::algebra::Matrix<Alpha<Surd>>, s: &Q, c: &Q) -> Option<(Vec<[f64; 3]>, f64)> {
-    rows_from(h, |x| parity_float::alpha_enclosure_at_rational(x, s, c))
+    let fast = rows_in(h, &F64Interval::enclose(s)?, &F64Interval::enclose(c)?);
+    match fast {
+        Some((rows, eps)) if eps <= ROWS_EXACT_ABOVE => Some((rows, eps)),
+        _ => rows_from(h, |x| parity_float::alpha_enclosure_at_rational(x, s, c)),
+    }
 }
 
-/// H of a family over s ∈ `si`, c ∈ `ci` (enclosures of an exact s and c that are not
-/// rational: a minimiser's), each entry enclosed by Horner's rule in intervals
-/// ([`parity_float::alpha_enclosure`]; wider than [`rows_at`]'s at high degree), as
-/// [`rows_at`] otherwise.
+/// The ε (relative distance of the float rows from the exact ones) above which
+/// [`rows_at`] evaluates the entries exactly: 2⁻⁴⁸, about 32u.
+const ROWS_EXACT_ABOVE: f64 = 1.0 / (1u64 << 48) as f64;
+
+/// H of a family over s ∈ `si`, c ∈ `ci` (enclosures of the exact s and c: a rational
+/// point's, or a minimiser's, which is not rational), each entry enclosed by Horner's
+/// rule in intervals ([`parity_float::alpha_enclosure`]; wide at high degree).
 fn rows_in(
     h: &crate::algebra::Matrix<Alpha<Surd>>,
     si: &F64Interval,
