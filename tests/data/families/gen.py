@@ -32,7 +32,7 @@ def main():
     cc, ss = turn(j)
     half = max(1, bits // 2)
     print(f"# {n} rational unit axes ({bits}-bit parameters) turned about z by 2^{j}·α")
-    print(f"# (scratch/gen.py {n} {j} {bits} {seed})")
+    print(f"# (tests/data/families/gen.py {n} {j} {bits} {seed})")
     print(f'name = "turned {n} by 2^{j} alpha"')
     for i in range(n):
         while True:
