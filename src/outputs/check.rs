@@ -34,6 +34,17 @@ pub fn document_name(c: &Checked) -> String {
     format!("{}.md", stem(c))
 }
 
+/// [`document_name`] from the claims file's path as given (before it is read, so that
+/// the target is checked before the claims are decided; the name a message shows may
+/// be cut, this one is not).
+pub fn document_file_name(path: &std::path::Path) -> String {
+    format!(
+        "{}.md",
+        path.file_stem()
+            .map_or("claims".into(), |s| s.to_string_lossy().into_owned())
+    )
+}
+
 fn stem(c: &Checked) -> String {
     std::path::Path::new(&c.file.path)
         .file_stem()

@@ -153,6 +153,15 @@ fn system(name: &str) -> Result<crate::array::SensorArray> {
 /// (0, or 3 from `check` when some claim does not hold).
 pub fn run_status(cli: Cli) -> Result<(String, i32)> {
     if let Some(Command::Check { file, json, derive }) = &cli.command {
+        // The document's target, checked before the claims are decided: a regular file
+        // or absent, in a folder that takes files, and not the claims file itself
+        // (`check c.md --derive .` replaced its own input).
+        if let Some(dir) = derive {
+            let name = super::check::document_file_name(file);
+            let path = dir.join(&name);
+            super::files::check_set(dir, &[name])?;
+            super::files::check_not_input(&[path.as_path()], &[file.as_path()])?;
+        }
         let c = crate::claims::user::check_path(file)?;
         let mut text = if *json {
             print_json(&super::check::json(&c))?
@@ -160,7 +169,7 @@ pub fn run_status(cli: Cli) -> Result<(String, i32)> {
             super::check::human(&c)
         };
         if let Some(dir) = derive {
-            let path = dir.join(super::check::document_name(&c));
+            let path = dir.join(super::check::document_file_name(file));
             super::files::write_file(&path, &super::check::document(&c)?)?;
             if !*json {
                 text.push_str(&format!("wrote {}\n", path.display()));
@@ -301,6 +310,9 @@ pub fn run(cli: Cli) -> Result<String> {
                 let targets: Vec<PathBuf> = names.iter().map(|n| dir.join(n)).collect();
                 let refs: Vec<&std::path::Path> = targets.iter().map(PathBuf::as_path).collect();
                 super::files::check_not_input(&refs, &[file.as_path()])?;
+                // Each table absent or regular, the folder absent or a folder that takes
+                // files, before the analysis (`--csv FILE` failed after it).
+                super::files::check_set(dir, &names.map(String::from))?;
             }
             let times = times.checked()?;
             let simulate = if simulate {

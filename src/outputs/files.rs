@@ -64,10 +64,18 @@ fn fresh_name(stem: &str) -> String {
     )
 }
 
-/// Refuses a target that exists and is not a regular file.
+/// Refuses a target that exists and is not a regular file, and a path written with a
+/// final `/` (it names a folder; `Path::file_name` drops the slash, so `new/` passed as
+/// the file `new` until the write failed, after the work).
 pub fn check_regular(path: &Path) -> Result<()> {
     if path.file_name().is_none() {
         return Err(refuse(path, "not a file name"));
+    }
+    if path.as_os_str().as_encoded_bytes().ends_with(b"/") {
+        return Err(refuse(
+            path,
+            "ends with '/', so it names a folder, not a file",
+        ));
     }
     match std::fs::symlink_metadata(path) {
         Ok(m) if m.file_type().is_file() => Ok(()),
@@ -220,19 +228,48 @@ pub fn write_files(files: &[(PathBuf, String)]) -> Result<Vec<PathBuf>> {
         }
     }
     let mut stages: Vec<(PathBuf, PathBuf)> = Vec::new();
-    let result = stage_and_move(files, &mut stages);
+    let mut created: Vec<PathBuf> = Vec::new();
+    let result = stage_and_move(files, &mut stages, &mut created);
     for (_, stage) in &stages {
         let _ = std::fs::remove_dir_all(stage);
+    }
+    if result.is_err() {
+        // The folders this run created, deepest first: each removed if it is empty (a
+        // failed write leaves no new folder behind; a folder that holds a file is kept).
+        for d in created.iter().rev() {
+            let _ = std::fs::remove_dir(d);
+        }
     }
     result.map(|_| refs.iter().map(|p| p.to_path_buf()).collect())
 }
 
-fn stage_and_move(files: &[(PathBuf, String)], stages: &mut Vec<(PathBuf, PathBuf)>) -> Result<()> {
+/// Creates `dir` and its missing parents, recording in `created` each folder made
+/// (outermost first).
+fn create_folders(dir: &Path, created: &mut Vec<PathBuf>) -> Result<()> {
+    let mut missing = Vec::new();
+    let mut d = dir.to_path_buf();
+    while !d.as_os_str().is_empty() && std::fs::symlink_metadata(&d).is_err() {
+        missing.push(d.clone());
+        match d.parent() {
+            Some(p) => d = p.to_path_buf(),
+            None => break,
+        }
+    }
+    std::fs::create_dir_all(dir).map_err(|e| refuse(dir, format!("cannot create: {e}")))?;
+    created.extend(missing.into_iter().rev());
+    Ok(())
+}
+
+fn stage_and_move(
+    files: &[(PathBuf, String)],
+    stages: &mut Vec<(PathBuf, PathBuf)>,
+    created: &mut Vec<PathBuf>,
+) -> Result<()> {
     // 1. Stage every text.
     let mut staged = Vec::new();
     for (i, (path, text)) in files.iter().enumerate() {
         let dir = folder_of(path);
-        std::fs::create_dir_all(&dir).map_err(|e| refuse(&dir, format!("cannot create: {e}")))?;
+        create_folders(&dir, created)?;
         let stage = match stages.iter().find(|(d, _)| *d == dir) {
             Some((_, s)) => s.clone(),
             None => {
@@ -326,5 +363,48 @@ pub fn resolved(path: &Path) -> PathBuf {
             }
             _ => return abs,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("redimu-files-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// `new/` names a folder: refused before the work (it passed as the file `new` and
+    /// failed at the write, after `optimize --write new/` had searched).
+    #[test]
+    fn a_target_ending_in_a_slash_is_refused() {
+        let d = scratch("slash");
+        let t = PathBuf::from(format!("{}/new/", d.display()));
+        let e = check_file_in_folder(&t).unwrap_err().to_string();
+        assert!(e.contains("ends with '/'"), "{e}");
+        assert!(check_targets(&[t.as_path()]).is_err());
+        assert!(check_targets(&[d.join("new").as_path()]).is_ok());
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    /// A set that fails while it is moved in leaves no folder it created behind (a
+    /// failed `derive --out NEW` left an empty NEW).
+    #[test]
+    fn a_failed_set_removes_the_folders_it_created() {
+        let d = scratch("created");
+        let top = d.join("nd");
+        // The second file's folder is the first file: the move of the first is refused.
+        let files = vec![
+            (top.join("x"), "1".to_string()),
+            (top.join("x").join("y"), "2".to_string()),
+        ];
+        assert!(write_files(&files).is_err());
+        assert!(!top.exists(), "{} left behind", top.display());
+        let left: Vec<_> = std::fs::read_dir(&d).unwrap().collect();
+        assert!(left.is_empty(), "{left:?}");
+        let _ = std::fs::remove_dir_all(&d);
     }
 }

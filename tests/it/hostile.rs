@@ -101,7 +101,20 @@ const CASES: &[Case] = &[
     Case { files: &[("p/s3-geometry.md/x", "")], args: &["derive", "--out", "p", "--errata", "e.md"], status: 2, words: &["p/s3-geometry.md", "a folder"] },
     Case { files: &[("f/fig13.svg/x", "")], args: &["plot", "--out", "f"], status: 2, words: &["f/fig13.svg", "a folder"] },
     Case { files: &[("r", "")], args: &["plot", "--out", "r"], status: 2, words: &["r: is", "not a folder"] },
+    // Red-team pass 2: a target written with a final '/' names a folder (it was refused
+    // only at the write, after the search or the derivation, leaving the new folder).
+    Case { files: &[], args: &["optimize", "--n", "4", "--starts", "2", "--quiet", "--write", "new/"], status: 2, words: &["new/: ends with '/'"] },
+    Case { files: &[], args: &["derive", "--out", "d", "--errata", "e.md/"], status: 2, words: &["e.md/: ends with '/'"] },
+    // `check --derive` onto its own claims file replaced it with the document; onto a
+    // regular file it was refused after the claims were decided.
+    Case { files: &[("c.md", CLAIMS_3S)], args: &["check", "c.md", "--derive", "."], status: 2, words: &["c.md: is the input file c.md"] },
+    Case { files: &[("c.toml", CLAIMS_3S), ("r", "")], args: &["check", "c.toml", "--derive", "r"], status: 2, words: &["r: is a regular file, not a folder"] },
+    // `analyze --csv FILE` was refused after the analysis.
+    Case { files: &[("a.toml", arr!("1")), ("r", "")], args: &["analyze", "a.toml", "--csv", "r"], status: 2, words: &["r: is a regular file, not a folder"] },
 ];
+
+/// A claims file of one claim about 3S (for the cases of `check`).
+const CLAIMS_3S: &str = "[[array]]\nid = \"t\"\nsystem = \"3S\"\n\n[[claim]]\nid = \"c\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"parity_dimension\"\narray = \"t\"\nvalue = \"0\"\n";
 
 /// Runs one case in a fresh folder and checks its outcome: no panic, the
 /// status, the words; a refusal within 10 s, under 400 bytes, nothing on stdout.
@@ -157,6 +170,17 @@ fn every_hostile_input_has_its_outcome() {
     for (i, c) in CASES.iter().enumerate() {
         check_case(&format!("case{i}"), c.files, c.args, c.status, c.words);
     }
+    // The refused `check --derive .` left its claims file as it was; a refused target
+    // leaves no folder behind.
+    let dir = scratch("kept-input");
+    std::fs::write(dir.join("c.md"), CLAIMS_3S).unwrap();
+    let (out, _) = run_in(&dir, &["check", "c.md", "--derive", "."], Duration::from_secs(60));
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(dir.join("c.md")).unwrap(), CLAIMS_3S);
+    let (out, _) = run_in(&dir, &["derive", "--out", "d", "--errata", "e.md/"], Duration::from_secs(60));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!dir.join("d").exists(), "derive left its folder");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The set analyses (issue 13, part 2): each accepted within its own work charge on
@@ -1437,7 +1461,8 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
         format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
-        format!("| work units (about 1 ms each) of one float computation of a command run (a search over the sphere of `optimize`, a Monte Carlo study of `--simulate`), estimated from the options before it starts, by the cost models of `docs/robustness.md` | {MAX_FLOAT_WORK} |"),
+        format!("| work units (about 1 ms each) of one float computation of a command run (a search over the sphere of `optimize`, a Monte Carlo study of `--simulate`, the searches of every `optimal` and `lower_bound` claim of a claims file together), estimated from the options before it starts, by the cost models of `docs/robustness.md` | {MAX_FLOAT_WORK} |"),
+        format!("| arrays a claims file declares (each is read and made exact when the file is read) | {} |", redimu::claims::user::spec::MAX_ARRAYS),
         format!("sets · D² · (1 + b/64) / {SWEEP_SET_WORDS_PER_UNIT}"),
         format!("operations over {FDI_OPS_PER_UNIT}"),
         format!("({MAX_SUM_BITS} bits;"),

@@ -313,12 +313,63 @@ pub const MAX_STARTS: i64 = 4096;
 /// Most sensors in a search of a claims file.
 pub const MAX_SEARCH_N: i64 = 16;
 
+/// Most arrays a claims file may declare (each is read, made exact and made unit when
+/// the file is read, whether a claim names it or not: 26000 arrays naming one file of
+/// 16 axes ran past 60 s and 400 MB).
+pub const MAX_ARRAYS: usize = 64;
+
 struct Cx<'a> {
     path: String,
     src: &'a str,
+    /// The work units of the searches of the file's `optimal` and `lower_bound`
+    /// claims so far ([`search_units`]), held to
+    /// [`MAX_FLOAT_WORK`](crate::algebra::budget::MAX_FLOAT_WORK) for the whole file.
+    searches: std::cell::Cell<f64>,
+}
+
+/// The work units of one search of a claim, as the search charges them
+/// (`analyses::design::search_work::units`, at the default iterations): `starts`
+/// random starts and `given` starts of the claim's array, over arrays of `n` axes.
+fn search_units(o: Objective, n: usize, starts: usize, given: usize) -> Result<f64> {
+    use crate::analyses::design::{search_work, FailureTable, Objective as Searched, Term};
+    let term = match o {
+        Objective::Er(m) => Term::Er(m),
+        Objective::Parity => Term::Parity,
+    };
+    let obj = Searched {
+        terms: vec![(1.0, term)],
+    };
+    let table = FailureTable::new(n, obj.max_failures(n)).map_err(Error::Inconsistency)?;
+    let iters = crate::analyses::design::SearchOptions::default().max_iters;
+    Ok(search_work::units(&obj, &table, starts + given, iters))
 }
 
 impl Cx<'_> {
+    /// Adds a claim's searches (`units`, [`search_units`]) to the file's, refusing at
+    /// `span` when the file's would pass
+    /// [`MAX_FLOAT_WORK`](crate::algebra::budget::MAX_FLOAT_WORK): one budget for the
+    /// searches of one command run, as for `optimize`'s one search (each search alone
+    /// was held to it, past it exit 1, and their number was not).
+    fn charge_searches(&self, span: Range<usize>, claim: &str, units: f64) -> Result<()> {
+        use crate::algebra::budget::MAX_FLOAT_WORK;
+        let total = self.searches.get() + units;
+        if total <= MAX_FLOAT_WORK as f64 {
+            self.searches.set(total);
+            return Ok(());
+        }
+        Err(self.at(
+            span,
+            format!(
+                "claim '{claim}': its search over the sphere (about {:.0} work units) brings \
+                 the searches of this file to about {:.0}, over the work budget of a float \
+                 computation ({MAX_FLOAT_WORK} units of about 1 ms, for the searches of one \
+                 file; docs/input.md): give fewer starts, fewer sizes n or fewer search claims",
+                units.ceil(),
+                total.ceil()
+            ),
+        ))
+    }
+
     fn at(&self, span: Range<usize>, msg: impl std::fmt::Display) -> Error {
         let upto = &self.src[..span.start.min(self.src.len())];
         let line = upto.matches('\n').count() + 1;
@@ -346,6 +397,7 @@ pub fn parse_str(src: &str, path: &str, base: &Path) -> Result<ClaimsFile> {
     let cx = Cx {
         path: path.to_string(),
         src,
+        searches: std::cell::Cell::new(0.0),
     };
     let doc: Doc = toml::from_str(src).map_err(|e| {
         let m = crate::error::cut_backticked(e.message().trim_end());
@@ -354,6 +406,15 @@ pub fn parse_str(src: &str, path: &str, base: &Path) -> Result<ClaimsFile> {
             None => Error::Input(format!("{path}: {m}")),
         }
     })?;
+    if doc.array.len() > MAX_ARRAYS {
+        return Err(cx.at(
+            doc.array[MAX_ARRAYS].id.span(),
+            format!(
+                "{} arrays: a claims file declares at most {MAX_ARRAYS}",
+                doc.array.len()
+            ),
+        ));
+    }
     let mut arrays: Vec<ArraySpec> = Vec::new();
     for a in doc.array {
         let id = a.id.get_ref().clone();
@@ -731,6 +792,8 @@ fn claim(
         };
         Ok((starts, seed))
     };
+    // Where a refusal of a claim's search points: its `starts`, else its kind.
+    let search_span = || d.starts.as_ref().map_or(kspan.clone(), |s| s.span());
     let one_array = |what: &str| -> Result<usize> {
         if idx.len() != 1 {
             return Err(at(
@@ -1066,6 +1129,8 @@ fn claim(
                 ));
             }
             let (starts, seed) = starts_seed()?;
+            let units = search_units(objective, arrays[a].array.n(), starts, 1)?;
+            cx.charge_searches(search_span(), &id, units)?;
             Kind::Optimal {
                 objective,
                 starts,
@@ -1094,6 +1159,11 @@ fn claim(
             }
             let value = expr(&d.value, "value")?;
             let (starts, seed) = starts_seed()?;
+            let mut units = 0.0;
+            for &k in &ns {
+                units += search_units(Objective::Er(m), k, starts, 0)?;
+            }
+            cx.charge_searches(search_span(), &id, units)?;
             Kind::LowerBound {
                 m,
                 n: ns,
@@ -1240,4 +1310,58 @@ fn claim(
         },
         kind,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lower_bound(id: &str, starts: usize) -> String {
+        format!(
+            "\n[[claim]]\nid = \"{id}\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"lower_bound\"\nm = 3\nn = [16]\nvalue = \"0\"\nstarts = {starts}\n"
+        )
+    }
+
+    /// The searches of `optimal` and `lower_bound` claims share one float budget for the
+    /// file, refused when it is read, at the `starts` of the claim that passes it (a
+    /// search over the budget was exit 1, "internal inconsistency", after the file was
+    /// read; twelve searches each within it ran past 60 s).
+    #[test]
+    fn searches_of_a_file_share_one_float_budget() {
+        let base = Path::new(".");
+        let one = lower_bound("a", 2000);
+        assert!(parse_str(&one, "f.toml", base).is_ok());
+        let e = parse_str(&lower_bound("a", 4096), "f.toml", base)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("f.toml:10:10: claim 'a': its search"), "{e}");
+        assert!(e.contains("work budget of a float computation"), "{e}");
+        assert!(matches!(parse_str(&lower_bound("a", 4096), "f.toml", base), Err(Error::Input(_))));
+        let two = format!("{one}{}", lower_bound("b", 2000));
+        let e = parse_str(&two, "f.toml", base).unwrap_err().to_string();
+        assert!(e.starts_with("f.toml:20:10: claim 'b': its search"), "{e}");
+        assert!(e.contains("searches of this file"), "{e}");
+    }
+
+    /// A file declares at most [`MAX_ARRAYS`] arrays, refused at the first one past it
+    /// before any is read.
+    #[test]
+    fn a_file_declares_at_most_max_arrays() {
+        let arrays = |k: usize| -> String {
+            (0..k)
+                .map(|i| format!("[[array]]\nid = \"a{i}\"\nsystem = \"3S\"\n"))
+                .collect::<String>()
+                + "\n[[claim]]\nid = \"c\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"parity_dimension\"\narray = \"a0\"\nvalue = \"0\"\n"
+        };
+        let base = Path::new(".");
+        assert!(parse_str(&arrays(MAX_ARRAYS), "f.toml", base).is_ok());
+        let e = parse_str(&arrays(MAX_ARRAYS + 1), "f.toml", base)
+            .unwrap_err()
+            .to_string();
+        let line = 3 * MAX_ARRAYS + 2;
+        assert!(
+            e.starts_with(&format!("f.toml:{line}:6: 65 arrays: a claims file declares at most 64")),
+            "{e}"
+        );
+    }
 }
