@@ -769,7 +769,9 @@ fn build(
                     format!(
                         "sensor '{}': the axis length² {} depends on α; write an axis of constant length",
                         r.name,
-                        l2.fmt_u()
+                        // Computed, and as long as the entries make it (2.5 KB from the
+                        // claims fuzz): shown cut as a quote is.
+                        crate::error::quote(&l2.fmt_u())
                     ),
                 ));
             }
@@ -1193,5 +1195,26 @@ mod tests {
     #[test]
     fn line_columns() {
         assert_eq!(line_col("ab\ncd", 4), (2, 2));
+    }
+
+    /// An axis whose length² depends on α is refused at its line with that length²
+    /// cut as a quote: it was printed whole (2.5 KB, from the claims fuzz of
+    /// `tests/it/hostile.rs`), as long as the entries make it.
+    #[test]
+    fn a_length_that_depends_on_alpha_is_shown_cut() {
+        let big = "1234567890123456789012345678901234567890";
+        let src = format!(
+            "[[sensor]]\nname = \"a\"\naxis = [\"{big}*s\", \"0\", \"{big}*c*s+1\"]\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n"
+        );
+        let e = parse_str(&src, "a.toml")
+            .err()
+            .expect("refused")
+            .to_string();
+        assert!(e.starts_with("a.toml:3:"), "{e}");
+        assert!(
+            e.contains("depends on α") && e.contains("characters)"),
+            "{e}"
+        );
+        assert!(e.len() < 300, "{} bytes: {e}", e.len());
     }
 }

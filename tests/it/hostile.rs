@@ -174,10 +174,21 @@ fn every_hostile_input_has_its_outcome() {
     // leaves no folder behind.
     let dir = scratch("kept-input");
     std::fs::write(dir.join("c.md"), CLAIMS_3S).unwrap();
-    let (out, _) = run_in(&dir, &["check", "c.md", "--derive", "."], Duration::from_secs(60));
+    let (out, _) = run_in(
+        &dir,
+        &["check", "c.md", "--derive", "."],
+        Duration::from_secs(60),
+    );
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(std::fs::read_to_string(dir.join("c.md")).unwrap(), CLAIMS_3S);
-    let (out, _) = run_in(&dir, &["derive", "--out", "d", "--errata", "e.md/"], Duration::from_secs(60));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("c.md")).unwrap(),
+        CLAIMS_3S
+    );
+    let (out, _) = run_in(
+        &dir,
+        &["derive", "--out", "d", "--errata", "e.md/"],
+        Duration::from_secs(60),
+    );
     assert_eq!(out.status.code(), Some(2));
     assert!(!dir.join("d").exists(), "derive left its folder");
     let _ = std::fs::remove_dir_all(&dir);
@@ -1422,6 +1433,276 @@ fn fuzz_children_within_bounds() {
     }
     eprintln!(
         "fuzz_children_within_bounds: seed {seed}: {cases} inputs ({analysed} analysed, {refused} refused with status 2), 0 panics, 0 exit 1, max time {max_secs:.3} s, max memory {:.1} MiB (wait4 ru_maxrss), whole run {:.1} s",
+        max_kib as f64 / 1024.0,
+        whole.elapsed().as_secs_f64()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The claims files the claims fuzz mutates: the paper and the literature as data and
+/// the claims files of `tests/data/budget` that are decided within 1 s (the slower ones
+/// have their own tests), with the array file one of them names.
+const CLAIMS_SEEDS: &[&str] = &[
+    "../../proofs/tm296.toml",
+    "../../proofs/literature.toml",
+    "budget/claims_er2_fixed_big.toml",
+    "budget/claims_er2_fixed_modest.toml",
+    "budget/claims_et2_big.toml",
+    "budget/claims_et2_modest.toml",
+    "budget/claims_family_det_big.toml",
+    "budget/claims_family_det_modest.toml",
+    "budget/claims_fdi16_k1.toml",
+    "budget/claims_fdi16_k6.toml",
+    "budget/claims_fdi_null_modest.toml",
+    "budget/claims_lemma_modest.toml",
+    "budget/claims_lower_bound_big.toml",
+    "budget/claims_lower_bound_modest.toml",
+    "budget/claims_moves_big.toml",
+    "budget/claims_moves_modest.toml",
+    "budget/claims_optimal_big.toml",
+    "budget/claims_optimal_modest.toml",
+    "budget/claims_parity_dimension_modest.toml",
+    "budget/claims_relation_big.toml",
+    "budget/claims_relation_modest.toml",
+    "budget/claims_span_big.toml",
+    "budget/claims_span_modest.toml",
+    "budget/claims_tolerates16.toml",
+    "budget/claims_tolerates_big16.toml",
+    "budget/claims_whole_gram_modest.toml",
+    "budget/claims_angles_deep.toml",
+];
+
+/// Hostile lines the claims mutator inserts: every key of `docs/claims.md` at its ends,
+/// huge and duplicate ids, arrays that are not regular files or not exact, nested and
+/// empty parts, searches at their caps.
+const CLAIMS_LINES: &[&str] = &[
+    "starts = 4096",
+    "starts = 18446744073709551615",
+    "seed = -1",
+    "n = [16, 16, 16, 16, 16, 16, 16, 16]",
+    "n = []",
+    "m = 13",
+    "m = 99999999999999999999",
+    "k = 0",
+    "k = 16",
+    "objective = \"parity\"",
+    "objective = \"er(13)\"",
+    "objective = \"worst(99)\"",
+    "kind = \"optimal\"",
+    "kind = \"lower_bound\"",
+    "kind = \"all\"",
+    "kind = \"lemma\"",
+    "kind = \"nope\"",
+    "lemma = \"six-double\"",
+    "array = \"nope\"",
+    "arrays = []",
+    "arrays = [\"6S\", \"6S\", \"6S\", \"6S\", \"6S\", \"6S\", \"6S\", \"6S\"]",
+    "failed = [\"a\", \"a\", \"a\"]",
+    "removed = [\"a\", \"b\", \"c\", \"d\"]",
+    "valid = \"at\"",
+    "u = [\"0\", \"1\", \"2/3\", \"(5-sqrt(5))/10\"]",
+    "u = \"sqrt(sqrt(sqrt(sqrt(sqrt(2)))))/2\"",
+    "value = \"((2^1000)^1000)^1000\"",
+    "value = \"sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11)+sqrt(13)\"",
+    "value = \"1/(u-u)\"",
+    "relations = [[\"1\", \"-1\"], [\"s\", \"c\", \"u\", \"1e400\"]]",
+    "parts = [{ kind = \"all\", parts = [{ kind = \"all\", parts = [] }] }]",
+    "parts = [{ kind = \"parity_dimension\", value = \"-1\" }, { kind = \"tolerates\", k = 13 }]",
+    "id = \"NNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNN\"",
+    "id = \"a\\u001b[31m\"",
+    "[[claim]]",
+    "[[array]]",
+    "[array.inline]",
+    "file = \"/dev/zero\"",
+    "file = \".\"",
+    "file = \"../../../../../../etc/passwd\"",
+    "system = \"6S\"",
+    "system = \"7S\"",
+    "[[array.inline.solid]]\nkind = \"icosahedron\"",
+    "[[array.inline.cone]]\nn = 16\ncos = \"c\"",
+    "sensor = [{ name = \"a\", axis = [\"((2^1000)^1000)^1000\", \"0\", \"0\"] }]",
+    "sensor = [{ name = \"a\", axis = [\"1e-170\", \"0\", \"sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(2))))))\"] }]",
+];
+
+/// One mutation of a claims file: one or two edits, each a line deleted or doubled, a
+/// quoted value or a number replaced by a hostile one (the pieces of
+/// `tests/it/claims_files.rs`'s mutator), a hostile line of [`CLAIMS_LINES`] inserted,
+/// or the array files' character-level mutation (`analyze::mutate`).
+fn mutate_claims(g: &mut Gen, src: &str) -> String {
+    const VALUES: &[&str] = &[
+        "",
+        "1 +",
+        "7S",
+        "(",
+        "sqrt(-1)",
+        "1/0",
+        "s/0",
+        "x",
+        "9^99999",
+        "u^-1",
+        "er(99)",
+        "0",
+        "-1",
+        "1e400",
+        "((2^1000)^1000)^1000",
+        "root((x^1000)^1000-2,1,2)",
+    ];
+    const NUMBERS: &[&str] = &[
+        "-1",
+        "0",
+        "99",
+        "4097",
+        "18446744073709551615",
+        "1.5",
+        "\"3\"",
+        "16",
+    ];
+    let mut text = src.to_string();
+    for _ in 0..1 + usize::arbitrary_in(g, 2) {
+        let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+        if lines.is_empty() {
+            lines.push(String::new());
+        }
+        let i = usize::arbitrary_in(g, lines.len());
+        match usize::arbitrary_in(g, 7) {
+            0 => {
+                lines.remove(i);
+            }
+            1 => {
+                let l = lines[i].clone();
+                lines.insert(i, l);
+            }
+            2 => {
+                let quoted: Vec<usize> = (0..lines.len())
+                    .filter(|&k| lines[k].contains("= \""))
+                    .collect();
+                if let Some(&k) = quoted.get(usize::arbitrary_in(g, quoted.len())) {
+                    let at = lines[k].find("= \"").unwrap() + 3;
+                    let end = lines[k][at..].find('"').map_or(lines[k].len(), |e| at + e);
+                    let v = VALUES[usize::arbitrary_in(g, VALUES.len())];
+                    lines[k] = format!("{}{v}{}", &lines[k][..at], &lines[k][end..]);
+                }
+            }
+            3 => {
+                let numbered: Vec<usize> = (0..lines.len())
+                    .filter(|&k| {
+                        lines[k].contains("= ")
+                            && lines[k].trim_end().ends_with(|c: char| c.is_ascii_digit())
+                    })
+                    .collect();
+                if let Some(&k) = numbered.get(usize::arbitrary_in(g, numbered.len())) {
+                    let at = lines[k].rfind("= ").unwrap() + 2;
+                    lines[k] = format!(
+                        "{}{}",
+                        &lines[k][..at],
+                        NUMBERS[usize::arbitrary_in(g, NUMBERS.len())]
+                    );
+                }
+            }
+            4 | 5 => {
+                let l = CLAIMS_LINES[usize::arbitrary_in(g, CLAIMS_LINES.len())];
+                lines.insert(i + 1, l.to_string());
+            }
+            _ => {
+                text = mutate(g, &text);
+                continue;
+            }
+        }
+        text = lines.join("\n") + "\n";
+    }
+    text
+}
+
+/// Seeded mutated claims files (seed 296, REDIMU_FUZZ_SEED; 300 inputs,
+/// REDIMU_FUZZ_CLAIMS_CASES), each decided by the binary (`check FILE --json`) as a child
+/// measured by `wait4`, with the bounds of [`fuzz_children_within_bounds`] (its CPU
+/// time, not the wall time of a loaded machine; a child is killed past 60 s of wall
+/// time): it fails on any panic, any exit 1, a status other than 0, 2 or 3, a status 2
+/// without a message that names a file or with something on standard output, a message
+/// over 1000 bytes (every quote is cut), a child over 10 s of CPU or 1 GiB of peak
+/// memory. Prints the figures of docs/robustness.md.
+#[test]
+fn fuzz_claims_children_within_bounds() {
+    let seed: u64 = std::env::var("REDIMU_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(296);
+    let cases: u64 = std::env::var("REDIMU_FUZZ_CLAIMS_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(300);
+    let sources: Vec<String> = CLAIMS_SEEDS
+        .iter()
+        .map(|f| std::fs::read_to_string(data(f)).unwrap())
+        .collect();
+    let dir = scratch("fuzz-claims");
+    std::fs::copy(
+        data("budget/angles_unit_deep.toml"),
+        dir.join("angles_unit_deep.toml"),
+    )
+    .unwrap();
+    let (input, out_path, err_path) = (dir.join("fuzz.toml"), dir.join("out"), dir.join("err"));
+    let mut g = Gen::from_size_and_seed(64, seed ^ 0xc1a1_5f11);
+    let (mut decided, mut refused, mut no_line) = (0u64, 0u64, 0u64);
+    let (mut max_cpu, mut max_kib, mut max_msg, mut total_cpu) = (0.0f64, 0u64, 0usize, 0.0f64);
+    let whole = Instant::now();
+    for i in 0..cases {
+        let src = &sources[usize::arbitrary_in(&mut g, sources.len())];
+        let text = mutate_claims(&mut g, src);
+        std::fs::write(&input, &text).unwrap();
+        let started = Instant::now();
+        let child = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args(["check", "fuzz.toml", "--json"])
+            .current_dir(&dir)
+            .stdin(std::process::Stdio::null())
+            .stdout(std::fs::File::create(&out_path).unwrap())
+            .stderr(std::fs::File::create(&err_path).unwrap())
+            .spawn()
+            .expect("the binary runs");
+        let end = wait_measured(child, started, Duration::from_secs(60));
+        let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+        let out = std::fs::metadata(&out_path).map_or(0, |m| m.len());
+        let what = format!("claims case {i} (seed {seed})");
+        let shown = cut(&text);
+        assert!(
+            end.cpu_secs < CASE_BOUND.as_secs_f64(),
+            "{what}: {:.1} s of CPU on:\n{text}",
+            end.cpu_secs
+        );
+        assert!(
+            end.max_rss_kib < RSS_BOUND_KIB,
+            "{what}: peak memory {} KiB on:\n{text}",
+            end.max_rss_kib
+        );
+        assert!(
+            err.len() < 1000,
+            "{what}: a message of {} bytes: {err}\non:\n{text}",
+            err.len(),
+        );
+        match end.status {
+            Some(0 | 3) => decided += 1,
+            Some(2) => {
+                assert!(
+                    err.contains(".toml") && out == 0,
+                    "{what}: a status 2 naming no file, or with stdout: {err} on:\n{shown}"
+                );
+                let at_line = err
+                    .match_indices(".toml:")
+                    .any(|(k, _)| err[k + 6..].starts_with(|c: char| c.is_ascii_digit()));
+                if !at_line {
+                    no_line += 1;
+                }
+                refused += 1;
+            }
+            s => panic!("{what}: status {s:?}: {err}\non:\n{text}"),
+        }
+        max_cpu = max_cpu.max(end.cpu_secs);
+        total_cpu += end.cpu_secs;
+        max_kib = max_kib.max(end.max_rss_kib);
+        max_msg = max_msg.max(err.len());
+    }
+    eprintln!(
+        "fuzz_claims_children_within_bounds: seed {seed}: {cases} inputs ({decided} decided, {refused} refused with status 2, {no_line} of them without a line), 0 panics, 0 exit 1, max CPU {max_cpu:.3} s a child, {total_cpu:.1} s in all, max memory {:.1} MiB (wait4 ru_maxrss), longest message {max_msg} bytes, whole run {:.1} s wall",
         max_kib as f64 / 1024.0,
         whole.elapsed().as_secs_f64()
     );

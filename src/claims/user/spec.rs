@@ -1336,7 +1336,10 @@ mod tests {
             .to_string();
         assert!(e.starts_with("f.toml:10:10: claim 'a': its search"), "{e}");
         assert!(e.contains("work budget of a float computation"), "{e}");
-        assert!(matches!(parse_str(&lower_bound("a", 4096), "f.toml", base), Err(Error::Input(_))));
+        assert!(matches!(
+            parse_str(&lower_bound("a", 4096), "f.toml", base),
+            Err(Error::Input(_))
+        ));
         let two = format!("{one}{}", lower_bound("b", 2000));
         let e = parse_str(&two, "f.toml", base).unwrap_err().to_string();
         assert!(e.starts_with("f.toml:20:10: claim 'b': its search"), "{e}");
@@ -1360,7 +1363,9 @@ mod tests {
             .to_string();
         let line = 3 * MAX_ARRAYS + 2;
         assert!(
-            e.starts_with(&format!("f.toml:{line}:6: 65 arrays: a claims file declares at most 64")),
+            e.starts_with(&format!(
+                "f.toml:{line}:6: 65 arrays: a claims file declares at most 64"
+            )),
             "{e}"
         );
     }
