@@ -1206,10 +1206,10 @@ mod tests {
         let src = format!(
             "[[sensor]]\nname = \"a\"\naxis = [\"{big}*s\", \"0\", \"{big}*c*s+1\"]\n[[sensor]]\nname = \"b\"\naxis = [0, 1, 0]\n[[sensor]]\nname = \"c\"\naxis = [0, 0, 1]\n"
         );
-        let e = parse_str(&src, "a.toml")
-            .err()
-            .expect("refused")
-            .to_string();
+        let Err(e) = parse_str(&src, "a.toml") else {
+            panic!("accepted");
+        };
+        let e = e.to_string();
         assert!(e.starts_with("a.toml:3:"), "{e}");
         assert!(
             e.contains("depends on α") && e.contains("characters)"),
