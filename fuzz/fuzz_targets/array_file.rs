@@ -13,6 +13,9 @@ fuzz_target!(|data: &[u8]| {
     let opts = redimu::analyses::analyze::Options {
         max_failures: None,
         sweep: redimu::numeric::sweep::SweepOptions { limit: 2000, seed: 1 },
+        at: None,
+        times: Vec::new(),
+        simulate: None,
     };
     if let Err(e) = redimu::analyses::analyze::analyze(&arr, &opts) {
         assert_eq!(e.exit_code(), 2, "a defect on an accepted file: {e}");
