@@ -1,7 +1,7 @@
 //! Hostile input and the file system (issue 13): every input of the issue with
 //! its right outcome (one table: arguments, files, status, words of the
 //! message), the file-safety cases of the writing commands, and the seeded
-//! in-process fuzz of mutated array files under a time and memory bound.
+//! in-process fuzz of mutated array files and of mutated claims files under a time and memory bound.
 
 use super::analyze::{data, mutate, Below, SEEDS};
 use quickcheck::Gen;
