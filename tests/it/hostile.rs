@@ -1,7 +1,7 @@
 //! Hostile input and the file system (issue 13): every input of the issue with
 //! its right outcome (one table: arguments, files, status, words of the
 //! message), the file-safety cases of the writing commands, and the seeded
-//! in-process fuzz of mutated array files under a time and memory bound.
+//! in-process fuzz of mutated array files and of mutated claims files under a time and memory bound.
 
 use super::analyze::{data, mutate, Below, SEEDS};
 use quickcheck::Gen;
@@ -101,7 +101,20 @@ const CASES: &[Case] = &[
     Case { files: &[("p/s3-geometry.md/x", "")], args: &["derive", "--out", "p", "--errata", "e.md"], status: 2, words: &["p/s3-geometry.md", "a folder"] },
     Case { files: &[("f/fig13.svg/x", "")], args: &["plot", "--out", "f"], status: 2, words: &["f/fig13.svg", "a folder"] },
     Case { files: &[("r", "")], args: &["plot", "--out", "r"], status: 2, words: &["r: is", "not a folder"] },
+    // Red-team pass 2: a target written with a final '/' names a folder (it was refused
+    // only at the write, after the search or the derivation, leaving the new folder).
+    Case { files: &[], args: &["optimize", "--n", "4", "--starts", "2", "--quiet", "--write", "new/"], status: 2, words: &["new/: ends with '/'"] },
+    Case { files: &[], args: &["derive", "--out", "d", "--errata", "e.md/"], status: 2, words: &["e.md/: ends with '/'"] },
+    // `check --derive` onto its own claims file replaced it with the document; onto a
+    // regular file it was refused after the claims were decided.
+    Case { files: &[("c.md", CLAIMS_3S)], args: &["check", "c.md", "--derive", "."], status: 2, words: &["c.md: is the input file c.md"] },
+    Case { files: &[("c.toml", CLAIMS_3S), ("r", "")], args: &["check", "c.toml", "--derive", "r"], status: 2, words: &["r: is a regular file, not a folder"] },
+    // `analyze --csv FILE` was refused after the analysis.
+    Case { files: &[("a.toml", arr!("1")), ("r", "")], args: &["analyze", "a.toml", "--csv", "r"], status: 2, words: &["r: is a regular file, not a folder"] },
 ];
+
+/// A claims file of one claim about 3S (for the cases of `check`).
+const CLAIMS_3S: &str = "[[array]]\nid = \"t\"\nsystem = \"3S\"\n\n[[claim]]\nid = \"c\"\nstatement = \"s\"\nsource = \"t\"\nkind = \"parity_dimension\"\narray = \"t\"\nvalue = \"0\"\n";
 
 /// Runs one case in a fresh folder and checks its outcome: no panic, the
 /// status, the words; a refusal within 10 s, under 400 bytes, nothing on stdout.
@@ -157,6 +170,28 @@ fn every_hostile_input_has_its_outcome() {
     for (i, c) in CASES.iter().enumerate() {
         check_case(&format!("case{i}"), c.files, c.args, c.status, c.words);
     }
+    // The refused `check --derive .` left its claims file as it was; a refused target
+    // leaves no folder behind.
+    let dir = scratch("kept-input");
+    std::fs::write(dir.join("c.md"), CLAIMS_3S).unwrap();
+    let (out, _) = run_in(
+        &dir,
+        &["check", "c.md", "--derive", "."],
+        Duration::from_secs(60),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("c.md")).unwrap(),
+        CLAIMS_3S
+    );
+    let (out, _) = run_in(
+        &dir,
+        &["derive", "--out", "d", "--errata", "e.md/"],
+        Duration::from_secs(60),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!dir.join("d").exists(), "derive left its folder");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The set analyses (issue 13, part 2): each accepted within its own work charge on
@@ -1404,6 +1439,276 @@ fn fuzz_children_within_bounds() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The claims files the claims fuzz mutates: the paper and the literature as data and
+/// the claims files of `tests/data/budget` that are decided within 1 s (the slower ones
+/// have their own tests), with the array file one of them names.
+const CLAIMS_SEEDS: &[&str] = &[
+    "../../proofs/tm296.toml",
+    "../../proofs/literature.toml",
+    "budget/claims_er2_fixed_big.toml",
+    "budget/claims_er2_fixed_modest.toml",
+    "budget/claims_et2_big.toml",
+    "budget/claims_et2_modest.toml",
+    "budget/claims_family_det_big.toml",
+    "budget/claims_family_det_modest.toml",
+    "budget/claims_fdi16_k1.toml",
+    "budget/claims_fdi16_k6.toml",
+    "budget/claims_fdi_null_modest.toml",
+    "budget/claims_lemma_modest.toml",
+    "budget/claims_lower_bound_big.toml",
+    "budget/claims_lower_bound_modest.toml",
+    "budget/claims_moves_big.toml",
+    "budget/claims_moves_modest.toml",
+    "budget/claims_optimal_big.toml",
+    "budget/claims_optimal_modest.toml",
+    "budget/claims_parity_dimension_modest.toml",
+    "budget/claims_relation_big.toml",
+    "budget/claims_relation_modest.toml",
+    "budget/claims_span_big.toml",
+    "budget/claims_span_modest.toml",
+    "budget/claims_tolerates16.toml",
+    "budget/claims_tolerates_big16.toml",
+    "budget/claims_whole_gram_modest.toml",
+    "budget/claims_angles_deep.toml",
+];
+
+/// Hostile lines the claims mutator inserts: every key of `docs/claims.md` at its ends,
+/// huge and duplicate ids, arrays that are not regular files or not exact, nested and
+/// empty parts, searches at their caps.
+const CLAIMS_LINES: &[&str] = &[
+    "starts = 4096",
+    "starts = 18446744073709551615",
+    "seed = -1",
+    "n = [16, 16, 16, 16, 16, 16, 16, 16]",
+    "n = []",
+    "m = 13",
+    "m = 99999999999999999999",
+    "k = 0",
+    "k = 16",
+    "objective = \"parity\"",
+    "objective = \"er(13)\"",
+    "objective = \"worst(99)\"",
+    "kind = \"optimal\"",
+    "kind = \"lower_bound\"",
+    "kind = \"all\"",
+    "kind = \"lemma\"",
+    "kind = \"nope\"",
+    "lemma = \"six-double\"",
+    "array = \"nope\"",
+    "arrays = []",
+    "arrays = [\"6S\", \"6S\", \"6S\", \"6S\", \"6S\", \"6S\", \"6S\", \"6S\"]",
+    "failed = [\"a\", \"a\", \"a\"]",
+    "removed = [\"a\", \"b\", \"c\", \"d\"]",
+    "valid = \"at\"",
+    "u = [\"0\", \"1\", \"2/3\", \"(5-sqrt(5))/10\"]",
+    "u = \"sqrt(sqrt(sqrt(sqrt(sqrt(2)))))/2\"",
+    "value = \"((2^1000)^1000)^1000\"",
+    "value = \"sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11)+sqrt(13)\"",
+    "value = \"1/(u-u)\"",
+    "relations = [[\"1\", \"-1\"], [\"s\", \"c\", \"u\", \"1e400\"]]",
+    "parts = [{ kind = \"all\", parts = [{ kind = \"all\", parts = [] }] }]",
+    "parts = [{ kind = \"parity_dimension\", value = \"-1\" }, { kind = \"tolerates\", k = 13 }]",
+    "id = \"NNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNNN\"",
+    "id = \"a\\u001b[31m\"",
+    "[[claim]]",
+    "[[array]]",
+    "[array.inline]",
+    "file = \"/dev/zero\"",
+    "file = \".\"",
+    "file = \"../../../../../../etc/passwd\"",
+    "system = \"6S\"",
+    "system = \"7S\"",
+    "[[array.inline.solid]]\nkind = \"icosahedron\"",
+    "[[array.inline.cone]]\nn = 16\ncos = \"c\"",
+    "sensor = [{ name = \"a\", axis = [\"((2^1000)^1000)^1000\", \"0\", \"0\"] }]",
+    "sensor = [{ name = \"a\", axis = [\"1e-170\", \"0\", \"sqrt(sqrt(sqrt(sqrt(sqrt(sqrt(2))))))\"] }]",
+];
+
+/// One mutation of a claims file: one or two edits, each a line deleted or doubled, a
+/// quoted value or a number replaced by a hostile one (the pieces of
+/// `tests/it/claims_files.rs`'s mutator), a hostile line of [`CLAIMS_LINES`] inserted,
+/// or the array files' character-level mutation (`analyze::mutate`).
+fn mutate_claims(g: &mut Gen, src: &str) -> String {
+    const VALUES: &[&str] = &[
+        "",
+        "1 +",
+        "7S",
+        "(",
+        "sqrt(-1)",
+        "1/0",
+        "s/0",
+        "x",
+        "9^99999",
+        "u^-1",
+        "er(99)",
+        "0",
+        "-1",
+        "1e400",
+        "((2^1000)^1000)^1000",
+        "root((x^1000)^1000-2,1,2)",
+    ];
+    const NUMBERS: &[&str] = &[
+        "-1",
+        "0",
+        "99",
+        "4097",
+        "18446744073709551615",
+        "1.5",
+        "\"3\"",
+        "16",
+    ];
+    let mut text = src.to_string();
+    for _ in 0..1 + usize::arbitrary_in(g, 2) {
+        let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+        if lines.is_empty() {
+            lines.push(String::new());
+        }
+        let i = usize::arbitrary_in(g, lines.len());
+        match usize::arbitrary_in(g, 7) {
+            0 => {
+                lines.remove(i);
+            }
+            1 => {
+                let l = lines[i].clone();
+                lines.insert(i, l);
+            }
+            2 => {
+                let quoted: Vec<usize> = (0..lines.len())
+                    .filter(|&k| lines[k].contains("= \""))
+                    .collect();
+                if let Some(&k) = quoted.get(usize::arbitrary_in(g, quoted.len())) {
+                    let at = lines[k].find("= \"").unwrap() + 3;
+                    let end = lines[k][at..].find('"').map_or(lines[k].len(), |e| at + e);
+                    let v = VALUES[usize::arbitrary_in(g, VALUES.len())];
+                    lines[k] = format!("{}{v}{}", &lines[k][..at], &lines[k][end..]);
+                }
+            }
+            3 => {
+                let numbered: Vec<usize> = (0..lines.len())
+                    .filter(|&k| {
+                        lines[k].contains("= ")
+                            && lines[k].trim_end().ends_with(|c: char| c.is_ascii_digit())
+                    })
+                    .collect();
+                if let Some(&k) = numbered.get(usize::arbitrary_in(g, numbered.len())) {
+                    let at = lines[k].rfind("= ").unwrap() + 2;
+                    lines[k] = format!(
+                        "{}{}",
+                        &lines[k][..at],
+                        NUMBERS[usize::arbitrary_in(g, NUMBERS.len())]
+                    );
+                }
+            }
+            4 | 5 => {
+                let l = CLAIMS_LINES[usize::arbitrary_in(g, CLAIMS_LINES.len())];
+                lines.insert(i + 1, l.to_string());
+            }
+            _ => {
+                text = mutate(g, &text);
+                continue;
+            }
+        }
+        text = lines.join("\n") + "\n";
+    }
+    text
+}
+
+/// Seeded mutated claims files (seed 296, REDIMU_FUZZ_SEED; 300 inputs,
+/// REDIMU_FUZZ_CLAIMS_CASES), each decided by the binary (`check FILE --json`) as a child
+/// measured by `wait4`, with the bounds of [`fuzz_children_within_bounds`] (its CPU
+/// time, not the wall time of a loaded machine; a child is killed past 60 s of wall
+/// time): it fails on any panic, any exit 1, a status other than 0, 2 or 3, a status 2
+/// without a message that names a file or with something on standard output, a message
+/// over 1000 bytes (every quote is cut), a child over 10 s of CPU or 1 GiB of peak
+/// memory. Prints the figures of docs/robustness.md.
+#[test]
+fn fuzz_claims_children_within_bounds() {
+    let seed: u64 = std::env::var("REDIMU_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(296);
+    let cases: u64 = std::env::var("REDIMU_FUZZ_CLAIMS_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(300);
+    let sources: Vec<String> = CLAIMS_SEEDS
+        .iter()
+        .map(|f| std::fs::read_to_string(data(f)).unwrap())
+        .collect();
+    let dir = scratch("fuzz-claims");
+    std::fs::copy(
+        data("budget/angles_unit_deep.toml"),
+        dir.join("angles_unit_deep.toml"),
+    )
+    .unwrap();
+    let (input, out_path, err_path) = (dir.join("fuzz.toml"), dir.join("out"), dir.join("err"));
+    let mut g = Gen::from_size_and_seed(64, seed ^ 0xc1a1_5f11);
+    let (mut decided, mut refused, mut no_line) = (0u64, 0u64, 0u64);
+    let (mut max_cpu, mut max_kib, mut max_msg, mut total_cpu) = (0.0f64, 0u64, 0usize, 0.0f64);
+    let whole = Instant::now();
+    for i in 0..cases {
+        let src = &sources[usize::arbitrary_in(&mut g, sources.len())];
+        let text = mutate_claims(&mut g, src);
+        std::fs::write(&input, &text).unwrap();
+        let started = Instant::now();
+        let child = Command::new(env!("CARGO_BIN_EXE_redimu"))
+            .args(["check", "fuzz.toml", "--json"])
+            .current_dir(&dir)
+            .stdin(std::process::Stdio::null())
+            .stdout(std::fs::File::create(&out_path).unwrap())
+            .stderr(std::fs::File::create(&err_path).unwrap())
+            .spawn()
+            .expect("the binary runs");
+        let end = wait_measured(child, started, Duration::from_secs(60));
+        let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+        let out = std::fs::metadata(&out_path).map_or(0, |m| m.len());
+        let what = format!("claims case {i} (seed {seed})");
+        let shown = cut(&text);
+        assert!(
+            end.cpu_secs < CASE_BOUND.as_secs_f64(),
+            "{what}: {:.1} s of CPU on:\n{text}",
+            end.cpu_secs
+        );
+        assert!(
+            end.max_rss_kib < RSS_BOUND_KIB,
+            "{what}: peak memory {} KiB on:\n{text}",
+            end.max_rss_kib
+        );
+        assert!(
+            err.len() < 1000,
+            "{what}: a message of {} bytes: {err}\non:\n{text}",
+            err.len(),
+        );
+        match end.status {
+            Some(0 | 3) => decided += 1,
+            Some(2) => {
+                assert!(
+                    err.contains(".toml") && out == 0,
+                    "{what}: a status 2 naming no file, or with stdout: {err} on:\n{shown}"
+                );
+                let at_line = err
+                    .match_indices(".toml:")
+                    .any(|(k, _)| err[k + 6..].starts_with(|c: char| c.is_ascii_digit()));
+                if !at_line {
+                    no_line += 1;
+                }
+                refused += 1;
+            }
+            s => panic!("{what}: status {s:?}: {err}\non:\n{text}"),
+        }
+        max_cpu = max_cpu.max(end.cpu_secs);
+        total_cpu += end.cpu_secs;
+        max_kib = max_kib.max(end.max_rss_kib);
+        max_msg = max_msg.max(err.len());
+    }
+    eprintln!(
+        "fuzz_claims_children_within_bounds: seed {seed}: {cases} inputs ({decided} decided, {refused} refused with status 2, {no_line} of them without a line), 0 panics, 0 exit 1, max CPU {max_cpu:.3} s a child, {total_cpu:.1} s in all, max memory {:.1} MiB (wait4 ru_maxrss), longest message {max_msg} bytes, whole run {:.1} s wall",
+        max_kib as f64 / 1024.0,
+        whole.elapsed().as_secs_f64()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The budget table of docs/input.md is the budget the code enforces.
 #[test]
 fn budget_table_in_input_md_is_the_code() {
@@ -1437,7 +1742,8 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
         format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
-        format!("| work units (about 1 ms each) of one float computation of a command run (a search over the sphere of `optimize`, a Monte Carlo study of `--simulate`), estimated from the options before it starts, by the cost models of `docs/robustness.md` | {MAX_FLOAT_WORK} |"),
+        format!("| work units (about 1 ms each) of one float computation of a command run (a search over the sphere of `optimize`, a Monte Carlo study of `--simulate`, the searches of every `optimal` and `lower_bound` claim of a claims file together), estimated from the options before it starts, by the cost models of `docs/robustness.md` | {MAX_FLOAT_WORK} |"),
+        format!("| arrays a claims file declares (each is read and made exact when the file is read) | {} |", redimu::claims::user::spec::MAX_ARRAYS),
         format!("sets · D² · (1 + b/64) / {SWEEP_SET_WORDS_PER_UNIT}"),
         format!("operations over {FDI_OPS_PER_UNIT}"),
         format!("({MAX_SUM_BITS} bits;"),
