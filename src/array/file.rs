@@ -49,7 +49,7 @@
 //! depend on the row scaling. A float axis is divided by its length.
 
 use super::generators::{self, Value};
-use super::sensor_array::{parse_entry, parse_entry_metered, SensorArray};
+use super::sensor_array::{parse_entry_metered, SensorArray};
 use crate::algebra::budget;
 use crate::algebra::entry_work::{self, Shape};
 use crate::algebra::{
@@ -61,6 +61,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use serde::de::{self, Deserializer, Visitor};
 use serde::Deserialize;
+use std::cell::RefCell;
 use std::fmt;
 use std::path::Path;
 use toml::Spanned;
@@ -141,7 +142,7 @@ struct ConeDoc {
 #[serde(deny_unknown_fields)]
 struct TriadDoc {
     name: Option<Spanned<String>>,
-    rotation: Option<Spanned<Vec<Vec<Value>>>>,
+    rotation: Option<Spanned<Vec<Vec<Spanned<Value>>>>>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
     group: Option<Spanned<String>>,
@@ -153,7 +154,7 @@ struct SolidDoc {
     name: Option<Spanned<String>>,
     kind: Spanned<String>,
     axes: Option<String>,
-    rotation: Option<Spanned<Vec<Vec<Value>>>>,
+    rotation: Option<Spanned<Vec<Vec<Spanned<Value>>>>>,
     sigma: Option<Spanned<Value>>,
     failure_rate: Option<Spanned<Value>>,
     group: Option<Spanned<String>>,
@@ -436,10 +437,15 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
         None => None,
     };
     check_names(&cx, &doc)?;
+    // The file's meter (one for the file): each operation of a generator's expressions,
+    // as they are checked and converted here, then of every entry, the lengths of the
+    // axes and det HᵀH in `build`, charged before it runs (WorkMeter::check_entry_ops).
+    let meter = RefCell::new(budget::WorkMeter::default());
     // A constant exact entry in f64 (generators mixing exact and plain numbers).
     let to_f64 = |t: &str| -> std::result::Result<f64, String> {
         let mut tw = Tower::new();
-        let x = parse_entry(t, &mut tw).map_err(|e| format!("{}: {e}", quote(t)))?;
+        let x = parse_entry_metered(t, &mut tw, &mut meter.borrow_mut())
+            .map_err(|e| format!("{}: {e}", quote(t)))?;
         if !x.is_constant() {
             match alpha_deg {
                 Some(d) => return Ok(x.eval_alpha_f64(d.to_radians())),
@@ -478,10 +484,10 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
         });
     }
     // A generator's own expressions are checked where the user wrote them, so
-    // that a bad one is quoted as written, at its line.
+    // that a bad one (or one over the work budget) is quoted as written, at its line.
     let check_written = |v: &Value, span: std::ops::Range<usize>, what: &str| -> Result<()> {
         if let Value::Exact(t) = v {
-            parse_entry(t, &mut Tower::new())
+            parse_entry_metered(t, &mut Tower::new(), &mut meter.borrow_mut())
                 .map_err(|e| cx.at(span, format!("{what} {}: {e}", quote(t))))?;
         }
         Ok(())
@@ -545,44 +551,45 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
             });
         }
     }
-    let rotation = |r: &Option<Spanned<Vec<Vec<Value>>>>| -> Result<Option<[[Value; 3]; 3]>> {
-        let Some(r) = r else { return Ok(None) };
-        let m = r.get_ref();
-        if m.len() != 3 || m.iter().any(|row| row.len() != 3) {
-            return Err(cx.at(r.span(), "rotation must be a 3×3 array of rows"));
-        }
-        for (k, x) in m.iter().flatten().enumerate() {
-            if let Value::Num(v) = x {
-                if !v.is_finite() {
-                    return Err(cx.at(r.span(), "rotation has a non-finite entry"));
-                }
+    let rotation =
+        |r: &Option<Spanned<Vec<Vec<Spanned<Value>>>>>| -> Result<Option<[[Value; 3]; 3]>> {
+            let Some(r) = r else { return Ok(None) };
+            let m = r.get_ref();
+            if m.len() != 3 || m.iter().any(|row| row.len() != 3) {
+                return Err(cx.at(r.span(), "rotation must be a 3×3 array of rows"));
             }
-            let what = format!("rotation row {} entry {}", k / 3 + 1, k % 3 + 1);
-            check_written(x, r.span(), &what)?;
-        }
-        let rm = [0, 1, 2].map(|i| [0, 1, 2].map(|j| m[i][j].clone()));
-        // Orthogonality in f64 (exact parametric rotations are not checked).
-        let f: std::result::Result<Vec<f64>, String> = m
-            .iter()
-            .flatten()
-            .map(|v| match v {
-                Value::Num(x) => Ok(*x),
-                Value::Exact(t) => to_f64(t),
-            })
-            .collect();
-        if let Ok(f) = f {
-            for i in 0..3 {
-                for j in 0..3 {
-                    let d: f64 = (0..3).map(|k| f[3 * i + k] * f[3 * j + k]).sum();
-                    let want = if i == j { 1.0 } else { 0.0 };
-                    if (d - want).abs() > 1e-9 {
-                        return Err(cx.at(r.span(), "rotation is not orthogonal (R Rᵀ ≠ I)"));
+            for (k, x) in m.iter().flatten().enumerate() {
+                if let Value::Num(v) = x.get_ref() {
+                    if !v.is_finite() {
+                        return Err(cx.at(r.span(), "rotation has a non-finite entry"));
+                    }
+                }
+                let what = format!("rotation row {} entry {}", k / 3 + 1, k % 3 + 1);
+                check_written(x.get_ref(), x.span(), &what)?;
+            }
+            let rm = [0, 1, 2].map(|i| [0, 1, 2].map(|j| m[i][j].get_ref().clone()));
+            // Orthogonality in f64 (exact parametric rotations are not checked).
+            let f: std::result::Result<Vec<f64>, String> = m
+                .iter()
+                .flatten()
+                .map(|v| match v.get_ref() {
+                    Value::Num(x) => Ok(*x),
+                    Value::Exact(t) => to_f64(t),
+                })
+                .collect();
+            if let Ok(f) = f {
+                for i in 0..3 {
+                    for j in 0..3 {
+                        let d: f64 = (0..3).map(|k| f[3 * i + k] * f[3 * j + k]).sum();
+                        let want = if i == j { 1.0 } else { 0.0 };
+                        if (d - want).abs() > 1e-9 {
+                            return Err(cx.at(r.span(), "rotation is not orthogonal (R Rᵀ ≠ I)"));
+                        }
                     }
                 }
             }
-        }
-        Ok(Some(rm))
-    };
+            Ok(Some(rm))
+        };
     for (i, t) in doc.triad.iter().enumerate() {
         let prefix = t
             .name
@@ -639,7 +646,13 @@ pub(crate) fn parse_doc(doc: FileDoc, src: &str, path: &str) -> Result<UserArray
             });
         }
     }
-    build(&cx, doc.name.map(Spanned::into_inner), alpha_deg, raws)
+    build(
+        &cx,
+        doc.name.map(Spanned::into_inner),
+        alpha_deg,
+        raws,
+        meter.into_inner(),
+    )
 }
 
 fn build(
@@ -647,6 +660,7 @@ fn build(
     name: Option<String>,
     alpha_deg: Option<f64>,
     raws: Vec<Raw>,
+    mut meter: budget::WorkMeter,
 ) -> Result<UserArray> {
     let n = raws.len();
     if n < 3 {
@@ -692,9 +706,9 @@ fn build(
     }
     let exact = raws.iter().all(|r| r.axis.iter().all(Value::is_exact));
     let mut tower = Tower::new();
-    // The file's meter: each operation of its entries, the lengths of its axes and
-    // det HᵀH, charged before it runs (WorkMeter::check_entry_ops, check_rows_gram).
-    let mut meter = budget::WorkMeter::default();
+    // The file's meter (`meter`, which charged the generators' expressions first): each
+    // operation of its entries, the lengths of its axes and det HᵀH, charged before it
+    // runs (WorkMeter::check_entry_ops, check_rows_gram).
     // σ and λ, exactly.
     let mut sigma = Vec::with_capacity(n);
     let mut rates = Vec::with_capacity(n);
