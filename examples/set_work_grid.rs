@@ -38,6 +38,9 @@
 //! charge of the family paths ([`family_set_gram_size`]).
 //! `-- --sweep FILE…` forms the outer products wⱼhⱼhⱼᵀ of the exact sweep of each fixed
 //! array file (with the file's weights) beside `exact_sweep::outer_product_ops`' charge.
+//! `-- --parity-index FILE…` forms the parity-column index (P = I − H G⁻¹ Hᵀ and the
+//! cosines of its columns) of the array of each `optimal` claim with objective `parity`
+//! of claims files beside [`WorkMeter::check_parity_index`]'s charge.
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
@@ -669,6 +672,52 @@ fn sweep_grid(paths: &[String]) {
     }
 }
 
+/// `-- --parity-index FILE…`: the parity-column index of the array of each `optimal`
+/// claim with objective `parity` of each claims file, beside
+/// [`WorkMeter::check_parity_index`]'s charge ([`parity_index_ops`]).
+///
+/// [`parity_index_ops`]: redimu::algebra::parity_work::parity_index_ops
+fn parity_index_grid(paths: &[String]) {
+    use redimu::algebra::parity_work::parity_index_ops;
+    use redimu::claims::user::decide::fixed_h;
+    use redimu::claims::user::search::parity_index2;
+    use redimu::claims::user::spec::Objective;
+    for p in paths {
+        let file =
+            redimu::claims::user::spec::read(std::path::Path::new(p)).expect("a claims file");
+        for c in &file.claims {
+            let Kind::Optimal {
+                objective: Objective::Parity,
+                ..
+            } = &c.kind
+            else {
+                continue;
+            };
+            for &i in &c.arrays {
+                let a = &file.arrays[i].array;
+                let (ops, bits, depth) = parity_index_ops(&a.h);
+                let mut m = WorkMeter::unlimited();
+                let _ = m.check_parity_index(ops, String::new);
+                let t = cpu();
+                std::hint::black_box(parity_index2(&fixed_h(a)));
+                row(
+                    &format!("{p} {}", c.id),
+                    &format!(
+                    "{} rows, {bits} bits over one denominator, depth {depth}, {:.2} coordinates",
+                    a.n(),
+                    redimu::algebra::budget::rows_density(
+                        &a.h,
+                        &(0..a.n()).collect::<Vec<_>>()
+                    )
+                ),
+                    cpu() - t,
+                    &m,
+                );
+            }
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     println!("| input | analysis | CPU time (s) | charged (work units) | charged / ms |");
@@ -681,6 +730,7 @@ fn main() {
         Some("--entries") => entries_grid(&args[1..]),
         Some("--dets") if args.len() > 2 => dets_grid(args[1].parse().expect("PER"), &args[2..]),
         Some("--sweep") => sweep_grid(&args[1..]),
+        Some("--parity-index") => parity_index_grid(&args[1..]),
         Some("--angles") if args.len() > 2 => {
             angles_grid(args[1].parse().expect("SECS"), &args[2..])
         }

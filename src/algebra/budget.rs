@@ -1067,18 +1067,21 @@ pub fn alpha_poly_product_cost(x: Size, y: Size, depth: usize, dense: f64) -> f6
 }
 
 /// The tower's factor of one product in [`alpha_poly_product_cost`]: the larger of √D and
-/// D²/2·ρ⁶ for D = 2^`depth` and ρ = n̄/D, n̄ = `dense` the mean non-zero rational
+/// D²/2·ρ for D = 2^`depth` and ρ = n̄/D, n̄ = `dense` the mean non-zero rational
 /// coordinates of a coefficient ([`rows_density`]). √D where the rows are sparse tower
-/// numbers (`angles_deep.toml` over Q(√2, √3), ρ ≤ 0.8, and depth 4 for
+/// numbers (`angles_deep.toml` over Q(√2, √3) and depth 4 for
 /// `tests/data/budget/input_md_15.toml` took 3 to 75 times less than the charge at √D);
 /// D²/2 where every coordinate is non-zero (a product of dense numbers is D² products of
 /// rationals): families of dense tower numbers (`docs/robustness.md`, "A family's sets
 /// over distinct denominators") were charged 0.62, 0.21 and 0.07 units a ms at √D for
-/// depth 2, 3, 4, their time growing as D^1.3 to D^1.8.
+/// depth 2, 3, 4, their time growing as D^1.3 to D^1.8. Linear in ρ: rows with a quarter
+/// to three quarters of their coordinates non-zero took 0.6 to 1 times the time of dense
+/// ones at depth 4 (`docs/robustness.md`, "Dense tower rows": ρ⁶ charged them 0.14 to
+/// 0.8 units a ms).
 pub fn tower_factor(depth: usize, dense: f64) -> f64 {
     let d = f64::from(1u32 << depth.min(16));
     let rho = (dense / d).clamp(0.0, 1.0);
-    d.sqrt().max(d * d / 2.0 * rho.powi(6))
+    d.sqrt().max(d * d / 2.0 * rho)
 }
 
 /// The mean number of non-zero rational coordinates of a non-zero coefficient (of every
@@ -1197,7 +1200,24 @@ impl WorkMeter {
         }
         self.add_sets(work, what())
     }
+
+    /// Charges the parity-column index of a fixed array of n sensors (P = I − H G⁻¹ Hᵀ
+    /// and the cosines between its columns: `ops` of
+    /// [`super::parity_work::parity_index_ops`]) before it is formed, over
+    /// [`PARITY_INDEX_OPS_PER_UNIT`]; `what` names it in a refusal.
+    pub fn check_parity_index(
+        &mut self,
+        ops: f64,
+        what: impl FnOnce() -> String,
+    ) -> std::result::Result<(), String> {
+        self.add_sets(ops / PARITY_INDEX_OPS_PER_UNIT, what())
+    }
 }
+
+/// Coordinate-word products of the parity-column index per work unit
+/// ([`WorkMeter::check_parity_index`]; measured in `docs/robustness.md`, "The
+/// parity-column index").
+pub const PARITY_INDEX_OPS_PER_UNIT: f64 = 200.0;
 
 /// The model of [`WorkMeter::check_fixed_gram_det`], in coordinate-word operations: the
 /// products of [`gram_det_ops`] (9k for G = H_Sᵀ H_S, k = `rows`, 18 for adj G, 3 for

@@ -41,6 +41,7 @@ pub mod interval_sign;
 pub mod linear;
 pub mod matrix;
 pub mod modular;
+pub mod parity_work;
 pub mod poly;
 pub mod ratfunc;
 pub mod rational;

@@ -1324,6 +1324,64 @@ fn entries_and_axis_lengths_are_metered() {
     run_budget_files(ENTRY_FILES, |_, _| 5.0);
 }
 
+/// The last unmetered inputs of issue 13 (file of `tests/data/budget/`, command, status,
+/// words of the message): a generator's own expressions (`[[cone]]` cos and sin, a
+/// `[[triad]]` or `[[solid]]` rotation), each operation charged on the file's meter as it
+/// is checked, a refusal at the line and column where the expression was written; and the
+/// parity-column index of an `optimal` claim with objective `parity`
+/// ([`WorkMeter::check_parity_index`], charged before P = I − H G⁻¹ Hᵀ is formed).
+///
+/// [`WorkMeter::check_parity_index`]: redimu::algebra::budget::WorkMeter::check_parity_index
+const GENERATOR_AND_PARITY_INDEX_FILES: &[(&str, &str, i32, &[&str])] = &[
+    (
+        "genmeter_cone_big.toml",
+        "analyze",
+        2,
+        &[
+            "genmeter_cone_big.toml:5:7: cone: cos",
+            "evaluating the expression",
+            "work budget",
+        ],
+    ),
+    (
+        "genmeter_rotation_big.toml",
+        "analyze",
+        2,
+        &[
+            "genmeter_rotation_big.toml:8:4: rotation row 3 entry 3",
+            "evaluating the expression",
+            "work budget",
+        ],
+    ),
+    ("genmeter_modest.toml", "analyze", 0, &[]),
+    (
+        "claims_parity_index_big.toml",
+        "check",
+        2,
+        &[
+            "claims_parity_index_big.toml: claim 'opt.par': array 'a', the parity-column index",
+            "P = I − H G⁻¹ Hᵀ of 16 sensors",
+            "work budget",
+        ],
+    ),
+    ("claims_parity_index_modest.toml", "check", 0, &[]),
+];
+
+/// [`GENERATOR_AND_PARITY_INDEX_FILES`], each run as a child: its status and words, a
+/// refusal within 3 s of the child's CPU time (`wait4`; unmetered, the two generator
+/// files took 12.9 s user each before the value budget refused the inverse's result, the
+/// parity file over 30 s user, stopped at 120 s wall), a decided file within 10 s.
+#[test]
+fn generator_expressions_and_the_parity_index_are_metered() {
+    run_budget_files(GENERATOR_AND_PARITY_INDEX_FILES, |_, status| {
+        if status == 2 {
+            3.0
+        } else {
+            10.0
+        }
+    });
+}
+
 /// The wall-time bound of one fuzz input (a child is killed past it).
 const CASE_BOUND: Duration = Duration::from_secs(10);
 

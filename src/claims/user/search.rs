@@ -16,6 +16,7 @@
 
 use super::decide::{fixed_h, Decider, Outcome};
 use super::spec::{ClaimSpec, Kind, Objective};
+use crate::algebra::parity_work::parity_index_ops;
 use crate::algebra::{
     AlphaPoly, Env, Field, Matrix, OrderedField, Poly, Ring, Surd, ToF64, Tower, Q,
 };
@@ -76,6 +77,28 @@ pub fn parity_index2<F: OrderedField>(h: &Matrix<F>) -> Option<F> {
         .reduce(|a, b| if (b.clone() - &a).signum() > 0 { b } else { a })
 }
 
+/// Charges the parity-column index of the fixed array `h` (array `array` of claim
+/// `claim`) to the run's meter before it is formed
+/// ([`crate::algebra::budget::WorkMeter::check_parity_index`], the model of
+/// [`parity_index_ops`]); a refusal names the file, the claim and the array.
+fn charge_parity_index(
+    d: &Decider,
+    claim: &str,
+    array: &str,
+    h: &Matrix<AlphaPoly<Surd>>,
+) -> Result<()> {
+    let (ops, bits, depth) = parity_index_ops(h);
+    let mut m = d.meter();
+    m.check_parity_index(ops, || {
+        format!(
+            "P = I − H G⁻¹ Hᵀ of {} sensors ({bits}-bit rows over one denominator, {depth} \
+             level(s) of square roots)",
+            h.rows()
+        )
+    })
+    .map_err(|why| super::relations::refused(&m, claim, array, "the parity-column index", &why))
+}
+
 fn objective_text(o: Objective) -> String {
     match o {
         Objective::Er(m) => format!("er({m})"),
@@ -121,6 +144,7 @@ fn exact_candidate(d: &Decider, claim: &str, axes: &[[Q; 3]], o: Objective) -> R
         tower: Tower::new(),
     };
     let Objective::Er(m) = o else {
+        charge_parity_index(d, claim, &arr.name, &arr.h)?;
         let h = Matrix::from_rows(axes.iter().map(|a| a.to_vec()).collect());
         return Ok(parity_index2(&h));
     };
@@ -235,7 +259,10 @@ pub fn optimal(
     // The array's own value: E_R² as `er2` claims compute it, charged first.
     let mine = match o {
         Objective::Er(m) => d.fixed_er2(&c.id, i, m)?.ok(),
-        Objective::Parity => parity_index2(&fixed_h(&a.array)),
+        Objective::Parity => {
+            charge_parity_index(d, &c.id, &a.id, &a.array.h)?;
+            parity_index2(&fixed_h(&a.array))
+        }
     };
     let Some(mine) = mine else {
         return Ok(Outcome::new(
