@@ -1067,21 +1067,23 @@ pub fn alpha_poly_product_cost(x: Size, y: Size, depth: usize, dense: f64) -> f6
 }
 
 /// The tower's factor of one product in [`alpha_poly_product_cost`]: the larger of √D and
-/// D²/2·ρ for D = 2^`depth` and ρ = n̄/D, n̄ = `dense` the mean non-zero rational
-/// coordinates of a coefficient ([`rows_density`]). √D where the rows are sparse tower
-/// numbers (`angles_deep.toml` over Q(√2, √3) and depth 4 for
-/// `tests/data/budget/input_md_15.toml` took 3 to 75 times less than the charge at √D);
-/// D²/2 where every coordinate is non-zero (a product of dense numbers is D² products of
-/// rationals): families of dense tower numbers (`docs/robustness.md`, "A family's sets
-/// over distinct denominators") were charged 0.62, 0.21 and 0.07 units a ms at √D for
-/// depth 2, 3, 4, their time growing as D^1.3 to D^1.8. Linear in ρ: rows with a quarter
-/// to three quarters of their coordinates non-zero took 0.6 to 1 times the time of dense
-/// ones at depth 4 (`docs/robustness.md`, "Dense tower rows": ρ⁶ charged them 0.14 to
-/// 0.8 units a ms).
+/// D²/2·ρ₂⁶ for D = 2^`depth`, ρ = n̄/D, n̄ = `dense` the mean non-zero rational
+/// coordinates of a coefficient ([`rows_density`]), and ρ₂ = min(1, ρ²·D) the share a
+/// product of two such numbers can fill (n̄² of D coordinates: the Gram entries are such
+/// products). √D where the rows are sparse tower numbers (`angles_deep.toml` over
+/// Q(√2, √3), and depth 4 for `tests/data/budget/input_md_15.toml`, n̄ = 1.35 of 16,
+/// took 3 to 75 times less than the charge at √D); D²/2 where every coordinate is non-zero
+/// (a product of dense numbers is D² products of rationals): families of dense tower
+/// numbers (`docs/robustness.md`, "A family's sets over distinct denominators") were
+/// charged 0.62, 0.21 and 0.07 units a ms at √D for depth 2, 3, 4, their time growing as
+/// D^1.3 to D^1.8. ρ₂, not ρ: rows with a quarter to three quarters of their coordinates
+/// non-zero took 0.6 to 1 times the time of dense ones at depth 4, and ρ⁶ charged them
+/// 0.14 to 0.86 units a ms (`docs/robustness.md`, "Intermediate densities").
 pub fn tower_factor(depth: usize, dense: f64) -> f64 {
     let d = f64::from(1u32 << depth.min(16));
     let rho = (dense / d).clamp(0.0, 1.0);
-    d.sqrt().max(d * d / 2.0 * rho)
+    let filled = (rho * rho * d).min(1.0);
+    d.sqrt().max(d * d / 2.0 * filled.powi(6))
 }
 
 /// The mean number of non-zero rational coordinates of a non-zero coefficient (of every
