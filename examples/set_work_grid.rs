@@ -38,6 +38,8 @@
 //! charge of the family paths ([`family_set_gram_size`]).
 //! `-- --sweep FILE…` forms the outer products wⱼhⱼhⱼᵀ of the exact sweep of each fixed
 //! array file (with the file's weights) beside `exact_sweep::outer_product_ops`' charge.
+//! `-- --quotients SECS FILE…` forms Σ tr adj G_S / det G_S of each fixed array file's exact
+//! E_R(n,m)², m = 0 … n − 3, beside `WorkMeter::check_quotient_sum`'s charge.
 //! CPU time is this thread's (`/proc/thread-self/schedstat`), so other load on the
 //! machine changes it little.
 
@@ -142,7 +144,7 @@ fn files(paths: &[String]) {
             let kmax = (n - 3).min(if n <= 8 { 3 } else { 2 });
             let mut m = WorkMeter::unlimited();
             let t = cpu();
-            let sweep = ExactSweep::new(&e.array, None);
+            let sweep = ExactSweep::new_metered(&e.array, None, &mut m).unwrap_or(None);
             if let Some(sw) = &sweep {
                 let _ = m.check_sweep(rank_sets(n, kmax), sw.basis().len(), sw.coordinate_bits());
             }
@@ -647,25 +649,55 @@ fn dets_grid(per: usize, paths: &[String]) {
 }
 
 /// `-- --sweep FILE…`: for each fixed exact array file, the outer products of its exact
-/// sweep with the file's weights ([`ExactSweep::new`], as the accuracy report forms
-/// them) beside [`outer_product_ops`]' charge.
+/// sweep with the file's weights ([`ExactSweep::new_metered`], as the accuracy report
+/// forms them) beside [`outer_product_ops`]' charge.
 ///
-/// [`ExactSweep::new`]: redimu::analyses::exact_sweep::ExactSweep::new
+/// [`ExactSweep::new_metered`]: redimu::analyses::exact_sweep::ExactSweep::new_metered
 /// [`outer_product_ops`]: redimu::analyses::exact_sweep::outer_product_ops
 fn sweep_grid(paths: &[String]) {
     use redimu::analyses::exact_sweep::{outer_product_ops, ExactSweep};
     for (p, arr) in exact_files(paths) {
         let e = arr.exact.as_ref().expect("an exact file");
         let mut m = WorkMeter::unlimited();
-        let (ops, bits) = outer_product_ops(&e.array, Some(&e.weights));
-        let _ = m.check_entry_ops(ops, String::new);
+        let (_, bits) = outer_product_ops(&e.array, Some(&e.weights));
         let t = cpu();
-        let sw = ExactSweep::new(&e.array, Some(&e.weights));
+        let sw = ExactSweep::new_metered(&e.array, Some(&e.weights), &mut m).unwrap_or(None);
         let what = format!(
             "outer products ({bits} bits modelled, {} formed)",
             sw.as_ref().map_or(0, |s| s.coordinate_bits())
         );
         row(p, &what, cpu() - t, &m);
+    }
+}
+
+/// `-- --quotients SECS FILE…`: for each fixed exact array file and m = 0 … n − 3, the
+/// quotients and sum Σ tr adj G_S / det G_S of its exact E_R(n,m)² as `fixed_er2` forms
+/// them (unit weights), beside [`WorkMeter::check_quotient_sum`]'s charge (a traced
+/// meter, never refusing); a file's larger m are not run once one step took SECS.
+///
+/// [`WorkMeter::check_quotient_sum`]: redimu::algebra::budget::WorkMeter::check_quotient_sum
+fn quotients_grid(secs: f64, paths: &[String]) {
+    use redimu::analyses::accuracy_report::fixed_er2;
+    for (p, arr) in exact_files(paths) {
+        let e = arr.exact.as_ref().expect("an exact file");
+        for m in 0..=e.array.n().saturating_sub(3) {
+            let mut meter = WorkMeter::unlimited().traced(cpu);
+            let _ = fixed_er2(&e.array, m, &mut meter);
+            let mut slow = false;
+            for c in meter.trace().iter().filter(|c| c.model == "quotient_sum") {
+                let t = c.end.unwrap_or(c.start) - c.start;
+                slow |= t > secs;
+                println!(
+                    "| {p} | m = {m}: {} | {t:.3} | {:.1} | {} |",
+                    c.what,
+                    c.units,
+                    per_ms(c.units, t)
+                );
+            }
+            if slow {
+                break;
+            }
+        }
     }
 }
 
@@ -681,6 +713,9 @@ fn main() {
         Some("--entries") => entries_grid(&args[1..]),
         Some("--dets") if args.len() > 2 => dets_grid(args[1].parse().expect("PER"), &args[2..]),
         Some("--sweep") => sweep_grid(&args[1..]),
+        Some("--quotients") if args.len() > 2 => {
+            quotients_grid(args[1].parse().expect("SECS"), &args[2..])
+        }
         Some("--angles") if args.len() > 2 => {
             angles_grid(args[1].parse().expect("SECS"), &args[2..])
         }

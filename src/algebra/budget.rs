@@ -122,7 +122,7 @@ pub struct WorkMeter {
 /// (`examples/set_work_grid.rs`), never read by an analysis.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TracedCharge {
-    /// The model: `"alpha_sum"` or `"tower_minimizer"`.
+    /// The model: `"alpha_sum"`, `"tower_minimizer"` or `"quotient_sum"`.
     pub model: &'static str,
     /// The units charged (before rounding up).
     pub units: f64,
@@ -163,8 +163,8 @@ impl WorkMeter {
             ..WorkMeter::default()
         }
     }
-    /// This meter, recording each charge of the α-field sum and of the tower minimiser
-    /// with the time of `clock` (seconds) at the charge and at the end of its step
+    /// This meter, recording each charge of the α-field sum, of the tower minimiser and
+    /// of a fixed array's quotients ([`Self::check_quotient_sum`]) with the time of `clock` (seconds) at the charge and at the end of its step
     /// ([`Self::trace`]): for measurement only.
     pub fn traced(self, clock: fn() -> f64) -> Self {
         WorkMeter {
@@ -1180,7 +1180,28 @@ impl WorkMeter {
 /// [`super::entry_work`]; measured in `docs/robustness.md`, "The entries of a file").
 pub const ENTRY_OPS_PER_UNIT: f64 = 500.0;
 
+/// Coordinate-word operations of the quotients and sum of a fixed array's exact E_R²
+/// per work unit ([`WorkMeter::check_quotient_sum`]; fitted in `docs/robustness.md`,
+/// "The outer products of the sweep": the fewest per ms on its grid were 495, so the
+/// charge is 1.1 to 15 times the CPU time of each of its 59 sums of over 1 ms).
+pub const QUOTIENT_OPS_PER_UNIT: f64 = 450.0;
+
 impl WorkMeter {
+    /// Charges Σᵢ trᵢ/detᵢ of a fixed array's exact E_R² over its distinct determinants
+    /// (`accuracy_report::SumsByDenominator::total`), `ops` coordinate-word operations of
+    /// [`super::entry_work::quotient_sum_ops`], before it runs: `ops` /
+    /// [`QUOTIENT_OPS_PER_UNIT`] units of the set work (recorded as `"quotient_sum"` by a
+    /// traced meter).
+    pub fn check_quotient_sum(
+        &mut self,
+        ops: f64,
+        what: String,
+    ) -> std::result::Result<(), String> {
+        let work = ops / QUOTIENT_OPS_PER_UNIT;
+        self.record("quotient_sum", work, &what);
+        self.add_sets(work, what)
+    }
+
     /// Charges one step of evaluating a file's entries or the lengths of its axes,
     /// `ops` coordinate-word operations ([`super::entry_work`]), before it runs:
     /// `ops` / [`ENTRY_OPS_PER_UNIT`] units of the set work; `what` names the step in a

@@ -115,6 +115,63 @@ pub fn quotient_ops(x: Shape, y: Shape) -> f64 {
     inverse_ops(y) + steps * product_ops(x, y)
 }
 
+/// How much less the pairwise sum of [`quotient_sum_ops`] costs than [`sum_ops`] of the
+/// sum of its summands' bits: its fractions share factors and reduce (fitted on the grid
+/// of `docs/robustness.md`, "The outer products of the sweep", where sums of 56 to 924
+/// quotients took 15 to 78 times less than the unscaled model).
+pub const QUOTIENT_SUM_SHARE: f64 = 8.0;
+
+/// Σᵢ trᵢ/detᵢ over tower numbers, `terms` the shapes (trᵢ, detᵢ): each quotient the
+/// inverse of detᵢ ([`inverse_ops`]) and the product of trᵢ by it ([`product_ops`]), the
+/// inverse of D·b bits (the norm down the L levels multiplies the D conjugates), so the
+/// quotient has b_tr + D·b_det bits; then the pairwise sum of the quotients, level by level, each
+/// [`sum_ops`] over the two summands and giving the sum of their bits (over the product
+/// of their denominators), over [`QUOTIENT_SUM_SHARE`].
+pub fn quotient_sum_ops(terms: &[(Shape, Shape)]) -> f64 {
+    let mut ops = 0.0;
+    let mut level: Vec<Shape> = Vec::with_capacity(terms.len());
+    for &(tr, det) in terms {
+        let d = tower_degree(det.depth) as u64;
+        let inv = Shape {
+            size: Size {
+                bits: det.size.bits.saturating_mul(d),
+                ..det.size
+            },
+            ..det
+        };
+        ops += inverse_ops(det) + product_ops(tr, inv);
+        level.push(Shape {
+            size: Size {
+                bits: tr.size.bits.saturating_add(inv.size.bits),
+                ..tr.size
+            },
+            depth: tr.depth.max(det.depth),
+            ..tr
+        });
+    }
+    while level.len() > 1 {
+        let next: Vec<Shape> = level
+            .chunks(2)
+            .map(|p| match p {
+                [a, b] => {
+                    ops += sum_ops(*a, *b) / QUOTIENT_SUM_SHARE;
+                    Shape {
+                        size: Size {
+                            bits: a.size.bits.saturating_add(b.size.bits),
+                            ..a.size
+                        },
+                        depth: a.depth.max(b.depth),
+                        ..*a
+                    }
+                }
+                _ => p[0],
+            })
+            .collect();
+        level = next;
+    }
+    ops
+}
+
 /// x^k by k − 1 products, each at most x^(k−1)·x: (k − 1)·[`product_ops`] of the
 /// estimated power ([`Size::pow`]) by x.
 pub fn power_ops(x: Shape, k: u64) -> f64 {

@@ -7,6 +7,7 @@ use super::exact_sweep::ExactSweep;
 use super::minimize::{alpha_deg, minimize_unit_metered, Minimum};
 use super::parity_float;
 use crate::algebra::budget::{family_rows_size, family_set_gram_size, surd_size, WorkMeter};
+use crate::algebra::entry_work::{quotient_sum_ops, Shape};
 use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::interval::Interval;
 use crate::algebra::rational::{ratfunc_at_rational, rational_to_f64};
@@ -444,16 +445,45 @@ impl<'a> SumsByDenominator<'a> {
         Ok(())
     }
 
-    pub(crate) fn total(self) -> crate::algebra::Result<Surd> {
+    /// Σ tr/det over the distinct determinants, charged to `meter` first
+    /// ([`WorkMeter::check_quotient_sum`] of [`quotient_sum_ops`]: the inverses, the
+    /// products and the pairwise sum); `Ok(Err(why))` past the budget.
+    pub(crate) fn total(
+        self,
+        meter: &mut WorkMeter,
+    ) -> crate::algebra::Result<std::result::Result<Surd, String>> {
         let sweep = self.sweep;
-        let mut terms: Vec<(Surd, IntElem)> = self.groups.into_values().collect();
+        let mut terms: Vec<(Surd, Surd)> = self
+            .groups
+            .into_values()
+            .map(|(det, tr)| (det, sweep.adj_trace_surd(&tr)))
+            .collect();
         // A fixed order, so that the result does not depend on the hash.
         terms.sort_by(|a, b| crate::algebra::OrderedField::cmp_exact(&a.0, &b.0));
+        let shapes: Vec<(Shape, Shape)> = terms
+            .iter()
+            .map(|(det, tr)| (Shape::of_surd(tr), Shape::of_surd(det)))
+            .collect();
+        let widest = shapes.iter().map(|s| s.1.size.bits).max().unwrap_or(0);
+        let depth = shapes.iter().map(|s| s.1.depth).max().unwrap_or(0);
+        if let Err(why) = meter.check_quotient_sum(
+            quotient_sum_ops(&shapes),
+            format!(
+                "the exact E_R² sum of {} fraction(s) tr adj G_S / det G_S over the tower \
+                 (determinants of up to {widest}-bit coordinates over {} level(s) of square roots)",
+                terms.len(),
+                depth
+            ),
+        ) {
+            return Ok(Err(why));
+        }
         let mut level = Vec::with_capacity(terms.len());
         for (det, tr) in terms {
-            level.push(sweep.adj_trace_surd(&tr) * &det.inv()?);
+            level.push(tr * &det.inv()?);
         }
-        Ok(pairwise_sum(level).unwrap_or_else(Surd::zero))
+        let total = pairwise_sum(level).unwrap_or_else(Surd::zero);
+        meter.step_done("quotient_sum");
+        Ok(Ok(total))
     }
 }
 
@@ -461,13 +491,13 @@ impl<'a> SumsByDenominator<'a> {
 /// exact sweep `sw` and [`SumsByDenominator`], each distinct det G_S charged to `meter`
 /// as it is met ([`WorkMeter::charge`]); the sets whose sensors left never span are
 /// pushed to `never`, and once one is met no more terms are added (E_R is then
-/// undefined; the total returned is not E_R²). `Ok(Err(why))`: a charge past the budget.
+/// undefined; the total returned is not E_R²). `Ok(Err(stop))`: a charge past the budget.
 fn fixed_sum(
     sw: &ExactSweep,
     m: usize,
     never: &mut Vec<Vec<usize>>,
     meter: &mut WorkMeter,
-) -> Result<std::result::Result<Surd, String>> {
+) -> Result<std::result::Result<Surd, Stop>> {
     let mut by_det = SumsByDenominator::new(sw);
     let swept = sw.for_each(m, &mut |failed, g| {
         let (det, tr) = sw.det_adj_trace(g);
@@ -482,9 +512,23 @@ fn fixed_sum(
         by_det.add(det, tr, meter)
     });
     match swept {
-        Ok(()) => Ok(Ok(by_det.total()?)),
-        Err(why) => Ok(Err(why)),
+        Ok(()) => Ok(by_det.total(meter)?.map_err(|why| Stop {
+            why,
+            set_work: true,
+        })),
+        Err(why) => Ok(Err(Stop {
+            why,
+            set_work: false,
+        })),
     }
+}
+
+/// A charge of [`fixed_sum`] past the budget: of the bits of its sums (the row is
+/// skipped, as a family's) or of the set work of its quotients (`set_work`: the run
+/// stops with exit 2, as every charge past the set work budget does).
+struct Stop {
+    why: String,
+    set_work: bool,
 }
 
 /// E_R(n,m)² of a fixed array computed as its accuracy report computes it
@@ -499,8 +543,10 @@ pub fn fixed_er2(
     m: usize,
     meter: &mut WorkMeter,
 ) -> Result<std::result::Result<Option<FixedEr2>, String>> {
-    let Some(sw) = ExactSweep::new(arr, None) else {
-        return Ok(Ok(None));
+    let sw = match ExactSweep::new_metered(arr, None, meter) {
+        Ok(Some(sw)) => sw,
+        Ok(None) => return Ok(Ok(None)),
+        Err(why) => return Ok(Err(why)),
     };
     let k = crate::array::failure_sets::binomial_u64(arr.n(), m);
     if let Err(why) = meter.check_sweep(k, sw.basis().len(), sw.coordinate_bits()) {
@@ -509,7 +555,7 @@ pub fn fixed_er2(
     let mut never = Vec::new();
     let total = match fixed_sum(&sw, m, &mut never, meter)? {
         Ok(t) => t,
-        Err(why) => return Ok(Err(why)),
+        Err(stop) => return Ok(Err(stop.why)),
     };
     if !never.is_empty() {
         return Ok(Ok(Some(FixedEr2::NeverSpans(never))));
@@ -553,7 +599,11 @@ fn by_failures_of(
     let sum: Alpha<Surd> = match fixed {
         // A fixed array: numbers of the tower, G_S downdated exactly.
         Some(sw) => match fixed_sum(sw, m, &mut never, meter)? {
-            Err(why) => {
+            Err(Stop {
+                why,
+                set_work: true,
+            }) => return Err(over_budget(arr, m, &why, meter.place())),
+            Err(Stop { why, .. }) => {
                 return Ok(ByFailures::skipped(m, k, Er2Skipped { why, after: None }));
             }
             Ok(total) if never.is_empty() => Alpha::scalar(RatFunc::constant(total)),

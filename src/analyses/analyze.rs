@@ -729,7 +729,8 @@ fn parity_part(
         let refuse = |m: &WorkMeter, why: String| super::work::refused(m, &arr.name, WHAT, &why);
         // Exact: from the ranks of sets of rows of H (the sweep's exact invariants), or
         // from V = ker Hᵀ over the tower where that route does not apply.
-        let sweep = ExactSweep::new(&e.array, None);
+        let sweep =
+            ExactSweep::new_metered(&e.array, None, meter).map_err(|why| refuse(meter, why))?;
         if let Some(sw) = &sweep {
             let sets = super::fdi_ranks::rank_sets(n, kmax);
             meter

@@ -62,8 +62,9 @@ pub struct ExactSweep {
 
 impl ExactSweep {
     /// The sweep of `arr` with Gram weights `w` (`None`: unit weights), or
-    /// `None` when some entry of H depends on α (or lies outside the array's tower).
-    pub fn new(arr: &SensorArray, w: Option<&[Surd]>) -> Option<ExactSweep> {
+    /// `None` when some entry of H depends on α (or lies outside the array's tower),
+    /// unmetered: every caller goes through [`ExactSweep::new_metered`].
+    fn unmetered(arr: &SensorArray, w: Option<&[Surd]>) -> Option<ExactSweep> {
         if arr.is_parametric() {
             return None;
         }
@@ -93,8 +94,10 @@ impl ExactSweep {
         })
     }
 
-    /// [`ExactSweep::new`] charged to `meter` first ([`outer_product_ops`], on
-    /// [`WorkMeter::check_entry_ops`]): `Ok(None)` as `new`, `Err(why)` past the budget.
+    /// The sweep of `arr` with Gram weights `w` (`None`: unit weights), charged to
+    /// `meter` first ([`outer_product_ops`], on [`WorkMeter::check_entry_ops`]):
+    /// `Ok(None)` when some entry of H depends on α (or lies outside the array's tower),
+    /// `Err(why)` past the budget.
     pub fn new_metered(
         arr: &SensorArray,
         w: Option<&[Surd]>,
@@ -112,7 +115,7 @@ impl ExactSweep {
                 arr.tower.depth()
             )
         })?;
-        Ok(ExactSweep::new(arr, w))
+        Ok(ExactSweep::unmetered(arr, w))
     }
 
     /// The number of sensors.
@@ -303,7 +306,7 @@ fn sub(b: &IntBasis, x: &Sym3Int, y: &Sym3Int) -> Sym3Int {
     std::array::from_fn(|k| b.sub(&x[k], &y[k]))
 }
 
-/// The model of [`ExactSweep::new`] in coordinate-word operations (the models of
+/// The model of [`ExactSweep::new_metered`]'s work in coordinate-word operations (the models of
 /// [`crate::algebra::entry_work`]), with the largest bits b_P of a coordinate of a Pⱼ:
 /// for each sensor, the products wⱼhₖ (three) and (wⱼhᵣ)h꜀ (six, [`product_ops`]:
 /// b_P = b_w + 2b_h bits), then over the 6n·D coordinates the lcm D of their
@@ -363,7 +366,7 @@ mod tests {
     fn matches_the_alpha_ring_route_on_a_fixed_array() {
         // O6-1 is fixed; compare det and tr adj with the generic α-ring route.
         let arr = system("O6-1").unwrap();
-        let sw = ExactSweep::new(&arr, None).unwrap();
+        let sw = ExactSweep::unmetered(&arr, None).unwrap();
         for failed in crate::array::failure_sets::combinations(arr.n(), 2) {
             let keep = crate::array::failure_sets::survivors(arr.n(), &failed);
             let (det, adj) = super::super::accuracy::gram_parts(&arr.h, &keep);
@@ -378,7 +381,7 @@ mod tests {
         // 5S at a fixed angle is not fixed; O6-1 is, and 4 + 6 sensors of
         // a file cover both sides of m = n/2.
         for arr in [system("O6-1").unwrap(), system("O4").unwrap()] {
-            let sw = ExactSweep::new(&arr, None).unwrap();
+            let sw = ExactSweep::unmetered(&arr, None).unwrap();
             let n = arr.n();
             for m in 0..=n {
                 let mut seen = Vec::new();
@@ -399,7 +402,7 @@ mod tests {
         // O6-1: two orthogonal triads; a single axis has rank 1, two distinct
         // ones rank 2, and the rank of the kept axes is what linear::rank says.
         let arr = system("O6-1").unwrap();
-        let sw = ExactSweep::new(&arr, None).unwrap();
+        let sw = ExactSweep::unmetered(&arr, None).unwrap();
         let h = arr.h.map(|x| x.parts()[0].coeff(0));
         for m in 0..arr.n() {
             for failed in crate::array::failure_sets::combinations(arr.n(), m) {

@@ -182,11 +182,12 @@ pub fn analyze_parts(
     // w(T) for every mask T of surviving parts: exact for an exact array, else the
     // one rank rule as the sweep decides it.
     let full = 1usize << k;
-    if let Some(sw) = arr
-        .exact
-        .as_ref()
-        .and_then(|e| ExactSweep::new(&e.array, None))
-    {
+    let sweep = match &arr.exact {
+        Some(e) => ExactSweep::new_metered(&e.array, None, meter)
+            .map_err(|why| refused(meter, &arr.name, PARTS, &why))?,
+        None => None,
+    };
+    if let Some(sw) = sweep {
         meter
             .check_sweep(full as u64, sw.basis().len(), sw.coordinate_bits())
             .map_err(|why| refused(meter, &arr.name, PARTS, &why))?;

@@ -158,7 +158,11 @@ pub fn geometric_metered(
     let mut unsupported = Vec::new();
     let mut angles_skipped: Option<AnglesSkipped> = None;
     // A fixed array: det G_S in the tower by the exact sweep's stack of downdates.
-    let fixed = ExactSweep::new(arr, None);
+    let mut fixed = None;
+    charge(meter, &arr.name, |m| {
+        fixed = ExactSweep::new_metered(arr, None, m)?;
+        Ok(())
+    })?;
     if let Some(sw) = &fixed {
         let count = (0..=n.saturating_sub(3))
             .map(|m| binomial_u64(n, m))

@@ -5,6 +5,7 @@
 //! follow on two known arrays.
 
 use crate::algebra::gen::{check, ensure, Draws};
+use redimu::algebra::budget::WorkMeter;
 use redimu::algebra::{linear, AlphaPoly, Matrix, Poly, Ring, Surd, Tower};
 use redimu::analyses::analyze::{analyze, Options};
 use redimu::analyses::exact_sweep::ExactSweep;
@@ -51,8 +52,15 @@ fn by_parity_matrix(arr: &SensorArray, kmax: usize) -> Vec<FdiSummary> {
         .collect()
 }
 
+/// The exact sweep of a fixed array, on a meter that never refuses.
+fn sweep(arr: &SensorArray) -> ExactSweep {
+    ExactSweep::new_metered(arr, None, &mut WorkMeter::unlimited())
+        .unwrap()
+        .unwrap()
+}
+
 fn by_ranks(arr: &SensorArray, kmax: usize) -> Option<Vec<FdiSummary>> {
-    fdi_by_ranks(&ExactSweep::new(arr, None).unwrap(), kmax)
+    fdi_by_ranks(&sweep(arr), kmax)
 }
 
 /// Seeded: 4 … 8 axes drawn from a small pool of integer directions, so that
@@ -148,7 +156,7 @@ fn a_plane_of_nine_and_three_is_not_isolated_for_two_failures() {
 fn sixteen_exact_axes_are_detected_and_isolated_for_two_failures() {
     let arr = read(&data("ico_dodeca16.toml")).unwrap();
     let e = arr.exact.as_ref().unwrap();
-    let sw = ExactSweep::new(&e.array, None).unwrap();
+    let sw = sweep(&e.array);
     for m in 0..=4 {
         sw.for_each(m, &mut |failed, g| {
             assert_eq!(sw.rank(g), 3, "{failed:?}");

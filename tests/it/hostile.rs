@@ -1160,6 +1160,18 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
     // Decided since the family model is linear in √D, not D² (a tower of depth 8, its
     // rows sparse: 0.01 s of CPU, charged 107723 units before; docs/robustness.md).
     ("claims_et2_big.toml", "check", 0, &[]),
+    // Sixteen E_T² of 15 rational rows of about 800-bit coordinates, each charged before
+    // its det G and adj G (about 0.7 s each): the 13th is refused.
+    (
+        "claims_et2_many.toml",
+        "check",
+        2,
+        &[
+            "claims_et2_many.toml: claim 'et2.s13': array 'a', E_T² without s13",
+            "the determinant of a set of 15 kept sensors",
+            "work budget",
+        ],
+    ),
     ("claims_lemma_modest.toml", "check", 0, &[]),
     (
         "claims_lemma_big.toml",
@@ -1174,14 +1186,18 @@ const UNMETERED_FILES: &[(&str, &str, i32, &[&str])] = &[
 ];
 
 /// [`UNMETERED_FILES`], each run as a child: its status and words, a refusal within 5 s
-/// of the child's CPU time (`wait4`), a decided file within 30 s; then `check --derive`
+/// of the child's CPU time (`wait4`; 20 s for the sixteen E_T², refused when their sum
+/// passes the budget of about 10 s), a decided file within 30 s; then `check --derive`
 /// on the modest `er2` file (its certificates charged before they are formed), exit 0.
 #[test]
 fn whole_gram_fixed_er2_set_errors_and_lemmas_are_metered() {
-    run_budget_files(
-        UNMETERED_FILES,
-        |_, status| if status == 2 { 5.0 } else { 30.0 },
-    );
+    run_budget_files(UNMETERED_FILES, |file, status| {
+        match (status, file.contains("et2_many")) {
+            (2, false) => 5.0,
+            (2, true) => 20.0,
+            _ => 30.0,
+        }
+    });
     let dir = scratch("unmetered-derive");
     let path = format!(
         "{}/tests/data/budget/claims_er2_fixed_modest.toml",
@@ -1300,6 +1316,17 @@ const ENTRY_FILES: &[(&str, &str, i32, &[&str])] = &[
             "work budget",
         ],
     ),
+    (
+        "quotients_dense8.toml",
+        "analyze",
+        2,
+        &[
+            "quotients_dense8.toml: the array as a whole",
+            "E_R with m = 0 failed: the exact E_R² sum of 1 fraction(s) tr adj G_S / det G_S",
+            "4 level(s) of square roots",
+            "work budget",
+        ],
+    ),
 ];
 
 /// [`SEARCH_AND_H_RANK_FILES`], each run as a child: its status and words, a refusal
@@ -1318,7 +1345,9 @@ fn searches_and_row_reductions_of_h_are_metered() {
 
 /// [`ENTRY_FILES`], each run as a child: its status and words, the refusal within 5 s of
 /// the child's CPU time (`wait4`); unmetered, the first ran about 35 s and the second
-/// over 60 s before any charge, the third 48 s user (stopped at 120 s wall) in the sweep (`docs/robustness.md`, "The entries of a file").
+/// over 60 s before any charge, the third 48 s user (stopped at 120 s wall) in the sweep,
+/// the fourth 3.9 s, 1.7 s of it in the quotients of its E_R(8,0)² before the value was
+/// refused (`docs/robustness.md`, "The entries of a file").
 #[test]
 fn entries_and_axis_lengths_are_metered() {
     run_budget_files(ENTRY_FILES, |_, _| 5.0);

@@ -121,8 +121,8 @@ pub fn value(
     weights: Option<&[Surd]>,
 ) -> Option<Bounded> {
     let n = arr.n();
-    let sw = ExactSweep::new(arr, weights)?;
     let mut meter = WorkMeter::default();
+    let sw = ExactSweep::new_metered(arr, weights, &mut meter).ok()??;
     // Σ E_T² over the sets `sets` visits, None where one of them is singular.
     let mut mean = |m: usize, count: u128, by_parts: Option<&[Vec<usize>]>| -> Option<Bounded> {
         let mut sums = SumsByDenominator::new(&sw);
@@ -146,7 +146,7 @@ pub fn value(
         if singular || count == 0 {
             return None;
         }
-        let total = sums.total().ok()?;
+        let total = sums.total(&mut meter).ok()?.ok()?;
         Some(sqrt_exact(
             &total
                 .div(&Surd::from_int(i64::try_from(count).ok()?))
