@@ -429,7 +429,12 @@ pub fn analyze_with(
                 let exact = exact.filter(|x| x.is_normal());
                 compare_exact(&mut row, exact, n)?;
             }
-            if !arr.parametric {
+            // The worst set's exact E_T² only where the row's exact E_R² was not skipped:
+            // its sets' dets and quotients, charged before they ran, include this set's, so
+            // this one set is bounded by them; where they were skipped over the budget (the
+            // reason printed), so is the set's, which alone once ran 89 s unmetered
+            // (dense8_25, docs/robustness.md).
+            if !arr.parametric && b.er2_skipped.is_none() {
                 if let Some((set, _)) = &row.sweep.worst {
                     let uw = e.weights.iter().all(|w| w == &Surd::one());
                     let wt = Weights {
