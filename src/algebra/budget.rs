@@ -709,8 +709,71 @@ pub fn angles_model(k: u32, z: Size, depth: usize) -> f64 {
 }
 
 /// Coordinate operations per work unit of the parity analysis at an exact angle
-/// ([`WorkMeter::check_parity_at`]; measured in `docs/robustness.md`).
-pub const PARITY_OPS_PER_UNIT: f64 = 700.0;
+/// ([`WorkMeter::check_parity_at`], of [`parity_at_op_cost`] each; fitted on the grid
+/// of `docs/robustness.md`, every row of 5S and 6S charged above its CPU time).
+pub const PARITY_OPS_PER_UNIT: f64 = 500.0;
+
+/// The units [`WorkMeter::check_parity_at`] adds to every charge: the analysis at
+/// generic α that precedes the one at the angle (relations, generic basis, float
+/// check), whose work is fixed for the paper's systems and took at most 12 ms of CPU
+/// time on the grid of `docs/robustness.md` (5S, 6S).
+pub const PARITY_AT_BASE_UNITS: f64 = 20.0;
+
+/// What the tower numbers of a computation use, for [`parity_at_op_cost`]: the levels
+/// (bit i − 1 for the level of depth i), those of them whose radicand is not rational,
+/// and the largest bits of a rational coordinate ([`Self::add`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TowerUse {
+    /// The levels used.
+    pub levels: u64,
+    /// The levels used whose radicand is itself a tower number, not a rational.
+    pub irrational: u64,
+    /// The largest bits of a rational coordinate.
+    pub bits: u64,
+}
+
+impl TowerUse {
+    /// Adds the levels of `x`, with those of the radicands of its levels, and the bits
+    /// of its rational coordinates and of those radicands.
+    pub fn add(&mut self, x: &Surd) {
+        match x.top_parts() {
+            None => self.bits = self.bits.max(x.as_rational().map_or(0, rational_bits)),
+            Some((a, b, d)) => {
+                let bit = 1u64 << (x.depth() - 1).min(63);
+                if self.levels & bit == 0 {
+                    self.levels |= bit;
+                    if d.as_rational().is_none() {
+                        self.irrational |= bit;
+                    }
+                    self.add(&d);
+                }
+                self.add(&a);
+                self.add(&b);
+            }
+        }
+    }
+}
+
+/// The cost of one coordinate operation of the parity analysis at an exact angle,
+/// for the L levels of the tower used by the entries of H at the angle (`h`, with
+/// their radicands; [`TowerUse`]) and b the bits of their largest rational coordinate,
+/// R the levels used by u, s and c (`angle`) over a radicand that is not rational:
+/// D^(5/4)·w·(1 + w/16) for D = 2^L coordinates and w = 1 + 2^R·b/64 words.
+/// The entries of H at the angle lie in T_H·{1, s, c, sc}, D coordinates used (not
+/// the 2^depth of the whole tower, whose other levels the elements skip); a product
+/// costs between D and D² coordinate operations as the elements are sparse, and
+/// D^(5/4) is what the grid fitted; an inverse goes through the norm of each level,
+/// which over a radicand of the angle that is not rational (u ∈ Q(√5), say) doubles
+/// the bits of the level below (2^R·b), over a rational one reduces to rationals of
+/// the bits already counted (the array's own levels carry small constants, not the
+/// bits of u); and w + w²/16 is a linear part (copies, sums) and products of w-word
+/// numbers. Measured on the grid of `docs/robustness.md` (1-bit to 2029-bit u, one to
+/// four levels).
+pub fn parity_at_op_cost(h: &TowerUse, angle: &TowerUse) -> f64 {
+    let d = 2f64.powi(h.levels.count_ones() as i32);
+    let w = 1.0 + 2f64.powi(angle.irrational.count_ones() as i32) * h.bits as f64 / 64.0;
+    d.powf(1.25) * w * (1.0 + w / 16.0)
+}
 
 /// The null-space operations of the exact detection and isolation for each
 /// (k, C(n, k)) of `sizes`: (C(n, k) + C(n, k)(C(n, k) − 1)/2) · (2k)².
@@ -888,9 +951,10 @@ impl WorkMeter {
 
     /// Charges the parity analysis of n sensors at an exact angle (relations, basis,
     /// FDI of k = 1 … `kmax`, column index over the tower with s and c adjoined), before
-    /// it runs: [`fdi_null_space_ops`] of `sizes` times `kmax`, of `op_cost` coordinate
-    /// operations each, over [`PARITY_OPS_PER_UNIT`] (fitted to the whole analysis of
-    /// 6S, the costliest of the paper's systems, at u of 159 to 2029 bits).
+    /// it runs: [`PARITY_AT_BASE_UNITS`] plus [`fdi_null_space_ops`] of `sizes` times
+    /// `kmax`, of `op_cost` coordinate operations each ([`parity_at_op_cost`]), over
+    /// [`PARITY_OPS_PER_UNIT`] (fitted to the whole analysis of 5S and 6S, the costliest
+    /// of the paper's systems, at u of 1 to 2029 bits, rational and with square roots).
     pub fn check_parity_at(
         &mut self,
         n: usize,
@@ -900,7 +964,7 @@ impl WorkMeter {
     ) -> std::result::Result<(), String> {
         let ops = fdi_null_space_ops(sizes) * kmax.max(1) as f64;
         self.add_sets(
-            ops * op_cost / PARITY_OPS_PER_UNIT,
+            PARITY_AT_BASE_UNITS + ops * op_cost / PARITY_OPS_PER_UNIT,
             format!("the exact detection and isolation of up to {kmax} failure(s) of {n} sensors"),
         )
     }

@@ -8,7 +8,7 @@ use super::parity::{
 use super::parity_beta::{check_beta, BetaCheck};
 use super::parity_float::{alpha_f64, float_check, FloatCheck};
 use crate::algebra::alpha_zeros::AngleValue;
-use crate::algebra::budget::{surd_op_cost, WorkMeter};
+use crate::algebra::budget::{parity_at_op_cost, TowerUse, WorkMeter};
 use crate::algebra::f64_interval::F64Interval;
 use crate::algebra::{linear, OrderedField, Result, SurdAlgebra, ToF64};
 use crate::array::systems::system;
@@ -132,11 +132,11 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
         &at,
     ) {
         (Some(p), _) => {
-            charge_at_point(&arr, &p, kmax, meter)?;
+            let hp = h_at(&arr, &p.s, &p.c);
+            charge_at_point(&arr, &hp, &p, kmax, meter)?;
             for r in relations.iter_mut() {
                 r.holds_at_alpha = Some(holds_at(r, &p)?);
             }
-            let hp = h_at(&arr, &p.s, &p.c);
             let b = parity_basis(&hp);
             let exact_place = format!(
                 "sin²α = {} (α = {}°)",
@@ -240,17 +240,26 @@ pub fn report_metered(name: &str, at: At, meter: &mut WorkMeter) -> Result<Parit
 /// Charges the analysis at the exact angle `p` (relations, basis, FDI and column index
 /// over the tower with s and c adjoined) to `meter` before it starts: the
 /// model of [`WorkMeter::check_parity_at`] (k = 1 … `kmax` over the n sensors) with the cost
-/// of one operation on s or c, the larger ([`surd_op_cost`]), which the bits of the u
-/// given set; fitted to the whole analysis at the angle (`docs/robustness.md`). Past
+/// of one operation at the angle ([`parity_at_op_cost`]: the levels of the tower and the
+/// bits that the entries of `hp`, H at the angle, use, and the levels of u, s and c
+/// over radicands that are not rational); fitted to the whole analysis at the angle (`docs/robustness.md`). Past
 /// the budget, an error that names the angle (`--u` for the command).
 fn charge_at_point(
     arr: &SensorArray,
+    hp: &crate::algebra::Matrix<crate::algebra::Surd>,
     p: &AngleValue,
     kmax: usize,
     meter: &mut WorkMeter,
 ) -> Result<()> {
     let n = arr.n();
-    let cost = surd_op_cost(&p.s).max(surd_op_cost(&p.c));
+    let (mut h, mut angle) = (TowerUse::default(), TowerUse::default());
+    for x in (0..hp.rows()).flat_map(|i| hp.row(i)) {
+        h.add(x);
+    }
+    for x in [&p.u, &p.s, &p.c] {
+        angle.add(x);
+    }
+    let cost = parity_at_op_cost(&h, &angle);
     let sizes: Vec<(usize, u64)> = (1..=kmax)
         .map(|k| (k, crate::array::failure_sets::binomial_u64(n, k)))
         .collect();

@@ -650,3 +650,48 @@ fn residuals_at_a_typed_alpha_are_enclosed() {
         );
     }
 }
+
+/// `parity 6S --u 1/3` and `--u 2/3` (natural angles, which the work meter refused
+/// before its refit: `docs/robustness.md`, the parity analysis at an exact angle) exit 0
+/// with the analysis: the dimension of the parity space is n − rank H at the angle and
+/// the k = 1 row is what the columns of the parity basis say, both recomputed here
+/// from H at the angle (a single failure of sensor j is detected iff column j is
+/// nonzero, isolated iff besides no two columns are parallel: a 2 × 2 minor nonzero).
+#[test]
+fn natural_angles_of_6s_are_within_the_work_budget() {
+    use redimu::algebra::Surd;
+    use redimu::analyses::parity::{angle, h_at};
+    for u in ["1/3", "2/3"] {
+        let mut arr = system("6S").unwrap();
+        let p = angle(&mut arr, u).unwrap();
+        let hp = h_at(&arr, &p.s, &p.c);
+        let n = arr.n();
+        let dim = n - linear::rank(&hp);
+        let basis = parity_basis(&hp);
+        assert_eq!(basis.len(), dim, "{u}");
+        let col = |j: usize| -> Vec<Surd> { basis.iter().map(|v| v[j].clone()).collect() };
+        let nonzero = (0..n).all(|j| col(j).iter().any(|x| !x.is_zero()));
+        let parallel = |i: usize, j: usize| {
+            let (a, b) = (col(i), col(j));
+            (0..dim).all(|r| {
+                (0..dim).all(|s| (a[r].clone() * &b[s] - &(a[s].clone() * &b[r])).is_zero())
+            })
+        };
+        let apart = (0..n).all(|i| (i + 1..n).all(|j| !parallel(i, j)));
+        let word = |b: bool| if b { "yes" } else { "no" };
+
+        let v = super::bin::json(&["parity", "6S", "--u", u, "--json"]);
+        assert_eq!(v["dimension"], dim, "{u}");
+        assert_eq!(v["n"], n, "{u}");
+        let k1 = &v["fdi"][0];
+        assert_eq!(k1["k"], 1, "{u}");
+        assert_eq!(k1["detected"], word(nonzero), "{u}");
+        assert_eq!(k1["isolated"], word(nonzero && apart), "{u}");
+        let text = super::bin::ok(&["parity", "6S", "--u", u]);
+        assert!(text.contains(&format!("at sin²α = {u} ")), "{u}: {text}");
+        assert!(
+            text.contains(&format!("dimension {dim} (n = {n})")),
+            "{u}: {text}"
+        );
+    }
+}
