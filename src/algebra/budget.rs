@@ -1483,3 +1483,45 @@ pub fn family_set_gram_size(
     let common = if fixed { 0 } else { rows_common_bits(h, set) };
     (z, depth, false, common, dense)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::{parse_surd, Tower};
+
+    /// [`TowerUse`] counts the levels an element uses, not the depth of the tower: √3/2¹⁰⁰
+    /// adjoined after √5 uses one level (of depth 2) over a rational radicand; a root of
+    /// an element of Q(√5) uses two, one over an irrational radicand; and the bits are
+    /// those of the largest coordinate or radicand.
+    #[test]
+    fn tower_use_counts_the_levels_used() {
+        let mut t = Tower::new();
+        let five = parse_surd("sqrt(5)", &mut t).unwrap();
+        let x = parse_surd("sqrt(3)/2^100", &mut t).unwrap();
+        assert_eq!((five.depth(), x.depth()), (1, 2));
+        let mut u = TowerUse::default();
+        u.add(&x);
+        assert_eq!((u.levels.count_ones(), u.irrational), (1, 0));
+        assert!((100..110).contains(&u.bits), "{}", u.bits);
+        let y = parse_surd("sqrt((5-sqrt(5))/10)", &mut t).unwrap();
+        let mut v = TowerUse::default();
+        v.add(&y);
+        assert_eq!((v.levels.count_ones(), v.irrational.count_ones()), (2, 1));
+        // No level, 0 bits: one word, D = 1.
+        assert_eq!(
+            parity_at_op_cost(&TowerUse::default(), &TowerUse::default()),
+            1.0 + 1.0 / 16.0
+        );
+        // Doubling the levels multiplies by 2^(5/4); an irrational level of the angle
+        // doubles the bits.
+        let one = TowerUse {
+            levels: 1,
+            irrational: 1,
+            bits: 64,
+        };
+        let w: f64 = 1.0 + 2.0;
+        assert!(
+            (parity_at_op_cost(&one, &one) - 2f64.powf(1.25) * w * (1.0 + w / 16.0)).abs() < 1e-12
+        );
+    }
+}
