@@ -1216,6 +1216,46 @@ impl WorkMeter {
     }
 }
 
+/// Coordinate-word operations of one square root √d in a tower ([`sqrt_ops`]) per
+/// work unit ([`WorkMeter::check_tower_sqrt`]): the most time per operation on the
+/// grid of `docs/robustness.md` ("The square roots of a tower") was 8.7 µs, so 100
+/// operations a unit of about 1 ms charge at or above it.
+pub const SQRT_OPS_PER_UNIT: f64 = 100.0;
+
+/// The model of one `Tower::sqrt` of a radicand of `d_bits` bits in a tower of `depth`
+/// L square roots whose largest radicand has `radicand_bits` bits, in coordinate-word
+/// operations: `Surd::sqrt_in` splits d = a + b√r at each level and recurses on a,
+/// a/r or a² − b²r and (a ± √(a² − b²r))/2, each step products of tower numbers of D =
+/// 2^L coordinates (D² pairs) by the radicands: 6^L·w_d·w_r = D²·(3/2)^L·w_d·w_r with
+/// w = 1 + bits/64 words (the factor (3/2)^L for the branches, fitted on the grid of
+/// `docs/robustness.md`: a square found grew about 7× a level, a non-square adjoined
+/// 3–4×).
+pub fn sqrt_ops(depth: usize, d_bits: u64, radicand_bits: u64) -> f64 {
+    let words = |b: u64| 1.0 + b as f64 / 64.0;
+    6f64.powi(depth.min(64) as i32) * words(d_bits) * words(radicand_bits)
+}
+
+impl WorkMeter {
+    /// Charges the square root √d in `tower` ([`sqrt_ops`] of its depth, the bits of d
+    /// and of the tower's largest radicand, over [`SQRT_OPS_PER_UNIT`]) to the set work
+    /// before it is searched for or adjoined; `what` names it in a refusal.
+    pub fn check_tower_sqrt(
+        &mut self,
+        d: &Surd,
+        tower: &super::Tower,
+        what: impl FnOnce() -> String,
+    ) -> std::result::Result<(), String> {
+        let r_bits = tower
+            .radicands()
+            .iter()
+            .map(|r| surd_size(r).bits)
+            .max()
+            .unwrap_or(0);
+        let ops = sqrt_ops(tower.depth(), surd_size(d).bits, r_bits);
+        self.add_sets(ops / SQRT_OPS_PER_UNIT, what())
+    }
+}
+
 /// Coordinate-word products of the parity-column index per work unit
 /// ([`WorkMeter::check_parity_index`]; measured in `docs/robustness.md`, "The
 /// parity-column index").

@@ -567,6 +567,16 @@ impl<V: SurdAlgebra> Env<V> {
                     column: *col,
                     message: e.to_string(),
                 };
+                // A rational radicand (√2 written again in every entry) is not charged:
+                // its search divides it by each level's radicand and searches that, the
+                // work of the radicands, each charged when it was adjoined.
+                if let Some(m) = self.meter.as_mut().filter(|_| k.as_rational().is_none()) {
+                    m.check_tower_sqrt(&k, &self.tower, || "a square root".to_string())
+                        .map_err(|message| AlgebraError::Parse {
+                            column: *col,
+                            message,
+                        })?;
+                }
                 if let Some(r) = self.tower.sqrt_exact(&k) {
                     return Ok(V::from_surd(r));
                 }

@@ -541,6 +541,12 @@ impl Tower {
                 root: root.to_string(),
             });
         }
+        Ok(self.push_level(d))
+    }
+
+    /// Adjoins √d for a d > 0 of this tower that the caller has found is not a square
+    /// in it (the search of [`Surd::sqrt_in`] is not repeated).
+    fn push_level(&mut self, d: &Surd) -> Surd {
         let level = Rc::new(Level {
             depth: self.depth() + 1,
             radicand: d.clone(),
@@ -548,7 +554,7 @@ impl Tower {
         });
         let r = Surd::mk(&level, Surd::zero(), Surd::one());
         self.top = Some(level);
-        Ok(r)
+        r
     }
 
     /// √d ≥ 0: found in the tower when d is a square there, else adjoined.
@@ -559,9 +565,14 @@ impl Tower {
                 radicand: d.to_string(),
             });
         }
-        match self.sqrt_exact(d) {
+        if d.depth() > self.depth() {
+            // Refused by `adjoin`, with its message.
+            return self.adjoin(d);
+        }
+        // One search: a d ≥ 0 that is not a square is > 0 and adjoined as it is.
+        match d.sqrt_in(self.top.as_ref()) {
             Some(r) => Ok(r),
-            None => self.adjoin(d),
+            None => Ok(self.push_level(d)),
         }
     }
 
@@ -571,5 +582,64 @@ impl Tower {
             return None;
         }
         d.sqrt_in(self.top.as_ref())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::budget::{sqrt_ops, WorkMeter, SQRT_OPS_PER_UNIT};
+
+    #[test]
+    fn tower_sqrt_finds_a_square_and_adjoins_a_non_square_once() {
+        let mut t = Tower::new();
+        let r2 = t.sqrt(&Surd::int(2)).unwrap();
+        // 3 + 2√2 = (1 + √2)²: found, the tower unchanged.
+        let sq = Surd::int(3) + &(Surd::int(2) * &r2);
+        assert_eq!(t.sqrt(&sq).unwrap(), Surd::int(1) + &r2);
+        assert_eq!(t.depth(), 1);
+        // 1 + √2 is not a square in Q(√2): one new level, whose square is it.
+        let d = Surd::int(1) + &r2;
+        let r = t.sqrt(&d).unwrap();
+        assert_eq!(t.depth(), 2);
+        assert_eq!(r.clone() * &r, d);
+        assert_eq!(t.radicands()[1], d);
+        // Below zero, or from outside the tower: refused.
+        assert!(t.sqrt(&Surd::int(-1)).is_err());
+        let mut other = Tower::new();
+        let r3 = other.adjoin(&Surd::int(3)).unwrap();
+        let r3b = other.adjoin(&Surd::int(5)).unwrap() * &r3;
+        let mut small = Tower::new();
+        assert!(small.sqrt(&(Surd::int(7) + &r3b)).is_err());
+        assert_eq!(small.depth(), 0);
+    }
+
+    #[test]
+    fn tower_sqrt_charge_is_six_to_the_depth_by_words() {
+        // Depth 0, one word each: 1; depth 4 of 64-bit d, radicands of 128 bits: 6⁴·2·3.
+        assert_eq!(sqrt_ops(0, 0, 0), 1.0);
+        assert_eq!(sqrt_ops(4, 64, 128), 1296.0 * 2.0 * 3.0);
+        // Each level multiplies it by 6.
+        assert_eq!(sqrt_ops(5, 64, 128), 6.0 * sqrt_ops(4, 64, 128));
+        // √(1 + √p) over four levels is charged and taken; over eight it alone is past
+        // the set budget (6⁸·(1 + 1/64)·(1 + 5/64)/100 > 10000 units), refused before
+        // it runs, with the step named.
+        let mut t = Tower::new();
+        let mut m = WorkMeter::default();
+        for (k, p) in [2, 3, 5, 7, 11, 13, 17, 19].into_iter().enumerate() {
+            let d = Surd::int(1) + &t.adjoin(&Surd::int(p)).unwrap();
+            let charged = m.check_tower_sqrt(&d, &t, || "the root".into());
+            if k < 3 {
+                assert!(charged.is_ok(), "{charged:?}");
+            }
+            if k == 7 {
+                let e = charged.unwrap_err();
+                assert!(
+                    e.starts_with("the root:") && e.contains("work budget"),
+                    "{e}"
+                );
+            }
+        }
+        assert!(sqrt_ops(8, 1, 5) / SQRT_OPS_PER_UNIT > 10_000.0);
     }
 }

@@ -325,6 +325,11 @@ struct Cx<'a> {
     /// claims so far ([`search_units`]), held to
     /// [`MAX_FLOAT_WORK`](crate::algebra::budget::MAX_FLOAT_WORK) for the whole file.
     searches: std::cell::Cell<f64>,
+    /// The file's meter of the normalisation of its arrays' axes ([`unit_rows`]: the
+    /// square roots of their squared lengths, [`WorkMeter::check_tower_sqrt`]).
+    ///
+    /// [`WorkMeter::check_tower_sqrt`]: crate::algebra::budget::WorkMeter::check_tower_sqrt
+    meter: std::cell::RefCell<crate::algebra::budget::WorkMeter>,
 }
 
 /// The work units of one search of a claim, as the search charges them
@@ -398,6 +403,7 @@ pub fn parse_str(src: &str, path: &str, base: &Path) -> Result<ClaimsFile> {
         path: path.to_string(),
         src,
         searches: std::cell::Cell::new(0.0),
+        meter: Default::default(),
     };
     let doc: Doc = toml::from_str(src).map_err(|e| {
         let m = crate::error::cut_backticked(e.message().trim_end());
@@ -534,7 +540,8 @@ fn exact_part(
     Ok(e.array)
 }
 
-/// Divides every row by its length (a constant; √ taken in the array's tower).
+/// Divides every row by its length (a constant; √ taken in the array's tower), each
+/// square root charged to the file's meter before it is taken.
 fn unit_rows(cx: &Cx, span: Range<usize>, id: &str, mut a: SensorArray) -> Result<SensorArray> {
     use crate::algebra::{AlphaPoly, Field, Poly, Surd};
     let lens = a.squared_lengths();
@@ -543,6 +550,15 @@ fn unit_rows(cx: &Cx, span: Range<usize>, id: &str, mut a: SensorArray) -> Resul
         if c == Surd::int(1) {
             continue;
         }
+        cx.meter
+            .borrow_mut()
+            .check_tower_sqrt(&c, &a.tower, || {
+                format!(
+                    "array '{id}': normalising axis {} (the square root of its squared length)",
+                    j + 1
+                )
+            })
+            .map_err(|m| cx.at(span.clone(), m))?;
         let l = a.tower.sqrt(&c).and_then(|l| l.inv()).map_err(|e| {
             cx.at(
                 span.clone(),
