@@ -1417,6 +1417,46 @@ fn generator_expressions_and_the_parity_index_are_metered() {
     });
 }
 
+/// The square roots of a tower (file of `tests/data/budget/`, command, status, words of
+/// the message): an array file's `sqrt(...)` of a dense square over four levels, and the
+/// normalisation of a claims file's dense axes, each √ adjoined to the array's tower.
+/// Each is charged before it is searched for (`WorkMeter::check_tower_sqrt`): a hostile
+/// file is refused with exit 2 at the expression or naming the file, the array and the
+/// axis; a modest one is decided with exit 0.
+const SQRT_FILES: &[(&str, &str, i32, &[&str])] = &[
+    (
+        "sqrt_array_big.toml",
+        "analyze",
+        2,
+        &[
+            "sqrt_array_big.toml:22:14: sensor 's6': axis entry 2",
+            "column 70: a square root",
+            "work budget",
+        ],
+    ),
+    ("sqrt_array_modest.toml", "analyze", 0, &[]),
+    (
+        "sqrt_claims_big.toml",
+        "check",
+        2,
+        &[
+            "sqrt_claims_big.toml:4:6: array 'dense': normalising axis 4",
+            "the square root of its squared length",
+            "work budget",
+        ],
+    ),
+    ("sqrt_claims_modest.toml", "check", 0, &[]),
+];
+
+/// [`SQRT_FILES`], each run as a child: its status and words, a refusal within 6 s of
+/// the child's CPU time (`wait4`; unmetered, the array file took 3.2 s user before
+/// another charge refused it, the claims file ran past 120 s), a decided file within
+/// 5 s.
+#[test]
+fn square_roots_of_a_tower_are_metered() {
+    run_budget_files(SQRT_FILES, |_, status| if status == 2 { 6.0 } else { 5.0 });
+}
+
 /// The wall-time bound of one fuzz input (a child is killed past it).
 const CASE_BOUND: Duration = Duration::from_secs(10);
 
