@@ -1446,6 +1446,46 @@ fn generator_expressions_and_the_parity_index_are_metered() {
     });
 }
 
+/// The square roots of a tower (file of `tests/data/budget/`, command, status, words of
+/// the message): an array file's `sqrt(...)` of a dense square over four levels, and the
+/// normalisation of a claims file's dense axes, each √ adjoined to the array's tower.
+/// Each is charged before it is searched for (`WorkMeter::check_tower_sqrt`): a hostile
+/// file is refused with exit 2 at the expression or naming the file, the array and the
+/// axis; a modest one is decided with exit 0.
+const SQRT_FILES: &[(&str, &str, i32, &[&str])] = &[
+    (
+        "sqrt_array_big.toml",
+        "analyze",
+        2,
+        &[
+            "sqrt_array_big.toml:22:14: sensor 's6': axis entry 2",
+            "column 70: a square root",
+            "work budget",
+        ],
+    ),
+    ("sqrt_array_modest.toml", "analyze", 0, &[]),
+    (
+        "sqrt_claims_big.toml",
+        "check",
+        2,
+        &[
+            "sqrt_claims_big.toml:4:6: array 'dense': normalising axis 4",
+            "the square root of its squared length",
+            "work budget",
+        ],
+    ),
+    ("sqrt_claims_modest.toml", "check", 0, &[]),
+];
+
+/// [`SQRT_FILES`], each run as a child: its status and words, a refusal within 6 s of
+/// the child's CPU time (`wait4`; unmetered, the array file took 3.2 s user before
+/// another charge refused it, the claims file ran past 120 s), a decided file within
+/// 5 s.
+#[test]
+fn square_roots_of_a_tower_are_metered() {
+    run_budget_files(SQRT_FILES, |_, status| if status == 2 { 6.0 } else { 5.0 });
+}
+
 /// The wall-time bound of one fuzz input (a child is killed past it).
 const CASE_BOUND: Duration = Duration::from_secs(10);
 
@@ -1828,7 +1868,7 @@ fn budget_table_in_input_md_is_the_code() {
         format!("| bytes of an array file, a claims file or an array file it names (a regular file: a FIFO, a device or a folder is refused) | 1 MiB ({MAX_FILE_BYTES}) |"),
         format!("| bits of the exact E_R(n,m)² of one report before they are reduced, over every m (Σ over the distinct det G_S of a fixed array, over every set of a family, of bits · tower degree) | {MAX_SUM_BITS} |"),
         format!("| work units (about 1 ms each) of the values of one report made real algebraic numbers, over every m (the roots of the numerator of E_R²(u)′, E_R² at each critical point, the square root of the minimum; a tower number of E_R² and its square root), by the cost models of `docs/robustness.md` | {MAX_ALGEBRAIC_WORK} |"),
-        format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
+        format!("| work units (about 1 ms each) of the set analyses of one command run (the exact reliability, the exact detection and isolation, the exact E_R over failed parts, the parity analysis at an exact angle, the parity-relation kinds of `check`, the square roots of an array's tower: a file's `sqrt(...)` and the normalisation of a claims file's axes), by the cost models of `docs/robustness.md` | {MAX_SET_WORK} |"),
         format!("| work units (about 1 ms each) of one float computation of a command run (a search over the sphere of `optimize`, a Monte Carlo study of `--simulate`, the searches of every `optimal` and `lower_bound` claim of a claims file together), estimated from the options before it starts, by the cost models of `docs/robustness.md` | {MAX_FLOAT_WORK} |"),
         format!("| arrays a claims file declares (each is read and made exact when the file is read) | {} |", redimu::claims::user::spec::MAX_ARRAYS),
         format!("sets · D² · (1 + b/64) / {SWEEP_SET_WORDS_PER_UNIT}"),
