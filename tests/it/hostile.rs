@@ -1492,6 +1492,15 @@ const CASE_BOUND: Duration = Duration::from_secs(10);
 /// The memory bound of one fuzz input: the child's peak resident set.
 const RSS_BOUND_KIB: u64 = 1024 * 1024;
 
+/// The number in the environment variable `name`, or `default` when it is unset or
+/// not a number (the fuzz harnesses' seed and case counts).
+fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
 /// Seeded mutated files (seed 296; REDIMU_FUZZ_SEED, REDIMU_FUZZ_CASES
 /// override), each run through the binary (`analyze FILE --json --limit 2000`)
 /// as a child measured by `wait4`: it fails on any panic (status 101), any exit
@@ -1500,14 +1509,8 @@ const RSS_BOUND_KIB: u64 = 1024 * 1024;
 /// Prints the figures of docs/robustness.md.
 #[test]
 fn fuzz_children_within_bounds() {
-    let seed: u64 = std::env::var("REDIMU_FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(296);
-    let cases: u64 = std::env::var("REDIMU_FUZZ_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1000);
+    let seed = env_u64("REDIMU_FUZZ_SEED", 296);
+    let cases = env_u64("REDIMU_FUZZ_CASES", 1000);
     let sources: Vec<String> = SEEDS
         .iter()
         .map(|f| std::fs::read_to_string(data(f)).unwrap())
@@ -1750,14 +1753,8 @@ fn mutate_claims(g: &mut Gen, src: &str) -> String {
 /// memory. Prints the figures of docs/robustness.md.
 #[test]
 fn fuzz_claims_children_within_bounds() {
-    let seed: u64 = std::env::var("REDIMU_FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(296);
-    let cases: u64 = std::env::var("REDIMU_FUZZ_CLAIMS_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(300);
+    let seed = env_u64("REDIMU_FUZZ_SEED", 296);
+    let cases = env_u64("REDIMU_FUZZ_CLAIMS_CASES", 300);
     let sources: Vec<String> = CLAIMS_SEEDS
         .iter()
         .map(|f| std::fs::read_to_string(data(f)).unwrap())
