@@ -3,6 +3,7 @@
 //! computed by hand (written beside the case); bad files refused with file, line and
 //! column; the exit statuses; `proofs/tm296.toml` gives the ledger's verdicts.
 
+use crate::mutation;
 use redimu::claims::user::check_str;
 use redimu::error::Error;
 use std::path::Path;
@@ -887,24 +888,17 @@ fn mutate(src: &str, rng: &mut Rng) -> String {
         1 => out.insert(i, lines[i].to_string()),
         2 => {
             let quoted: Vec<usize> = (0..out.len())
-                .filter(|&k| out[k].contains("= \""))
+                .filter(|&k| mutation::is_quoted(&out[k]))
                 .collect();
             let k = quoted[rng.below(quoted.len())];
-            let at = out[k].find("= \"").unwrap() + 3;
-            let end = out[k][at..].find('"').map_or(out[k].len(), |e| at + e);
-            let v = VALUES[rng.below(VALUES.len())];
-            out[k] = format!("{}{v}{}", &out[k][..at], &out[k][end..]);
+            out[k] = mutation::with_quoted(&out[k], VALUES[rng.below(VALUES.len())]);
         }
         3 => {
             let numbered: Vec<usize> = (0..out.len())
-                .filter(|&k| {
-                    out[k].contains("= ")
-                        && out[k].trim_end().ends_with(|c: char| c.is_ascii_digit())
-                })
+                .filter(|&k| mutation::is_numbered(&out[k]))
                 .collect();
             if let Some(&k) = numbered.get(rng.below(numbered.len().max(1))) {
-                let at = out[k].rfind("= ").unwrap() + 2;
-                out[k] = format!("{}{}", &out[k][..at], NUMBERS[rng.below(NUMBERS.len())]);
+                out[k] = mutation::with_number(&out[k], NUMBERS[rng.below(NUMBERS.len())]);
             }
         }
         _ => {

@@ -4,6 +4,7 @@
 //! in-process fuzz of mutated array files and of mutated claims files under a time and memory bound.
 
 use super::analyze::{data, mutate, Below, SEEDS};
+use crate::mutation;
 use quickcheck::Gen;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -1704,29 +1705,20 @@ fn mutate_claims(g: &mut Gen, src: &str) -> String {
             }
             2 => {
                 let quoted: Vec<usize> = (0..lines.len())
-                    .filter(|&k| lines[k].contains("= \""))
+                    .filter(|&k| mutation::is_quoted(&lines[k]))
                     .collect();
                 if let Some(&k) = quoted.get(usize::arbitrary_in(g, quoted.len())) {
-                    let at = lines[k].find("= \"").unwrap() + 3;
-                    let end = lines[k][at..].find('"').map_or(lines[k].len(), |e| at + e);
                     let v = VALUES[usize::arbitrary_in(g, VALUES.len())];
-                    lines[k] = format!("{}{v}{}", &lines[k][..at], &lines[k][end..]);
+                    lines[k] = mutation::with_quoted(&lines[k], v);
                 }
             }
             3 => {
                 let numbered: Vec<usize> = (0..lines.len())
-                    .filter(|&k| {
-                        lines[k].contains("= ")
-                            && lines[k].trim_end().ends_with(|c: char| c.is_ascii_digit())
-                    })
+                    .filter(|&k| mutation::is_numbered(&lines[k]))
                     .collect();
                 if let Some(&k) = numbered.get(usize::arbitrary_in(g, numbered.len())) {
-                    let at = lines[k].rfind("= ").unwrap() + 2;
-                    lines[k] = format!(
-                        "{}{}",
-                        &lines[k][..at],
-                        NUMBERS[usize::arbitrary_in(g, NUMBERS.len())]
-                    );
+                    let n = NUMBERS[usize::arbitrary_in(g, NUMBERS.len())];
+                    lines[k] = mutation::with_number(&lines[k], n);
                 }
             }
             4 | 5 => {

@@ -16,6 +16,7 @@ mod groups;
 mod hostile;
 mod json_text;
 mod layers;
+mod mutation;
 mod numeric;
 mod optimize;
 mod parity;
